@@ -1,0 +1,66 @@
+#pragma once
+// The simulated world that stands in for the robots' hardware: arena, skid-steer bases, sonar
+// ring, two pan-tilt cameras, compass, odometry and an optional line LADAR per robot.
+//
+// Contract: deterministic. The same Arena, SimOptions and seed give bit-identical sensor data
+// for the same sequence of calls. Time advances only through Step(); nothing reads a clock.
+// (First cut of the API, owned by the overwatch_sim package; extend, don't break.)
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "overwatch/core/behavior/behavior_io.hpp"
+#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/core/sonar/check_sonar.hpp"
+#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/sim_options.hpp"
+
+namespace overwatch::sim {
+
+// What only the simulator knows, for reports and tests.
+struct GroundTruth {
+  Pose2D pose;
+  Twist2D velocity;      // actual body velocity after limits and collisions
+  double distance_m = 0; // path length driven
+  int collisions = 0;    // contacts with walls, obstacles or the other robot
+};
+
+class World {
+ public:
+  // Throws std::invalid_argument when options are invalid.
+  World(const Arena& arena, const SimOptions& options, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  std::vector<std::string> robot_names() const;  // arena order
+  double time_s() const;
+  std::int64_t time_ns() const;
+
+  // Advances physics (bases, pan units, intruders) by dt_s.
+  void Step(double dt_s);
+
+  // Actuators. Unknown robot names throw std::out_of_range.
+  void SetCommand(const std::string& robot, const Twist2D& cmd);
+  void SetPan(const std::string& robot, int camera, double pan_rad);
+
+  // Sensors, sampled at the current time.
+  sonar::SonarRing Sonar(const std::string& robot);
+  double Compass(const std::string& robot);
+  Odometry2D Odometry(const std::string& robot) const;
+  double Pan(const std::string& robot, int camera) const;
+  behavior::CameraFrame RenderCamera(const std::string& robot, int camera);
+  behavior::LadarScan Ladar(const std::string& robot);
+
+  GroundTruth Truth(const std::string& robot) const;
+  const Arena& arena() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace overwatch::sim
