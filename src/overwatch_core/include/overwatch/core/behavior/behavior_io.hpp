@@ -53,6 +53,9 @@ struct Outputs {
   Twist2D cmd_vel;                                   // body frame
   std::array<double, kNumCameras> pan_cmd_rad{};     // absolute pan targets, + = left
   std::vector<protocol::RobotMessage> outbox;        // to publish on this robot's line
+  // Which cameras the behavior wants frames from at the next camera tick (the seed's GetImage
+  // period: a runner may skip rendering or converting frames nobody reads).
+  std::array<bool, kNumCameras> want_frames{true, true};
   State state = State::kStart;
   bool state_changed = false;                        // true on the tick a transition happened
 };
