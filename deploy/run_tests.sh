@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the Debian packages, builds every package, runs every test (the Release build, then
+# the ASan+UBSan build of overwatch_core), and ends with "N passed, N failed".
+# Exit code: 0 only when every test passed.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+bash "$OW_ROOT/deploy/install_deps.sh"
+overwatch_build
+
+status=0
+echo "== colcon test (Release)"
+colcon test --base-paths src tests --return-code-on-test-failure --ctest-args -j2 \
+  --event-handlers console_cohesion- status- summary+ >/tmp/overwatch_test.log 2>&1 || status=1
+
+echo "== sanitizer build (ASan+UBSan) of overwatch_core"
+colcon build --base-paths src --build-base build-asan --install-base install-asan \
+  --packages-up-to overwatch_core --cmake-args -DOVERWATCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug \
+  -DOVERWATCH_BUILD_BENCHMARKS=OFF --event-handlers console_cohesion- status- \
+  >/tmp/overwatch_asan_build.log 2>&1 || { tail -n 40 /tmp/overwatch_asan_build.log; status=1; }
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+colcon test --base-paths src --build-base build-asan --install-base install-asan \
+  --packages-select overwatch_core --return-code-on-test-failure --ctest-args -j2 \
+  --event-handlers console_cohesion- status- >/tmp/overwatch_asan_test.log 2>&1 || status=1
+
+# One summary over both builds: colcon test-result reads the CTest/JUnit results.
+summarize() {
+  colcon test-result --test-result-base "$1" --all 2>/dev/null | grep -E '^Summary:' || true
+}
+total=0; failed=0
+for base in build build-asan; do
+  line=$(summarize "$base")
+  echo "$base: ${line:-no results}"
+  colcon test-result --test-result-base "$base" 2>/dev/null | grep -vE '^Summary:' | head -n 40 || true
+  if [[ $line =~ Summary:\ ([0-9]+)\ tests,\ ([0-9]+)\ errors,\ ([0-9]+)\ failures,\ ([0-9]+)\ skipped ]]; then
+    total=$((total + BASH_REMATCH[1] - BASH_REMATCH[4]))
+    failed=$((failed + BASH_REMATCH[2] + BASH_REMATCH[3]))
+  else
+    status=1
+  fi
+done
+if [ "$status" -ne 0 ] && [ "$failed" -eq 0 ]; then
+  echo "a build or test step failed outside the counted tests; see /tmp/overwatch_*.log"
+  failed=1
+fi
+echo "$((total - failed)) passed, ${failed} failed"
+[ "$status" -eq 0 ] && [ "$failed" -eq 0 ]
