@@ -2,6 +2,7 @@
 // CheckSonar (ARL-MR-589 3.2.1): nearest obstacle per side and a proximity verdict.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 
 #include "overwatch/core/sonar/sonar_layout.hpp"
@@ -12,8 +13,9 @@ namespace overwatch::sonar {
 // min_valid_m or at/over max_range_m means "no echo" and is ignored.
 using SonarRing = std::array<double, kNumSonars>;
 
-// The seed's SAFE / TooClose{Front,Rear,Left,Right}. When several sides are too close the
-// nearest one is reported.
+// The seed's SAFE / TooClose{Front,Rear,Left,Right}. A side is too close when its nearest echo
+// is strictly closer than safe_distance_m (an echo exactly at the threshold is SAFE). When several
+// sides are too close the nearest one is reported; exact ties go front, rear, left, right.
 enum class Proximity : std::uint8_t {
   kSafe,
   kTooCloseFront,
@@ -27,15 +29,18 @@ struct SonarOptions {
   double safe_distance_m = 0.381;  // the seed's SafeDistance, 15 in
   double min_valid_m = kMinRangeM;
   double max_range_m = kMaxRangeM;
+  // Throws std::invalid_argument naming the field and its allowed range:
+  // 0 <= min_valid_m < max_range_m, 0 < safe_distance_m < max_range_m, all finite.
   void Validate() const;
 };
 
 // Minimum distance per side in metres; +infinity when the side has no echo.
 struct SideDistances {
-  double front_m;
-  double rear_m;
-  double left_m;
-  double right_m;
+  static constexpr double kNoEcho = std::numeric_limits<double>::infinity();
+  double front_m = kNoEcho;
+  double rear_m = kNoEcho;
+  double left_m = kNoEcho;
+  double right_m = kNoEcho;
   double Min() const;
   double Of(Side side) const;
 };
@@ -43,11 +48,17 @@ struct SideDistances {
 struct SonarCheck {
   SideDistances nearest;
   Proximity status = Proximity::kSafe;
-  // Body-frame direction (radians, CCW from forward) that moves away from the obstacles seen:
-  // the opposite of the range-weighted sum of the echo bearings. 0 when nothing is in range.
+  // Body-frame direction (radians in (-pi, pi], CCW from forward) that moves away from the
+  // obstacles seen: the opposite of the sum of unit vectors from the body origin towards each
+  // echo point (mount + range along the beam axis), each weighted by 1 / distance. 0 when nothing
+  // is in range or when the echoes balance out (e.g. a corridor of equal width on both sides).
   double best_direction_rad = 0;
 };
 
+// True when the reading is an echo under options (see SonarRing).
+bool IsEcho(double range_m, const SonarOptions& options = {});
+
+// Precondition for both: options.Validate() passes.
 SideDistances GroupBySide(const SonarRing& ring, const SonarOptions& options = {});
 SonarCheck CheckSonar(const SonarRing& ring, const SonarOptions& options = {});
 
