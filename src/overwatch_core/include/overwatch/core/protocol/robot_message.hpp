@@ -11,6 +11,9 @@
 //   DANGER [<deg>]       movement seen; optional absolute bearing of the movement
 // turn is an integer in [0, 1000000]. Anything else (unknown first word, missing or malformed
 // or out-of-range argument, extra words, over 80 characters, non-printable bytes) is kUnknown.
+// Number syntax: <deg> and <range_m> are -?[0-9]+(.[0-9]+)? and <turn> is [0-9]+; so '+', an
+// exponent, hex, "nan" and "inf" are malformed. Keywords are upper case only; an empty text, a
+// leading, trailing or doubled space is malformed. Full table and hand-off: docs/protocol.md.
 #include <cstdint>
 #include <map>
 #include <optional>

@@ -1,0 +1,224 @@
+#include "overwatch/core/protocol/robot_message.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace overwatch::protocol {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool IsUnknown(std::string_view text) { return ParseMessage(text).type == MessageType::kUnknown; }
+
+void ExpectRoundTrip(MessageType type, std::optional<double> argument, double tolerance) {
+  const std::string text = FormatMessage(type, argument);
+  const ParsedMessage parsed = ParseMessage(text);
+  EXPECT_EQ(parsed.type, type) << text;
+  ASSERT_EQ(parsed.argument.has_value(), argument.has_value()) << text;
+  if (argument) {
+    EXPECT_NEAR(*parsed.argument, *argument, tolerance) << text;
+  }
+}
+
+TEST(MessageType, WatchingAndDangerAreDistinct) {
+  static_assert(MessageType::kWatching != MessageType::kDanger);
+  std::set<std::string_view> names;
+  for (MessageType t : {MessageType::kBearing, MessageType::kMoving, MessageType::kWatching,
+                        MessageType::kStopped, MessageType::kDanger, MessageType::kReady,
+                        MessageType::kUnknown}) {
+    names.insert(to_string(t));
+  }
+  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(to_string(MessageType::kWatching), "WATCHING");
+  EXPECT_EQ(to_string(MessageType::kDanger), "DANGER");
+  EXPECT_EQ(to_string(MessageType::kUnknown), "UNKNOWN");
+}
+
+TEST(FormatMessage, WritesTheGrammarsText) {
+  EXPECT_EQ(FormatMessage(MessageType::kBearing, 45.5), "BEARING 45.50");
+  EXPECT_EQ(FormatMessage(MessageType::kBearing, -0.001), "BEARING 0.00");
+  EXPECT_EQ(FormatMessage(MessageType::kMoving, 3.0), "MOVING 3");
+  EXPECT_EQ(FormatMessage(MessageType::kWatching), "WATCHING");
+  EXPECT_EQ(FormatMessage(MessageType::kReady, 12.345), "READY 12.35");
+  EXPECT_EQ(FormatMessage(MessageType::kStopped), "STOPPED");
+  EXPECT_EQ(FormatMessage(MessageType::kDanger), "DANGER");
+}
+
+TEST(RoundTrip, BearingAtTheLimitsAndInBetween) {
+  for (double deg : {-360.0, -180.25, -0.01, 0.0, 0.01, 45.5, 359.99, 360.0}) {
+    ExpectRoundTrip(MessageType::kBearing, deg, 0.005 + 1e-9);
+  }
+}
+
+TEST(RoundTrip, SeededRandomBearingsAndDangers) {
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> deg(-360.0, 360.0);
+  for (int i = 0; i < 2000; ++i) {
+    ExpectRoundTrip(MessageType::kBearing, deg(rng), 0.005 + 1e-9);
+    ExpectRoundTrip(MessageType::kDanger, deg(rng), 0.005 + 1e-9);
+  }
+}
+
+TEST(RoundTrip, TurnsAreExact) {
+  for (MessageType type : {MessageType::kMoving, MessageType::kWatching}) {
+    ExpectRoundTrip(type, std::nullopt, 0);
+    for (double turn : {0.0, 1.0, 17.0, 999999.0, 1000000.0}) ExpectRoundTrip(type, turn, 0);
+  }
+}
+
+TEST(RoundTrip, ReadyRanges) {
+  ExpectRoundTrip(MessageType::kReady, std::nullopt, 0);
+  for (double range : {0.0, 0.004, 0.5, 12.34, 1e6, 1e40}) {
+    ExpectRoundTrip(MessageType::kReady, range, 0.005 + 1e-9);
+  }
+}
+
+TEST(RoundTrip, StoppedAndDangerWithoutArgument) {
+  ExpectRoundTrip(MessageType::kStopped, std::nullopt, 0);
+  ExpectRoundTrip(MessageType::kDanger, std::nullopt, 0);
+}
+
+TEST(FormatMessage, RejectsWhatTheGrammarDoesNotAllow) {
+  using T = MessageType;
+  EXPECT_THROW(FormatMessage(T::kUnknown), std::invalid_argument);
+  EXPECT_THROW(FormatMessage(T::kBearing), std::invalid_argument);
+  EXPECT_THROW(FormatMessage(T::kStopped, 1.0), std::invalid_argument);
+  for (double bad : {360.01, -360.5, kNaN, kInf, -kInf}) {
+    EXPECT_THROW(FormatMessage(T::kBearing, bad), std::invalid_argument) << bad;
+    EXPECT_THROW(FormatMessage(T::kDanger, bad), std::invalid_argument) << bad;
+  }
+  for (double bad : {-1.0, 1.5, 1000001.0, kNaN}) {
+    EXPECT_THROW(FormatMessage(T::kMoving, bad), std::invalid_argument) << bad;
+    EXPECT_THROW(FormatMessage(T::kWatching, bad), std::invalid_argument) << bad;
+  }
+  for (double bad : {-0.5, kInf, 1e300}) {  // 1e300 does not fit in 80 characters
+    EXPECT_THROW(FormatMessage(T::kReady, bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(ParseMessage, EightyCharactersIsTheLimit) {
+  const std::string at_limit = "READY " + std::string(74, '1');
+  ASSERT_EQ(at_limit.size(), kMaxTextLength);
+  EXPECT_EQ(ParseMessage(at_limit).type, MessageType::kReady);
+  EXPECT_TRUE(IsUnknown(at_limit + "1"));
+}
+
+TEST(ParseMessage, EmptyAndHugeInputsAreUnknown) {
+  EXPECT_TRUE(IsUnknown(""));
+  EXPECT_TRUE(IsUnknown(std::string(1 << 20, 'A')));
+  std::string repeated;
+  while (repeated.size() < (1u << 20)) repeated += "MOVING 1 ";
+  EXPECT_TRUE(IsUnknown(repeated));
+  EXPECT_TRUE(IsUnknown("STOPPED" + std::string(1 << 20, ' ')));
+}
+
+TEST(ParseMessage, NonAsciiAndControlBytesAreUnknown) {
+  EXPECT_TRUE(IsUnknown("BEARING 12\xc2\xb0"));       // UTF-8 degree sign
+  EXPECT_TRUE(IsUnknown("MOV\xc4\xb0NG"));            // UTF-8 dotted capital I
+  EXPECT_TRUE(IsUnknown(std::string("MOVING\0 1", 9)));
+  EXPECT_TRUE(IsUnknown(std::string("STOPPED\0", 8)));
+  EXPECT_TRUE(IsUnknown("MOVING\t1"));
+  EXPECT_TRUE(IsUnknown("STOPPED\n"));
+  EXPECT_TRUE(IsUnknown("STOPPED\r"));
+  for (int byte = 0x80; byte <= 0xff; ++byte) {
+    EXPECT_TRUE(IsUnknown("READY" + std::string(1, static_cast<char>(byte)))) << byte;
+  }
+}
+
+TEST(ParseMessage, MissingAndExtraWordsAreUnknown) {
+  for (const char* text : {"BEARING", "BEARING ", "STOPPED NOW", "MOVING 1 2", "BEARING 1 2",
+                           "READY 1 m", "DANGER 10 10", "WATCHING 3 "}) {
+    EXPECT_TRUE(IsUnknown(text)) << text;
+  }
+}
+
+TEST(ParseMessage, NumbersOutOfRangeAreUnknown) {
+  for (const char* text : {"BEARING 360.01", "BEARING -361", "DANGER 720", "MOVING 1000001",
+                           "WATCHING 99999999999999999999999", "READY -0.5", "MOVING -1"}) {
+    EXPECT_TRUE(IsUnknown(text)) << text;
+  }
+}
+
+TEST(ParseMessage, NonDecimalNumberSpellingsAreUnknown) {
+  for (const char* text :
+       {"BEARING nan", "BEARING NaN", "BEARING inf", "BEARING -inf", "READY infinity",
+        "BEARING 0x10", "MOVING 0x1", "BEARING 0x1p3", "BEARING 1e2", "BEARING +5",
+        "BEARING .5", "BEARING 5.", "BEARING 1.2.3", "BEARING --5", "BEARING -", "BEARING 5-",
+        "MOVING 1.0", "MOVING +1", "READY 1,5"}) {
+    EXPECT_TRUE(IsUnknown(text)) << text;
+  }
+}
+
+TEST(ParseMessage, StraySpacesAreUnknown) {
+  for (const char* text : {" MOVING", "MOVING ", "MOVING  1", " STOPPED ", " ", "  "}) {
+    EXPECT_TRUE(IsUnknown(text)) << "'" << text << "'";
+  }
+}
+
+TEST(ParseMessage, KeywordsAreUpperCaseAndWhole) {
+  for (const char* text : {"moving", "Moving 1", "stopped", "bearing 10", "Ready", "MOVINGX",
+                           "MOVE", "STOP", "DANGERS", "UNKNOWN", "BEARING1"}) {
+    EXPECT_TRUE(IsUnknown(text)) << text;
+  }
+}
+
+TEST(ParseMessage, AcceptsEveryFormWithoutArgument) {
+  EXPECT_EQ(ParseMessage("MOVING").type, MessageType::kMoving);
+  EXPECT_EQ(ParseMessage("WATCHING").type, MessageType::kWatching);
+  EXPECT_EQ(ParseMessage("READY").type, MessageType::kReady);
+  EXPECT_EQ(ParseMessage("STOPPED").type, MessageType::kStopped);
+  EXPECT_EQ(ParseMessage("DANGER").type, MessageType::kDanger);
+  EXPECT_FALSE(ParseMessage("DANGER").argument.has_value());
+}
+
+TEST(ParseMessage, ReadsLeadingZerosAndNegativeZero) {
+  EXPECT_DOUBLE_EQ(*ParseMessage("BEARING 007.50").argument, 7.5);
+  EXPECT_EQ(*ParseMessage("MOVING 007").argument, 7.0);
+  const ParsedMessage zero = ParseMessage("READY -0");
+  EXPECT_EQ(zero.type, MessageType::kReady);
+  EXPECT_FALSE(std::signbit(*zero.argument));
+}
+
+// Whatever arbitrary bytes are fed in, parsing returns and anything it accepts re-formats to a
+// text that parses back to the same type.
+TEST(ParseMessage, SeededFuzzNeverCrashesAndAcceptedTextsRoundTrip) {
+  std::mt19937 rng(7);
+  const std::vector<std::string> seeds = {"BEARING ", "MOVING ", "WATCHING ", "READY ",
+                                          "STOPPED", "DANGER ", "-", "1", "9.", "0"};
+  std::uniform_int_distribution<int> byte(0, 255), pick(0, 9), length(0, 100);
+  int accepted = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string text = seeds[pick(rng)];
+    const int n = length(rng) % 6;
+    for (int k = 0; k < n; ++k) {
+      text += (k % 2 == 0) ? seeds[pick(rng)] : std::string(1, static_cast<char>(byte(rng)));
+    }
+    const ParsedMessage parsed = ParseMessage(text);
+    if (parsed.type == MessageType::kUnknown) continue;
+    ++accepted;
+    EXPECT_EQ(ParseMessage(FormatMessage(parsed.type, parsed.argument)).type, parsed.type) << text;
+  }
+  EXPECT_GT(accepted, 0);
+}
+
+TEST(MakeMessage, KeepsTheFieldsAndRefusesLongText) {
+  const RobotMessage m = MakeMessage("r4", "WATCHING 3", 123456789, 42);
+  EXPECT_EQ(m.sender, "r4");
+  EXPECT_EQ(m.text, "WATCHING 3");
+  EXPECT_EQ(m.stamp_ns, 123456789);
+  EXPECT_EQ(m.number, 42u);
+  EXPECT_NO_THROW(MakeMessage("r4", std::string(kMaxTextLength, 'x'), 0, 1));
+  EXPECT_THROW(MakeMessage("r4", std::string(kMaxTextLength + 1, 'x'), 0, 1),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace overwatch::protocol
