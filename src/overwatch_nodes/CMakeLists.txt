@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.16)
+project(overwatch_nodes CXX)
+
+# The DDS deployment: thin executables over small libraries.
+#   overwatch_nodes_ipc    world IPC (wire, sockets, client), RobotBackend + SimBackend; no DDS
+#   overwatch_nodes_world  the world server over overwatch_sim; no DDS
+find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_core REQUIRED)
+find_package(overwatch_sim QUIET)
+# The installed overwatch_core export names its target overwatch::overwatch_core; accept both.
+if(NOT TARGET overwatch::core)
+  add_library(overwatch::core INTERFACE IMPORTED)
+  target_link_libraries(overwatch::core INTERFACE overwatch::overwatch_core)
+endif()
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+set(NODES_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+
+add_library(overwatch_nodes_ipc
+  src/world/wire.cpp
+  src/world/unix_socket.cpp
+  src/world/protocol.cpp
+  src/world/world_client.cpp
+  src/world/pacer.cpp
+  src/backend/sim_backend.cpp
+  src/backend/backend_factory.cpp
+  src/util/shutdown_signal.cpp)
+overwatch_target_defaults(overwatch_nodes_ipc)
+target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
+target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core)
+
+if(overwatch_sim_FOUND)
+  add_library(overwatch_nodes_world
+    src/world/world_dispatch.cpp
+    src/world/world_server.cpp)
+  overwatch_target_defaults(overwatch_nodes_world)
+  target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_ipc overwatch::sim)
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  overwatch_add_gtest(overwatch_nodes_ipc_test
+    SOURCES test/wire_test.cpp test/protocol_test.cpp test/unix_socket_test.cpp
+            test/pacer_test.cpp test/world_client_test.cpp
+    LIBS overwatch_nodes_ipc)
+endif()

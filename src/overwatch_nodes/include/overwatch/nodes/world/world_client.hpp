@@ -1,0 +1,45 @@
+#pragma once
+// Typed client of one robot's world socket (protocol.hpp). Blocking, one request at a time.
+// Every call returns the sim time at which the world served it.
+#include <chrono>
+#include <string>
+
+#include "overwatch/nodes/backend/robot_backend.hpp"
+#include "overwatch/nodes/world/protocol.hpp"
+#include "overwatch/nodes/world/unix_socket.hpp"
+
+namespace overwatch::nodes::world {
+
+class WorldClient {
+ public:
+  // Connects to socket_path and says hello. Throws BackendError when nobody listens there, the
+  // world speaks another protocol version, or the socket already serves another bridge.
+  explicit WorldClient(const std::string& socket_path,
+                       std::chrono::milliseconds timeout = std::chrono::seconds(5));
+
+  const std::string& robot() const { return robot_; }
+
+  std::int64_t SetCommand(const Twist2D& cmd);
+  std::int64_t SetPan(int camera, double pan_rad);
+  Stamped<double> Pan(int camera);
+  Stamped<sonar::SonarRing> Sonar();
+  Stamped<double> Compass();
+  Stamped<Odometry2D> Odometry();
+  behavior::CameraFrame Camera(int camera);
+  Stamped<behavior::LadarScan> Ladar();
+  Stamped<Truth> GetTruth();
+
+ private:
+  // Sends the request, checks the response header and decodes the result with `decode`
+  // (called with a wire::Decoder positioned after the header). Throws BackendError on a lost
+  // connection, a timeout, a non-OK status or a malformed response.
+  template <typename Decode>
+  auto Call(const wire::Bytes& request, Decode&& decode);
+
+  std::string path_;
+  std::chrono::milliseconds timeout_;
+  UnixSocket socket_;
+  std::string robot_;
+};
+
+}  // namespace overwatch::nodes::world

@@ -1,0 +1,145 @@
+#include "overwatch/nodes/world/protocol.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace overwatch::nodes::world {
+namespace {
+
+TEST(Protocol, OdometryAndTruthRoundTrip) {
+  Odometry2D odo;
+  odo.pose = {1.25, -3.5, 0.75};
+  odo.velocity = {0.4, -0.2};
+  Truth truth{{2.0, 3.0, -1.0}, {0.5, 0.1}, 12.5, 3};
+  wire::Encoder e;
+  Put(e, odo);
+  Put(e, truth);
+  const wire::Bytes bytes = e.Take();
+  wire::Decoder d(bytes);
+  const Odometry2D o = GetOdometry(d);
+  const Truth t = GetTruth(d);
+  EXPECT_EQ(o.pose.x_m, 1.25);
+  EXPECT_EQ(o.pose.yaw_rad, 0.75);
+  EXPECT_EQ(o.velocity.angular_radps, -0.2);
+  EXPECT_EQ(t.pose.y_m, 3.0);
+  EXPECT_EQ(t.distance_m, 12.5);
+  EXPECT_EQ(t.collisions, 3);
+  d.ExpectEnd();
+}
+
+TEST(Protocol, SonarRingKeepsNoEchoAsInfinity) {
+  sonar::SonarRing ring{};
+  for (int i = 0; i < sonar::kNumSonars; ++i) ring[i] = 0.5 + i;
+  ring[3] = std::numeric_limits<double>::infinity();
+  wire::Encoder e;
+  Put(e, ring);
+  const wire::Bytes bytes = e.Take();
+  wire::Decoder d(bytes);
+  const sonar::SonarRing back = GetSonar(d);
+  EXPECT_TRUE(std::isinf(back[3]));
+  EXPECT_EQ(back[16], 16.5);
+}
+
+TEST(Protocol, CameraFrameRoundTripsPixelsExactly) {
+  behavior::CameraFrame f;
+  f.rgb.create(24, 32, CV_8UC3);
+  cv::RNG rng(42);
+  rng.fill(f.rgb, cv::RNG::UNIFORM, 0, 256);
+  f.stamp_ns = 123456789;
+  f.pan_rad = -0.3;
+  wire::Encoder e;
+  Put(e, f);
+  const wire::Bytes bytes = e.Take();
+  wire::Decoder d(bytes);
+  const behavior::CameraFrame back = GetCameraFrame(d);
+  EXPECT_EQ(back.stamp_ns, f.stamp_ns);
+  EXPECT_EQ(back.pan_rad, f.pan_rad);
+  ASSERT_EQ(back.rgb.type(), CV_8UC3);
+  EXPECT_EQ(cv::norm(back.rgb, f.rgb, cv::NORM_INF), 0.0);
+}
+
+TEST(Protocol, CameraFrameFromARoiIsPackedFirst) {
+  cv::Mat big(40, 40, CV_8UC3, cv::Scalar(1, 2, 3));
+  big(cv::Rect(5, 5, 10, 10)).setTo(cv::Scalar(9, 8, 7));
+  behavior::CameraFrame f;
+  f.rgb = big(cv::Rect(5, 5, 10, 10));
+  wire::Encoder e;
+  Put(e, f);
+  const wire::Bytes bytes = e.Take();
+  wire::Decoder d(bytes);
+  const cv::Mat back = GetCameraFrame(d).rgb;
+  EXPECT_EQ(back.at<cv::Vec3b>(9, 9), cv::Vec3b(9, 8, 7));
+}
+
+TEST(Protocol, CameraFrameWithLyingSizeThrows) {
+  behavior::CameraFrame f;
+  f.rgb = cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 0));
+  wire::Encoder e;
+  Put(e, f);
+  wire::Bytes bytes = e.Take();
+  bytes[16] = 5;  // rows field (after i64 stamp, f64 pan): 5 rows, pixels for 4
+  wire::Decoder d(bytes);
+  EXPECT_THROW(GetCameraFrame(d), wire::WireError);
+}
+
+TEST(Protocol, LadarRoundTrips) {
+  behavior::LadarScan s;
+  s.angle_min_rad = -1.5;
+  s.angle_increment_rad = 0.01;
+  s.range_max_m = 8;
+  s.ranges_m = {1.0f, 2.5f, std::numeric_limits<float>::infinity()};
+  wire::Encoder e;
+  Put(e, s);
+  const wire::Bytes bytes = e.Take();
+  wire::Decoder d(bytes);
+  const behavior::LadarScan back = GetLadar(d);
+  EXPECT_EQ(back.angle_min_rad, -1.5);
+  ASSERT_EQ(back.ranges_m.size(), 3u);
+  EXPECT_EQ(back.ranges_m[1], 2.5f);
+  EXPECT_TRUE(std::isinf(back.ranges_m[2]));
+}
+
+TEST(Protocol, CameraIndexOutOfRangeThrows) {
+  const wire::Bytes bytes{2};
+  wire::Decoder d(bytes);
+  EXPECT_THROW(GetCamera(d), wire::WireError);
+}
+
+TEST(Protocol, OpNumbersAreStable) {
+  EXPECT_EQ(static_cast<int>(Op::kHello), 1);
+  EXPECT_EQ(static_cast<int>(Op::kTruth), 10);
+  EXPECT_EQ(OpFromByte(0), std::nullopt);
+  EXPECT_EQ(OpFromByte(11), std::nullopt);
+  EXPECT_EQ(OpFromByte(8), Op::kCamera);
+  EXPECT_EQ(to_string(Op::kCamera), "CAMERA");
+}
+
+TEST(Protocol, ErrorResponseCarriesStatusTimeAndReason) {
+  const wire::Bytes bytes = ErrorResponse(Status::kBadRequest, 42, "nope");
+  wire::Decoder d(bytes);
+  const ResponseHeader h = GetResponseHeader(d);
+  EXPECT_EQ(h.status, Status::kBadRequest);
+  EXPECT_EQ(h.sim_time_ns, 42);
+  EXPECT_EQ(d.String(kMaxReasonBytes), "nope");
+}
+
+TEST(Protocol, RandomBytesNeverCrashTheDecoders) {
+  std::mt19937 rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    wire::Bytes bytes(rng() % 64);
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+    wire::Decoder d(bytes);
+    try {
+      GetCameraFrame(d);
+      GetLadar(d);
+    } catch (const wire::WireError&) {
+    }
+  }
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace overwatch::nodes::world
