@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.16)
+project(overwatch_mission CXX)
+
+find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_core REQUIRED)
+find_package(overwatch_sim REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED)
+
+# The runner library: channel, scheduling, metrics, report, pictures, the CLI command.
+file(GLOB_RECURSE MISSION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(overwatch_mission ${MISSION_SOURCES})
+add_library(overwatch::mission ALIAS overwatch_mission)
+overwatch_target_defaults(overwatch_mission)
+set_target_properties(overwatch_mission PROPERTIES EXPORT_NAME mission)  # overwatch::mission
+target_include_directories(overwatch_mission PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(overwatch_mission PUBLIC overwatch::sim overwatch::overwatch_core opencv_core
+  opencv_imgproc opencv_imgcodecs Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The product's command line.
+add_executable(overwatch app/main.cpp)
+overwatch_target_defaults(overwatch)
+target_link_libraries(overwatch PRIVATE overwatch_mission)
+
+install(TARGETS overwatch_mission EXPORT overwatch_missionTargets
+  ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+install(TARGETS overwatch RUNTIME DESTINATION bin)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT overwatch_missionTargets NAMESPACE overwatch:: DESTINATION share/overwatch_mission/cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
+"include(CMakeFindDependencyMacro)
+find_dependency(overwatch_core)
+find_dependency(overwatch_sim)
+find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
+find_dependency(Eigen3 NO_MODULE)
+find_dependency(CLI11 CONFIG)
+find_dependency(nlohmann_json)
+include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_missionTargets.cmake)
+")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
+  DESTINATION share/overwatch_mission/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  file(GLOB_RECURSE MISSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
+  overwatch_add_gtest(overwatch_mission_test SOURCES ${MISSION_TESTS} LIBS overwatch_mission)
+  target_include_directories(overwatch_mission_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(overwatch_mission_test PRIVATE
+    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+endif()
+
+option(OVERWATCH_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+if(OVERWATCH_BUILD_BENCHMARKS)
+  # Not Google Benchmark: one mission is seconds long and its figure is a ratio of sim to wall
+  # time plus peak RSS, which a plain executable reports more directly.
+  add_executable(mission_bench bench/mission_bench.cpp)
+  overwatch_target_defaults(mission_bench)
+  target_link_libraries(mission_bench PRIVATE overwatch_mission)
+  target_compile_definitions(mission_bench PRIVATE
+    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+  install(TARGETS mission_bench RUNTIME DESTINATION lib/overwatch_mission)
+endif()

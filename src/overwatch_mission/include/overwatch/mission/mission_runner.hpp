@@ -1,0 +1,103 @@
+#pragma once
+// One `overwatch mission` run in one process: the simulated World, one Controller per robot and
+// the in-process MessageChannel, ticked on sim time at the rates of MissionOptions.
+//
+// Contract: deterministic. The same arena, options, seed, factory and drop hook give the same
+// MissionResult (except wall_time_s) whether or not pictures are written and however fast the
+// machine is; pictures only read frames the behaviors asked for anyway.
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "overwatch/mission/controller.hpp"
+#include "overwatch/mission/message_channel.hpp"
+#include "overwatch/mission/mission_metrics.hpp"
+#include "overwatch/mission/mission_options.hpp"
+#include "overwatch/mission/mission_result.hpp"
+#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/world.hpp"
+
+namespace overwatch::mission {
+
+class MissionPictures;
+
+struct Progress {
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  std::vector<std::pair<std::string, behavior::State>> states;  // arena order
+  std::uint64_t messages_sent = 0;
+  bool final = false;  // the last call, after the run ended
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+class MissionRunner {
+ public:
+  // out_dir: where pictures go (created if missing); empty: no pictures.
+  // Throws std::invalid_argument for invalid options, and whatever World throws for an arena it
+  // rejects (a start inside a wall for its robot size).
+  MissionRunner(const sim::Arena& arena, const MissionOptions& options, std::uint64_t seed,
+                ControllerFactory factory = DefaultControllerFactory(), std::string out_dir = {});
+  ~MissionRunner();
+  MissionRunner(const MissionRunner&) = delete;
+  MissionRunner& operator=(const MissionRunner&) = delete;
+
+  // Install drop hooks here before Run for lost-message experiments.
+  MessageChannel& channel() { return channel_; }
+  void SetProgress(ProgressFn fn) { progress_ = std::move(fn); }
+
+  // Runs to the end (every robot in END, or max sim time) and reports. Call once.
+  MissionResult Run();
+
+  // Finer control for tests: one event of the loop (sensors, behaviors, physics up to the next
+  // event). Returns false once the run is over.
+  bool Tick();
+  MissionResult Result() const;
+
+  double time_s() const { return static_cast<double>(now_ns_) * 1e-9; }
+  const sim::World& world() const { return *world_; }
+  const MissionMetrics& metrics() const { return metrics_; }
+  behavior::State state(const std::string& robot) const;
+
+ private:
+  struct Robot {
+    std::string name;
+    std::unique_ptr<Controller> controller;
+    behavior::Inputs pending;   // sensor samples gathered since the last Step
+    behavior::Outputs last;     // held until the next Step
+    std::array<std::optional<behavior::CameraFrame>, behavior::kNumCameras> latest_frames;
+  };
+  void SampleSensors();
+  void StepBehaviors();
+  void StepPhysics(std::int64_t until_ns);
+  void Pace() const;
+  void ReportProgress(bool final);
+  bool Done() const;
+  std::int64_t NextEventNs() const;
+  RobotResult RobotOutcome(const Robot& robot) const;
+
+  const sim::Arena& arena_;
+  MissionOptions options_;
+  std::uint64_t seed_;
+  std::unique_ptr<sim::World> world_;
+  std::vector<Robot> robots_;
+  MessageChannel channel_;
+  MissionMetrics metrics_;
+  std::unique_ptr<MissionPictures> pictures_;
+  Periodic physics_, behavior_, sonar_, odometry_, camera_;
+  std::optional<Periodic> ladar_;
+  std::int64_t now_ns_ = 0;
+  std::int64_t max_ns_;
+  double next_progress_s_ = 0;
+  bool finished_ = false;
+  std::string arena_map_png_;
+  ProgressFn progress_;
+  std::chrono::steady_clock::time_point wall_start_;
+};
+
+}  // namespace overwatch::mission

@@ -1,0 +1,266 @@
+#include "overwatch/mission/mission_runner.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <iterator>
+#include <stdexcept>
+#include <thread>
+
+#include "overwatch/mission/mission_pictures.hpp"
+
+namespace overwatch::mission {
+namespace {
+
+using behavior::State;
+
+std::vector<std::string> RobotNames(const sim::Arena& arena) {
+  std::vector<std::string> names;
+  for (const auto& start : arena.robots) names.push_back(start.name);
+  return names;
+}
+
+// SplitMix64 step: decorrelates the channel's random stream from the World's, which is seeded
+// with the mission seed itself.
+std::uint64_t DeriveSeed(std::uint64_t seed) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+ChannelOptions SeededChannel(const MissionOptions& options, std::uint64_t seed) {
+  options.Validate();  // first use of the options: reject them before anything is built
+  ChannelOptions channel = options.channel;
+  channel.seed = options.channel_seed.value_or(DeriveSeed(seed));
+  return channel;
+}
+
+}  // namespace
+
+MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& options,
+                             std::uint64_t seed, ControllerFactory factory, std::string out_dir)
+    : arena_(arena),
+      options_(options),
+      seed_(seed),
+      channel_(RobotNames(arena), SeededChannel(options, seed)),
+      metrics_(RobotNames(arena), arena.cover, options.metrics),
+      physics_(options.rates.physics_hz),
+      behavior_(options.rates.behavior_hz),
+      sonar_(options.rates.sonar_hz),
+      odometry_(options.rates.odometry_hz),
+      camera_(options.rates.camera_hz),
+      max_ns_(static_cast<std::int64_t>(options.max_sim_time_s * 1e9)) {
+  if (options.rates.ladar_hz > 0) ladar_.emplace(options.rates.ladar_hz);
+  world_ = std::make_unique<sim::World>(arena, options.sim, seed);
+  const auto names = RobotNames(arena);
+  for (const auto& name : names) {
+    RobotSetup setup{name, {}, &arena_};
+    std::copy_if(names.begin(), names.end(), std::back_inserter(setup.companions),
+                 [&name](const std::string& other) { return other != name; });
+    Robot robot;
+    robot.name = name;
+    robot.controller = factory(setup);
+    robots_.push_back(std::move(robot));
+  }
+  if (!out_dir.empty()) {
+    pictures_ = std::make_unique<MissionPictures>(std::move(out_dir), arena_, options.write_frames);
+  }
+  wall_start_ = std::chrono::steady_clock::now();
+}
+
+MissionRunner::~MissionRunner() = default;
+
+behavior::State MissionRunner::state(const std::string& robot) const {
+  for (const auto& r : robots_) {
+    if (r.name == robot) return r.last.state;
+  }
+  throw std::out_of_range("MissionRunner: unknown robot '" + robot + "'");
+}
+
+void MissionRunner::SampleSensors() {
+  const bool sonar = sonar_.Due(now_ns_);
+  const bool odometry = odometry_.Due(now_ns_);
+  const bool camera = camera_.Due(now_ns_);
+  const bool ladar = ladar_ && ladar_->Due(now_ns_);
+  for (auto& robot : robots_) {
+    if (sonar) robot.pending.sonar = world_->Sonar(robot.name);
+    if (odometry) {
+      robot.pending.compass_yaw_rad = world_->Compass(robot.name);
+      robot.pending.odometry = world_->Odometry(robot.name);
+    }
+    if (ladar) robot.pending.ladar = world_->Ladar(robot.name);
+    for (int c = 0; camera && c < behavior::kNumCameras; ++c) {
+      if (!robot.last.want_frames[c]) continue;
+      robot.pending.frames[c] = world_->RenderCamera(robot.name, c);
+      robot.latest_frames[c] = robot.pending.frames[c];
+    }
+  }
+  if (sonar) sonar_.Done(now_ns_);
+  if (odometry) odometry_.Done(now_ns_);
+  if (camera) camera_.Done(now_ns_);
+  if (ladar) ladar_->Done(now_ns_);
+}
+
+void MissionRunner::StepBehaviors() {
+  // Every inbox is collected before any robot steps, so that with zero delay each robot hears
+  // the other's messages on the next behavior tick whatever the arena order.
+  for (auto& robot : robots_) robot.pending.inbox = channel_.Receive(robot.name, now_ns_);
+  const double t_s = time_s();
+  for (auto& robot : robots_) {
+    robot.pending.now_ns = now_ns_;
+    behavior::Outputs out = robot.controller->Step(robot.pending);
+    robot.pending = behavior::Inputs{};
+    world_->SetCommand(robot.name, out.cmd_vel);
+    for (int c = 0; c < behavior::kNumCameras; ++c) world_->SetPan(robot.name, c, out.pan_cmd_rad[c]);
+    for (const auto& message : out.outbox) {
+      channel_.Publish(robot.name, message, now_ns_);
+      metrics_.OnPublish(t_s, message);
+    }
+    const bool changed = out.state != robot.last.state;
+    metrics_.OnBehavior(t_s, robot.name, out, world_->Truth(robot.name).pose);
+    if (changed && pictures_) {
+      pictures_->OnStateChange(t_s, robot.name, robot.last.state, out.state, robot.latest_frames);
+    }
+    robot.last = std::move(out);
+  }
+  behavior_.Done(now_ns_);
+}
+
+std::int64_t MissionRunner::NextEventNs() const {
+  std::int64_t next = std::min({physics_.next_ns(), behavior_.next_ns(), sonar_.next_ns(),
+                                odometry_.next_ns(), camera_.next_ns()});
+  if (ladar_) next = std::min(next, ladar_->next_ns());
+  return std::min(next, max_ns_);
+}
+
+void MissionRunner::StepPhysics(std::int64_t until_ns) {
+  const double dt_s = static_cast<double>(until_ns - now_ns_) * 1e-9;
+  world_->Step(dt_s);
+  now_ns_ = until_ns;
+  std::map<std::string, Twist2D> velocity;
+  for (const auto& robot : robots_) velocity[robot.name] = world_->Truth(robot.name).velocity;
+  metrics_.OnPhysics(time_s(), dt_s, velocity);
+}
+
+bool MissionRunner::Done() const {
+  return std::all_of(robots_.begin(), robots_.end(),
+                     [](const Robot& r) { return r.last.state == State::kEnd; });
+}
+
+void MissionRunner::Pace() const {
+  if (options_.realtime_factor <= 0) return;
+  const auto target = wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(time_s() /
+                                                                      options_.realtime_factor));
+  std::this_thread::sleep_until(target);  // pacing to the wall clock, the --realtime contract
+}
+
+void MissionRunner::ReportProgress(bool final) {
+  if (!progress_ || (!final && time_s() < next_progress_s_)) return;
+  while (next_progress_s_ <= time_s()) next_progress_s_ += options_.progress_every_s;
+  Progress p;
+  p.sim_time_s = time_s();
+  p.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  for (const auto& robot : robots_) p.states.emplace_back(robot.name, robot.last.state);
+  p.messages_sent = channel_.counts().sent;
+  p.final = final;
+  progress_(p);
+}
+
+bool MissionRunner::Tick() {
+  if (finished_) return false;
+  SampleSensors();
+  if (behavior_.Due(now_ns_)) StepBehaviors();
+  if (physics_.Due(now_ns_)) physics_.Done(now_ns_);
+  ReportProgress(false);
+  if (Done() || now_ns_ >= max_ns_) {
+    finished_ = true;
+    metrics_.Finish(time_s());
+    ReportProgress(true);
+    return false;
+  }
+  StepPhysics(NextEventNs());
+  Pace();
+  return true;
+}
+
+MissionResult MissionRunner::Run() {
+  while (Tick()) {
+  }
+  if (pictures_) arena_map_png_ = pictures_->WriteArenaMap(metrics_, options_.endpoint_radius_m);
+  return Result();
+}
+
+}  // namespace overwatch::mission
+
+namespace overwatch::mission {
+namespace {
+
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace
+
+RobotResult MissionRunner::RobotOutcome(const Robot& robot) const {
+  const sim::GroundTruth truth = world_->Truth(robot.name);
+  const RobotRecord& record = metrics_.robot(robot.name);
+  RobotResult r;
+  r.name = robot.name;
+  r.final_state = robot.last.state;
+  r.bounds = record.bounds;
+  r.distance_m = truth.distance_m;
+  r.collisions = truth.collisions;
+  r.endpoint_distance_m = (truth.pose.position() - arena_.endpoint.at).norm();
+  r.reached_endpoint =
+      r.final_state == State::kEnd && r.endpoint_distance_m <= options_.endpoint_radius_m;
+  r.end_time_s = record.end_s;
+  r.final_pose = truth.pose;
+  return r;
+}
+
+MissionResult MissionRunner::Result() const {
+  MissionResult result;
+  result.arena = arena_.name;
+  result.arena_file = arena_.source;
+  result.seed = seed_;
+  result.sim_time_s = time_s();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  for (const auto& robot : robots_) {
+    RobotResult r = RobotOutcome(robot);
+    if (r.final_state != State::kEnd) {
+      result.failures.push_back({FailureKind::kTimedOut, r.name,
+                                 r.name + " still in " + std::string(to_string(r.final_state)) +
+                                     " at " + Fixed(result.sim_time_s, 1) + " s"});
+    } else if (!r.reached_endpoint) {
+      result.failures.push_back({FailureKind::kNotAtEndpoint, r.name,
+                                 r.name + " ended " + Fixed(r.endpoint_distance_m, 2) +
+                                     " m from the beacon (radius " +
+                                     Fixed(options_.endpoint_radius_m, 2) + " m)"});
+    }
+    if (r.collisions > 0) {
+      result.failures.push_back({FailureKind::kCollision, r.name,
+                                 r.name + " collided " + std::to_string(r.collisions) + " times"});
+    }
+    result.robots.push_back(std::move(r));
+  }
+  result.success = finished_ && result.failures.empty();
+  result.both_moving_s = metrics_.both_moving_s();
+  result.bounds_in_cover = metrics_.bounds_in_cover();
+  result.bounds_total = metrics_.bounds_total();
+  result.danger_events = static_cast<int>(metrics_.danger_responses().size());
+  result.danger_messages = metrics_.danger_messages();
+  result.danger_responses = metrics_.danger_responses();
+  result.bounds = metrics_.bounds();
+  result.transitions = metrics_.transitions();
+  result.messages = channel_.counts();
+  result.arena_map_png = arena_map_png_;
+  if (pictures_) result.frame_files = pictures_->frame_files();
+  return result;
+}
+
+}  // namespace overwatch::mission
