@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
@@ -30,7 +31,8 @@ struct GroundTruth {
 
 class World {
  public:
-  // Throws std::invalid_argument when options are invalid.
+  // Throws std::invalid_argument when options are invalid, or when the arena breaks the rules of
+  // ValidateArena with robot_clearance_m = options.base.radius_m.
   World(const Arena& arena, const SimOptions& options, std::uint64_t seed);
   ~World();
   World(const World&) = delete;
@@ -40,10 +42,13 @@ class World {
   double time_s() const;
   std::int64_t time_ns() const;
 
-  // Advances physics (bases, pan units, intruders) by dt_s.
+  // Advances physics (bases, pan units, intruders) by dt_s >= 0, in sub-steps of at most
+  // options.base.max_substep_s. Throws std::invalid_argument for negative or non-finite dt_s.
   void Step(double dt_s);
 
-  // Actuators. Unknown robot names throw std::out_of_range.
+  // Actuators. Unknown robot names and camera indices outside [0, kNumCameras) throw
+  // std::out_of_range. Commands are clamped to the base limits and held until replaced; pan
+  // targets are clamped to the pan limits and reached at camera.pan_rate_radps.
   void SetCommand(const std::string& robot, const Twist2D& cmd);
   void SetPan(const std::string& robot, int camera, double pan_rad);
 
@@ -53,10 +58,19 @@ class World {
   Odometry2D Odometry(const std::string& robot) const;
   double Pan(const std::string& robot, int camera) const;
   behavior::CameraFrame RenderCamera(const std::string& robot, int camera);
+  // Same frame as RenderCamera, reusing frame.rgb's buffer when it has the right size (the
+  // caller must not hold shallow copies of frame.rgb it still reads).
+  void RenderCameraInto(const std::string& robot, int camera, behavior::CameraFrame& frame);
   behavior::LadarScan Ladar(const std::string& robot);
 
   GroundTruth Truth(const std::string& robot) const;
   const Arena& arena() const;
+  const SimOptions& options() const;
+
+  // Ground truth for tests, reports and pictures.
+  Pose2D CameraPose(const std::string& robot, int camera) const;  // world position, optical yaw
+  double CameraFocalPx() const;                                   // pinhole focal length, pixels
+  std::vector<Eigen::Vector2d> IntruderPositions() const;         // arena order
 
  private:
   struct Impl;

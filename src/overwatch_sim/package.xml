@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>overwatch_sim</name>
+  <version>0.1.0</version>
+  <description>Deterministic simulated arena for the bounding-overwatch behavior: skid-steer
+    bases, sonar ring, pan-tilt RGB cameras, compass, odometry and line LADAR. No middleware.</description>
+  <maintainer email="dev@overwatch.invalid">overwatch developers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>cmake</buildtool_depend>
+  <build_depend>overwatch_cmake</build_depend>
+  <depend>overwatch_core</depend>
+  <depend>libopencv-dev</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>benchmark</test_depend>
+  <export><build_type>cmake</build_type></export>
+</package>

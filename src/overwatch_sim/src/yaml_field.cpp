@@ -1,0 +1,100 @@
+#include "yaml_field.hpp"
+
+#include <cmath>
+
+#include "overwatch/sim/arena.hpp"
+
+namespace overwatch::sim {
+namespace {
+
+std::string OneLine(std::string text, std::size_t max_len = 40) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  }
+  if (text.size() > max_len) text = text.substr(0, max_len) + "...";
+  return text;
+}
+
+}  // namespace
+
+YamlField::YamlField(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+void YamlField::Fail(const std::string& problem) const { throw ArenaError(file_, path_, problem); }
+
+std::string YamlField::Describe() const {
+  if (!IsDefined()) return "nothing";
+  if (node_.IsScalar()) return "'" + OneLine(node_.Scalar()) + "'";
+  if (node_.IsSequence()) return "a list";
+  return "a map";
+}
+
+void YamlField::ExpectMap() const {
+  if (!node_.IsMap()) Fail("expected a map, got " + Describe());
+}
+
+YamlField YamlField::Optional(const std::string& key) const {
+  ExpectMap();
+  const std::string child_path = path_.empty() ? key : path_ + "." + key;
+  return YamlField(node_[key], file_, child_path);
+}
+
+YamlField YamlField::Required(const std::string& key) const {
+  YamlField child = Optional(key);
+  if (!child.IsDefined()) child.Fail("missing required key");
+  return child;
+}
+
+void YamlField::RejectUnknownKeys(std::initializer_list<const char*> allowed) const {
+  ExpectMap();
+  for (const auto& item : node_) {
+    const std::string key = item.first.Scalar();
+    bool known = false;
+    for (const char* name : allowed) known = known || key == name;
+    if (!known) {
+      std::string list;
+      for (const char* name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
+      YamlField(item.second, file_, path_.empty() ? key : path_ + "." + key)
+          .Fail("unknown key (allowed: " + list + ")");
+    }
+  }
+}
+
+std::size_t YamlField::ExpectSequence(int exact_size, std::size_t min_size) const {
+  if (!node_.IsSequence()) Fail("expected a list, got " + Describe());
+  const std::size_t n = node_.size();
+  if (exact_size >= 0 && n != static_cast<std::size_t>(exact_size)) {
+    Fail("expected a list of " + std::to_string(exact_size) + " values, got " +
+         std::to_string(n));
+  }
+  if (n < min_size) {
+    Fail("expected at least " + std::to_string(min_size) + " entries, got " + std::to_string(n));
+  }
+  return n;
+}
+
+YamlField YamlField::At(std::size_t index) const {
+  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double YamlField::AsDouble() const {
+  if (!IsDefined() || !node_.IsScalar()) Fail("expected a number, got " + Describe());
+  double value = 0;
+  if (!YAML::convert<double>::decode(node_, value)) Fail("expected a number, got " + Describe());
+  if (!std::isfinite(value)) Fail("expected a finite number, got " + Describe());
+  return value;
+}
+
+int YamlField::AsInt() const {
+  if (!IsDefined() || !node_.IsScalar()) Fail("expected an integer, got " + Describe());
+  int value = 0;
+  if (!YAML::convert<int>::decode(node_, value)) Fail("expected an integer, got " + Describe());
+  return value;
+}
+
+std::string YamlField::AsString() const {
+  if (!IsDefined() || !node_.IsScalar()) Fail("expected a string, got " + Describe());
+  return node_.Scalar();
+}
+
+}  // namespace overwatch::sim

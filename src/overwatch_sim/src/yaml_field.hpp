@@ -1,0 +1,45 @@
+#pragma once
+// A YAML node together with its path in the document, so that every conversion failure becomes
+// an ArenaError naming the file, the key (e.g. `robots.r4[1]`) and the problem.
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+namespace overwatch::sim {
+
+class YamlField {
+ public:
+  YamlField(YAML::Node node, std::string file, std::string path);
+
+  const std::string& path() const { return path_; }
+  bool IsDefined() const { return node_.IsDefined() && !node_.IsNull(); }
+  const YAML::Node& node() const { return node_; }
+
+  // Map access. Required throws "missing key"; Optional returns an undefined field.
+  YamlField Required(const std::string& key) const;
+  YamlField Optional(const std::string& key) const;
+  // Rejects keys outside `allowed` ("unknown key ..."); requires this to be a map.
+  void RejectUnknownKeys(std::initializer_list<const char*> allowed) const;
+
+  // Sequence access; ExpectSequence checks the kind and (when exact_size >= 0) the length.
+  std::size_t ExpectSequence(int exact_size = -1, std::size_t min_size = 0) const;
+  YamlField At(std::size_t index) const;
+
+  double AsDouble() const;
+  int AsInt() const;
+  std::string AsString() const;
+
+  [[noreturn]] void Fail(const std::string& problem) const;
+
+ private:
+  std::string Describe() const;  // the offending value, quoted and shortened, for messages
+  void ExpectMap() const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace overwatch::sim

@@ -1,0 +1,6 @@
+name: non_numeric
+size: [6.0, 4.0]
+endpoint: {at: [5.95, 2.0], facing_deg: 180, width: 0.6, squares: 4}
+cover: []
+robots:
+  r4: [1.0, abc, 0]

@@ -1,0 +1,8 @@
+name: robot_in_wall
+size: [6.0, 4.0]
+endpoint: {at: [5.95, 2.0], facing_deg: 180, width: 0.6, squares: 4}
+cover:
+  - [[2.0, 1.0], [2.0, 3.0]]
+robots:
+  r4: [1.0, 1.5, 0]
+  r5: [2.1, 2.0, 0]
