@@ -40,8 +40,19 @@ void FillPixels(std::uint8_t* p, int count, const cv::Vec3b& c) {
   }
 }
 
+// Rows y0..y1 of column x; the colour is held in locals so the stores cannot alias it.
 void FillColumn(cv::Mat& rgb, int x, int y0, int y1, const cv::Vec3b& c) {
-  for (int y = y0; y <= y1; ++y) rgb.ptr<cv::Vec3b>(y)[x] = c;
+  if (y1 < y0) return;
+  const std::size_t step = rgb.step[0];
+  std::uint8_t* p = rgb.ptr<std::uint8_t>(y0) + 3 * static_cast<std::size_t>(x);
+  const std::uint8_t r = c[0];
+  const std::uint8_t g = c[1];
+  const std::uint8_t b = c[2];
+  for (int y = y0; y <= y1; ++y, p += step) {
+    p[0] = r;
+    p[1] = g;
+    p[2] = b;
+  }
 }
 
 }  // namespace
@@ -104,7 +115,8 @@ void CameraRenderer::FillBackground(double gain, cv::Mat& rgb) const {
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
   rgb.create(options_.height_px, options_.width_px, CV_8UC3);
   FillBackground(view.gain, rgb);
-  for (int x = 0; x < options_.width_px; ++x) RenderColumn(scene, view, x, rgb);
+  const Eigen::Vector2d axis(std::cos(view.yaw_rad), std::sin(view.yaw_rad));
+  for (int x = 0; x < options_.width_px; ++x) RenderColumn(scene, view, axis, x, rgb);
   if (!noise_bank_.empty()) {
     const cv::Rect window(std::clamp(view.noise_dx, 0, kNoiseMargin - 1),
                           std::clamp(view.noise_dy, 0, kNoiseMargin - 1), options_.width_px,
@@ -113,13 +125,11 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   }
 }
 
-void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view, int x,
-                                  cv::Mat& rgb) const {
+void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view,
+                                  const Eigen::Vector2d& axis, int x, cv::Mat& rgb) const {
   const double c = col_cos_[static_cast<std::size_t>(x)];
   const double s = col_sin_[static_cast<std::size_t>(x)];
-  const double cy = std::cos(view.yaw_rad);
-  const double sy = std::sin(view.yaw_rad);
-  const Eigen::Vector2d dir(cy * c - sy * s, sy * c + cy * s);
+  const Eigen::Vector2d dir(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
   const auto hit = scene.CastWalls(view.position, dir, kFarM);
   const double wall_t = hit ? hit->t_m : kFarM;
   if (hit) {

@@ -42,7 +42,9 @@ class CameraRenderer {
 
  private:
   void FillBackground(double gain, cv::Mat& rgb) const;
-  void RenderColumn(const Scene& scene, const CameraView& view, int x, cv::Mat& rgb) const;
+  // axis: unit optical axis in the world (cos, sin of view.yaw_rad), computed once per frame.
+  void RenderColumn(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis, int x,
+                    cv::Mat& rgb) const;
   void DrawPanel(int x, double u, double depth_m, double light, cv::Mat& rgb) const;
   void DrawCylinders(const Scene& scene, const CameraView& view, const Eigen::Vector2d& dir,
                      int x, double wall_t, cv::Mat& rgb) const;

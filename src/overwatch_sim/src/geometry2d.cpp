@@ -28,29 +28,4 @@ double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
   return (a + t * ab - p).norm();
 }
 
-std::optional<double> RaySegment(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
-                                 const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                 double* u) {
-  const Eigen::Vector2d ab = b - a;
-  const double denom = dir.x() * ab.y() - dir.y() * ab.x();  // cross(dir, ab)
-  if (std::abs(denom) < 1e-12) return std::nullopt;           // parallel
-  const Eigen::Vector2d ao = a - origin;
-  const double t = (ao.x() * ab.y() - ao.y() * ab.x()) / denom;
-  const double s = (ao.x() * dir.y() - ao.y() * dir.x()) / denom;
-  if (t <= 1e-9 || s < 0.0 || s > 1.0) return std::nullopt;
-  if (u != nullptr) *u = s;
-  return t;
-}
-
-std::optional<double> RayCircle(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
-                                const Eigen::Vector2d& center, double radius) {
-  const Eigen::Vector2d oc = origin - center;
-  const double c = oc.squaredNorm() - radius * radius;
-  if (c <= 0) return std::nullopt;  // inside
-  const double b = oc.dot(dir);
-  const double disc = b * b - c;
-  if (b >= 0 || disc < 0) return std::nullopt;
-  return -b - std::sqrt(disc);
-}
-
 }  // namespace overwatch::sim::geo

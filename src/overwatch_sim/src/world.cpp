@@ -161,6 +161,8 @@ World::World(const Arena& arena, const SimOptions& options, std::uint64_t seed) 
 }
 
 World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
 
 std::vector<std::string> World::robot_names() const {
   std::vector<std::string> names;

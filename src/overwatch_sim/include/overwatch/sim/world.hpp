@@ -37,6 +37,8 @@ class World {
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+  World(World&&) noexcept;  // a moved-from World may only be destroyed or assigned to
+  World& operator=(World&&) noexcept;
 
   std::vector<std::string> robot_names() const;  // arena order
   double time_s() const;

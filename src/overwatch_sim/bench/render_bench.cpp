@@ -1,0 +1,90 @@
+// Cost of the simulator's sensors on the lab arena, next to a memcpy of one frame.
+//   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// BM_Render*/W/H: one camera frame at W x H (RenderCameraInto reuses the buffer, RenderCamera
+// allocates a fresh one as the mission runner does); BM_MemcpyFrame/W/H: memcpy of the same bytes.
+#include <cstring>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+
+#include "overwatch/sim/world.hpp"
+
+namespace {
+
+using overwatch::sim::LoadArena;
+using overwatch::sim::SimOptions;
+using overwatch::sim::World;
+
+World MakeLab(int width, int height) {
+  SimOptions options;
+  options.camera.width_px = width;
+  options.camera.height_px = height;
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), options, 1);
+  world.SetCommand("r4", {0.3, 0.05});
+  world.SetPan("r4", 0, -0.2);
+  world.Step(2.0);
+  return world;
+}
+
+void BM_RenderCameraInto(benchmark::State& state) {
+  World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  overwatch::behavior::CameraFrame frame;
+  for (auto _ : state) {
+    world.RenderCameraInto("r4", 0, frame);
+    benchmark::DoNotOptimize(frame.rgb.data);
+  }
+  state.SetBytesProcessed(state.iterations() * state.range(0) * state.range(1) * 3);
+}
+
+void BM_RenderCamera(benchmark::State& state) {
+  World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    overwatch::behavior::CameraFrame frame = world.RenderCamera("r4", 0);
+    benchmark::DoNotOptimize(frame.rgb.data);
+  }
+}
+
+void BM_MemcpyFrame(benchmark::State& state) {
+  const std::size_t bytes = static_cast<std::size_t>(state.range(0) * state.range(1) * 3);
+  std::vector<unsigned char> src(bytes, 7);
+  std::vector<unsigned char> dst(bytes);
+  for (auto _ : state) {
+    std::memcpy(dst.data(), src.data(), bytes);
+    benchmark::DoNotOptimize(dst.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+}
+
+void BM_Sonar(benchmark::State& state) {
+  World world = MakeLab(320, 240);
+  for (auto _ : state) benchmark::DoNotOptimize(world.Sonar("r4"));
+}
+
+void BM_Ladar(benchmark::State& state) {
+  World world = MakeLab(320, 240);
+  for (auto _ : state) benchmark::DoNotOptimize(world.Ladar("r4"));
+}
+
+// One 20 ms physics step of both robots and the intruder (2 sub-steps).
+void BM_Step20ms(benchmark::State& state) {
+  World world = MakeLab(320, 240);
+  for (auto _ : state) {
+    world.SetCommand("r4", {0.3, 0.05});
+    world.Step(0.02);
+  }
+}
+
+void Sizes(benchmark::internal::Benchmark* b) { b->Args({320, 240})->Args({640, 480}); }
+
+BENCHMARK(BM_RenderCameraInto)->Apply(Sizes);
+BENCHMARK(BM_RenderCamera)->Apply(Sizes);
+BENCHMARK(BM_MemcpyFrame)->Apply(Sizes);
+BENCHMARK(BM_Sonar);
+BENCHMARK(BM_Ladar);
+BENCHMARK(BM_Step20ms);
+
+}  // namespace
+
+BENCHMARK_MAIN();
