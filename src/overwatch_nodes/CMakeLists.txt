@@ -6,7 +6,7 @@ project(overwatch_nodes CXX)
 #   overwatch_nodes_world  the world server over overwatch_sim; no DDS
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_core REQUIRED)
-find_package(overwatch_sim QUIET)
+find_package(overwatch_sim REQUIRED)
 # The installed overwatch_core export names its target overwatch::overwatch_core; accept both.
 if(NOT TARGET overwatch::core)
   add_library(overwatch::core INTERFACE IMPORTED)
@@ -30,13 +30,20 @@ overwatch_target_defaults(overwatch_nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
 target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core)
 
-if(overwatch_sim_FOUND)
-  add_library(overwatch_nodes_world
-    src/world/world_dispatch.cpp
-    src/world/world_server.cpp)
-  overwatch_target_defaults(overwatch_nodes_world)
-  target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_ipc overwatch::sim)
-endif()
+add_library(overwatch_nodes_world
+  src/world/world_dispatch.cpp
+  src/world/world_server.cpp
+  src/world/world_loop.cpp
+  src/report/truth_log.cpp)
+overwatch_target_defaults(overwatch_nodes_world)
+target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_ipc overwatch::sim)
+
+add_executable(overwatch_world apps/world_main.cpp)
+overwatch_target_defaults(overwatch_world)
+target_link_libraries(overwatch_world PRIVATE overwatch_nodes_world CLI11::CLI11
+                                              nlohmann_json::nlohmann_json)
+
+install(TARGETS overwatch_world RUNTIME DESTINATION bin)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -44,4 +51,7 @@ if(BUILD_TESTING)
     SOURCES test/wire_test.cpp test/protocol_test.cpp test/unix_socket_test.cpp
             test/pacer_test.cpp test/world_client_test.cpp
     LIBS overwatch_nodes_ipc)
+  overwatch_add_gtest(overwatch_nodes_world_test
+    SOURCES test/world_server_test.cpp
+    LIBS overwatch_nodes_world)
 endif()

@@ -10,7 +10,7 @@ namespace overwatch::nodes::world {
 
 struct PacerOptions {
   double rtf = 1.0;        // target sim seconds per wall second, (0, 1000]
-  double step_s = 0.02;    // sim seconds per physics step, (0, 1]
+  double step_s = 0.01;    // sim seconds per physics step, (0, 1]
   double max_lag_s = 0.2;  // sim seconds of backlog before rebasing, [step_s, 60]
   // Throws std::invalid_argument naming the field and its allowed range.
   void Validate() const;

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# One robot of the DDS deployment: its bridge (RobotBackend -> rt/<robot>/... topics) and its
+# behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md).
+#
+#   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
+#                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
+#                          [--max-sim-time S]
+#
+# Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
+# stops both processes by PID and removes the shared-memory files they left.
+# Exit codes: 0 mission done, 1 failed, 2 bad input, 130/143 interrupted.
+set -euo pipefail
+OW_SELF=launch_robot
+source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
+
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+
+robot="${1:-}"
+if [ -z "$robot" ] || [[ "$robot" == -* ]]; then usage >&2; exit 2; fi
+shift
+companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
+world_socket="" out_dir="" max_sim_time=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --companion) companion="$2"; shift 2 ;;
+    --vendor) vendor="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --backend) backend="$2"; shift 2 ;;
+    --world-socket) world_socket="$2"; shift 2 ;;
+    --out-dir) out_dir="$2"; shift 2 ;;
+    --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+[[ "$robot" =~ ^[A-Za-z][A-Za-z0-9_]{0,31}$ ]] || {
+  echo "launch_robot: robot name '$robot' must be a letter then up to 31 letters, digits or _" >&2
+  exit 2; }
+[[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
+  echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
+ow_vendor_env "$vendor" || exit 2
+ow_use_install || exit 2
+world_socket="${world_socket:-/tmp/overwatch_world/$robot.sock}"
+out_dir="${out_dir:-$OW_ROOT/out/$robot}"
+mkdir -p "$out_dir"
+
+ow_shm_snapshot
+on_signal() {
+  trap - INT TERM
+  ow_stop_all
+  ow_shm_cleanup
+  exit "$1"
+}
+trap 'on_signal 130' INT
+trap 'on_signal 143' TERM
+
+ow_start bridge "$out_dir/${robot}_bridge.log" \
+  overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
+  --domain "$domain"
+behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl")
+[ -n "$companion" ] && behavior_args+=(--companion "$companion")
+[ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
+ow_start behavior "$out_dir/${robot}_behavior.log" overwatch_behavior "${behavior_args[@]}"
+echo "launch_robot: $robot on $vendor (domain $domain): bridge pid $(ow_pid bridge)," \
+  "behavior pid $(ow_pid behavior); logs in $out_dir"
+
+# The behavior decides when this robot is done; a bridge that dies first ends the robot too.
+first=$(ow_wait_any "$(ow_pid behavior)" "$(ow_pid bridge)")
+rc=0
+if [ "$first" = "$(ow_pid behavior)" ]; then
+  wait "$first" || rc=$?
+else
+  echo "launch_robot: $robot: the bridge exited first; stopping the behavior" >&2
+  rc=1
+fi
+trap - INT TERM
+ow_stop_all
+ow_shm_cleanup
+echo "launch_robot: $robot done (exit $rc)"
+exit "$rc"

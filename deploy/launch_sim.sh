@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# The simulated deployment on this machine (docs/deployment.md): the world process, the map
+# server and every robot of the arena (deploy/launch_robot.sh: bridge + behavior), as separate
+# processes over DDS confined to loopback.
+#
+#   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
+#                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
+#                        [--max-sim-time S]
+#
+# Shows progress, ends when the mission ends, writes the JSON report of `overwatch mission`
+# (default <out-dir>/report.json) and leaves the pictures in the out dir (arena.png: tracks by
+# state; map.png: the map server's grid). Ctrl-C stops everything by PID and cleans up.
+# Exit codes: 0 mission succeeded, 1 failed, 2 bad input, 130/143 interrupted.
+set -euo pipefail
+OW_SELF=launch_sim
+HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$HERE/lib_launch.sh"
+
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+
+arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
+domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --arena) arena="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --vendor) vendors="$2"; shift 2 ;;
+    --report) report="$2"; shift 2 ;;
+    --out-dir) out_dir="$2"; shift 2 ;;
+    --rtf) rtf="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+[ -f "$arena" ] || { echo "launch_sim: --arena '$arena': no such file" >&2; exit 2; }
+[[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
+  echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
+ow_use_install || exit 2
+
+# The arena's robots, in file order (the world prints them and exits; it validates the arena).
+robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
+arena_name=$(basename "$arena" .yaml)
+out_dir="${out_dir:-$OW_ROOT/out/$arena_name}"
+report="${report:-$out_dir/report.json}"
+mkdir -p "$out_dir" "$(dirname "$report")"
+out_dir="$(cd "$out_dir" && pwd)"
+run_dir=$(mktemp -d /tmp/overwatch_sim.XXXXXX)  # sockets: short path (sun_path limit)
+
+# --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
+declare -A vendor_of=()
+for r in $robots; do vendor_of[$r]=fastdds; done
+IFS=',' read -r -a pairs <<<"$vendors"
+for pair in "${pairs[@]}"; do
+  [ -z "$pair" ] && continue
+  r="${pair%%=*}" v="${pair#*=}"
+  if [ -z "${vendor_of[$r]+x}" ] || [ "$r" = "$pair" ]; then
+    echo "launch_sim: --vendor '$pair': expected ROBOT=VENDOR with ROBOT one of: $robots" >&2
+    exit 2
+  fi
+  ( ow_vendor_env "$v" ) || exit 2
+  vendor_of[$r]="$v"
+done
+
+ow_shm_snapshot
+finish() {
+  trap - INT TERM
+  ow_stop_all 10
+  ow_shm_cleanup
+  rm -rf "$run_dir"
+}
+trap 'finish; exit 130' INT
+trap 'finish; exit 143' TERM
+
+ow_vendor_env "${vendor_of[${robots%% *}]}"  # world and map server: the first robot's vendor
+ow_start world "$out_dir/world.log" overwatch_world --arena "$arena" --seed "$seed" \
+  --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
+  --summary "$out_dir/world_summary.json"
+for r in $robots; do
+  ow_wait_for_file "$run_dir/$r.sock" 20 "$(ow_pid world)" || {
+    echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
+    tail -n 5 "$out_dir/world.log" >&2; finish; exit 2; }
+done
+ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
+  --robots "$(echo $robots | tr ' ' ',')" --png "$out_dir/map.png"
+
+robot_pids=()
+for r in $robots; do
+  companion=$(for o in $robots; do [ "$o" != "$r" ] && echo "$o"; done | head -n 1)
+  ow_vendor_env "${vendor_of[$r]}"
+  ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
+    --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
+    --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time"
+  robot_pids+=("$(ow_pid "robot_$r")")
+  echo "launch_sim: $r on ${vendor_of[$r]}"
+done
+echo "launch_sim: arena $arena_name, seed $seed, rtf $rtf, domain $domain; logs in $out_dir"
+
+# Progress every few seconds until every robot's launcher has ended.
+progress() {
+  local line states="" r
+  line=$(grep -a '^world:' "$out_dir/world.log" 2>/dev/null | tail -n 1 || true)
+  for r in $robots; do
+    states+=" | $r $(grep -ao 'state [A-Z_]*' "$out_dir/${r}_behavior.log" 2>/dev/null |
+      tail -n 1 | cut -d' ' -f2 || true)"
+  done
+  echo "${line:-world: starting}${states}"
+}
+remaining=("${robot_pids[@]}")
+ticks=0
+while [ ${#remaining[@]} -gt 0 ]; do
+  still=()
+  for pid in "${remaining[@]}"; do ow_alive "$pid" && still+=("$pid"); done
+  remaining=("${still[@]+"${still[@]}"}")
+  if ! ow_alive "$(ow_pid world)"; then echo "launch_sim: the world exited early" >&2; break; fi
+  [ $((ticks % 25)) -eq 0 ] && progress
+  ticks=$((ticks + 1))
+  [ ${#remaining[@]} -gt 0 ] && sleep 0.2  # polling PIDs for the progress loop
+done
+progress
+
+# Stop the map server and the world (they write map.png, truth.csv, world_summary.json), then
+# the report from the logs.
+trap - INT TERM
+finish
+behavior_logs=()
+for r in $robots; do behavior_logs+=(--behavior-log "$r=$out_dir/${r}_behavior.jsonl"); done
+rc=0
+overwatch_deploy_report --arena "$arena" --seed "$seed" --truth-log "$out_dir/truth.csv" \
+  --world-summary "$out_dir/world_summary.json" "${behavior_logs[@]}" \
+  --report "$report" --out-dir "$out_dir" || rc=$?
+echo "launch_sim: report $report; pictures $out_dir/arena.png, $out_dir/map.png"
+exit "$rc"

@@ -1,0 +1,121 @@
+# Sourced by deploy/launch_*.sh: process supervision for the DDS deployment (docs/deployment.md).
+#
+# Contract: every process is started with ow_start, which records its PID; ow_stop_all stops
+# them by PID only (SIGTERM, a deadline, then SIGKILL), newest first, and waits for each;
+# ow_shm_cleanup removes the Fast DDS shared-memory files that appeared after ow_shm_snapshot
+# and that no process still has open. Nothing is ever stopped by name.
+
+OW_ROOT="${OW_ROOT:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
+OW_NAMES=()
+OW_PIDS=()
+
+# Puts the overwatch executables on PATH (the colcon install at $OW_INSTALL, default install/).
+ow_use_install() {
+  if command -v overwatch_world >/dev/null 2>&1; then return 0; fi
+  local install="${OW_INSTALL:-$OW_ROOT/install}"
+  if [ ! -f "$install/setup.bash" ]; then
+    echo "${OW_SELF:-launch}: no build at $install (run colcon build, or set OW_INSTALL)" >&2
+    return 2
+  fi
+  set +u
+  # shellcheck disable=SC1091
+  source "$install/setup.bash"
+  set -u
+  command -v overwatch_world >/dev/null 2>&1 || {
+    echo "${OW_SELF:-launch}: overwatch_nodes is not built in $install" >&2; return 2; }
+}
+
+# ow_vendor_env VENDOR: exports the variables that select the DDS vendor and its loopback
+# config for the processes started afterwards. Exit code 2 for an unknown vendor.
+ow_vendor_env() {
+  case "$1" in
+    fastdds|cyclonedds) ;;
+    *) echo "${OW_SELF:-launch}: vendor '$1' is unknown; allowed: fastdds, cyclonedds" >&2
+       return 2 ;;
+  esac
+  export OVERWATCH_DDS="$1"
+  export FASTRTPS_DEFAULT_PROFILES_FILE="${OW_FASTDDS_XML:-$OW_ROOT/config/dds/fastdds_loopback.xml}"
+  export CYCLONEDDS_URI="file://${OW_CYCLONEDDS_XML:-$OW_ROOT/config/dds/cyclonedds_loopback.xml}"
+}
+
+# ow_start NAME LOGFILE CMD...: runs CMD in the background, output to LOGFILE.
+ow_start() {
+  local name="$1" log="$2"
+  shift 2
+  "$@" >"$log" 2>&1 &
+  OW_NAMES+=("$name")
+  OW_PIDS+=("$!")
+}
+
+# ow_pid NAME: the PID recorded for NAME (empty if none).
+ow_pid() {
+  local i
+  for i in "${!OW_NAMES[@]}"; do
+    if [ "${OW_NAMES[$i]}" = "$1" ]; then echo "${OW_PIDS[$i]}"; return 0; fi
+  done
+}
+
+ow_alive() { kill -0 "$1" 2>/dev/null; }
+
+# ow_stop PID [DEADLINE_S]: SIGTERM, wait up to the deadline (default 5 s), then SIGKILL; reaps.
+# Returns the process's exit status (or 143/137 when it had to be signalled).
+ow_stop() {
+  local pid="$1" deadline="${2:-5}" waited=0
+  if ow_alive "$pid"; then
+    kill -TERM "$pid" 2>/dev/null || true
+    while ow_alive "$pid" && [ "$waited" -lt $((deadline * 10)) ]; do
+      sleep 0.1  # polling a PID against a deadline
+      waited=$((waited + 1))
+    done
+    ow_alive "$pid" && kill -KILL "$pid" 2>/dev/null
+  fi
+  local rc=0
+  wait "$pid" 2>/dev/null || rc=$?
+  return "$rc"
+}
+
+# Stops every process started with ow_start, newest first.
+ow_stop_all() {
+  local i
+  for ((i = ${#OW_PIDS[@]} - 1; i >= 0; i--)); do
+    ow_stop "${OW_PIDS[$i]}" "${1:-5}" || true
+  done
+  OW_NAMES=()
+  OW_PIDS=()
+}
+
+# ow_wait_any PID...: waits until one of the PIDs has exited; prints that PID.
+ow_wait_any() {
+  local pid
+  while :; do
+    for pid in "$@"; do
+      if ! ow_alive "$pid"; then echo "$pid"; return 0; fi
+    done
+    sleep 0.2  # polling PIDs: bash has no portable wait-for-any-of-these
+  done
+}
+
+# ow_wait_for_file PATH DEADLINE_S PID: waits until PATH exists, PID still alive; 1 on failure.
+ow_wait_for_file() {
+  local path="$1" deadline="$2" pid="$3" waited=0
+  while [ ! -e "$path" ]; do
+    ow_alive "$pid" || return 1
+    [ "$waited" -ge $((deadline * 10)) ] && return 1
+    sleep 0.1
+    waited=$((waited + 1))
+  done
+}
+
+OW_SHM_BEFORE=""
+ow_shm_snapshot() { OW_SHM_BEFORE="$(ls /dev/shm 2>/dev/null | sort)"; }
+
+# Removes Fast DDS shared-memory files (fastrtps_*, fast_datasharing_*, sem.fastrtps_*) that
+# did not exist at ow_shm_snapshot and that no process has open any more.
+ow_shm_cleanup() {
+  local f
+  comm -13 <(printf '%s\n' "$OW_SHM_BEFORE") <(ls /dev/shm 2>/dev/null | sort) |
+    grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' |
+    while read -r f; do
+      if ! fuser -s "/dev/shm/$f" 2>/dev/null; then rm -f "/dev/shm/$f"; fi
+    done
+}

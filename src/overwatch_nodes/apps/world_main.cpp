@@ -1,0 +1,117 @@
+// overwatch_world: hosts the shared simulated world for the DDS deployment.
+//   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
+//                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
+//   overwatch_world --arena FILE --list-robots
+// Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
+// SIGINT/SIGTERM (or --max-sim-time). Exit codes: 0 clean stop, 1 runtime failure, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "overwatch/nodes/report/truth_log.hpp"
+#include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/nodes/world/world_loop.hpp"
+#include "overwatch/nodes/world/world_server.hpp"
+#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/world.hpp"
+
+namespace {
+
+namespace nw = overwatch::nodes::world;
+
+struct Args {
+  std::string arena;
+  std::uint64_t seed = 1;
+  std::string socket_dir = "/tmp/overwatch_world";
+  std::string truth_log;
+  std::string summary;
+  bool no_wait = false;
+  bool list_robots = false;
+  int domain = 0;
+  nw::WorldLoopOptions loop;
+};
+
+void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunSummary& s) {
+  nlohmann::json j = {{"arena", args.arena},           {"seed", args.seed},
+                      {"rtf_target", args.loop.pacer.rtf}, {"sim_time_s", s.sim_time_s},
+                      {"wall_time_s", s.wall_time_s},  {"lost_s", s.lost_s},
+                      {"bridge_disconnects", s.bridge_disconnects},
+                      {"reached_max_sim_time", s.reached_max_sim_time}};
+  std::ofstream(path) << j.dump(2) << '\n';
+}
+
+int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
+  const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
+  if (args.list_robots) {
+    for (std::size_t i = 0; i < arena.robots.size(); ++i) {
+      std::cout << (i ? " " : "") << arena.robots[i].name;
+    }
+    std::cout << '\n';
+    return 0;
+  }
+  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
+  nw::WorldServer server(world, args.socket_dir);
+  std::optional<overwatch::nodes::report::TruthLogWriter> truth;
+  if (!args.truth_log.empty()) truth.emplace(args.truth_log);
+
+  nw::WorldLoopHooks hooks;
+  if (!args.no_wait) hooks.ready = [&] { return server.all_connected(); };
+  hooks.truth = [&](double t, const std::string& robot, const overwatch::sim::GroundTruth& g) {
+    if (truth) truth->Add({t, robot, {g.pose, g.velocity, g.distance_m, g.collisions}});
+  };
+  hooks.progress = [](const std::string& line) { std::cerr << line << '\n'; };
+  std::cerr << "overwatch_world: arena " << arena.name << ", seed " << args.seed << ", sockets in "
+            << args.socket_dir << (args.no_wait ? "" : ", waiting for every bridge") << '\n';
+
+  nw::WorldLoop loop(world, server, args.loop, hooks);
+  const nw::WorldRunSummary summary = loop.Run(shutdown.fd());
+  if (truth) truth->Flush();
+  if (!args.summary.empty()) WriteSummary(args.summary, args, summary);
+  std::cerr << "overwatch_world: stopped at sim " << summary.sim_time_s << " s after "
+            << summary.wall_time_s << " s wall\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  overwatch::nodes::ShutdownSignal shutdown;  // first: before any thread exists
+  Args args;
+  CLI::App app{"overwatch_world: the shared simulated world of the DDS deployment"};
+  app.add_option("--arena", args.arena, "arena YAML file")->required();
+  app.add_option("--seed", args.seed, "simulator seed");
+  app.add_option("--rtf", args.loop.pacer.rtf, "target real-time factor, (0, 1000]");
+  app.add_option("--step", args.loop.pacer.step_s, "physics step, sim seconds");
+  app.add_option("--socket-dir", args.socket_dir, "directory of the per-robot bridge sockets");
+  app.add_option("--truth-log", args.truth_log, "write the ground-truth track (CSV) here");
+  app.add_option("--summary", args.summary, "write a JSON run summary here on exit");
+  app.add_option("--max-sim-time", args.loop.max_sim_time_s, "stop at this sim time (0: never)");
+  app.add_flag("--no-wait", args.no_wait, "start sim time without waiting for the bridges");
+  app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
+  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  try {
+    app.parse(argc, argv);
+    args.loop.Validate();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_world: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    return Run(args, shutdown);
+  } catch (const overwatch::sim::ArenaError& e) {
+    std::cerr << "overwatch_world: " << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_world: " << args.arena << ": " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "overwatch_world: " << e.what() << '\n';
+    return 1;
+  }
+}
