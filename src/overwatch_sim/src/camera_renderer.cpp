@@ -85,6 +85,11 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
 
 double CameraRenderer::ColumnAngle(int x) const { return std::atan2(cx_ - (x + 0.5), focal_px_); }
 
+double CameraRenderer::DistanceShade(double depth_m) const {
+  return std::max(options_.distance_shading_floor,
+                  1.0 / (1.0 + options_.distance_shading_per_m * depth_m));
+}
+
 cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
   const auto channel = [&](float v) {
     return cv::saturate_cast<std::uint8_t>(v * factor - noise_offset_);
@@ -107,7 +112,7 @@ void CameraRenderer::FillBackground(double gain, cv::Mat& rgb) const {
   for (int y = 0; y < options_.height_px; ++y) {
     const double depth = floor_depth_m_[static_cast<std::size_t>(y)];
     const cv::Vec3b c =
-        depth > 0 ? Shade(kFloor, gain / (1.0 + options_.distance_shading_per_m * depth)) : ceiling;
+        depth > 0 ? Shade(kFloor, gain * DistanceShade(depth)) : ceiling;
     FillPixels(rgb.ptr<std::uint8_t>(y), options_.width_px, c);
   }
 }
@@ -136,7 +141,7 @@ void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view,
     const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
     const double depth = wall_t * c;
     const double light =
-        view.gain * Incidence(dir, w.normal) / (1.0 + options_.distance_shading_per_m * depth);
+        view.gain * Incidence(dir, w.normal) * DistanceShade(depth);
     int y0 = 0;
     int y1 = -1;
     Rows(0.0, wall_height_m_, depth, &y0, &y1);
@@ -148,7 +153,7 @@ void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view,
   if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
     const double depth = *panel_t * c;
     const double light =
-        view.gain * Incidence(dir, panel.normal) / (1.0 + options_.distance_shading_per_m * depth);
+        view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
     DrawPanel(x, u, depth, light, rgb);
   }
   DrawCylinders(scene, view, dir, x, wall_t, rgb);
@@ -192,7 +197,7 @@ void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
     const Eigen::Vector2d normal = (view.position + hits[k].first * dir - cyl.center) / cyl.radius_m;
     const double depth = hits[k].first * c;
     const double light =
-        view.gain * Incidence(dir, normal) / (1.0 + options_.distance_shading_per_m * depth);
+        view.gain * Incidence(dir, normal) * DistanceShade(depth);
     const cv::Vec3f base = cyl.material == Material::kRobot
                                ? kRobotDark
                                : cv::Vec3f(cyl.rgb[0], cyl.rgb[1], cyl.rgb[2]);

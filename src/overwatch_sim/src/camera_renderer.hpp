@@ -4,7 +4,8 @@
 // endpoint a red/blue checkerboard panel, intruders as coloured cylinders, other robots dark,
 // a neutral floor and a light ceiling. Pinhole model, square pixels, level optical axis.
 //
-// Lighting: colour * gain / (1 + distance_shading_per_m * depth) * (0.75 + 0.25 |cos incidence|).
+// Lighting: colour * gain * max(distance_shading_floor, 1 / (1 + distance_shading_per_m * depth))
+//           * (0.75 + 0.25 |cos incidence|).
 // Noise: a seeded bank of Gaussian noise, generated once; each frame adds a window of it at the
 // offset the caller chose, so a frame costs one saturating add instead of per-pixel draws.
 #include <cstdint>
@@ -50,6 +51,7 @@ class CameraRenderer {
                      int x, double wall_t, cv::Mat& rgb) const;
   // Inclusive row range showing heights [z0, z1] at perpendicular depth; empty if y0 > y1.
   void Rows(double z0_m, double z1_m, double depth_m, int* y0, int* y1) const;
+  double DistanceShade(double depth_m) const;
   cv::Vec3b Shade(const cv::Vec3f& rgb, double factor) const;
 
   CameraOptions options_;

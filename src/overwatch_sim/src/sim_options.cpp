@@ -60,6 +60,7 @@ void CameraOptions::Validate() const {
   Closed("camera.gain_drift_amplitude", gain_drift_amplitude, 0.0, 0.3);
   Open("camera.gain_drift_period_s", gain_drift_period_s, 0.0, 1e6);
   Closed("camera.distance_shading_per_m", distance_shading_per_m, 0.0, 1.0);
+  Closed("camera.distance_shading_floor", distance_shading_floor, 0.05, 1.0);
 }
 
 void CompassOptions::Validate() const { Closed("compass.noise_sigma_rad", noise_sigma_rad, 0.0, 0.5); }

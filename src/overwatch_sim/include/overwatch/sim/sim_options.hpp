@@ -48,6 +48,7 @@ struct CameraOptions {
   double gain_drift_amplitude = 0.04;   // slow sinusoidal gain drift; [0, 0.3]
   double gain_drift_period_s = 40.0;    // (0, 1e6]
   double distance_shading_per_m = 0.04; // brightness / (1 + k * distance); [0, 1]
+  double distance_shading_floor = 0.6;  // ...but never below this factor; [0.05, 1]
   void Validate() const;
 };
 
