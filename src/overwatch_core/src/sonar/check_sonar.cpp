@@ -57,8 +57,8 @@ double AwayFromEchoes(const SonarRing& ring, const SonarOptions& options) {
   for (std::size_t i = 0; i < ring.size(); ++i) {
     if (!IsEcho(ring[i], options)) continue;
     const SonarMount& m = kSonarLayout[i];
-    const Eigen::Vector2d echo = Eigen::Vector2d(m.x_m, m.y_m) +
-                                 ring[i] * Eigen::Vector2d(std::cos(m.yaw_rad), std::sin(m.yaw_rad));
+    const Eigen::Vector2d beam(std::cos(m.yaw_rad), std::sin(m.yaw_rad));
+    const Eigen::Vector2d echo = Eigen::Vector2d(m.x_m, m.y_m) + ring[i] * beam;
     const double distance = echo.norm();
     if (distance > 0) sum += echo / (distance * distance);  // unit vector weighted by 1/distance
   }
@@ -90,8 +90,9 @@ void SonarOptions::Validate() const {
   }
   if (safe_distance_m <= 0 || safe_distance_m >= max_range_m) {
     throw std::invalid_argument("SonarOptions.safe_distance_m = " +
-                                std::to_string(safe_distance_m) + ": must be in (0, max_range_m = " +
-                                std::to_string(max_range_m) + ")");
+                                std::to_string(safe_distance_m) +
+                                ": must be in (0, max_range_m = " + std::to_string(max_range_m) +
+                                ")");
   }
 }
 
