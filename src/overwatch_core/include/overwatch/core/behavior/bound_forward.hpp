@@ -1,0 +1,91 @@
+#pragma once
+// BoundForward (ARL-MR-589 3.3.6, Figure 2): one bound as a tick-driven sub-machine.
+//   set-up:  MoveIntoOpen -> OrientVehicle (toward the endpoint) -> scan for cover
+//   wall found:  MoveToWall (goal refined by camera 1 on the way) -> RotateIntoWall
+//   no wall:     MoveToWaypoint (ends the mission for this robot)
+// Camera 0 keeps its eyes on the waypoint throughout; camera 1 is used only to scan for cover
+// and to watch the chosen wall. A solo bound (companion ended) skips the scan.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "overwatch/core/behavior/cover_choice.hpp"
+#include "overwatch/core/behavior/move_into_open.hpp"
+#include "overwatch/core/behavior/move_to_wall.hpp"
+#include "overwatch/core/behavior/move_to_waypoint.hpp"
+#include "overwatch/core/behavior/orient_vehicle.hpp"
+#include "overwatch/core/behavior/rotate_into_wall.hpp"
+
+namespace overwatch::behavior {
+
+enum class BoundPhase : std::uint8_t {
+  kIntoOpen,
+  kOrient,
+  kScan,
+  kToWall,
+  kRotate,
+  kToWaypoint,
+  kFinished,
+};
+std::string_view to_string(BoundPhase p);
+
+// The seed's CompletedMove split by where the move ended, and ProblemDetected.
+enum class BoundOutcome : std::uint8_t { kRunning, kReachedCover, kReachedEndpoint, kProblem };
+std::string_view to_string(BoundOutcome o);
+
+struct BoundStep {
+  Twist2D cmd;
+  std::array<double, kNumCameras> pan_rad{};
+  std::array<bool, kNumCameras> want_frames{true, false};
+  BoundOutcome outcome = BoundOutcome::kRunning;
+};
+
+struct BoundRequest {
+  bool solo = false;                          // no watcher any more: straight to the endpoint
+  WayPointSide side = WayPointSide::kLeft;    // for the final approach
+  std::optional<Eigen::Vector2d> companion;   // odometry frame, for the cover keep-out
+};
+
+class BoundForward {
+ public:
+  static constexpr double kScanTimeoutS = 5.0;
+
+  explicit BoundForward(const BehaviorOptions& options);
+
+  void Start(const BoundRequest& request, const WorldModel& world);
+  BoundStep Step(const DriveContext& ctx);
+  // DANGER: cut the cover scan short and go with what has been seen.
+  void Hurry() { hurry_ = true; }
+
+  BoundPhase phase() const { return phase_; }
+  const std::optional<CoverGoal>& cover() const { return cover_; }
+  int bounds_scanned_walls() const { return static_cast<int>(walls_.size()); }
+
+ private:
+  RoutineStep StepPhase(const DriveContext& ctx);
+  void Enter(BoundPhase phase, const WorldModel& world);
+  void CollectScan(const WorldModel& world);
+  void FinishScan(const WorldModel& world);
+  void RefineCover(const WorldModel& world);
+  std::array<double, kNumCameras> ScanPans(const WorldModel& world) const;
+  std::array<double, kNumCameras> Pans(const WorldModel& world) const;
+
+  BehaviorOptions options_;
+  BoundRequest request_;
+  BoundPhase phase_ = BoundPhase::kFinished;
+  BoundOutcome outcome_ = BoundOutcome::kRunning;
+  bool hurry_ = false;
+  MoveIntoOpen into_open_;
+  OrientVehicle orient_;
+  MoveToWall to_wall_;
+  RotateIntoWall rotate_;
+  MoveToWaypoint to_waypoint_;
+  std::int64_t phase_start_ns_ = 0;
+  std::array<bool, kNumCameras> scanned_{};
+  std::vector<WallSegment> walls_;
+  std::optional<CoverGoal> cover_;
+};
+
+}  // namespace overwatch::behavior

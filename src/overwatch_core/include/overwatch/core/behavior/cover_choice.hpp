@@ -1,0 +1,60 @@
+#pragma once
+// BoundForward's choice of the next usable wall (ARL-MR-589 3.3.6), from the cover pieces the
+// cameras saw. The goal is a spot beside the wall, offset_m from it on the robot's side and
+// inset_m inside the end nearer the endpoint; when some spot along that side is hidden from the
+// endpoint by the wall, the first such spot is taken instead. Usable: the bound brings the robot
+// min_progress_m closer to the endpoint (the wall is between the robot and the endpoint, in
+// distance), is no longer than max_bound_m (how far the watcher can still see the mover), does
+// not cross another wall, and the spot is clear of the companion. The most progress wins, a
+// hidden spot counting hidden_bonus_m extra. All positions in the odometry frame, metres.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "overwatch/core/behavior/behavior_options.hpp"
+
+namespace overwatch::behavior {
+
+// A wall piece on the floor: near is the end nearer the endpoint.
+struct WallSegment {
+  Eigen::Vector2d near = Eigen::Vector2d::Zero();
+  Eigen::Vector2d far = Eigen::Vector2d::Zero();
+};
+
+struct CoverGoal {
+  WallSegment wall;
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  // where the robot's centre should stop
+  double face_heading_rad = 0;  // along the wall toward wall.near (RotateIntoWall's target)
+  bool wall_on_left = true;     // side the wall is on once facing face_heading_rad
+  bool hidden = false;          // the wall blocks the goal's lines of sight to the endpoint
+  double progress_m = 0;        // |self - endpoint| - |goal - endpoint|
+};
+
+struct CoverChoiceOptions {
+  double offset_m = 0.6;             // goal distance from the wall line
+  double inset_m = 0.5;              // goal distance inside the near end
+  double min_progress_m = 1.0;
+  double max_bound_m = 6.0;
+  double hidden_bonus_m = 1.0;
+  double min_bound_m = 0.8;          // closer than this is the wall the robot is already at
+  double companion_keepout_m = 1.5;  // plus 10 % of the companion's range to the endpoint
+  double hide_half_width_m = 0.3;    // lines of sight this far either side must be blocked too
+  static CoverChoiceOptions From(const BehaviorOptions& options);
+};
+
+// The goal beside `wall` on the side facing `self`; empty only for a degenerate wall.
+std::optional<CoverGoal> GoalBeside(const WallSegment& wall, const Eigen::Vector2d& self,
+                                    const Eigen::Vector2d& endpoint,
+                                    const CoverChoiceOptions& options);
+
+std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
+                                     const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
+                                     const std::optional<Eigen::Vector2d>& companion,
+                                     const CoverChoiceOptions& options);
+
+// True when segments [a0, a1] and [b0, b1] cross.
+bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
+                   const Eigen::Vector2d& b0, const Eigen::Vector2d& b1);
+
+}  // namespace overwatch::behavior

@@ -1,0 +1,49 @@
+#pragma once
+// Shared vocabulary of the movement routines (ARL-MR-589 3.3). Each routine is a tick-driven
+// sub-machine: Start(...) once, then Step(...) every tick until it reports kDone or kFailed (the
+// seed's ReachedDestination / ProblemDetected). A routine only proposes a body-frame velocity;
+// it never reads a clock (time comes from the WorldModel) and never sleeps.
+#include <cstdint>
+#include <string_view>
+
+#include "overwatch/core/behavior/behavior_options.hpp"
+#include "overwatch/core/behavior/world_model.hpp"
+#include "overwatch/core/geometry/pose.hpp"
+
+namespace overwatch::behavior {
+
+enum class RoutineStatus : std::uint8_t { kRunning, kDone, kFailed };
+std::string_view to_string(RoutineStatus s);
+
+struct RoutineStep {
+  Twist2D cmd;
+  RoutineStatus status = RoutineStatus::kRunning;
+};
+
+// What every routine gets each tick. cruise_mps is the normal or the DANGER speed.
+struct DriveContext {
+  const WorldModel& world;
+  const BehaviorOptions& options;
+  double cruise_mps;
+  double turn_radps;
+};
+
+// Yaw rate that turns the robot by error_rad (body frame, + = left), saturated at the context's
+// turn rate, with a floor so a small error is still removed against friction.
+double TurnRateFor(double error_rad, const DriveContext& ctx);
+
+// The fastest forward speed that can still stop stop_m short of an obstacle free_m ahead.
+double SpeedForClearance(double free_m, double stop_m, const DriveContext& ctx);
+
+// Steering toward a body-frame bearing at up to speed_mps: slows down while misaligned and only
+// turns in place when the target is more than 60 degrees off. Adds a turn away from a side
+// closer than min_side_clearance_m.
+Twist2D SteerToward(double bearing_rad, double speed_mps, const DriveContext& ctx);
+
+// Robot still by its own odometry (what the hand-off requires before WATCHING is sent).
+bool IsStill(const WorldModel& world);
+
+// Seconds between two WorldModel times.
+double ElapsedS(std::int64_t from_ns, std::int64_t to_ns);
+
+}  // namespace overwatch::behavior

@@ -1,0 +1,45 @@
+#pragma once
+// MoveToWaypoint (ARL-MR-589 3.3.3): drive to the endpoint and end the mission. Steers on the
+// endpoint estimate (refreshed by every beacon sighting), slows on the sonar, and aims
+// end_lateral_m beside the beacon on the chosen side (the seed's WayPointSide) so that the two
+// robots park side by side, not one behind the other. Done (ReachedDestination) at end_range_m,
+// or when the sonar stops it inside the endpoint radius. Blocked further out, it sidesteps:
+// turns toward the freer front quarter and drives on a short way, a few times at most.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "overwatch/core/behavior/motion.hpp"
+
+namespace overwatch::behavior {
+
+// Side of the endpoint to keep while approaching: kLeft keeps the beacon on the robot's left
+// (so the robot parks to the right of it, seen from the approach).
+enum class WayPointSide : std::uint8_t { kLeft, kRight };
+std::string_view to_string(WayPointSide s);
+
+class MoveToWaypoint {
+ public:
+  static constexpr int kMaxSidesteps = 6;
+
+  void Start(WayPointSide side, const WorldModel& world);
+  RoutineStep Step(const DriveContext& ctx);
+  int sidesteps() const { return sidesteps_; }
+
+ private:
+  enum class Phase : std::uint8_t { kSeek, kSidestepTurn, kSidestepDrive };
+  RoutineStep Seek(const DriveContext& ctx, const Eigen::Vector2d& endpoint);
+  RoutineStep Sidestep(const DriveContext& ctx);
+  Eigen::Vector2d AimPoint(const DriveContext& ctx, const Eigen::Vector2d& endpoint) const;
+
+  WayPointSide side_ = WayPointSide::kLeft;
+  Phase phase_ = Phase::kSeek;
+  int sidesteps_ = 0;
+  double sidestep_turn_sign_ = 1;
+  double sidestep_start_yaw_ = 0;
+  Eigen::Vector2d sidestep_start_ = Eigen::Vector2d::Zero();
+  std::int64_t start_ns_ = 0;
+  double timeout_s_ = 0;
+};
+
+}  // namespace overwatch::behavior

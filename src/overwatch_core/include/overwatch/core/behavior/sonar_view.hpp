@@ -1,0 +1,39 @@
+#pragma once
+// The behavior's view of the sonar ring (ARL-MR-589 3.2): the latest ring with single dropped
+// readings bridged, the seed's CheckSonar verdict on it, and distances over bearing sectors.
+// Body frame, metres; +infinity means nothing seen.
+#include <array>
+#include <cstdint>
+
+#include "overwatch/core/sonar/check_sonar.hpp"
+
+namespace overwatch::behavior {
+
+class SonarView {
+ public:
+  // A reading without echo keeps the previous echo of that sonar for up to hold_s, so one
+  // dropout does not make an obstacle vanish.
+  explicit SonarView(double hold_s = 0.3);
+
+  void Update(const sonar::SonarRing& ring, std::int64_t now_ns);
+  bool has_data() const { return has_data_; }
+
+  // CheckSonar on the held ring.
+  const sonar::SonarCheck& check() const { return check_; }
+  // Minimum over the sonars whose beam axis lies in [lo_rad, hi_rad] (body frame, CCW).
+  double MinInSector(double lo_rad, double hi_rad) const;
+  // Straight ahead: beams within 20 degrees of forward (what a wall in the path shows first).
+  double ahead_m() const;
+  double nearest_m() const { return check_.nearest.Min(); }
+  // One sonar's held reading; precondition 0 <= index < kNumSonars.
+  double reading(int index) const { return held_[static_cast<std::size_t>(index)]; }
+
+ private:
+  double hold_s_;
+  bool has_data_ = false;
+  sonar::SonarRing held_{};
+  std::array<std::int64_t, sonar::kNumSonars> echo_ns_{};
+  sonar::SonarCheck check_{};
+};
+
+}  // namespace overwatch::behavior

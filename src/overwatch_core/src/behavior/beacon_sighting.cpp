@@ -1,0 +1,67 @@
+#include "overwatch/core/behavior/beacon_sighting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "overwatch/core/behavior/camera_geometry.hpp"
+#include "overwatch/core/vision/color.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+// Bounding box of the red-or-blue blob containing `seed` (the panel: its squares touch, so red
+// and blue together form one solid square). Empty when the seed is not on such a pixel and no
+// blob pixel lies within search_px of it.
+std::optional<cv::Rect> PanelBox(const cv::Mat& rgb, cv::Point seed, int search_px,
+                                 const vision::ColorOptions& color) {
+  const vision::ColorMasks masks = vision::ClassifyImage(rgb, color);
+  cv::Mat panel = masks.red | masks.blue;
+  cv::Mat labels;
+  cv::Mat stats;
+  cv::Mat centroids;
+  cv::connectedComponentsWithStats(panel, labels, stats, centroids, 8, CV_32S);
+  const cv::Rect window = cv::Rect(seed.x - search_px, seed.y - search_px, 2 * search_px + 1,
+                                   2 * search_px + 1) &
+                          cv::Rect(0, 0, rgb.cols, rgb.rows);
+  int best_label = 0;
+  int best_area = 0;
+  for (int y = window.y; y < window.y + window.height; ++y) {
+    for (int x = window.x; x < window.x + window.width; ++x) {
+      const int label = labels.at<int>(y, x);
+      if (label == 0 || stats.at<int>(label, cv::CC_STAT_AREA) <= best_area) continue;
+      best_label = label;
+      best_area = stats.at<int>(label, cv::CC_STAT_AREA);
+    }
+  }
+  if (best_label == 0) return std::nullopt;
+  return cv::Rect(stats.at<int>(best_label, cv::CC_STAT_LEFT),
+                  stats.at<int>(best_label, cv::CC_STAT_TOP),
+                  stats.at<int>(best_label, cv::CC_STAT_WIDTH),
+                  stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
+}
+
+}  // namespace
+
+std::optional<BeaconSighting> SightBeacon(const cv::Mat& rgb, double hfov_rad,
+                                          double beacon_side_m,
+                                          const vision::WayPointOptions& options) {
+  const vision::WayPointEstimate estimate = vision::FindWayPoint(rgb, options);
+  if (!estimate.found()) return std::nullopt;
+  const cv::Point seed(static_cast<int>(std::lround(estimate.best_bin.x)),
+                       static_cast<int>(std::lround(estimate.best_bin.y)));
+  const int search_px = vision::ScalePx(options.bin_px, rgb.size());
+  const std::optional<cv::Rect> box = PanelBox(rgb, seed, search_px, options.color);
+  if (!box || box->height < 2) return std::nullopt;
+  BeaconSighting sighting;
+  sighting.x_px = box->x + 0.5 * box->width - 0.5;
+  sighting.angle_rad = ColumnAngle(sighting.x_px, rgb.cols, hfov_rad);
+  sighting.height_px = box->height;
+  sighting.size_clipped = box->y <= 0 || box->y + box->height >= rgb.rows;
+  sighting.depth_m = beacon_side_m * FocalPx(rgb.cols, hfov_rad) / box->height;
+  sighting.range_m = sighting.depth_m / std::cos(sighting.angle_rad);
+  return sighting;
+}
+
+}  // namespace overwatch::behavior

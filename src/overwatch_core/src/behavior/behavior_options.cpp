@@ -1,0 +1,65 @@
+#include "overwatch/core/behavior/behavior_options.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void Require(bool ok, const char* field, double value, const char* range) {
+  if (ok) return;
+  std::ostringstream out;
+  out << field << " must be " << range << ", got " << value;
+  throw std::invalid_argument(out.str());
+}
+
+void InRange(double value, double lo, double hi, const char* field) {
+  std::ostringstream range;
+  range << "in [" << lo << ", " << hi << "]";
+  Require(std::isfinite(value) && value >= lo && value <= hi, field, value, range.str().c_str());
+}
+
+}  // namespace
+
+void CameraCalibration::Validate() const {
+  InRange(hfov_rad, 0.1, 2.6, "camera.hfov_rad");
+  InRange(height_m, 0.05, 3.0, "camera.height_m");
+  InRange(mount_forward_m, -1.0, 1.0, "camera.mount_forward_m");
+  InRange(lateral_offset_m, 0.0, 1.0, "camera.lateral_offset_m");
+  InRange(pan_min_rad, -kPi, 0.0, "camera.pan_min_rad");
+  InRange(pan_max_rad, 0.0, kPi, "camera.pan_max_rad");
+}
+
+void BehaviorOptions::Validate() const {
+  if (robot_name.empty() || companion_name.empty() || robot_name == companion_name) {
+    throw std::invalid_argument("robot_name and companion_name must be non-empty and differ, got '" +
+                                robot_name + "' and '" + companion_name + "'");
+  }
+  InRange(beacon_side_m, 0.05, 5.0, "beacon_side_m");
+  InRange(endpoint_radius_m, 0.5, 10.0, "endpoint_radius_m");
+  InRange(end_range_m, 0.3, endpoint_radius_m, "end_range_m");
+  InRange(end_lateral_m, 0.0, end_range_m, "end_lateral_m");
+  InRange(normal_speed_mps, 0.05, 2.0, "normal_speed_mps");
+  InRange(danger_speed_mps, normal_speed_mps, 3.0, "danger_speed_mps");
+  InRange(danger_hold_s, 0.5, 120.0, "danger_hold_s");
+  InRange(max_turn_rate_radps, 0.1, 3.0, "max_turn_rate_radps");
+  InRange(approach_gain_per_s, 0.1, 5.0, "approach_gain_per_s");
+  InRange(wall_stop_m, 0.1, 2.0, "wall_stop_m");
+  InRange(open_clearance_m, wall_stop_m, 5.0, "open_clearance_m");
+  InRange(cover_offset_m, 0.3, 2.0, "cover_offset_m");
+  InRange(cover_inset_m, 0.0, 2.0, "cover_inset_m");
+  InRange(min_side_clearance_m, 0.0, 1.0, "min_side_clearance_m");
+  InRange(min_progress_m, 0.0, 10.0, "min_progress_m");
+  InRange(max_bound_m, 1.0, 100.0, "max_bound_m");
+  InRange(scan_pan_offset_rad, 0.0, 1.5, "scan_pan_offset_rad");
+  InRange(start_tie_tolerance_m, 0.0, 10.0, "start_tie_tolerance_m");
+  InRange(stopped_hold_s, 0.0, 5.0, "stopped_hold_s");
+  InRange(routine_timeout_s, 5.0, 600.0, "routine_timeout_s");
+  camera.Validate();
+  messages.Validate();
+}
+
+}  // namespace overwatch::behavior

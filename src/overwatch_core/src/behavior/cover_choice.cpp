@@ -1,0 +1,117 @@
+#include "overwatch/core/behavior/cover_choice.hpp"
+
+#include <cmath>
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kStepM = 0.25;  // goal positions tried along the wall
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Hidden: the sight lines from the goal and from either side of it to the endpoint all meet
+// the wall.
+bool Hidden(const Eigen::Vector2d& goal, const WallSegment& wall, const Eigen::Vector2d& endpoint,
+            double half_width_m) {
+  const Eigen::Vector2d sight = (endpoint - goal).normalized();
+  const Eigen::Vector2d across(-sight.y(), sight.x());
+  for (double k : {-1.0, 0.0, 1.0}) {
+    const Eigen::Vector2d from = goal + k * half_width_m * across;
+    if (!SegmentsCross(from, endpoint, wall.near, wall.far)) return false;
+  }
+  return true;
+}
+
+CoverGoal MakeGoal(const WallSegment& wall, const Eigen::Vector2d& goal,
+                   const Eigen::Vector2d& toward_self, const Eigen::Vector2d& self,
+                   const Eigen::Vector2d& endpoint) {
+  CoverGoal out;
+  out.wall = wall;
+  out.goal = goal;
+  const Eigen::Vector2d face = (wall.near - wall.far).normalized();
+  out.face_heading_rad = std::atan2(face.y(), face.x());
+  // The wall lies on the far side of the goal (opposite toward_self).
+  out.wall_on_left = Cross(face, -toward_self) > 0;
+  out.progress_m = (self - endpoint).norm() - (goal - endpoint).norm();
+  return out;
+}
+
+bool PathBlocked(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                 const std::vector<WallSegment>& walls) {
+  for (const WallSegment& wall : walls) {
+    if (SegmentsCross(from, to, wall.near, wall.far)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+CoverChoiceOptions CoverChoiceOptions::From(const BehaviorOptions& options) {
+  CoverChoiceOptions out;
+  out.offset_m = options.cover_offset_m;
+  out.inset_m = options.cover_inset_m;
+  out.min_progress_m = options.min_progress_m;
+  out.max_bound_m = options.max_bound_m;
+  return out;
+}
+
+bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
+                   const Eigen::Vector2d& b0, const Eigen::Vector2d& b1) {
+  const Eigen::Vector2d r = a1 - a0;
+  const Eigen::Vector2d s = b1 - b0;
+  const double denom = Cross(r, s);
+  if (std::abs(denom) < 1e-12) return false;
+  const double t = Cross(b0 - a0, s) / denom;
+  const double u = Cross(b0 - a0, r) / denom;
+  return t >= 0 && t <= 1 && u >= 0 && u <= 1;
+}
+
+std::optional<CoverGoal> GoalBeside(const WallSegment& wall, const Eigen::Vector2d& self,
+                                    const Eigen::Vector2d& endpoint,
+                                    const CoverChoiceOptions& options) {
+  const double length = (wall.far - wall.near).norm();
+  if (length < 1e-3) return std::nullopt;
+  const Eigen::Vector2d along = (wall.far - wall.near) / length;
+  Eigen::Vector2d normal(-along.y(), along.x());
+  if (normal.dot(self - wall.near) < 0) normal = -normal;  // toward the robot's side
+  const double first = std::min(options.inset_m, 0.5 * length);
+  const auto spot = [&](double t) { return Eigen::Vector2d(wall.near + t * along + options.offset_m * normal); };
+  if (normal.dot(endpoint - wall.near) < 0) {  // the endpoint is beyond the wall: look for a hide
+    for (double t = first; t <= length - first + 1e-9; t += kStepM) {
+      if (Hidden(spot(t), wall, endpoint, options.hide_half_width_m)) {
+        CoverGoal goal = MakeGoal(wall, spot(t), normal, self, endpoint);
+        goal.hidden = true;
+        return goal;
+      }
+    }
+  }
+  return MakeGoal(wall, spot(first), normal, self, endpoint);
+}
+
+std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
+                                     const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
+                                     const std::optional<Eigen::Vector2d>& companion,
+                                     const CoverChoiceOptions& options) {
+  std::optional<CoverGoal> best;
+  for (const WallSegment& wall : walls) {
+    const std::optional<CoverGoal> goal = GoalBeside(wall, self, endpoint, options);
+    if (!goal || goal->progress_m < options.min_progress_m) continue;
+    const double bound = (goal->goal - self).norm();
+    if (bound < options.min_bound_m || bound > options.max_bound_m) continue;
+    if (PathBlocked(self, goal->goal, walls)) continue;
+    if (companion) {
+      const double keepout =
+          options.companion_keepout_m + 0.1 * (*companion - endpoint).norm();
+      if ((goal->goal - *companion).norm() < keepout) continue;
+    }
+    const auto score = [&](const CoverGoal& g) {
+      return g.progress_m + (g.hidden ? options.hidden_bonus_m : 0.0);
+    };
+    if (!best || score(*goal) > score(*best)) best = goal;
+  }
+  return best;
+}
+
+}  // namespace overwatch::behavior

@@ -1,0 +1,133 @@
+#include "overwatch/core/behavior/cover_sighting.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+
+#include "overwatch/core/vision/color.hpp"
+#include "overwatch/core/vision/detection.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+struct Run {
+  int lo_x;
+  int hi_x;
+};
+
+struct FrameContext {
+  const cv::Mat& yellow;  // CV_8UC1
+  const CameraPose& camera;
+  const CameraCalibration& calibration;
+  double focal_px;
+  int min_column_px;      // yellow pixels a column needs to count as wall
+};
+
+int YellowCount(const cv::Mat& yellow, int x) { return cv::countNonZero(yellow.col(x)); }
+
+// The contiguous run of wall columns containing x.
+Run TraceRun(const FrameContext& ctx, int x) {
+  Run run{x, x};
+  while (run.lo_x > 0 && YellowCount(ctx.yellow, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
+  while (run.hi_x + 1 < ctx.yellow.cols && YellowCount(ctx.yellow, run.hi_x + 1) >= ctx.min_column_px)
+    ++run.hi_x;
+  return run;
+}
+
+std::optional<int> LowestYellowRow(const cv::Mat& yellow, int x) {
+  for (int y = yellow.rows - 1; y >= 0; --y) {
+    if (yellow.at<std::uint8_t>(y, x) != 0) return y;
+  }
+  return std::nullopt;
+}
+
+// Floor points of the run's columns; columns whose wall foot is below the image are skipped.
+std::vector<cv::Point2f> FloorPoints(const FrameContext& ctx, const Run& run) {
+  std::vector<cv::Point2f> points;
+  for (int x = run.lo_x; x <= run.hi_x; ++x) {
+    const std::optional<int> row = LowestYellowRow(ctx.yellow, x);
+    if (!row || *row >= ctx.yellow.rows - 1) continue;
+    const std::optional<double> depth =
+        FloorDepthBelowRow(*row, ctx.yellow.rows, ctx.focal_px, ctx.calibration.height_m);
+    if (!depth) continue;
+    const double angle = ColumnAngle(x, ctx.yellow.cols, ctx.calibration.hfov_rad);
+    const Eigen::Vector2d p = PointOnRay(ctx.camera, *depth, angle);
+    points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  }
+  return points;
+}
+
+// Where the ray through column x meets the fitted wall line; the nearest floor point when the
+// ray runs (almost) along the line.
+Eigen::Vector2d EndOnLine(const FrameContext& ctx, const cv::Vec4f& line, int x,
+                          const Eigen::Vector2d& fallback) {
+  const double angle = ColumnAngle(x, ctx.yellow.cols, ctx.calibration.hfov_rad);
+  const Eigen::Vector2d origin = ctx.camera.position;
+  const Eigen::Vector2d ray(std::cos(ctx.camera.yaw_rad + angle),
+                            std::sin(ctx.camera.yaw_rad + angle));
+  const Eigen::Vector2d dir(line[0], line[1]);
+  const Eigen::Vector2d point(line[2], line[3]);
+  const double denom = ray.x() * dir.y() - ray.y() * dir.x();
+  if (std::abs(denom) < 0.1) return fallback;
+  const Eigen::Vector2d d = point - origin;
+  const double t = (d.x() * dir.y() - d.y() * dir.x()) / denom;
+  return t > 0 ? origin + t * ray : fallback;
+}
+
+std::optional<CoverPiece> MeasurePiece(const FrameContext& ctx, const Run& run, bool left_side) {
+  const std::vector<cv::Point2f> points = FloorPoints(ctx, run);
+  if (points.size() < 3) return std::nullopt;
+  cv::Vec4f line;
+  cv::fitLine(points, line, cv::DIST_HUBER, 0, 0.01, 0.01);
+  CoverPiece piece;
+  piece.near_x_px = left_side ? run.hi_x : run.lo_x;
+  piece.far_x_px = left_side ? run.lo_x : run.hi_x;
+  const cv::Point2f first = left_side ? points.back() : points.front();
+  const cv::Point2f last = left_side ? points.front() : points.back();
+  piece.near_end = EndOnLine(ctx, line, piece.near_x_px, {first.x, first.y});
+  piece.far_end = EndOnLine(ctx, line, piece.far_x_px, {last.x, last.y});
+  const int last_col = ctx.yellow.cols - 1;
+  piece.near_end_cut = piece.near_x_px == 0 || piece.near_x_px == last_col;
+  piece.far_end_cut = piece.far_x_px == 0 || piece.far_x_px == last_col;
+  return piece;
+}
+
+// One side of the beacon: [lo, hi] shrinks away from the beacon past each piece found.
+void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bool left_side,
+                const vision::WallOptions& options, int max_pieces,
+                std::vector<CoverPiece>& out) {
+  const int last_col = rgb.cols - 1;
+  const int edge = std::clamp(static_cast<int>(std::lround(beacon_x)), 0, last_col);
+  vision::WallSearch search{left_side ? 0 : edge, left_side ? edge : last_col, beacon_x};
+  for (int i = 0; i < max_pieces && search.lo_x <= search.hi_x; ++i) {
+    const vision::WallEstimate wall = vision::FindNearestWall(rgb, search, options);
+    if (!wall.found() || wall.wall_x < 0) return;
+    const Run run = TraceRun(ctx, std::clamp(wall.wall_x, 0, last_col));
+    if (const auto piece = MeasurePiece(ctx, run, left_side)) out.push_back(*piece);
+    if (left_side) {
+      search.hi_x = run.lo_x - 1;
+    } else {
+      search.lo_x = run.hi_x + 1;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<CoverPiece> FindCoverPieces(const cv::Mat& rgb, const CameraPose& camera,
+                                        const CameraCalibration& calibration, double beacon_x_px,
+                                        const vision::WallOptions& options, int max_pieces) {
+  const vision::ColorMasks masks = vision::ClassifyImage(rgb, options.color);
+  const FrameContext ctx{masks.yellow, camera, calibration, FocalPx(rgb.cols, calibration.hfov_rad),
+                         std::max(2, vision::ScalePx(4, rgb.size()))};
+  std::vector<CoverPiece> pieces;
+  if (beacon_x_px > 0) SearchSide(ctx, rgb, beacon_x_px, true, options, max_pieces, pieces);
+  if (beacon_x_px < rgb.cols - 1) {
+    SearchSide(ctx, rgb, beacon_x_px, false, options, max_pieces, pieces);
+  }
+  return pieces;
+}
+
+}  // namespace overwatch::behavior

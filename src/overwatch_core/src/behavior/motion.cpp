@@ -1,0 +1,68 @@
+#include "overwatch/core/behavior/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kTurnGain = 1.8;          // 1/s
+constexpr double kMinTurnRadps = 0.12;
+constexpr double kTurnInPlaceRad = 1.05;   // 60 degrees
+constexpr double kSideRepulsion = 1.5;     // rad/s per metre of missing side clearance
+constexpr double kStillLinearMps = 0.02;
+constexpr double kStillAngularRadps = 0.03;
+
+}  // namespace
+
+std::string_view to_string(RoutineStatus s) {
+  switch (s) {
+    case RoutineStatus::kRunning:
+      return "RUNNING";
+    case RoutineStatus::kDone:
+      return "DONE";
+    case RoutineStatus::kFailed:
+      return "FAILED";
+  }
+  return "UNKNOWN";
+}
+
+double TurnRateFor(double error_rad, const DriveContext& ctx) {
+  if (error_rad == 0) return 0;
+  const double rate = std::clamp(kTurnGain * error_rad, -ctx.turn_radps, ctx.turn_radps);
+  return std::abs(rate) < kMinTurnRadps ? std::copysign(kMinTurnRadps, error_rad) : rate;
+}
+
+double SpeedForClearance(double free_m, double stop_m, const DriveContext& ctx) {
+  if (!(free_m > stop_m)) return 0;
+  return std::min(ctx.cruise_mps, ctx.options.approach_gain_per_s * (free_m - stop_m) + 0.03);
+}
+
+Twist2D SteerToward(double bearing_rad, double speed_mps, const DriveContext& ctx) {
+  Twist2D cmd;
+  cmd.angular_radps = TurnRateFor(bearing_rad, ctx);
+  const double misalignment = std::abs(bearing_rad);
+  if (misalignment < kTurnInPlaceRad) {
+    const double c = std::cos(misalignment * 1.5);
+    cmd.linear_mps = speed_mps * std::max(0.0, c);
+  }
+  const sonar::SideDistances& sides = ctx.world.sonar().check().nearest;
+  const double min_side = ctx.options.min_side_clearance_m;
+  const double push = std::max(0.0, min_side - sides.right_m) - std::max(0.0, min_side - sides.left_m);
+  if (cmd.linear_mps > 0) {
+    cmd.angular_radps = std::clamp(cmd.angular_radps + kSideRepulsion * push, -ctx.turn_radps,
+                                   ctx.turn_radps);
+  }
+  return cmd;
+}
+
+bool IsStill(const WorldModel& world) {
+  return std::abs(world.velocity().linear_mps) < kStillLinearMps &&
+         std::abs(world.velocity().angular_radps) < kStillAngularRadps;
+}
+
+double ElapsedS(std::int64_t from_ns, std::int64_t to_ns) {
+  return static_cast<double>(to_ns - from_ns) * 1e-9;
+}
+
+}  // namespace overwatch::behavior

@@ -1,0 +1,50 @@
+#include "overwatch/core/behavior/move_to_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kFrontOverhangM = 0.40;  // body centre to the front sonars (kSonarLayout)
+constexpr double kWallMatchM = 0.8;       // wall line estimate vs echo: same wall if this close
+constexpr double kPassedM = 0.4;
+
+double DistanceToLine(const Eigen::Vector2d& p, const WallSegment& wall) {
+  const Eigen::Vector2d along = (wall.far - wall.near).normalized();
+  const Eigen::Vector2d d = p - wall.near;
+  return std::abs(along.x() * d.y() - along.y() * d.x());
+}
+
+}  // namespace
+
+void MoveToWall::Start(const CoverGoal& goal, const WorldModel& world) {
+  goal_ = goal;
+  start_ns_ = world.now_ns();
+  const double distance = world.DistanceTo(goal.goal);
+  timeout_s_ = 30.0 + 4.0 * distance / 0.3;
+}
+
+bool MoveToWall::EchoIsWall(const WorldModel& world, double ahead_m) const {
+  const double to_line = DistanceToLine(world.pose().position(), goal_.wall) - kFrontOverhangM;
+  return to_line <= ahead_m + kWallMatchM;
+}
+
+RoutineStep MoveToWall::Step(const DriveContext& ctx) {
+  const WorldModel& world = ctx.world;
+  if (ElapsedS(start_ns_, world.now_ns()) > timeout_s_) return {{}, RoutineStatus::kFailed};
+  const double distance = world.DistanceTo(goal_.goal);
+  const double bearing = world.BearingBody(goal_.goal);
+  const bool passed = distance < kPassedM && std::abs(bearing) > 1.5708;
+  if (distance < kArrivedM || passed) return {{}, RoutineStatus::kDone};
+  const double ahead = world.sonar().ahead_m();
+  if (ahead <= ctx.options.wall_stop_m) {
+    return {{}, EchoIsWall(world, ahead) ? RoutineStatus::kDone : RoutineStatus::kFailed};
+  }
+  const double speed = std::min({ctx.cruise_mps,
+                                 SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
+                                 ctx.options.approach_gain_per_s * distance + 0.05});
+  return {SteerToward(bearing, speed, ctx), RoutineStatus::kRunning};
+}
+
+}  // namespace overwatch::behavior

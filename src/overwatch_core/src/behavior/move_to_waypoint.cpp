@@ -1,0 +1,95 @@
+#include "overwatch/core/behavior/move_to_waypoint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "overwatch/core/vision/bearing.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kSidestepClearM = 1.0;    // turn until this much is free ahead...
+constexpr double kSidestepMaxTurnRad = 1.6;// ...or this far
+constexpr double kSidestepDriveM = 0.8;
+constexpr double kStopMarginM = 0.3;       // stopped by sonar this far inside the radius: END
+
+}  // namespace
+
+std::string_view to_string(WayPointSide s) {
+  return s == WayPointSide::kLeft ? "LEFT" : "RIGHT";
+}
+
+void MoveToWaypoint::Start(WayPointSide side, const WorldModel& world) {
+  side_ = side;
+  phase_ = Phase::kSeek;
+  sidesteps_ = 0;
+  start_ns_ = world.now_ns();
+  const double range = world.EndpointRange().value_or(10.0);
+  timeout_s_ = 60.0 + 4.0 * range / 0.3;
+}
+
+Eigen::Vector2d MoveToWaypoint::AimPoint(const DriveContext& ctx,
+                                         const Eigen::Vector2d& endpoint) const {
+  const Eigen::Vector2d toward = (endpoint - ctx.world.pose().position()).normalized();
+  // Beacon kept on the left: pass it on its right-hand side, seen from the robot.
+  const Eigen::Vector2d right(toward.y(), -toward.x());
+  const double sign = side_ == WayPointSide::kLeft ? 1.0 : -1.0;
+  return endpoint + sign * ctx.options.end_lateral_m * right;
+}
+
+RoutineStep MoveToWaypoint::Step(const DriveContext& ctx) {
+  const WorldModel& world = ctx.world;
+  if (ElapsedS(start_ns_, world.now_ns()) > timeout_s_) return {{}, RoutineStatus::kFailed};
+  const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
+  if (!endpoint) return {{}, RoutineStatus::kFailed};
+  if (phase_ != Phase::kSeek) return Sidestep(ctx);
+  return Seek(ctx, *endpoint);
+}
+
+RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d& endpoint) {
+  const WorldModel& world = ctx.world;
+  const double range = world.DistanceTo(endpoint);
+  if (range <= ctx.options.end_range_m) return {{}, RoutineStatus::kDone};
+  const double ahead = world.sonar().ahead_m();
+  if (ahead <= ctx.options.wall_stop_m) {
+    if (range <= ctx.options.endpoint_radius_m - kStopMarginM) return {{}, RoutineStatus::kDone};
+    if (++sidesteps_ > kMaxSidesteps) return {{}, RoutineStatus::kFailed};
+    const double left = world.sonar().MinInSector(0.2, 1.3);
+    const double right = world.sonar().MinInSector(-1.3, -0.2);
+    sidestep_turn_sign_ = left >= right ? 1.0 : -1.0;
+    sidestep_start_yaw_ = world.pose().yaw_rad;
+    phase_ = Phase::kSidestepTurn;
+    return {{}, RoutineStatus::kRunning};
+  }
+  const Eigen::Vector2d aim = AimPoint(ctx, endpoint);
+  const double speed = std::min({ctx.cruise_mps,
+                                 SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
+                                 ctx.options.approach_gain_per_s *
+                                         (range - ctx.options.end_range_m) + 0.05});
+  return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
+}
+
+RoutineStep MoveToWaypoint::Sidestep(const DriveContext& ctx) {
+  const WorldModel& world = ctx.world;
+  if (phase_ == Phase::kSidestepTurn) {
+    const double turned =
+        std::abs(vision::AngleDifference(world.pose().yaw_rad, sidestep_start_yaw_));
+    if (world.sonar().ahead_m() < kSidestepClearM && turned < kSidestepMaxTurnRad) {
+      Twist2D cmd;
+      cmd.angular_radps = sidestep_turn_sign_ * ctx.turn_radps * 0.6;
+      return {cmd, RoutineStatus::kRunning};
+    }
+    phase_ = Phase::kSidestepDrive;
+    sidestep_start_ = world.pose().position();
+  }
+  const double ahead = world.sonar().ahead_m();
+  const double driven = (world.pose().position() - sidestep_start_).norm();
+  if (driven >= kSidestepDriveM || ahead <= ctx.options.wall_stop_m) {
+    phase_ = Phase::kSeek;
+    return {{}, RoutineStatus::kRunning};
+  }
+  const double speed = SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx);
+  return {SteerToward(0.0, speed, ctx), RoutineStatus::kRunning};
+}
+
+}  // namespace overwatch::behavior

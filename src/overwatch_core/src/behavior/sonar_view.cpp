@@ -1,0 +1,48 @@
+#include "overwatch/core/behavior/sonar_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "overwatch/core/sonar/sonar_layout.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kAheadHalfRad = 20.0 * 3.14159265358979323846 / 180.0;
+
+bool IsEcho(double range_m) {
+  return std::isfinite(range_m) && range_m >= sonar::kMinRangeM && range_m < sonar::kMaxRangeM;
+}
+
+}  // namespace
+
+SonarView::SonarView(double hold_s) : hold_s_(hold_s) { held_.fill(kInf); }
+
+void SonarView::Update(const sonar::SonarRing& ring, std::int64_t now_ns) {
+  const auto hold_ns = static_cast<std::int64_t>(hold_s_ * 1e9);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (IsEcho(ring[i])) {
+      held_[i] = ring[i];
+      echo_ns_[i] = now_ns;
+    } else if (!has_data_ || now_ns - echo_ns_[i] > hold_ns) {
+      held_[i] = kInf;
+    }
+  }
+  has_data_ = true;
+  check_ = sonar::CheckSonar(held_);
+}
+
+double SonarView::MinInSector(double lo_rad, double hi_rad) const {
+  double best = kInf;
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    const double yaw = sonar::kSonarLayout[i].yaw_rad;
+    if (yaw >= lo_rad && yaw <= hi_rad) best = std::min(best, held_[i]);
+  }
+  return best;
+}
+
+double SonarView::ahead_m() const { return MinInSector(-kAheadHalfRad, kAheadHalfRad); }
+
+}  // namespace overwatch::behavior
