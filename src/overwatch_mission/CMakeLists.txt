@@ -28,7 +28,7 @@ target_link_libraries(overwatch PRIVATE overwatch_mission)
 
 install(TARGETS overwatch_mission EXPORT overwatch_missionTargets
   ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
-install(TARGETS overwatch RUNTIME DESTINATION bin)
+install(TARGETS overwatch EXPORT overwatch_missionTargets RUNTIME DESTINATION bin)  # overwatch::overwatch
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT overwatch_missionTargets NAMESPACE overwatch:: DESTINATION share/overwatch_mission/cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake

@@ -79,18 +79,27 @@ void Label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv::LINE_AA);
 }
 
+void DrawChange(cv::Mat& img, cv::Point at, State to) {
+  const int radius = to == State::kWatch ? 8 : 4;
+  cv::circle(img, at, radius, StateColor(to), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, at, radius, kText, 1, cv::LINE_AA);
+}
+
 void DrawTrack(cv::Mat& img, const MapFrame& f, const RobotTrack& track) {
   const auto& pts = track.points;
   for (std::size_t i = 1; i < pts.size(); ++i) {
     cv::line(img, f.Px(pts[i - 1].pose.position()), f.Px(pts[i].pose.position()),
              StateColor(pts[i].state), 2, cv::LINE_AA);
   }
-  // A stationary state (WATCH) has no length: mark every state change where it happened.
+  // A stationary state (WATCH) has no length: mark every state change where it happened,
+  // WATCH first so that the smaller marks drawn after it stay visible inside it.
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (pts[i].state == pts[i - 1].state) continue;
-    const cv::Point at = f.Px(pts[i].pose.position());
-    cv::circle(img, at, 5, StateColor(pts[i].state), cv::FILLED, cv::LINE_AA);
-    cv::circle(img, at, 5, kText, 1, cv::LINE_AA);
+    if (pts[i].state != State::kWatch || pts[i - 1].state == State::kWatch) continue;
+    DrawChange(img, f.Px(pts[i].pose.position()), State::kWatch);
+  }
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i].state == pts[i - 1].state || pts[i].state == State::kWatch) continue;
+    DrawChange(img, f.Px(pts[i].pose.position()), pts[i].state);
   }
   if (pts.empty()) return;
   const cv::Point start = f.Px(pts.front().pose.position());

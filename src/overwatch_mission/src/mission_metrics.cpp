@@ -68,7 +68,7 @@ void MissionMetrics::OnBehavior(double t_s, const std::string& robot,
   CheckCommandRise(t_s, robot, cmd);
   Open& open = open_.at(robot);
   if (open.bound) open.bound_max_cmd_mps = std::max(open.bound_max_cmd_mps, cmd);
-  record.track.push_back(TrackPoint{t_s, truth, record.state});
+  record.track.push_back(TrackPoint{t_s, truth, record.state, cmd});
 }
 
 void MissionMetrics::EnterState(double t_s, const std::string& robot, State to,

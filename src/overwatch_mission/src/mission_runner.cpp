@@ -54,7 +54,7 @@ MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& opti
   world_ = std::make_unique<sim::World>(arena, options.sim, seed);
   const auto names = RobotNames(arena);
   for (const auto& name : names) {
-    RobotSetup setup{name, {}, &arena_};
+    RobotSetup setup{name, {}, &arena_, &options_};
     std::copy_if(names.begin(), names.end(), std::back_inserter(setup.companions),
                  [&name](const std::string& other) { return other != name; });
     Robot robot;
@@ -170,10 +170,12 @@ void MissionRunner::ReportProgress(bool final) {
 
 bool MissionRunner::Tick() {
   if (finished_) return false;
-  SampleSensors();
-  if (behavior_.Due(now_ns_)) StepBehaviors();
-  if (physics_.Due(now_ns_)) physics_.Done(now_ns_);
-  ReportProgress(false);
+  if (now_ns_ < max_ns_) {
+    SampleSensors();
+    if (behavior_.Due(now_ns_)) StepBehaviors();
+    if (physics_.Due(now_ns_)) physics_.Done(now_ns_);
+    ReportProgress(false);
+  }
   if (Done() || now_ns_ >= max_ns_) {
     finished_ = true;
     metrics_.Finish(time_s());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
+#include "overwatch/mission/mission_options.hpp"
 #include "overwatch/sim/arena.hpp"
 
 namespace overwatch::mission {
@@ -22,10 +23,13 @@ class Controller {
 // What a factory is told about the robot it builds a controller for. The arena is the runner's
 // and outlives the controller; a real behavior must not read the arena's ground truth (beacon,
 // cover), it has only its sensors; it may use its own start pose and companions' names.
+// mission gives what the robot is briefed with (endpoint radius) and knows of itself (camera
+// calibration in mission->sim.camera).
 struct RobotSetup {
   std::string name;
   std::vector<std::string> companions;  // every other robot, arena order
   const sim::Arena* arena = nullptr;
+  const MissionOptions* mission = nullptr;
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const RobotSetup&)>;

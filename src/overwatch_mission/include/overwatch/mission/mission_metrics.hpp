@@ -63,10 +63,12 @@ struct Transition {
   Pose2D pose;  // ground truth
 };
 
+// One behavior tick of one robot.
 struct TrackPoint {
   double t_s = 0;
   Pose2D pose;  // ground truth
   behavior::State state = behavior::State::kStart;
+  double command_mps = 0;  // commanded forward speed of this tick
 };
 
 struct RobotRecord {

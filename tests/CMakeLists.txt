@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.16)
+project(overwatch_tests CXX)
+
+find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_mission REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+
+include(CTest)
+if(BUILD_TESTING)
+  # Helpers shared by the acceptance tests: arena generator, mission runs, child processes.
+  file(GLOB SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+  add_library(overwatch_tests_support STATIC ${SUPPORT_SOURCES})
+  overwatch_target_defaults(overwatch_tests_support)
+  target_include_directories(overwatch_tests_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(overwatch_tests_support PUBLIC overwatch::mission opencv_core)
+  target_compile_definitions(overwatch_tests_support PUBLIC
+    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/arenas"
+    OVERWATCH_EXE="$<TARGET_FILE:overwatch::overwatch>")
+
+  # Every TEST / TEST_P instance is its own CTest case, so `ctest -j2` spreads the missions
+  # over both cores (see docs/mission.md for the budget).
+  file(GLOB ACCEPTANCE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acceptance/*_test.cpp)
+  overwatch_add_gtest(overwatch_acceptance_test SOURCES ${ACCEPTANCE_TESTS}
+    LIBS overwatch_tests_support opencv_imgcodecs)
+endif()
