@@ -7,7 +7,7 @@ export MAKEFLAGS="${MAKEFLAGS:--j$(nproc)}"
 overwatch_build() {
   cd "$OW_ROOT"
   echo "== colcon build (log: log/latest_build)"
-  colcon build --base-paths src tests --event-handlers console_cohesion- status- summary+ \
+  colcon build --base-paths src tests \
     "$@" >/tmp/overwatch_build.log 2>&1 || { tail -n 60 /tmp/overwatch_build.log; return 1; }
   tail -n 3 /tmp/overwatch_build.log
   # shellcheck disable=SC1091

@@ -10,17 +10,17 @@ overwatch_build
 status=0
 echo "== colcon test (Release)"
 colcon test --base-paths src tests --return-code-on-test-failure --ctest-args -j2 \
-  --event-handlers console_cohesion- status- summary+ >/tmp/overwatch_test.log 2>&1 || status=1
+  >/tmp/overwatch_test.log 2>&1 || status=1
 
 echo "== sanitizer build (ASan+UBSan) of overwatch_core"
 colcon build --base-paths src --build-base build-asan --install-base install-asan \
   --packages-up-to overwatch_core --cmake-args -DOVERWATCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug \
-  -DOVERWATCH_BUILD_BENCHMARKS=OFF --event-handlers console_cohesion- status- \
+  -DOVERWATCH_BUILD_BENCHMARKS=OFF \
   >/tmp/overwatch_asan_build.log 2>&1 || { tail -n 40 /tmp/overwatch_asan_build.log; status=1; }
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 colcon test --base-paths src --build-base build-asan --install-base install-asan \
   --packages-select overwatch_core --return-code-on-test-failure --ctest-args -j2 \
-  --event-handlers console_cohesion- status- >/tmp/overwatch_asan_test.log 2>&1 || status=1
+  >/tmp/overwatch_asan_test.log 2>&1 || status=1
 
 # One summary over both builds: colcon test-result reads the CTest/JUnit results.
 summarize() {
