@@ -7,6 +7,7 @@ project(overwatch_nodes CXX)
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
+find_package(overwatch_mission REQUIRED)
 # The installed overwatch_core export names its target overwatch::overwatch_core; accept both.
 if(NOT TARGET overwatch::core)
   add_library(overwatch::core INTERFACE IMPORTED)
@@ -43,7 +44,19 @@ overwatch_target_defaults(overwatch_world)
 target_link_libraries(overwatch_world PRIVATE overwatch_nodes_world CLI11::CLI11
                                               nlohmann_json::nlohmann_json)
 
-install(TARGETS overwatch_world RUNTIME DESTINATION bin)
+# The deployment's report: truth + behavior logs replayed into overwatch_mission's metrics.
+add_library(overwatch_nodes_report
+  src/report/behavior_log.cpp
+  src/report/deploy_report.cpp)
+overwatch_target_defaults(overwatch_nodes_report)
+target_link_libraries(overwatch_nodes_report PUBLIC overwatch_nodes_world overwatch::mission
+                                                    nlohmann_json::nlohmann_json)
+
+add_executable(overwatch_deploy_report apps/deploy_report_main.cpp)
+overwatch_target_defaults(overwatch_deploy_report)
+target_link_libraries(overwatch_deploy_report PRIVATE overwatch_nodes_report CLI11::CLI11)
+
+install(TARGETS overwatch_world overwatch_deploy_report RUNTIME DESTINATION bin)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -54,4 +67,7 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_world_test
     SOURCES test/world_server_test.cpp
     LIBS overwatch_nodes_world)
+  overwatch_add_gtest(overwatch_nodes_report_test
+    SOURCES test/deploy_report_test.cpp
+    LIBS overwatch_nodes_report)
 endif()

@@ -1,0 +1,118 @@
+// overwatch_deploy_report: the JSON report and track picture of one DDS deployment run, from
+// the world's truth log and summary and each behavior node's log (deploy/launch_sim.sh runs it).
+//   overwatch_deploy_report --arena FILE --seed N --truth-log FILE [--world-summary FILE]
+//       --behavior-log ROBOT=FILE... [--vendors r4=fastdds,r5=cyclonedds]
+//       --report FILE [--out-dir DIR]
+// Exit codes: 0 mission succeeded, 1 mission failed, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "overwatch/mission/mission_pictures.hpp"
+#include "overwatch/mission/mission_report.hpp"
+#include "overwatch/nodes/report/deploy_report.hpp"
+
+namespace {
+
+namespace nr = overwatch::nodes::report;
+
+struct Args {
+  std::string arena, truth_log, world_summary, report, out_dir, vendors;
+  std::uint64_t seed = 1;
+  std::vector<std::string> behavior_logs;
+  double endpoint_radius_m = 1.5;
+};
+
+// "a=x,b=y" or repeated "a=x" -> {a: x, b: y}; throws std::invalid_argument naming the item.
+std::map<std::string, std::string> Pairs(const std::vector<std::string>& items,
+                                         const std::string& what) {
+  std::map<std::string, std::string> out;
+  for (const std::string& item : items) {
+    std::stringstream in(item);
+    std::string pair;
+    while (std::getline(in, pair, ',')) {
+      const auto eq = pair.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == pair.size()) {
+        throw std::invalid_argument(what + " '" + pair + "': expected ROBOT=VALUE");
+      }
+      out[pair.substr(0, eq)] = pair.substr(eq + 1);
+    }
+  }
+  return out;
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path + ": not JSON: " + e.what());
+  }
+}
+
+int Run(const Args& args) {
+  const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
+  nr::DeployRun run;
+  run.arena = &arena;
+  run.seed = args.seed;
+  run.options.endpoint_radius_m = args.endpoint_radius_m;
+  run.truth = nr::ReadTruthLog(args.truth_log);
+  for (const auto& [robot, path] : Pairs(args.behavior_logs, "--behavior-log")) {
+    run.behaviors[robot] = nr::ReadBehaviorLog(path);
+  }
+  nlohmann::json world = nlohmann::json::object();
+  if (!args.world_summary.empty()) {
+    world = ReadJson(args.world_summary);
+    run.wall_time_s = world.value("wall_time_s", 0.0);
+  }
+  nr::DeployOutcome outcome = nr::Replay(run);
+  if (!args.out_dir.empty()) {
+    overwatch::mission::MissionPictures pictures(args.out_dir, arena, false);
+    outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, args.endpoint_radius_m);
+  }
+  const auto vendors = Pairs(args.vendors.empty() ? std::vector<std::string>{}
+                                                  : std::vector<std::string>{args.vendors},
+                             "--vendors");
+  overwatch::mission::WriteReport(args.report,
+                                  nr::DeployReportJson(run, outcome, vendors, {{"world", world}}));
+  const auto& r = outcome.result;
+  std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
+            << r.arena << " seed " << r.seed << ": sim " << r.sim_time_s << " s, wall "
+            << r.wall_time_s << " s, both_moving_s " << r.both_moving_s << ", messages "
+            << r.messages.sent << " sent / " << r.messages.received << " received\n";
+  for (const auto& f : r.failures) std::cout << "  failure: " << f.detail << '\n';
+  return r.success ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args;
+  CLI::App app{"overwatch_deploy_report: report of a DDS deployment run"};
+  app.add_option("--arena", args.arena, "arena YAML file")->required();
+  app.add_option("--seed", args.seed, "the run's seed");
+  app.add_option("--truth-log", args.truth_log, "the world's truth CSV")->required();
+  app.add_option("--world-summary", args.world_summary, "the world's JSON summary");
+  app.add_option("--behavior-log", args.behavior_logs, "ROBOT=FILE, one per robot")->required();
+  app.add_option("--vendors", args.vendors, "ROBOT=VENDOR,... (shown in the report)");
+  app.add_option("--report", args.report, "JSON report to write")->required();
+  app.add_option("--out-dir", args.out_dir, "where arena.png goes");
+  app.add_option("--endpoint-radius", args.endpoint_radius_m, "metres")
+      ->check(CLI::Range(0.01, 20.0));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    return Run(args);
+  } catch (const std::exception& e) {
+    std::cerr << "overwatch_deploy_report: " << e.what() << '\n';
+    return 2;
+  }
+}

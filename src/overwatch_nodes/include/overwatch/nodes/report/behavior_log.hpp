@@ -1,0 +1,70 @@
+#pragma once
+// A behavior node's record of its run, for the deployment's report: JSON Lines, one object per
+// line, times in sim seconds on the node's clock (rt/clock):
+//   {"t":12.35,"state":"WATCH","v":0.0,"w":0.0}             every behavior tick (cmd_vel out)
+//   {"t":12.35,"sent":{"n":7,"text":"WATCHING 3","stamp_ns":12350000000}}
+//   {"t":12.40,"received":{"from":"r5","n":4,"text":"MOVING 3"}}
+//   {"t":80.00,"end":"MISSION_DONE"}                         last line, when the node ends
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "overwatch/core/behavior/behavior_io.hpp"
+#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/core/protocol/robot_message.hpp"
+
+namespace overwatch::nodes::report {
+
+// Why a behavior node ended.
+enum class EndReason : std::uint8_t {
+  kMissionDone,    // in END, and the companion finished (or has no companion)
+  kCompanionLost,  // the companion's behavior lost liveliness mid-mission: stopped safely
+  kTimedOut,       // max sim time reached
+  kSensorsLost,    // no clock or no sensor data for too long: stopped
+  kShutdown,       // SIGINT/SIGTERM
+};
+std::string_view to_string(EndReason reason);
+std::optional<EndReason> ParseEndReason(std::string_view name);
+std::optional<behavior::State> ParseState(std::string_view name);
+
+struct TickRecord {
+  double t_s = 0;
+  behavior::State state = behavior::State::kStart;
+  Twist2D cmd;
+};
+
+struct MessageRecord {
+  double t_s = 0;
+  protocol::RobotMessage message;
+};
+
+struct BehaviorLog {
+  std::vector<TickRecord> ticks;
+  std::vector<MessageRecord> sent;
+  std::vector<MessageRecord> received;
+  std::optional<EndReason> end;
+  double end_t_s = 0;
+};
+
+// Appends records as they happen (each line flushed, so a killed node leaves a usable log).
+// Throws std::runtime_error when the file cannot be opened.
+class BehaviorLogWriter {
+ public:
+  explicit BehaviorLogWriter(const std::string& path);
+  void Tick(const TickRecord& tick);
+  void Sent(double t_s, const protocol::RobotMessage& message);
+  void Received(double t_s, const protocol::RobotMessage& message);
+  void End(double t_s, EndReason reason);
+
+ private:
+  std::ofstream out_;
+};
+
+// Throws std::runtime_error naming the file and line of a malformed record. A truncated last
+// line (a node killed mid-write) is ignored.
+BehaviorLog ReadBehaviorLog(const std::string& path);
+
+}  // namespace overwatch::nodes::report

@@ -1,0 +1,175 @@
+#include "overwatch/nodes/report/deploy_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "temp_dir.hpp"
+
+namespace overwatch::nodes::report {
+namespace {
+
+using behavior::State;
+
+sim::Arena Box() {
+  return sim::ParseArenaText(R"(
+name: box
+size: [6.0, 4.0]
+endpoint: {at: [5.95, 2.0], facing_deg: 180, width: 0.6, squares: 4}
+cover: [[[3.0, 1.0], [3.0, 1.8]]]
+robots:
+  r4: [1.0, 1.5, 0]
+  r5: [1.0, 2.8, 0]
+)", "box");
+}
+
+TruthRow Row(double t, const std::string& robot, double x, double y, double v) {
+  return {t, robot, {{x, y, 0}, {v, 0}, x - 1.0, 0}};
+}
+
+// r4 drives east from t=1 to t=5 while r5 waits, then r5 drives from t=5 to t=9; both end
+// near the beacon. The truth is sampled every 0.5 s.
+DeployRun Leapfrog(const sim::Arena& arena) {
+  DeployRun run;
+  run.arena = &arena;
+  run.seed = 4;
+  run.wall_time_s = 12;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.5 * k;
+    const double x4 = t <= 1 ? 1.0 : std::min(5.0, 1.0 + (t - 1));
+    const double x5 = t <= 5 ? 1.0 : std::min(5.0, 1.0 + (t - 5));
+    run.truth.push_back(Row(t, "r4", x4, 2.0, t > 1 && t <= 5 ? 1.0 : 0.0));
+    run.truth.push_back(Row(t, "r5", x5, 2.4, t > 5 && t <= 9 ? 1.0 : 0.0));
+  }
+  BehaviorLog& r4 = run.behaviors["r4"];
+  BehaviorLog& r5 = run.behaviors["r5"];
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.5 * k;
+    r4.ticks.push_back({t, t < 1 ? State::kStart : t <= 5 ? State::kBoundForward : State::kEnd, {}});
+    r5.ticks.push_back({t, t <= 5 ? State::kWatch : t <= 9 ? State::kBoundForward : State::kEnd, {}});
+  }
+  r4.sent.push_back({1.0, protocol::MakeMessage("r4", "MOVING 1", 1000000000, 1)});
+  r4.sent.push_back({5.0, protocol::MakeMessage("r4", "STOPPED", 5000000000, 2)});
+  r5.received = r4.sent;
+  r4.end = EndReason::kMissionDone;
+  r5.end = EndReason::kMissionDone;
+  return run;
+}
+
+TEST(DeployReport, ALeapfrogRunSucceedsWithNoOverlap) {
+  const sim::Arena arena = Box();
+  const DeployRun run = Leapfrog(arena);
+  const DeployOutcome out = Replay(run);
+  const mission::MissionResult& r = out.result;
+  EXPECT_TRUE(r.success) << (r.failures.empty() ? "" : r.failures[0].detail);
+  EXPECT_DOUBLE_EQ(r.both_moving_s, 0.0);
+  EXPECT_DOUBLE_EQ(r.sim_time_s, 10.0);
+  EXPECT_DOUBLE_EQ(r.wall_time_s, 12.0);
+  ASSERT_EQ(r.robots.size(), 2u);
+  EXPECT_EQ(r.robots[0].name, "r4");
+  EXPECT_EQ(r.robots[0].final_state, State::kEnd);
+  EXPECT_TRUE(r.robots[0].reached_endpoint);
+  EXPECT_EQ(r.robots[0].bounds, 1);
+  EXPECT_DOUBLE_EQ(r.robots[0].distance_m, 4.0);
+  EXPECT_EQ(r.messages.sent, 2u);
+  EXPECT_EQ(r.messages.received, 2u);
+  EXPECT_EQ(r.messages.dropped, 0u);
+}
+
+TEST(DeployReport, OverlappingMotionIsCounted) {
+  const sim::Arena arena = Box();
+  DeployRun run = Leapfrog(arena);
+  for (TruthRow& row : run.truth) {
+    if (row.robot == "r5" && row.t_s > 3 && row.t_s <= 5) row.truth.velocity.linear_mps = 0.5;
+  }
+  EXPECT_DOUBLE_EQ(Replay(run).result.both_moving_s, 2.0);  // samples at 3.5 .. 5.0
+}
+
+TEST(DeployReport, ASurvivorThatStoppedFailsAndSaysWhy) {
+  const sim::Arena arena = Box();
+  DeployRun run = Leapfrog(arena);
+  BehaviorLog& r5 = run.behaviors["r5"];
+  r5.ticks.resize(11);  // still in WATCH at t = 5 when r4 "died"
+  r5.end = EndReason::kCompanionLost;
+  r5.received.clear();
+  const DeployOutcome out = Replay(run);
+  EXPECT_FALSE(out.result.success);
+  ASSERT_FALSE(out.result.failures.empty());
+  EXPECT_NE(out.result.failures[0].detail.find("COMPANION_LOST"), std::string::npos)
+      << out.result.failures[0].detail;
+  EXPECT_EQ(out.result.messages.dropped, 2u);
+  const auto json = DeployReportJson(run, out, {{"r4", "fastdds"}, {"r5", "cyclonedds"}},
+                                     {{"world", {{"lost_s", 0}}}});
+  EXPECT_EQ(json["deployment"]["behavior_end"]["r5"], "COMPANION_LOST");
+  EXPECT_EQ(json["deployment"]["vendors"]["r5"], "cyclonedds");
+  EXPECT_EQ(json["deployment"]["world"]["lost_s"], 0);
+  for (const char* key : {"arena", "seed", "success", "sim_time_s", "wall_time_s", "robots",
+                          "both_moving_s", "bounds_in_cover", "bounds_total", "danger_events",
+                          "messages"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_TRUE(json["robots"]["r4"].contains("final_state"));
+}
+
+TEST(DeployReport, RobotsNotInTheArenaAreRejected) {
+  const sim::Arena arena = Box();
+  DeployRun run = Leapfrog(arena);
+  run.behaviors["r9"] = {};
+  EXPECT_THROW(Replay(run), std::invalid_argument);
+}
+
+TEST(BehaviorLog, RoundTripsAndEscapesAnyText) {
+  testing::TempDir dir;
+  {
+    BehaviorLogWriter w(dir / "b.jsonl");
+    w.Tick({0.05, State::kBoundForward, {0.3, -0.1}});
+    w.Sent(0.05, protocol::MakeMessage("r4", "MOVING 2", 50000000, 3));
+    protocol::RobotMessage odd;
+    odd.sender = "r5";
+    odd.text = std::string("\"}\n\xff\x01 junk");
+    odd.number = 9;
+    w.Received(0.10, odd);
+    w.End(0.15, EndReason::kCompanionLost);
+  }
+  const BehaviorLog log = ReadBehaviorLog(dir / "b.jsonl");
+  ASSERT_EQ(log.ticks.size(), 1u);
+  EXPECT_EQ(log.ticks[0].state, State::kBoundForward);
+  EXPECT_DOUBLE_EQ(log.ticks[0].cmd.angular_radps, -0.1);
+  ASSERT_EQ(log.sent.size(), 1u);
+  EXPECT_EQ(log.sent[0].message.text, "MOVING 2");
+  EXPECT_EQ(log.sent[0].message.number, 3u);
+  ASSERT_EQ(log.received.size(), 1u);
+  EXPECT_EQ(log.received[0].message.sender, "r5");
+  EXPECT_EQ(log.received[0].message.number, 9u);
+  EXPECT_EQ(log.end, EndReason::kCompanionLost);
+  EXPECT_DOUBLE_EQ(log.end_t_s, 0.15);
+}
+
+TEST(BehaviorLog, AHalfWrittenLastLineIsIgnoredButABadMiddleLineIsNamed) {
+  testing::TempDir dir;
+  {
+    BehaviorLogWriter w(dir / "b.jsonl");
+    w.Tick({0.05, State::kWatch, {}});
+  }
+  std::ofstream(dir / "b.jsonl", std::ios::app) << R"({"t":0.1,"sta)";
+  EXPECT_EQ(ReadBehaviorLog(dir / "b.jsonl").ticks.size(), 1u);
+  std::ofstream(dir / "b.jsonl", std::ios::app) << "\n" << R"({"t":0.2,"state":"WATCH","v":0,"w":0})" << "\n";
+  try {
+    ReadBehaviorLog(dir / "b.jsonl");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BehaviorLog, NamesParseBack) {
+  for (auto r : {EndReason::kMissionDone, EndReason::kCompanionLost, EndReason::kTimedOut,
+                 EndReason::kSensorsLost, EndReason::kShutdown}) {
+    EXPECT_EQ(ParseEndReason(to_string(r)), r);
+  }
+  EXPECT_EQ(ParseState("BOUND_FORWARD"), State::kBoundForward);
+  EXPECT_EQ(ParseState("bound"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace overwatch::nodes::report
