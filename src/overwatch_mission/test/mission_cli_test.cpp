@@ -1,0 +1,63 @@
+#include "overwatch/mission/mission_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace overwatch::mission {
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+CliRun Cli(std::vector<const char*> args) {
+  args.insert(args.begin(), "overwatch");
+  std::ostringstream out;
+  std::ostringstream err;
+  const int code = RunOverwatch(static_cast<int>(args.size()), args.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+const std::string kLab = std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml";
+
+TEST(MissionCli, OptionErrorsAreExitCodeTwoOnOneLine) {
+  for (const auto& args : std::vector<std::vector<const char*>>{
+           {"mission", "--arena", kLab.c_str(), "--msg-loss", "2"},
+           {"mission", "--arena", kLab.c_str(), "--physics-hz", "0"},
+           {"mission", "--arena", kLab.c_str(), "--camera-size", "320by240"},
+           {"mission", "--arena", kLab.c_str(), "--drop-message", "0"},
+           {"mission"},
+           {}}) {
+    const CliRun r = Cli(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(MissionCli, InvalidSimOptionsAreBadInputNamingTheField) {
+  const CliRun r = Cli({"mission", "--arena", kLab.c_str(), "--camera-size", "8x8"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("width_px"), std::string::npos) << r.err;
+}
+
+TEST(MissionCli, ShortRunFailsWithExitOneAndSummary) {
+  const CliRun r = Cli({"mission", "--arena", kLab.c_str(), "--max-sim-time", "2", "--quiet"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("FAILED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("still in"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
+}
+
+TEST(MissionCli, ProgressGoesToStderr) {
+  const CliRun r = Cli({"mission", "--arena", kLab.c_str(), "--max-sim-time", "2"});
+  EXPECT_NE(r.err.find("t="), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace overwatch::mission
