@@ -20,8 +20,8 @@ std::vector<Segment> Arena::BorderWalls() const {
   return {{c00, c10}, {c10, c11}, {c11, c01}, {c01, c00}};
 }
 
-ArenaError::ArenaError(const std::string& file, const std::string& key,
-                       const std::string& problem)
+ConfigError::ConfigError(const std::string& file, const std::string& key,
+                         const std::string& problem)
     : std::runtime_error(file + ": " + (key.empty() ? "<document>" : key) + ": " + problem),
       file_(file),
       key_(key.empty() ? "<document>" : key),

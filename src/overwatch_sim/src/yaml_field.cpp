@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/config_error.hpp"
 
 namespace overwatch::sim {
 namespace {
@@ -17,10 +17,17 @@ std::string OneLine(std::string text, std::size_t max_len = 40) {
 
 }  // namespace
 
-YamlField::YamlField(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlField::YamlField(YAML::Node node, std::string file, std::string path, ConfigKind kind)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), kind_(kind) {}
 
-void YamlField::Fail(const std::string& problem) const { throw ArenaError(file_, path_, problem); }
+YamlField YamlField::Child(YAML::Node node, std::string path) const {
+  return YamlField(std::move(node), file_, std::move(path), kind_);
+}
+
+void YamlField::Fail(const std::string& problem) const {
+  if (kind_ == ConfigKind::kSimOptions) throw SimOptionsError(file_, path_, problem);
+  throw ArenaError(file_, path_, problem);
+}
 
 std::string YamlField::Describe() const {
   if (!IsDefined()) return "nothing";
@@ -36,7 +43,7 @@ void YamlField::ExpectMap() const {
 YamlField YamlField::Optional(const std::string& key) const {
   ExpectMap();
   const std::string child_path = path_.empty() ? key : path_ + "." + key;
-  return YamlField(node_[key], file_, child_path);
+  return Child(node_[key], child_path);
 }
 
 YamlField YamlField::Required(const std::string& key) const {
@@ -45,7 +52,7 @@ YamlField YamlField::Required(const std::string& key) const {
   return child;
 }
 
-void YamlField::RejectUnknownKeys(std::initializer_list<const char*> allowed) const {
+void YamlField::RejectUnknownKeys(const std::vector<const char*>& allowed) const {
   ExpectMap();
   for (const auto& item : node_) {
     const std::string key = item.first.Scalar();
@@ -54,7 +61,7 @@ void YamlField::RejectUnknownKeys(std::initializer_list<const char*> allowed) co
     if (!known) {
       std::string list;
       for (const char* name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
-      YamlField(item.second, file_, path_.empty() ? key : path_ + "." + key)
+      Child(item.second, path_.empty() ? key : path_ + "." + key)
           .Fail("unknown key (allowed: " + list + ")");
     }
   }
@@ -74,7 +81,7 @@ std::size_t YamlField::ExpectSequence(int exact_size, std::size_t min_size) cons
 }
 
 YamlField YamlField::At(std::size_t index) const {
-  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+  return Child(node_[index], path_ + "[" + std::to_string(index) + "]");
 }
 
 double YamlField::AsDouble() const {
@@ -89,6 +96,14 @@ int YamlField::AsInt() const {
   if (!IsDefined() || !node_.IsScalar()) Fail("expected an integer, got " + Describe());
   int value = 0;
   if (!YAML::convert<int>::decode(node_, value)) Fail("expected an integer, got " + Describe());
+  return value;
+}
+
+bool YamlField::AsBool() const {
+  bool value = false;
+  if (!IsDefined() || !node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    Fail("expected true or false, got " + Describe());
+  }
   return value;
 }
 

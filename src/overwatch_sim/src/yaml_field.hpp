@@ -1,17 +1,21 @@
 #pragma once
 // A YAML node together with its path in the document, so that every conversion failure becomes
-// an ArenaError naming the file, the key (e.g. `robots.r4[1]`) and the problem.
+// a ConfigError (ArenaError or SimOptionsError) naming the file, the key (e.g. `robots.r4[1]`)
+// and the problem.
 #include <cstddef>
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 namespace overwatch::sim {
 
+enum class ConfigKind { kArena, kSimOptions };
+
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::string file, std::string path);
+  YamlField(YAML::Node node, std::string file, std::string path,
+            ConfigKind kind = ConfigKind::kArena);
 
   const std::string& path() const { return path_; }
   bool IsDefined() const { return node_.IsDefined() && !node_.IsNull(); }
@@ -21,7 +25,7 @@ class YamlField {
   YamlField Required(const std::string& key) const;
   YamlField Optional(const std::string& key) const;
   // Rejects keys outside `allowed` ("unknown key ..."); requires this to be a map.
-  void RejectUnknownKeys(std::initializer_list<const char*> allowed) const;
+  void RejectUnknownKeys(const std::vector<const char*>& allowed) const;
 
   // Sequence access; ExpectSequence checks the kind and (when exact_size >= 0) the length.
   std::size_t ExpectSequence(int exact_size = -1, std::size_t min_size = 0) const;
@@ -29,6 +33,7 @@ class YamlField {
 
   double AsDouble() const;
   int AsInt() const;
+  bool AsBool() const;
   std::string AsString() const;
 
   [[noreturn]] void Fail(const std::string& problem) const;
@@ -37,9 +42,12 @@ class YamlField {
   std::string Describe() const;  // the offending value, quoted and shortened, for messages
   void ExpectMap() const;
 
+  YamlField Child(YAML::Node node, std::string path) const;
+
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  ConfigKind kind_;
 };
 
 }  // namespace overwatch::sim

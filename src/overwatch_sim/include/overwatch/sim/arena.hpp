@@ -6,7 +6,6 @@
 // YAML are degrees; every angle in these structs is radians, CCW from +x (REP-103).
 #include <array>
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/sim/config_error.hpp"
 
 namespace overwatch::sim {
 
@@ -68,20 +68,8 @@ struct Arena {
   std::vector<Segment> BorderWalls() const;
 };
 
-// A bad arena. what() is one line: "<file>: <key>: <problem>", key being a YAML path such as
-// `robots.r4[1]` (or `<document>` when the file cannot be read or parsed).
-class ArenaError : public std::runtime_error {
- public:
-  ArenaError(const std::string& file, const std::string& key, const std::string& problem);
-  const std::string& file() const { return file_; }
-  const std::string& key() const { return key_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_;
-  std::string key_;
-  std::string problem_;
-};
+// A bad arena throws ArenaError (config_error.hpp): what() is one line,
+// "<file>: <key>: <problem>", key being a YAML path such as `robots.r4[1]`.
 
 // Geometric acceptance rules, independent of any robot model (the World re-checks starts
 // against its own robot radius).

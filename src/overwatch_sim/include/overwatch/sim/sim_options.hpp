@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "overwatch/sim/config_error.hpp"
+
 namespace overwatch::sim {
 
 // Skid-steer base (ATRV-Jr: about 0.55 m wide, 0.8 m long).
@@ -85,5 +87,13 @@ struct SimOptions {
   LadarOptions ladar;
   void Validate() const;                // all of the above
 };
+
+// Options from YAML: a map of sections (base, sonar, camera, compass, odometry, ladar), each a
+// map of the field names above, e.g. `camera: {width_px: 640, height_px: 480}`. Fields left out
+// keep their value in `defaults`. Unknown sections or fields, wrong types, and values that
+// Validate() rejects throw SimOptionsError ("<file>: camera.hfov_rad: must be in (0.1, 2.6], got 3").
+SimOptions LoadSimOptions(const std::string& path, const SimOptions& defaults = {});
+SimOptions ParseSimOptionsText(const std::string& yaml_text, const std::string& source,
+                               const SimOptions& defaults = {});
 
 }  // namespace overwatch::sim
