@@ -19,36 +19,44 @@ using scenes::WallAhead;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kWallM = 2.02;  // ahead of the body origin; mid-cell with the default grid
 
-// round(100 p) of the cell at a world point; -2 when outside the grid.
-int Occupancy(const OccupancyGrid& grid, const Eigen::Vector2d& p) {
-  const auto cell = grid.CellOf(p);
-  if (!cell) return -2;
-  return grid.ToOccupancyData()[static_cast<std::size_t>(cell->x + cell->y * grid.width())];
-}
+// The grid's nav_msgs data, read by world point: round(100 p), -1 unknown, -2 outside the grid.
+class OccupancyView {
+ public:
+  explicit OccupancyView(const OccupancyGrid& grid) : grid_(grid), data_(grid.ToOccupancyData()) {}
 
-// Over the 3x3 cells around a world point: the largest value (-1 if all unknown) and the
-// smallest known value (101 if none is known). Rasterised lines and arcs may pass a point's
-// neighbour rather than its own cell.
-int MaxAround(const OccupancyGrid& grid, const Eigen::Vector2d& p) {
-  const double res = grid.options().resolution_m;
-  int best = -1;
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) best = std::max(best, Occupancy(grid, p + res * Eigen::Vector2d(dx, dy)));
+  int At(const Eigen::Vector2d& p) const {
+    const auto cell = grid_.CellOf(p);
+    if (!cell) return -2;
+    return data_[static_cast<std::size_t>(cell->x + cell->y * grid_.width())];
   }
-  return best;
-}
-
-int MinKnownAround(const OccupancyGrid& grid, const Eigen::Vector2d& p) {
-  const double res = grid.options().resolution_m;
-  int best = 101;
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int v = Occupancy(grid, p + res * Eigen::Vector2d(dx, dy));
-      if (v >= 0) best = std::min(best, v);
+  // Over the 3x3 cells around a point: the largest value (-1 if all unknown) and the smallest
+  // known value (101 if none is known). Rasterised lines and arcs may pass a point's neighbour
+  // rather than its own cell.
+  int MaxAround(const Eigen::Vector2d& p) const {
+    int best = -1;
+    for (const Eigen::Vector2d& q : Around(p)) best = std::max(best, At(q));
+    return best;
+  }
+  int MinKnownAround(const Eigen::Vector2d& p) const {
+    int best = 101;
+    for (const Eigen::Vector2d& q : Around(p)) {
+      if (At(q) >= 0) best = std::min(best, At(q));
     }
+    return best;
   }
-  return best;
-}
+
+ private:
+  std::vector<Eigen::Vector2d> Around(const Eigen::Vector2d& p) const {
+    const double res = grid_.options().resolution_m;
+    std::vector<Eigen::Vector2d> points;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) points.push_back(p + res * Eigen::Vector2d(dx, dy));
+    }
+    return points;
+  }
+  const OccupancyGrid& grid_;
+  std::vector<std::int8_t> data_;
+};
 
 void Fuse(OccupancyGrid& grid, const Footprint& f, int times = 1) {
   for (int k = 0; k < times; ++k) grid.Update(f.roi, f.free, f.hit);
@@ -64,38 +72,42 @@ TEST_P(FacingAWall, SonarRingMarksTheWallOccupiedAndTheSpaceBeforeItFree) {
   const sonar::SonarRing ring = scenes::SonarRingFacing(robot_, WallAhead(robot_, kWallM));
   ASSERT_NEAR(ring[8], kWallM - 0.40, 1e-9);  // the centre front sonar sees the wall head-on
   Fuse(grid_, SonarRingFootprint(grid_, robot_, ring, SonarModel{}), 3);
+  const OccupancyView view(grid_);
   for (double lateral : {-0.1, 0.0, 0.1}) {
-    EXPECT_GT(MaxAround(grid_, Ahead(robot_, kWallM, lateral)), 50) << "lateral " << lateral;
+    EXPECT_GT(view.MaxAround(Ahead(robot_, kWallM, lateral)), 50) << "lateral " << lateral;
   }
   for (double d : {0.6, 1.0, 1.4, 1.8}) {
-    const int v = Occupancy(grid_, Ahead(robot_, d));
+    const int v = view.At(Ahead(robot_, d));
     EXPECT_GE(v, 0) << d;
     EXPECT_LT(v, 50) << d;
   }
-  EXPECT_EQ(Occupancy(grid_, Ahead(robot_, kWallM + 0.5)), -1);  // behind the wall: unseen
-  EXPECT_EQ(Occupancy(grid_, Ahead(robot_, kWallM + 3.0)), -1);
+  EXPECT_EQ(view.At(Ahead(robot_, kWallM + 0.5)), -1);  // behind the wall: unseen
+  EXPECT_EQ(view.At(Ahead(robot_, kWallM + 3.0)), -1);
 }
 
 TEST_P(FacingAWall, LadarScanMarksTheWallOccupiedAndTheSpaceBeforeItFree) {
   const behavior::LadarScan scan = scenes::LadarScanFacing(robot_, WallAhead(robot_, kWallM));
   Fuse(grid_, LadarScanFootprint(grid_, robot_, scan), 2);
+  const OccupancyView view(grid_);
   int wall_cells = 0;
   for (std::size_t k = 0; k < scan.ranges_m.size(); ++k) {
     if (!std::isfinite(scan.ranges_m[k])) continue;
     const double heading = robot_.yaw_rad + scan.angle_min_rad + k * scan.angle_increment_rad;
-    const Eigen::Vector2d end =
-        robot_.position() + scan.ranges_m[k] * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    const Eigen::Vector2d direction(std::cos(heading), std::sin(heading));
+    const Eigen::Vector2d end = robot_.position() + scan.ranges_m[k] * direction;
     if (!grid_.CellOf(end)) continue;
-    EXPECT_GT(Occupancy(grid_, end), 50) << "ray " << k;
+    EXPECT_GT(view.At(end), 50) << "ray " << k;
     ++wall_cells;
   }
   EXPECT_GT(wall_cells, 100);
-  for (double d : {0.3, 1.0, 1.5, 1.9}) EXPECT_LT(MinKnownAround(grid_, Ahead(robot_, d)), 50) << d;
-  EXPECT_EQ(Occupancy(grid_, Ahead(robot_, kWallM + 0.3)), -1);
+  for (double d : {0.3, 1.0, 1.5, 1.9}) {
+    EXPECT_LT(view.MinKnownAround(Ahead(robot_, d)), 50) << d;
+  }
+  EXPECT_EQ(view.At(Ahead(robot_, kWallM + 0.3)), -1);
   // Rays parallel to the wall have no return: free out to range_max, nothing beyond.
-  EXPECT_LT(MinKnownAround(grid_, Ahead(robot_, 0, 7.5)), 50);
-  EXPECT_LT(MinKnownAround(grid_, Ahead(robot_, 0, -7.5)), 50);
-  EXPECT_EQ(MaxAround(grid_, Ahead(robot_, 0, 8.3)), -1);
+  EXPECT_LT(view.MinKnownAround(Ahead(robot_, 0, 7.5)), 50);
+  EXPECT_LT(view.MinKnownAround(Ahead(robot_, 0, -7.5)), 50);
+  EXPECT_EQ(view.MaxAround(Ahead(robot_, 0, 8.3)), -1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Headings, FacingAWall,
@@ -109,9 +121,10 @@ TEST(SonarRingFootprint, NoEchoClearsTheConeToMaxRange) {
   const Footprint f = SonarRingFootprint(grid, robot, ring, SonarModel{});
   EXPECT_EQ(cv::countNonZero(f.hit), 0);
   Fuse(grid, f);
-  EXPECT_LT(Occupancy(grid, Ahead(robot, 5.2)), 50);   // 0.4 m mount + 5 m range, minus a bit
-  EXPECT_EQ(Occupancy(grid, Ahead(robot, 5.6)), -1);
-  EXPECT_LT(Occupancy(grid, Ahead(robot, -4.0)), 50);  // rear sonars
+  const OccupancyView view(grid);
+  EXPECT_LT(view.At(Ahead(robot, 5.2)), 50);   // 0.4 m mount + 5 m range, minus a bit
+  EXPECT_EQ(view.At(Ahead(robot, 5.6)), -1);
+  EXPECT_LT(view.At(Ahead(robot, -4.0)), 50);  // rear sonars
 }
 
 TEST(SonarRingFootprint, ReadingsThatSayNothingLeaveTheGridUnknown) {

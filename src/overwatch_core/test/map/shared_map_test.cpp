@@ -22,12 +22,26 @@ PositionReport At(const std::string& robot, const Pose2D& pose, std::int64_t sta
 
 SonarReport RingAt(const std::string& robot, const Pose2D& pose, double wall_m,
                    std::optional<Pose2D> reported) {
-  return SonarReport{robot, 0, reported, scenes::SonarRingFacing(pose, scenes::WallAhead(pose, wall_m))};
+  return SonarReport{robot, 0, reported,
+                     scenes::SonarRingFacing(pose, scenes::WallAhead(pose, wall_m))};
 }
 
-int Occupancy(const SharedMap& map, const Eigen::Vector2d& p) {
-  const auto cell = map.grid().CellOf(p);
-  return cell ? map.grid().ToOccupancyData()[cell->x + cell->y * map.grid().width()] : -2;
+// round(100 p) of the cell at each world point, -1 unknown, -2 outside the grid.
+std::vector<int> OccupancyAt(const SharedMap& map, const std::vector<Eigen::Vector2d>& points) {
+  const std::vector<std::int8_t> data = map.grid().ToOccupancyData();
+  std::vector<int> values;
+  for (const Eigen::Vector2d& p : points) {
+    const auto cell = map.grid().CellOf(p);
+    values.push_back(cell ? data[cell->x + cell->y * map.grid().width()] : -2);
+  }
+  return values;
+}
+
+int Occupancy(const SharedMap& map, const Eigen::Vector2d& p) { return OccupancyAt(map, {p})[0]; }
+
+// A LADAR scan of a wall distance_m ahead of the sensor at pose.
+behavior::LadarScan ScanOfWall(const Pose2D& pose, double distance_m) {
+  return scenes::LadarScanFacing(pose, scenes::WallAhead(pose, distance_m));
 }
 
 bool SameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
@@ -50,9 +64,11 @@ TEST(SharedMap, FiveRobotsEachMapTheirOwnWall) {
   for (int i = 0; i < 5; ++i) {
     EXPECT_EQ(map.tracks()[i].robot, "r" + std::to_string(i + 1));
     EXPECT_EQ(map.tracks()[i].obstacle_reports[static_cast<int>(ObstacleSource::kSonar)], 3u);
-    EXPECT_GT(Occupancy(map, scenes::Ahead(poses[i], 1.52)), 50) << "robot " << i;
-    EXPECT_LT(Occupancy(map, scenes::Ahead(poses[i], 0.9)), 50) << "robot " << i;
-    EXPECT_GE(Occupancy(map, scenes::Ahead(poses[i], 0.9)), 0) << "robot " << i;
+    const std::vector<int> v =
+        OccupancyAt(map, {scenes::Ahead(poses[i], 1.52), scenes::Ahead(poses[i], 0.9)});
+    EXPECT_GT(v[0], 50) << "robot " << i;
+    EXPECT_LT(v[1], 50) << "robot " << i;
+    EXPECT_GE(v[1], 0) << "robot " << i;
   }
   // A sixth robot is turned away and changes nothing.
   const OccupancyGrid before = map.grid();
@@ -77,7 +93,7 @@ TEST(SharedMap, ObstacleReportWithoutPoseUsesTheLatestPosition) {
 TEST(SharedMap, ObstacleReportWithNoPoseAtAllIsDropped) {
   SharedMap map{SharedMapOptions{}};
   EXPECT_EQ(map.Add(RingAt("r4", Pose2D{}, 1.0, std::nullopt)), ReportOutcome::kNoPose);
-  LadarReport ladar{"r4", 0, std::nullopt, scenes::LadarScanFacing(Pose2D{}, scenes::WallAhead(Pose2D{}, 1))};
+  LadarReport ladar{"r4", 0, std::nullopt, ScanOfWall(Pose2D{}, 1)};
   EXPECT_EQ(map.Add(ladar), ReportOutcome::kNoPose);
   EXPECT_TRUE(map.tracks().empty());
   EXPECT_EQ(cv::countNonZero(map.grid().known()), 0);
@@ -90,7 +106,7 @@ TEST(SharedMap, LadarReportsUseTheMount) {
   const Pose2D robot{0.01, 0.01, 0};
   const Pose2D sensor{0.31, 0.01, 0};
   // The scan is taken from the sensor: the wall 1.5 m ahead of the sensor is at x = 1.81.
-  LadarReport report{"r4", 0, robot, scenes::LadarScanFacing(sensor, scenes::WallAhead(sensor, 1.5))};
+  LadarReport report{"r4", 0, robot, ScanOfWall(sensor, 1.5)};
   ASSERT_EQ(map.Add(report), ReportOutcome::kFused);
   EXPECT_GT(Occupancy(map, {1.81, 0.01}), 50);
   EXPECT_LT(Occupancy(map, {1.5, 0.01}), 50);
@@ -102,7 +118,7 @@ TEST(SharedMap, InvalidReportsAreDropped) {
   EXPECT_EQ(map.Add(At("", Pose2D{}, 1)), ReportOutcome::kInvalid);
   EXPECT_EQ(map.Add(At("r4", Pose2D{kNaN, 0, 0}, 1)), ReportOutcome::kInvalid);
   EXPECT_EQ(map.Add(RingAt("r4", Pose2D{}, 1.0, Pose2D{0, 0, kNaN})), ReportOutcome::kInvalid);
-  LadarReport ladar{"r4", 0, Pose2D{}, scenes::LadarScanFacing(Pose2D{}, scenes::WallAhead(Pose2D{}, 1))};
+  LadarReport ladar{"r4", 0, Pose2D{}, ScanOfWall(Pose2D{}, 1)};
   ladar.scan.range_max_m = 0;
   EXPECT_EQ(map.Add(ladar), ReportOutcome::kInvalid);
   ladar.scan.range_max_m = 8;
