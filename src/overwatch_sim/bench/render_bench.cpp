@@ -1,7 +1,8 @@
 // Cost of the simulator's sensors on the lab arena, next to a memcpy of one frame.
 //   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // BM_Render*/W/H: one camera frame at W x H (RenderCameraInto reuses the buffer, RenderCamera
-// allocates a fresh one as the mission runner does); BM_MemcpyFrame/W/H: memcpy of the same bytes.
+// allocates a fresh one as the mission runner does); BM_MemcpyFrame/W/H: memcpy of the same bytes;
+// BM_SimSecondLab: one simulated second of every sensor at the runner's rates.
 #include <cstring>
 #include <vector>
 
@@ -76,6 +77,34 @@ void BM_Step20ms(benchmark::State& state) {
   }
 }
 
+// One simulated second of lab at the mission runner's default rates: physics 50 Hz, sonar and
+// both cameras of both robots at 10 Hz, compass/odometry 20 Hz, LADAR 10 Hz (no behavior).
+// Counter sim_x_realtime: simulated seconds per wall-clock second for the simulator alone.
+void BM_SimSecondLab(benchmark::State& state) {
+  World world = MakeLab(320, 240);
+  overwatch::behavior::CameraFrame frames[2][2];
+  int tick = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < 50; ++k, ++tick) {
+      world.Step(0.02);
+      for (int r = 0; r < 2; ++r) {
+        const std::string name = r == 0 ? "r4" : "r5";
+        if (tick % 5 == 0) {
+          benchmark::DoNotOptimize(world.Sonar(name));
+          benchmark::DoNotOptimize(world.Ladar(name));
+          for (int c = 0; c < 2; ++c) frames[r][c] = world.RenderCamera(name, c);
+        }
+        if (tick % 5 == 0 || tick % 5 == 2) {  // ~20 Hz, alternating 40/60 ms
+          benchmark::DoNotOptimize(world.Compass(name));
+          benchmark::DoNotOptimize(world.Odometry(name));
+        }
+      }
+    }
+  }
+  state.counters["sim_x_realtime"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void Sizes(benchmark::internal::Benchmark* b) { b->Args({320, 240})->Args({640, 480}); }
 
 BENCHMARK(BM_RenderCameraInto)->Apply(Sizes);
@@ -84,6 +113,7 @@ BENCHMARK(BM_MemcpyFrame)->Apply(Sizes);
 BENCHMARK(BM_Sonar);
 BENCHMARK(BM_Ladar);
 BENCHMARK(BM_Step20ms);
+BENCHMARK(BM_SimSecondLab)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
