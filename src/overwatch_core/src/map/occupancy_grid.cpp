@@ -124,12 +124,17 @@ void OccupancyGrid::Update(const cv::Rect& roi, const cv::Mat& free_mask,
 }
 
 std::vector<std::int8_t> OccupancyGrid::ToOccupancyData() const {
-  cv::Mat e, percent;
-  cv::exp(-log_odds_, e);
-  cv::add(e, 1.0, e);
-  cv::divide(100.0, e, percent);            // 100 * p
-  cv::Mat data(height(), width(), CV_8SC1);
-  percent.convertTo(data, CV_8SC1);         // rounds to nearest, values in [0, 100]
+  // Log-odds lie in [min, max]: quantise them to 256 levels and look the percentages up, which
+  // is within 1 of round(100 p) and avoids float temporaries the size of the grid.
+  const double span = options_.max_log_odds - options_.min_log_odds;
+  cv::Mat lut(1, 256, CV_8SC1);
+  for (int i = 0; i < 256; ++i) {
+    const double l = options_.min_log_odds + span * i / 255.0;
+    lut.at<std::int8_t>(i) = static_cast<std::int8_t>(std::lround(100.0 / (1.0 + std::exp(-l))));
+  }
+  cv::Mat level, data;
+  log_odds_.convertTo(level, CV_8UC1, 255.0 / span, -255.0 * options_.min_log_odds / span);
+  cv::LUT(level, lut, data);
   data.setTo(-1, known_ == 0);
   assert(data.isContinuous());
   return std::vector<std::int8_t>(data.ptr<std::int8_t>(), data.ptr<std::int8_t>() + data.total());

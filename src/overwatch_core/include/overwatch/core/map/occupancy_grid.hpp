@@ -69,7 +69,8 @@ class OccupancyGrid {
   void Update(const cv::Rect& roi, const cv::Mat& free_mask, const cv::Mat& hit_mask);
 
   // nav_msgs/OccupancyGrid data: width * height values, row-major from cell (0, 0); -1 for
-  // unknown, otherwise round(100 * p) in [0, 100].
+  // unknown, otherwise 100 * p rounded (within 1 of round(100 p); exact at the clamps), in
+  // [0, 100].
   std::vector<std::int8_t> ToOccupancyData() const;
 
   // CV_32FC1 log-odds and CV_8UC1 known flags (0 / 255), height x width, row = cy. Views owned
