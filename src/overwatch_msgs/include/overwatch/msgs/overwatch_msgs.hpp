@@ -11,6 +11,7 @@
 
 #include "overwatch/msgs/builtin_interfaces.hpp"
 #include "overwatch/msgs/geometry_msgs.hpp"
+#include "overwatch/msgs/sensor_msgs.hpp"
 
 namespace overwatch::msgs {
 
@@ -99,13 +100,18 @@ struct PositionReport {
   double yaw = 0;
 };
 
-// ObstacleReport.idl: echoes in the map frame, placed using a position from source.
+// ObstacleReport.idl: a sonar ring or a LADAR scan, with the robot pose when sensed.
 struct ObstacleReport {
   Header header;
   std::string robot;  // at most kMaxNameLength characters
-  ReportSource source = ReportSource::kOdometry;
+  bool has_pose = false;
+  ReportSource source = ReportSource::kOdometry;  // of the pose
+  double x = 0;
+  double y = 0;
+  double yaw = 0;
   ObstacleSensor sensor = ObstacleSensor::kSonar;
-  std::vector<Point> points;
+  std::array<float, kSonarCount> sonar_ranges{};  // kSonar
+  LaserScan scan;                                 // kLadar
 };
 
 inline bool operator==(const RobotMessage& a, const RobotMessage& b) {
@@ -130,8 +136,9 @@ inline bool operator==(const PositionReport& a, const PositionReport& b) {
          a.y == b.y && a.yaw == b.yaw;
 }
 inline bool operator==(const ObstacleReport& a, const ObstacleReport& b) {
-  return a.header == b.header && a.robot == b.robot && a.source == b.source &&
-         a.sensor == b.sensor && a.points == b.points;
+  return a.header == b.header && a.robot == b.robot && a.has_pose == b.has_pose &&
+         a.source == b.source && a.x == b.x && a.y == b.y && a.yaw == b.yaw &&
+         a.sensor == b.sensor && a.sonar_ranges == b.sonar_ranges && a.scan == b.scan;
 }
 
 }  // namespace overwatch::msgs

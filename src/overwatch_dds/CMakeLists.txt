@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.21)
+project(overwatch_dds CXX)
+
+# overwatch_dds: typed writers/readers over overwatch_msgs' plain structs, named QoS profiles,
+# status events and message conversions, on Fast DDS or Cyclone DDS chosen at run time.
+#   src/*.cpp          vendor-neutral (no vendor header)
+#   src/fastdds/*.cpp  the Fast DDS backend: sees only the fastddsgen tree
+#   src/cyclone/*.cpp  the Cyclone backend: sees only the idlc tree
+# The two generated trees share header names, so each backend is its own object library.
+find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_msgs REQUIRED)
+find_package(overwatch_core REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(NOT TARGET overwatch::core)  # the installed export names it overwatch::overwatch_core
+  add_library(overwatch::core INTERFACE IMPORTED)
+  target_link_libraries(overwatch::core INTERFACE overwatch::overwatch_core)
+endif()
+
+set(OVERWATCH_CONFIG_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config/dds")
+get_filename_component(OVERWATCH_CONFIG_SOURCE_DIR "${OVERWATCH_CONFIG_SOURCE_DIR}" ABSOLUTE)
+set(OVERWATCH_CONFIG_INSTALL_DIR "${CMAKE_INSTALL_PREFIX}/share/overwatch_dds/config")
+set(DDS_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+
+foreach(_vendor fastdds cyclone)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor}/*.cpp)
+  add_library(overwatch_dds_${_vendor} OBJECT ${_sources})
+  overwatch_target_defaults(overwatch_dds_${_vendor})
+  target_include_directories(overwatch_dds_${_vendor} PRIVATE ${DDS_INCLUDE})
+  target_link_libraries(overwatch_dds_${_vendor} PRIVATE overwatch_msgs::${_vendor}
+                        overwatch_msgs::types spdlog::spdlog)
+endforeach()
+
+file(GLOB DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(overwatch_dds STATIC ${DDS_SOURCES}
+  $<TARGET_OBJECTS:overwatch_dds_fastdds> $<TARGET_OBJECTS:overwatch_dds_cyclone>)
+add_library(overwatch::dds ALIAS overwatch_dds)
+overwatch_target_defaults(overwatch_dds)
+set_target_properties(overwatch_dds PROPERTIES EXPORT_NAME dds)
+target_include_directories(overwatch_dds PUBLIC ${DDS_INCLUDE} $<INSTALL_INTERFACE:include>)
+target_compile_definitions(overwatch_dds PRIVATE
+  OVERWATCH_DDS_CONFIG_DIR="${OVERWATCH_CONFIG_INSTALL_DIR}")
+target_link_libraries(overwatch_dds
+  PUBLIC overwatch_msgs::types overwatch::core opencv_core opencv_imgproc Eigen3::Eigen
+  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog)
+
+# A small peer process for the tests (the other side of a cross-process exchange, bad-config
+# exit codes) and the bench.
+find_package(CLI11 REQUIRED)
+add_executable(overwatch_dds_peer tools/overwatch_dds_peer.cpp)
+overwatch_target_defaults(overwatch_dds_peer)
+target_link_libraries(overwatch_dds_peer PRIVATE overwatch_dds CLI11::CLI11 spdlog::spdlog)
+
+install(TARGETS overwatch_dds EXPORT overwatch_ddsTargets ARCHIVE DESTINATION lib)
+install(TARGETS overwatch_dds_peer RUNTIME DESTINATION lib/overwatch_dds)
+install(DIRECTORY include/ DESTINATION include)
+install(DIRECTORY "${OVERWATCH_CONFIG_SOURCE_DIR}/" DESTINATION share/overwatch_dds/config)
+install(EXPORT overwatch_ddsTargets NAMESPACE overwatch:: DESTINATION share/overwatch_dds/cmake)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
+"include(CMakeFindDependencyMacro)
+find_dependency(overwatch_msgs)
+find_dependency(overwatch_core)
+find_dependency(spdlog)
+find_dependency(OpenCV COMPONENTS core imgproc)
+find_dependency(Eigen3 NO_MODULE)
+if(NOT TARGET overwatch::core)
+  add_library(overwatch::core INTERFACE IMPORTED)
+  target_link_libraries(overwatch::core INTERFACE overwatch::overwatch_core)
+endif()
+include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_ddsTargets.cmake)
+")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
+  DESTINATION share/overwatch_dds/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+  overwatch_add_gtest(overwatch_dds_test SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
+    LIBS overwatch_dds spdlog::spdlog)
+  target_compile_definitions(overwatch_dds_test PRIVATE
+    OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
+    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
+  add_dependencies(overwatch_dds_test overwatch_dds_peer)
+  # DDS tests are slow to discover and must not run in parallel with each other's domains
+  # colliding: each test uses its own domain id (test_support.hpp), so they may.
+  # The vendor-neutral core of overwatch_dds must not include vendor headers.
+  add_test(NAME overwatch_dds_neutral_sources_have_no_vendor_includes
+    COMMAND sh -c "! grep -En '#include *[<\"](fastdds|fastrtps|fastcdr|dds/)' src/*.cpp src/*.hpp include -r"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -1,0 +1,61 @@
+#pragma once
+// A DDS domain participant on the vendor chosen at run time. Writers and readers are created
+// from it (Writer<T>, Reader<T>) and keep its implementation alive, so destruction order
+// between a Participant and its entities does not matter.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "overwatch/dds/vendor.hpp"
+
+namespace overwatch::dds {
+
+namespace detail {
+class ParticipantImpl;
+}
+
+inline constexpr const char* kConfigEnvVar = "OVERWATCH_DDS_CONFIG";
+inline constexpr int kMaxDomainId = 232;  // RTPS port mapping limit with default gains
+
+struct ParticipantOptions {
+  Vendor vendor = Vendor::kFastDds;
+  int domain_id = 0;                   // [0, kMaxDomainId]
+  std::string name = "overwatch";      // participant name shown by DDS tools; non-empty
+  // The vendor's configuration (transports, discovery): a Fast DDS XML profiles file with a
+  // participant profile "overwatch_participant", or a Cyclone DDS XML file. Empty means the
+  // shipped loopback-only file, DefaultConfigFile(vendor): nothing leaves the machine.
+  std::filesystem::path config_file;
+
+  // Throws std::invalid_argument naming the field and the allowed range.
+  void Validate() const;
+
+  // vendor from OVERWATCH_DDS (VendorFromEnvironment) and config_file from
+  // OVERWATCH_DDS_CONFIG when set. Throws UnknownVendorError.
+  static ParticipantOptions FromEnvironment(int domain_id, std::string name);
+};
+
+// The shipped loopback-only configuration of a vendor (installed under
+// share/overwatch_dds/config/).
+std::filesystem::path DefaultConfigFile(Vendor vendor);
+
+class Participant {
+ public:
+  // Throws ConfigError (bad config file) or EntityError; std::invalid_argument for bad options.
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(Participant&&) noexcept;
+  Participant& operator=(Participant&&) noexcept;
+
+  Vendor vendor() const { return options_.vendor; }
+  int domain_id() const { return options_.domain_id; }
+  const std::string& name() const { return options_.name; }
+
+  // For Writer<T> / Reader<T>.
+  const std::shared_ptr<detail::ParticipantImpl>& impl() const { return impl_; }
+
+ private:
+  ParticipantOptions options_;
+  std::shared_ptr<detail::ParticipantImpl> impl_;
+};
+
+}  // namespace overwatch::dds

@@ -1,0 +1,87 @@
+#pragma once
+// Named QoS profiles, defined once here and translated to each vendor's QoS by one pure
+// function per vendor (fastdds_qos.cpp, cyclone_qos.cpp). A QosProfile is a plain value: copy
+// it, compare it, derive variants with the With*() helpers.
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace overwatch::dds {
+
+using Duration = std::chrono::nanoseconds;
+
+enum class Reliability : std::uint8_t { kBestEffort, kReliable };
+enum class Durability : std::uint8_t { kVolatile, kTransientLocal };
+enum class History : std::uint8_t { kKeepLast, kKeepAll };
+// kLarge: samples well over one UDP datagram (64 KiB), e.g. 640x480 RGB images; vendors that
+// need it (Fast DDS) send them asynchronously and size their buffers on demand.
+enum class SampleSize : std::uint8_t { kSmall, kLarge };
+
+// The policy an incompatible-QoS event names.
+enum class QosPolicy : std::uint8_t {
+  kReliability,
+  kDurability,
+  kDeadline,
+  kLiveliness,
+  kHistory,
+  kResourceLimits,
+  kOwnership,
+  kDestinationOrder,
+  kPresentation,
+  kLatencyBudget,
+  kPartition,
+  kDataRepresentation,
+  kTypeConsistency,
+  kOther,
+};
+
+std::string_view to_string(Reliability r);
+std::string_view to_string(Durability d);
+std::string_view to_string(History h);
+std::string_view to_string(SampleSize s);
+std::string_view to_string(QosPolicy p);
+
+inline constexpr Duration kDefaultCommandDeadline = std::chrono::milliseconds(500);
+
+struct QosProfile {
+  std::string name;  // "messages", "commands", ... (for logs and docs)
+  Reliability reliability = Reliability::kReliable;
+  Durability durability = Durability::kVolatile;
+  History history = History::kKeepLast;
+  std::int32_t depth = 10;                    // samples kept per writer/reader; kKeepLast only
+  std::optional<Duration> deadline;           // max period between samples; empty = infinite
+  std::optional<Duration> liveliness_lease;   // automatic liveliness lease; empty = infinite
+  SampleSize sample_size = SampleSize::kSmall;
+
+  // Throws std::invalid_argument naming the field and the allowed range: name non-empty,
+  // depth in [1, 10000] for kKeepLast, deadline and liveliness_lease > 0 when set.
+  void Validate() const;
+
+  // Inter-robot messages: best-effort broadcast, keep-last 10, volatile (the seed's
+  // information server does not guarantee delivery either).
+  static QosProfile Messages();
+  // Drive and pan-tilt commands: reliable, keep-last 1, volatile, with a deadline: a reader
+  // that sees no command for `deadline` gets a deadline-missed event (stop the robot).
+  static QosProfile Commands(Duration deadline = kDefaultCommandDeadline);
+  // Sonar, compass, odometry, LADAR, pan-tilt state: best-effort, keep-last 5, volatile.
+  static QosProfile SensorData();
+  // Camera frames (640x480 RGB, 921,600 bytes): best-effort, keep-last 2, volatile, large.
+  static QosProfile Images();
+  // The occupancy grid: reliable, keep-last 1, transient-local (late joiners get the map).
+  static QosProfile Map();
+  // Sim time: best-effort, keep-last 1, volatile (as ROS 2's /clock).
+  static QosProfile Clock();
+
+  QosProfile WithReliability(Reliability r) const;
+  QosProfile WithDurability(Durability d) const;
+  QosProfile WithHistory(History h, std::int32_t depth) const;
+  QosProfile WithDeadline(std::optional<Duration> d) const;
+  QosProfile WithLivelinessLease(std::optional<Duration> lease) const;
+};
+
+bool operator==(const QosProfile& a, const QosProfile& b);
+inline bool operator!=(const QosProfile& a, const QosProfile& b) { return !(a == b); }
+
+}  // namespace overwatch::dds
