@@ -4,6 +4,8 @@
 // allocates a fresh one as the mission runner does); BM_MemcpyFrame/W/H: memcpy of the same bytes;
 // BM_SimSecondLab: one simulated second of every sensor at the runner's rates.
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -16,6 +18,16 @@ namespace {
 using overwatch::sim::LoadArena;
 using overwatch::sim::SimOptions;
 using overwatch::sim::World;
+
+// Peak resident set size of this process in MB (VmHWM), 0 if unavailable.
+double PeakRssMb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
 
 World MakeLab(int width, int height) {
   SimOptions options;
@@ -103,6 +115,7 @@ void BM_SimSecondLab(benchmark::State& state) {
   }
   state.counters["sim_x_realtime"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_mb"] = PeakRssMb();
 }
 
 void Sizes(benchmark::internal::Benchmark* b) { b->Args({320, 240})->Args({640, 480}); }
