@@ -19,5 +19,7 @@ inline constexpr int kReferenceHeightPx = 240;
 double ScaleForImage(const cv::Size& size);
 // Rounds reference_px * ScaleForImage(size) to an integer of at least 1.
 int ScalePx(int reference_px, const cv::Size& size);
+// A pixel count (an area) at the reference, scaled by ScaleForImage(size)^2, rounded, >= 1.
+int ScaleCount(int reference_count, const cv::Size& size);
 
 }  // namespace overwatch::vision

@@ -1,0 +1,51 @@
+#pragma once
+// Internal: the "red near blue, blue near red" test of FindWayPoint, evaluated on a grid of small
+// square cells instead of per pixel, so that its cost does not grow with the radius.
+//
+// A cell is cell_px x cell_px pixels, cell_px a power of two (1, 2, 4 or 8). Each cell counts its
+// red and its blue pixels; summing those counts over the (2 radius_cells + 1)^2 cells around a
+// pixel's cell counts the other colour's pixels in a square window that reaches at least
+// radius_px and at most radius_cells * cell_px + cell_px - 1 pixels (Chebyshev) from the pixel.
+// A pixel has support when that count reaches min_support: one stray noise pixel of the other
+// colour is not a checkerboard.
+#include <cstdint>
+
+#include <opencv2/core.hpp>
+
+namespace overwatch::vision::detail {
+
+struct CheckerGeometry {
+  int cell_px = 1;       // power of two in [1, 8]
+  int radius_cells = 1;  // ceil(radius_px / cell_px)
+  int min_support = 1;   // pixels of the other colour needed in the window, >= 1
+};
+// cell_px is the largest power of two <= radius_px / 3 (at least 1, at most 8).
+// Preconditions: radius_px >= 1, min_support >= 1.
+CheckerGeometry MakeCheckerGeometry(int radius_px, int min_support);
+
+class CheckerCells {
+ public:
+  void Reset(cv::Size image, CheckerGeometry geometry);
+  const CheckerGeometry& geometry() const { return geometry_; }
+  int rows() const { return rows_; }
+
+  // Records cell row `cell_row`; packed[x] holds the red (low nibble) and blue (high nibble)
+  // counts of column x over that cell row's image rows (see CountRedBlue).
+  void AddCellRow(int cell_row, const std::uint8_t* packed);
+  // Call once after every cell row was added.
+  void ComputeSupport();
+  // need[x] (length = image width) for the image rows of cell row `cell_row`: kRedBit where blue
+  // has support, kBlueBit where red has. A pixel is a candidate when (label & need) != 0.
+  void NeedRow(int cell_row, std::uint8_t* need) const;
+
+ private:
+  cv::Size image_;
+  CheckerGeometry geometry_;
+  int cols_ = 0;
+  int rows_ = 0;
+  cv::Mat red_count_, blue_count_;  // CV_8UC1 rows_ x cols_, pixels per cell (<= 64)
+  cv::Mat red_sum_, blue_sum_;      // CV_16UC1, the same summed over the window
+  cv::Mat near_red_, near_blue_;    // CV_8UC1, 255 where the window sum reaches min_support
+};
+
+}  // namespace overwatch::vision::detail

@@ -1,0 +1,45 @@
+#pragma once
+// Internal: the per-row kernels that every perception function is built on. They use OpenCV's
+// universal intrinsics, dispatched at run time by instruction set (SimdLevel), and finish each
+// row (or, without SIMD, do all of it) with the scalar reference.
+#include <cstdint>
+#include <string_view>
+
+#include "color_rules.hpp"
+
+namespace overwatch::vision::detail {
+
+// Which implementation runs: kScalar is the reference loop, kBaseline the universal intrinsics
+// at the compiler's baseline (SSE2 / NEON), kAvx2 the same code at 256 bits (x86-64 with GCC).
+// Every level gives bit-identical results.
+enum class SimdLevel : std::uint8_t { kScalar, kBaseline, kAvx2 };
+std::string_view to_string(SimdLevel level);
+// The fastest level this CPU runs (kAvx2 needs AVX2 and FMA), detected once.
+SimdLevel BestSimdLevel();
+
+// Writes LabelOf(pixel) for `width` RGB pixels (3 * width bytes at rgb) into labels[0, width).
+void LabelRow(const std::uint8_t* rgb, std::uint8_t* labels, int width, const ColorRules& rules,
+              SimdLevel level = BestSimdLevel());
+
+// Per-column sums over the rows of a band, one slot per image column (each of length >= width).
+// Non-owning; the caller keeps the arrays alive and zeroes them when a band starts.
+struct DistanceColumns {
+  float* distance = nullptr;               // += D, the equation (1) colour distance
+  std::uint16_t* moving = nullptr;         // += 1 where D^2 > threshold_sq
+  std::uint16_t* moving_row_sum = nullptr; // += row_in_band where D^2 > threshold_sq
+};
+
+// The squared distance of equation (1) between two RGB pixels.
+inline std::int32_t DistanceSq(const std::uint8_t* p, const std::uint8_t* c) {
+  const int dr = p[0] - c[0], dg = p[1] - c[1], db = p[2] - c[2];
+  return dr * dr + dg * dg + db * db;
+}
+
+// Adds one row of equation (1) between `previous` and `current` (3 * width bytes each) to `out`.
+// D is sqrt(float(D^2)), correctly rounded, so every level's sums agree exactly per column.
+// Precondition: each column's sums stay below 65536 (the caller folds bands often enough).
+void AccumulateDistanceRow(const std::uint8_t* previous, const std::uint8_t* current, int width,
+                           std::int32_t threshold_sq, std::uint16_t row_in_band,
+                           const DistanceColumns& out, SimdLevel level = BestSimdLevel());
+
+}  // namespace overwatch::vision::detail

@@ -1,0 +1,156 @@
+#include "overwatch/core/vision/wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "color_rules.hpp"
+#include "column_ops.hpp"
+#include "perception_steps.hpp"
+
+namespace overwatch::vision {
+namespace {
+
+void RequireInRange(int value, int lo, int hi, const char* field) {
+  if (value < lo || value > hi) {
+    throw std::invalid_argument(std::string("WallOptions.") + field + " = " +
+                                std::to_string(value) + ": must be in [" + std::to_string(lo) +
+                                ", " + std::to_string(hi) + "]");
+  }
+}
+
+// One column of cells inside the search region, summarised.
+struct CellColumn {
+  int col = 0;
+  double centre_x = 0;
+  int best_row = -1;       // the wall cell with the most yellow (ties: the lower one)
+  std::int64_t yellow = 0; // yellow pixels in the column's wall cells
+  int wall_cells = 0;
+};
+
+CellColumn SummariseColumn(const WallCells& cells, int col) {
+  CellColumn column;
+  column.col = col;
+  const cv::Rect first = cells.CellRect(0, col);
+  column.centre_x = first.x + (first.width - 1) / 2.0;
+  int best_count = -1;
+  for (int row = 0; row < cells.yellow_count.rows; ++row) {
+    if (!cells.IsWall(row, col)) continue;
+    const int count = cells.yellow_count.at<int>(row, col);
+    column.yellow += count;
+    ++column.wall_cells;
+    if (count >= best_count) {
+      best_count = count;
+      column.best_row = row;
+    }
+  }
+  return column;
+}
+
+// True when column a is a better answer than column b for an endpoint at waypoint_x.
+bool Nearer(const CellColumn& a, const CellColumn& b, double waypoint_x) {
+  const double da = std::abs(a.centre_x - waypoint_x);
+  const double db = std::abs(b.centre_x - waypoint_x);
+  if (da != db) return da < db;
+  if (a.yellow != b.yellow) return a.yellow > b.yellow;
+  return a.col < b.col;
+}
+
+// The region [lo, hi] clamped to the image, in increasing order.
+std::pair<int, int> Region(const WallSearch& search, int width) {
+  const int lo = std::clamp(search.lo_x, 0, width - 1);
+  const int hi = search.hi_x < 0 ? width - 1 : std::clamp(search.hi_x, 0, width - 1);
+  return {std::min(lo, hi), std::max(lo, hi)};
+}
+
+}  // namespace
+
+void WallOptions::Validate() const {
+  detail::ValidateNested(color, "WallOptions.color");
+  RequireInRange(cell_width_px, 1, 1000, "cell_width_px");
+  RequireInRange(cell_height_px, 1, 1000, "cell_height_px");
+  RequireInRange(min_yellow_per_cell, 0, cell_width_px * cell_height_px - 1,
+                 "min_yellow_per_cell");
+}
+
+cv::Rect WallCells::CellRect(int row, int col) const {
+  const cv::Rect cell(col * cell_px.width, row * cell_px.height, cell_px.width, cell_px.height);
+  return cell & cv::Rect(cv::Point(0, 0), image_px);
+}
+
+bool WallCells::IsWall(int row, int col) const {
+  const std::int64_t count = yellow_count.at<int>(row, col);
+  const std::int64_t area = CellRect(row, col).area();
+  return count * reference_cell_area_px > static_cast<std::int64_t>(min_yellow_per_cell) * area;
+}
+
+namespace detail {
+
+WallCells CountWallCellsInLabels(const cv::Mat& labels, const WallOptions& options,
+                                 WallScratch& scratch) {
+  const cv::Size size = labels.size();
+  const cv::Size cell(ScalePx(options.cell_width_px, size), ScalePx(options.cell_height_px, size));
+  scratch.cells.Reset(size, cell);
+  scratch.count.resize(static_cast<std::size_t>(size.width));
+  for (int y = 0; y < size.height;) {
+    const Band band = BandFrom(y, cell.height, size.height);
+    std::fill(scratch.count.begin(), scratch.count.end(), std::uint16_t{0});
+    for (; y < band.end; ++y) {
+      CountBit(labels.ptr<std::uint8_t>(y), kYellowBit, size.width, scratch.count.data());
+    }
+    scratch.cells.AddCounts(band.begin, scratch.count.data(), nullptr);
+  }
+  WallCells out;
+  out.image_px = size;
+  out.cell_px = cell;
+  out.min_yellow_per_cell = options.min_yellow_per_cell;
+  out.reference_cell_area_px = options.cell_width_px * options.cell_height_px;
+  out.yellow_count.create(scratch.cells.rows(), scratch.cells.cols(), CV_32SC1);
+  for (int i = 0; i < scratch.cells.size(); ++i) {
+    out.yellow_count.at<int>(i / scratch.cells.cols(), i % scratch.cells.cols()) =
+        static_cast<int>(scratch.cells.at(i).count);
+  }
+  const double yellow = static_cast<double>(scratch.cells.Total().count);
+  out.percent_yellow = 100.0 * yellow / (static_cast<double>(size.width) * size.height);
+  return out;
+}
+
+}  // namespace detail
+
+WallCells CountWallCells(const cv::Mat& rgb, const WallOptions& options) {
+  detail::RequireRgbImage(rgb, "CountWallCells");
+  options.Validate();
+  cv::Mat labels;
+  detail::LabelImage(rgb, detail::MakeColorRules(options.color, options.color), labels);
+  detail::WallScratch scratch;
+  return detail::CountWallCellsInLabels(labels, options, scratch);
+}
+
+WallEstimate FindNearestWall(const WallCells& cells, const WallSearch& search) {
+  WallEstimate e;
+  e.percent_yellow = cells.percent_yellow;
+  if (cells.image_px.width <= 0 || cells.yellow_count.empty()) return e;
+  const auto [lo, hi] = Region(search, cells.image_px.width);
+  CellColumn best;
+  for (int col = 0; col < cells.yellow_count.cols; ++col) {
+    const CellColumn column = SummariseColumn(cells, col);
+    if (column.centre_x < lo || column.centre_x > hi || column.wall_cells == 0) continue;
+    e.wall_cells += column.wall_cells;
+    if (best.best_row < 0 || Nearer(column, best, search.waypoint_x)) best = column;
+  }
+  if (best.best_row < 0) return e;
+  const cv::Rect cell = cells.CellRect(best.best_row, best.col);
+  e.status = DetectionStatus::kFound;
+  e.wall_point = {cell.x + cell.width / 2, cell.y + cell.height / 2};
+  e.wall_x = best.centre_x < search.waypoint_x ? cell.x + cell.width - 1 : cell.x;
+  return e;
+}
+
+WallEstimate FindNearestWall(const cv::Mat& rgb, const WallSearch& search,
+                             const WallOptions& options) {
+  return FindNearestWall(CountWallCells(rgb, options), search);
+}
+
+}  // namespace overwatch::vision
