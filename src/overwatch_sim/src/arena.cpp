@@ -20,12 +20,27 @@ std::vector<Segment> Arena::BorderWalls() const {
   return {{c00, c10}, {c10, c11}, {c11, c01}, {c01, c00}};
 }
 
+namespace {
+
+// Control characters become spaces and overlong text is cut, so what() stays one line even when
+// the offending key itself is a multi-line YAML scalar.
+std::string OneLine(const std::string& text, std::size_t max_len) {
+  std::string out = text.size() > max_len ? text.substr(0, max_len) + "..." : text;
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return out;
+}
+
+}  // namespace
+
 ConfigError::ConfigError(const std::string& file, const std::string& key,
                          const std::string& problem)
-    : std::runtime_error(file + ": " + (key.empty() ? "<document>" : key) + ": " + problem),
+    : std::runtime_error(OneLine(file, 300) + ": " + OneLine(key.empty() ? "<document>" : key, 80) +
+                         ": " + OneLine(problem, 300)),
       file_(file),
-      key_(key.empty() ? "<document>" : key),
-      problem_(problem) {}
+      key_(OneLine(key.empty() ? "<document>" : key, 80)),
+      problem_(OneLine(problem, 300)) {}
 
 void ArenaRules::Validate() const {
   if (!(robot_clearance_m > 0 && robot_clearance_m <= 5)) {

@@ -128,6 +128,17 @@ TEST(ArenaErrors, MissingAndMistypedKeys) {
   ExpectError(ValidText() + "robot: {}\n", "robot", "unknown key");
 }
 
+TEST(ArenaErrors, MultiLineKeyStillGivesOneLine) {
+  try {
+    ParseArenaText(ValidText() + "? |\n  multi\n  line\n: 1\n", "case.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const ArenaError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    EXPECT_EQ(e.key().rfind("multi line", 0), 0u) << e.key();
+    EXPECT_NE(e.problem().find("unknown key"), std::string::npos);
+  }
+}
+
 TEST(ArenaErrors, GeometryRules) {
   ExpectError(Replace(ValidText(), "size: [6.0, 4.0]", "size: [6.0, 0]"), "size", "> 0");
   ExpectError(Replace(ValidText(), "[[2.0, 1.0], [3.0, 1.0]]", "[[2.0, 1.0], [7.0, 1.0]]"),
