@@ -11,7 +11,7 @@ PACKAGES=(
   python3-colcon-output python3-colcon-library-path
   python3-colcon-recursive-crawl python3-colcon-pkg-config python3-colcon-ros
   python3-colcon-package-information
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-dev
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
