@@ -94,6 +94,7 @@ QosProfile QosProfile::Messages() {
 QosProfile QosProfile::Commands(Duration deadline) {
   QosProfile q = Make("commands", Reliability::kReliable, Durability::kVolatile, 1);
   q.deadline = deadline;
+  q.liveliness_lease = kCommandLivelinessLease;
   return q;
 }
 

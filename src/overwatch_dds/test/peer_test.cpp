@@ -34,7 +34,10 @@ int Lines(const std::string& text) {
 
 TEST(Peer, FastDdsProcessPublishesToCycloneReader) {
   Participant participant(Options(Vendor::kCycloneDds, kPeerFastToCyclone, "test_reader"));
-  Reader<msgs::RobotMessage> reader(participant, "rt/peer/message", kPeerQos);
+  // As the peer's writer: reliable, transient-local, all 20 kept.
+  Reader<msgs::RobotMessage> reader(participant, "rt/peer/message",
+                                    kPeerQos.WithDurability(Durability::kTransientLocal)
+                                        .WithHistory(History::kKeepLast, 20));
   PeerProcess peer(Args("publish", kPeerFastToCyclone, {"--count", "20"}),
                    PeerEnv(Vendor::kFastDds));
   std::vector<msgs::RobotMessage> received;
@@ -50,12 +53,22 @@ TEST(Peer, FastDdsProcessPublishesToCycloneReader) {
 TEST(Peer, CycloneProcessSubscribesToFastDdsWriter) {
   Participant participant(Options(Vendor::kFastDds, kPeerCycloneToFast, "test_writer"));
   Writer<msgs::RobotMessage> writer(participant, "rt/peer/message", kPeerQos);
-  PeerProcess peer(Args("subscribe", kPeerCycloneToFast, {"--count", "5"}),
+  PeerProcess peer(Args("subscribe", kPeerCycloneToFast, {"--count", "6"}),
                    PeerEnv(Vendor::kCycloneDds));
   ASSERT_TRUE(peer.WaitForLine("ready", seconds(10)));
   ASSERT_TRUE(writer.WaitForReaders(1, kMatchTimeout));
+  // Message 0 until the peer has it (a reader synchronising with a writer may skip what came
+  // before), then 1..5 exactly once each.
+  bool synced = false;
+  for (int attempt = 0; attempt < 50 && !synced; ++attempt) {
+    writer.Write({"test", "WATCHING", 0, 0});
+    synced = peer.WaitForLine("received 0", milliseconds(200));
+  }
+  ASSERT_TRUE(synced);
   for (std::uint32_t i = 1; i <= 5; ++i) writer.Write({"test", "WATCHING", 0, i});
-  for (int i = 1; i <= 5; ++i) EXPECT_TRUE(peer.WaitForLine("received " + std::to_string(i), seconds(10)));
+  for (int i = 1; i <= 5; ++i) {
+    EXPECT_TRUE(peer.WaitForLine("received " + std::to_string(i), seconds(10))) << i;
+  }
   EXPECT_EQ(peer.Wait(seconds(10)).exit_code, 0);
 }
 
@@ -77,7 +90,10 @@ TEST(Peer, StoppedProcessLeavesNoProcessAndNoSharedMemory) {
   const PeerResult result = peer.Stop(seconds(10));
   EXPECT_EQ(result.exit_code, 0) << result.stderr_text;
   EXPECT_EQ(kill(peer.pid(), 0), -1);  // reaped: no such process
-  const auto left = peer.LeftoverFiles();
+  // What the peer mapped and still exists, except this process's own segments (the peer maps
+  // those to receive from us; they go when our participant does).
+  std::set<std::string> left = peer.LeftoverFiles();
+  for (const auto& own : OwnSharedMemoryFiles()) left.erase(own);
   EXPECT_TRUE(left.empty()) << "left behind: " << *left.begin();
 }
 

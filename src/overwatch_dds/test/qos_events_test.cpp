@@ -95,12 +95,14 @@ void ExpectDeadlineMissedReported(Vendor writer_vendor, Vendor reader_vendor, in
   Writer<msgs::Twist> writer(wp, topics::CmdVel("r4"), commands);
   ASSERT_TRUE(writer.WaitForReaders(1, kMatchTimeout));
   ASSERT_TRUE(reader.WaitForWriters(1, kMatchTimeout));
-  writer.Write(msgs::Twist{{0.3, 0, 0}, {0, 0, 0.1}});
+  // The deadline runs per instance from its first sample: get one through, then fall silent.
+  std::vector<msgs::Twist> received;
+  ASSERT_TRUE(WriteUntilReceived(writer, reader, msgs::Twist{{0.3, 0, 0}, {0, 0, 0.1}}, received,
+                                 std::chrono::steady_clock::now() + kDataTimeout));
   const auto missed = [](const EventCounts& c) { return c.deadline_missed_total >= 1; };
   EXPECT_TRUE(reader.events().WaitFor(missed, seconds(5)));
   EXPECT_TRUE(writer.events().WaitFor(missed, seconds(5)));
   EXPECT_GE(reader_callbacks, 1);
-  EXPECT_EQ(reader.Take().size(), 1u);
 }
 
 TEST(Deadline, FastDdsReportsAMissedCommandDeadline) {
@@ -114,13 +116,14 @@ TEST(Deadline, ReportedAcrossVendors) {
 }
 
 // The reader's liveliness view follows its writer: alive when matched, gone when deleted.
-void ExpectLivelinessFollowsTheWriter(Vendor vendor, int domain) {
-  Participant wp(Options(vendor, domain, "live_writer"));
-  Participant rp(Options(vendor, domain, "live_reader"));
-  Reader<msgs::Twist> reader(rp, topics::CmdVel("r4"), QosProfile::Commands());
+void ExpectLivelinessFollowsTheWriter(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+  Participant wp(Options(writer_vendor, domain, "live_writer"));
+  Participant rp(Options(reader_vendor, domain, "live_reader"));
+  const QosProfile qos = QosProfile::Commands();
+  ASSERT_TRUE(qos.liveliness_lease.has_value());
+  Reader<msgs::Twist> reader(rp, topics::CmdVel("r4"), qos);
   {
-    Writer<msgs::Twist> writer(wp, topics::CmdVel("r4"), QosProfile::Commands());
-    writer.Write(msgs::Twist{});  // some vendors assert liveliness only with data
+    Writer<msgs::Twist> writer(wp, topics::CmdVel("r4"), qos);
     EXPECT_TRUE(reader.events().WaitFor([](const EventCounts& c) { return c.alive_writers == 1; },
                                         kMatchTimeout));
   }
@@ -130,10 +133,16 @@ void ExpectLivelinessFollowsTheWriter(Vendor vendor, int domain) {
 }
 
 TEST(Liveliness, FastDdsReaderSeesWriterComeAndGo) {
-  ExpectLivelinessFollowsTheWriter(kFast, kLivelinessFast);
+  ExpectLivelinessFollowsTheWriter(kFast, kFast, kLivelinessFast);
 }
 TEST(Liveliness, CycloneReaderSeesWriterComeAndGo) {
-  ExpectLivelinessFollowsTheWriter(kCyclone, kLivelinessCyclone);
+  ExpectLivelinessFollowsTheWriter(kCyclone, kCyclone, kLivelinessCyclone);
+}
+TEST(Liveliness, CycloneReaderSeesFastDdsWriterComeAndGo) {
+  ExpectLivelinessFollowsTheWriter(kFast, kCyclone, kLivelinessFastToCyclone);
+}
+TEST(Liveliness, FastDdsReaderSeesCycloneWriterComeAndGo) {
+  ExpectLivelinessFollowsTheWriter(kCyclone, kFast, kLivelinessCycloneToFast);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ TEST(QosProfile, NamedProfilesHaveTheDocumentedSettings) {
   EXPECT_EQ(commands.reliability, Reliability::kReliable);
   EXPECT_EQ(commands.history, History::kKeepLast);
   EXPECT_EQ(commands.deadline, Duration(std::chrono::milliseconds(200)));
+  EXPECT_EQ(commands.liveliness_lease, kCommandLivelinessLease);
 
   const QosProfile sensors = QosProfile::SensorData();
   EXPECT_EQ(sensors.reliability, Reliability::kBestEffort);

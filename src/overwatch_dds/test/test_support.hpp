@@ -46,6 +46,8 @@ enum TestDomain : int {
   kPeerNoLeaks = 180,
   kBadConfig = 181,
   kSameProcessTwoParticipants = 183,
+  kLivelinessFastToCyclone = 184,
+  kLivelinessCycloneToFast = 185,
   // Entity tests: base + vendor index (0 Fast DDS, 1 Cyclone).
   kEntityInvalidSample = 186,
   kEntityTypeClash = 188,
@@ -84,10 +86,26 @@ void TakeInto(Reader<T>& reader, std::vector<T>& received) {
   }
 }
 
-// Waits until writer and reader have matched each other, then writes `samples` and returns
-// what the reader received, in order, once it has them all or kDataTimeout passed.
-// Reliable: each sample is written once. Best effort: each sample is rewritten every 200 ms
-// until it arrives (one may be dropped right after matching); repeats are skipped.
+// Writes `sample` every 200 ms until the reader has it (appended to received, repeats
+// skipped) or the deadline passes; true when it arrived. Across vendors a reader may skip what
+// was written before it synchronised with the writer, even when reliable (Cyclone treats it as
+// history a volatile reader does not get); resending until one sample arrives establishes that.
+template <class T>
+bool WriteUntilReceived(Writer<T>& writer, Reader<T>& reader, const T& sample,
+                        std::vector<T>& received, std::chrono::steady_clock::time_point deadline) {
+  while (std::chrono::steady_clock::now() < deadline) {
+    writer.Write(sample);
+    if (reader.WaitForData(milliseconds(200))) TakeInto(reader, received);
+    if (!received.empty() && received.back() == sample) return true;
+  }
+  return false;
+}
+
+// Waits until writer and reader have matched each other, then sends `samples` and returns what
+// the reader received, in order, once it has them all or kDataTimeout passed.
+// Reliable: the first sample is resent until it arrives (see WriteUntilReceived), every later
+// one is written exactly once and must arrive. Best effort: every sample is resent until it
+// arrives. Repeats are skipped.
 template <class T>
 std::vector<T> Exchange(Writer<T>& writer, Reader<T>& reader, const std::vector<T>& samples,
                         Reliability reliability) {
@@ -96,19 +114,18 @@ std::vector<T> Exchange(Writer<T>& writer, Reader<T>& reader, const std::vector<
     return received;
   }
   const auto deadline = std::chrono::steady_clock::now() + kDataTimeout;
-  const auto timed_out = [&] { return std::chrono::steady_clock::now() > deadline; };
-  if (reliability == Reliability::kReliable) {
-    for (const auto& s : samples) writer.Write(s);
-    while (received.size() < samples.size() && !timed_out()) {
-      if (reader.WaitForData(milliseconds(100))) TakeInto(reader, received);
-    }
+  if (samples.empty() || !WriteUntilReceived(writer, reader, samples[0], received, deadline)) {
     return received;
   }
-  for (const auto& s : samples) {
-    while ((received.empty() || !(received.back() == s)) && !timed_out()) {
-      writer.Write(s);
-      if (reader.WaitForData(milliseconds(200))) TakeInto(reader, received);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    if (reliability == Reliability::kReliable) {
+      writer.Write(samples[i]);
+    } else if (!WriteUntilReceived(writer, reader, samples[i], received, deadline)) {
+      return received;
     }
+  }
+  while (received.size() < samples.size() && std::chrono::steady_clock::now() < deadline) {
+    if (reader.WaitForData(milliseconds(100))) TakeInto(reader, received);
   }
   return received;
 }

@@ -4,7 +4,8 @@
 //   overwatch_dds_peer check     --domain D                     create a participant, exit
 //   overwatch_dds_peer publish   --domain D --topic T --count N RobotMessages 1..N, 20 ms apart,
 //                                                                after a reader matched
-//   overwatch_dds_peer subscribe --domain D --topic T --count N until N RobotMessages arrived
+//                                                                (reliable, transient-local)
+//   overwatch_dds_peer subscribe --domain D --topic T --count N until N distinct numbers arrived
 //   overwatch_dds_peer echo      --domain D --topic T --reply R  republish each one on R
 //
 // Prints "ready" once its entities exist and one line per event of interest. Exit codes: 0 done,
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <string>
 #include <thread>
 
@@ -63,9 +65,14 @@ class Run {
   std::chrono::steady_clock::time_point deadline_;
 };
 
+// Reliable and transient-local, keeping all `count` messages: a reader that synchronises with
+// the writer only after the first messages went out still gets them.
 int Publish(const Participant& p, const Args& a, const Run& run) {
-  Writer<RobotMessage> writer(p, a.topic, QosProfile::Messages().WithReliability(
-                                              overwatch::dds::Reliability::kReliable));
+  const QosProfile qos = QosProfile::Messages()
+                             .WithReliability(overwatch::dds::Reliability::kReliable)
+                             .WithDurability(overwatch::dds::Durability::kTransientLocal)
+                             .WithHistory(overwatch::dds::History::kKeepLast, a.count);
+  Writer<RobotMessage> writer(p, a.topic, qos);
   std::cout << "ready" << std::endl;
   while (run.Going() && !writer.WaitForReaders(1, milliseconds(100))) {
   }
@@ -83,15 +90,15 @@ int Subscribe(const Participant& p, const Args& a, const Run& run) {
   Reader<RobotMessage> reader(p, a.topic, QosProfile::Messages().WithReliability(
                                               overwatch::dds::Reliability::kReliable));
   std::cout << "ready" << std::endl;
-  int received = 0;
-  while (received < a.count && run.Going()) {
+  std::set<std::uint32_t> numbers;  // distinct message numbers: a resent message counts once
+  while (static_cast<int>(numbers.size()) < a.count && run.Going()) {
     if (!reader.WaitForData(milliseconds(100))) continue;
     for (const auto& m : reader.Take()) {
       std::cout << "received " << m.number << " " << m.text << std::endl;
-      ++received;
+      numbers.insert(m.number);
     }
   }
-  return received >= a.count ? 0 : 1;
+  return static_cast<int>(numbers.size()) >= a.count ? 0 : 1;
 }
 
 int Echo(const Participant& p, const Args& a, const Run& run) {

@@ -37,8 +37,10 @@ struct IncompatibleQosEvent {
   std::int32_t total;
 };
 
-// Optional callbacks, invoked on a vendor thread after the counts are updated, never under a
-// lock of overwatch_dds. They must not block; they may call Take() or Write().
+// Optional callbacks, invoked on a vendor thread, never under a lock of overwatch_dds, before
+// the new counts become visible to counts() and WaitFor(): a WaitFor that sees an event
+// returns after its callback ran (for events of one entity, which vendors deliver from one
+// listener thread). They must not block or throw; they may call Take() or Write().
 struct EventCallbacks {
   std::function<void()> on_data;
   std::function<void(const EventCounts&)> on_matched;
@@ -70,15 +72,17 @@ class EntityEvents {
   void OnDataAvailable();
 
  private:
-  template <class Update>
-  EventCounts Apply(Update update);
+  template <class UpdateFn>
+  EventCounts Update(UpdateFn update);  // applies update to counts_, returns them
+  void Publish();
 
   const std::string topic_;
   const EntityKind kind_;
   const EventCallbacks callbacks_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  EventCounts counts_;
+  EventCounts counts_;   // updated first, under mutex_
+  EventCounts visible_;  // what counts() and WaitFor() see: counts_ once callbacks ran
 };
 
 }  // namespace overwatch::dds

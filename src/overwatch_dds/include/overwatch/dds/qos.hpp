@@ -44,6 +44,7 @@ std::string_view to_string(SampleSize s);
 std::string_view to_string(QosPolicy p);
 
 inline constexpr Duration kDefaultCommandDeadline = std::chrono::milliseconds(500);
+inline constexpr Duration kCommandLivelinessLease = std::chrono::seconds(1);
 
 struct QosProfile {
   std::string name;  // "messages", "commands", ... (for logs and docs)
@@ -63,7 +64,9 @@ struct QosProfile {
   // information server does not guarantee delivery either).
   static QosProfile Messages();
   // Drive and pan-tilt commands: reliable, keep-last 1, volatile, with a deadline: a reader
-  // that sees no command for `deadline` gets a deadline-missed event (stop the robot).
+  // that sees no command for `deadline` gets a deadline-missed event (stop the robot); and an
+  // automatic liveliness lease of kCommandLivelinessLease: a reader learns within it that its
+  // commanding process died (liveliness changed).
   static QosProfile Commands(Duration deadline = kDefaultCommandDeadline);
   // Sonar, compass, odometry, LADAR, pan-tilt state: best-effort, keep-last 5, volatile.
   static QosProfile SensorData();
