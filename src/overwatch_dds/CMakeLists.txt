@@ -84,8 +84,9 @@ if(BUILD_TESTING)
     OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
     OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
   add_dependencies(overwatch_dds_test overwatch_dds_peer)
-  # DDS tests are slow to discover and must not run in parallel with each other's domains
-  # colliding: each test uses its own domain id (test_support.hpp), so they may.
+  # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
+  target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc)
+  # Each DDS test uses its own domain id (test_support.hpp), so ctest may run them in parallel.
   # The vendor-neutral core of overwatch_dds must not include vendor headers.
   add_test(NAME overwatch_dds_neutral_sources_have_no_vendor_includes
     COMMAND sh -c "! grep -En '#include *[<\"](fastdds|fastrtps|fastcdr|dds/)' src/*.cpp src/*.hpp include -r"

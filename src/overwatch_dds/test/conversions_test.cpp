@@ -185,3 +185,65 @@ TEST(Conversions, OccupancyGridRoundTripsRowMajorFromTheOrigin) {
 
 }  // namespace
 }  // namespace overwatch::dds
+
+namespace overwatch::dds {
+namespace {
+
+TEST(MapConversions, PositionSourcesMapOneToOneOntoTableA1Numbers) {
+  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kOdometry)), 167);
+  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kGps)), 267);
+  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kInu)), 367);
+  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kCompass)), 467);
+  for (auto s : {map::PositionSource::kOdometry, map::PositionSource::kGps,
+                 map::PositionSource::kInu, map::PositionSource::kCompass}) {
+    EXPECT_EQ(ToCore(ToMsg(s)), s);
+  }
+  EXPECT_FALSE(ToCore(static_cast<msgs::ReportSource>(168)).has_value());
+}
+
+TEST(MapConversions, PositionReportRoundTrips) {
+  const map::PositionReport report{"r5", map::PositionSource::kGps, 7'000'000'123,
+                                   Pose2D{1, 2, 0.5}};
+  const msgs::PositionReport msg = ToMsg(report);
+  EXPECT_EQ(msg.header.frame_id, "map");
+  const auto back = ToCore(msg);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->robot, "r5");
+  EXPECT_EQ(back->source, map::PositionSource::kGps);
+  EXPECT_EQ(back->stamp_ns, 7'000'000'123);
+  EXPECT_EQ(back->pose.y_m, 2);
+  msgs::PositionReport unknown = msg;
+  unknown.source = static_cast<msgs::ReportSource>(1);
+  EXPECT_FALSE(ToCore(unknown).has_value());
+}
+
+TEST(MapConversions, SonarObstacleReportRoundTripsWithAndWithoutPose) {
+  map::SonarReport sonar{"r4", 42, Pose2D{3, -1, 1.0}, {}};
+  for (std::size_t i = 0; i < sonar.ranges_m.size(); ++i) sonar.ranges_m[i] = 0.5 + 0.25 * i;
+  const msgs::ObstacleReport msg = ToMsg(sonar, map::PositionSource::kInu);
+  EXPECT_EQ(msg.source, msgs::ReportSource::kInu);
+  EXPECT_TRUE(msg.has_pose);
+  const auto back = ToCore(msg);
+  ASSERT_TRUE(back.has_value());
+  const auto& s = std::get<map::SonarReport>(*back);
+  EXPECT_EQ(s.ranges_m, sonar.ranges_m);
+  ASSERT_TRUE(s.pose.has_value());
+  EXPECT_EQ(s.pose->x_m, 3);
+  sonar.pose.reset();
+  EXPECT_FALSE(std::get<map::SonarReport>(*ToCore(ToMsg(sonar, map::PositionSource::kOdometry)))
+                   .pose.has_value());
+}
+
+TEST(MapConversions, LadarObstacleReportRoundTripsAndUnknownSensorIsNullopt) {
+  const map::LadarReport ladar{"r4", 9, std::nullopt, behavior::LadarScan{-1, 0.5, 8, {1, 2, 3, 4, 5}}};
+  msgs::ObstacleReport msg = ToMsg(ladar, map::PositionSource::kOdometry);
+  EXPECT_EQ(msg.sensor, msgs::ObstacleSensor::kLadar);
+  const auto back = ToCore(msg);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(std::get<map::LadarReport>(*back).scan.ranges_m, ladar.scan.ranges_m);
+  msg.sensor = static_cast<msgs::ObstacleSensor>(9);
+  EXPECT_FALSE(ToCore(msg).has_value());
+}
+
+}  // namespace
+}  // namespace overwatch::dds

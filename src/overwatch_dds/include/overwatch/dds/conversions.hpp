@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -17,6 +18,7 @@
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/core/map/map_reports.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/core/sonar/check_sonar.hpp"
 #include "overwatch/msgs/all.hpp"
@@ -78,5 +80,17 @@ protocol::RobotMessage ToCore(const msgs::RobotMessage& message);
 msgs::OccupancyGrid ToOccupancyGridMsg(const cv::Mat& cells, float resolution_m,
                                        const Pose2D& origin, const msgs::Header& header);
 std::optional<cv::Mat> ToGridMat(const msgs::OccupancyGrid& grid);
+
+// Map-server reports (frame "map"). A wire source or sensor value that names none of the
+// enumerators gives nullopt. The core's obstacle reports do not say where their pose came
+// from: ToMsg takes it (pose_source), ToCore drops it.
+msgs::ReportSource ToMsg(map::PositionSource source);
+std::optional<map::PositionSource> ToCore(msgs::ReportSource source);
+msgs::PositionReport ToMsg(const map::PositionReport& report);
+std::optional<map::PositionReport> ToCore(const msgs::PositionReport& report);
+msgs::ObstacleReport ToMsg(const map::SonarReport& report, map::PositionSource pose_source);
+msgs::ObstacleReport ToMsg(const map::LadarReport& report, map::PositionSource pose_source);
+using ObstacleReportVariant = std::variant<map::SonarReport, map::LadarReport>;
+std::optional<ObstacleReportVariant> ToCore(const msgs::ObstacleReport& report);
 
 }  // namespace overwatch::dds
