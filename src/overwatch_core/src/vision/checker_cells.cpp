@@ -97,14 +97,18 @@ void CheckerCells::ComputeSupport() {
   cv::compare(blue_sum_, geometry_.min_support, near_blue_, cv::CMP_GE);
 }
 
-void CheckerCells::NeedRow(int cell_row, std::uint8_t* need) const {
+bool CheckerCells::NeedRow(int cell_row, std::uint8_t* need) const {
   const std::uint8_t* near_red = near_red_.ptr<std::uint8_t>(cell_row);
   const std::uint8_t* near_blue = near_blue_.ptr<std::uint8_t>(cell_row);
   std::uint8_t cell_need[4096];
+  std::uint8_t any = 0;
   const int whole = image_.width / geometry_.cell_px;
   for (int done = 0; done < whole; done += 4096) {  // bounded stack buffer, any image width
     const int n = std::min(4096, whole - done);
-    for (int i = 0; i < n; ++i) cell_need[i] = NeedBits(near_red[done + i], near_blue[done + i]);
+    for (int i = 0; i < n; ++i) {
+      cell_need[i] = NeedBits(near_red[done + i], near_blue[done + i]);
+      any |= cell_need[i];
+    }
     std::uint8_t* out = need + static_cast<std::size_t>(done) * geometry_.cell_px;
     switch (geometry_.cell_px) {
       case 1: ExpandWholeCells<std::uint8_t>(cell_need, n, out); break;
@@ -116,7 +120,9 @@ void CheckerCells::NeedRow(int cell_row, std::uint8_t* need) const {
   if (whole < cols_) {
     const std::uint8_t bits = NeedBits(near_red[whole], near_blue[whole]);
     for (int x = whole * geometry_.cell_px; x < image_.width; ++x) need[x] = bits;
+    any |= bits;
   }
+  return any != 0;
 }
 
 }  // namespace overwatch::vision::detail

@@ -30,13 +30,14 @@ class CheckerCells {
   int rows() const { return rows_; }
 
   // Records cell row `cell_row`; packed[x] holds the red (low nibble) and blue (high nibble)
-  // counts of column x over that cell row's image rows (see CountRedBlue).
+  // counts of column x over that cell row's image rows (see LabelSinks::red_blue).
   void AddCellRow(int cell_row, const std::uint8_t* packed);
   // Call once after every cell row was added.
   void ComputeSupport();
   // need[x] (length = image width) for the image rows of cell row `cell_row`: kRedBit where blue
   // has support, kBlueBit where red has. A pixel is a candidate when (label & need) != 0.
-  void NeedRow(int cell_row, std::uint8_t* need) const;
+  // Returns false when every need[x] is 0 (no pixel of these rows can be a candidate).
+  bool NeedRow(int cell_row, std::uint8_t* need) const;
 
  private:
   cv::Size image_;

@@ -4,8 +4,11 @@
 
 #include "color_rules.hpp"
 #include "perception_steps.hpp"
+#include "row_kernels.hpp"
 
 namespace overwatch::vision {
+
+std::string_view SimdImplementation() { return to_string(detail::BestSimdLevel()); }
 
 void PerceptionOptions::Validate() const {
   detail::ValidateNested(waypoint, "PerceptionOptions.waypoint");
@@ -23,7 +26,7 @@ struct FrameAnalyzer::Impl {
   detail::ColorRules rules;
   cv::Mat labels;  // CV_8UC1, reused from frame to frame
   detail::WayPointScratch waypoint;
-  detail::WallScratch wall;
+  detail::WallCellStream wall;
   detail::MovementScratch movement;
 };
 
@@ -38,14 +41,30 @@ const PerceptionOptions& FrameAnalyzer::options() const { return impl_->options;
 FrameAnalysis FrameAnalyzer::Analyze(const cv::Mat& current, const cv::Mat& previous) {
   detail::RequireRgbImage(current, "FrameAnalyzer::Analyze: current");
   Impl& s = *impl_;
-  detail::LabelImage(current, s.rules, s.labels);
+  s.waypoint.checker.Begin(current.size(), s.options.waypoint);
+  s.wall.Begin(current.size(), s.options.wall);
+  detail::ClassifyFrame(current, s.rules, s.labels, &s.waypoint.checker, &s.wall);
+  s.waypoint.checker.End();
   FrameAnalysis out;
   out.waypoint = detail::EstimateWayPoint(s.labels, s.options.waypoint, s.waypoint);
-  out.wall_cells = detail::CountWallCellsInLabels(s.labels, s.options.wall, s.wall);
+  out.wall_cells = s.wall.End(s.options.wall);
   if (!previous.empty() && previous.type() == CV_8UC3 && previous.size() == current.size()) {
     out.movement = detail::EstimateMovement(previous, current, s.options.movement, s.movement);
   }
   return out;
 }
 
+namespace detail {
+
+void ClassifyFrame(const cv::Mat& rgb, const ColorRules& rules, cv::Mat& labels,
+                   CheckerCellStream* checker, WallCellStream* wall) {
+  labels.create(rgb.size(), CV_8UC1);
+  for (int y = 0; y < rgb.rows; ++y) {
+    const LabelSinks sinks{wall != nullptr ? wall->SinkForRow(y) : nullptr,
+                           checker != nullptr ? checker->SinkForRow(y) : nullptr};
+    LabelRow(rgb.ptr<std::uint8_t>(y), labels.ptr<std::uint8_t>(y), rgb.cols, rules, sinks);
+  }
+}
+
+}  // namespace detail
 }  // namespace overwatch::vision

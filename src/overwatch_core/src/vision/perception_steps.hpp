@@ -1,42 +1,73 @@
 #pragma once
-// Internal: the perception functions as steps over a label image (LabelImage), each with scratch
-// buffers that a caller may keep between frames. The public functions allocate fresh scratch per
-// call; FrameAnalyzer keeps one set.
-// Preconditions for every step: options passed Validate(), images are CV_8UC3 / CV_8UC1 of the
-// same size.
+// Internal: the perception functions as steps around one classification sweep.
+//
+// ClassifyFrame labels a frame row by row and feeds the streams that want the per-row counts
+// (red/blue per checker cell, yellow per wall cell); each step then finishes from its stream and
+// the label image. The public functions run the sweep for their own step; FrameAnalyzer runs it
+// once for all of them and keeps the scratch buffers from frame to frame.
+// Preconditions for every step: options passed Validate(), images are CV_8UC3 RGB / CV_8UC1
+// labels of the same size, rows are fed in increasing order.
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "bin_grid.hpp"
 #include "checker_cells.hpp"
+#include "color_rules.hpp"
 #include "overwatch/core/vision/movement.hpp"
 #include "overwatch/core/vision/wall.hpp"
 #include "overwatch/core/vision/waypoint.hpp"
 
 namespace overwatch::vision::detail {
 
+// Red and blue pixels per checker cell (FindWayPoint's neighbourhood test), one row at a time.
+class CheckerCellStream {
+ public:
+  void Begin(cv::Size image, const WayPointOptions& options);
+  std::uint8_t* SinkForRow(int y);  // packed nibble counts that row y adds to
+  void End();                       // folds the last cell row and computes the support
+  const CheckerCells& cells() const { return cells_; }
+
+ private:
+  CheckerCells cells_;
+  std::vector<std::uint8_t> counts_;
+  int cell_row_ = -1;
+};
+
+// Yellow pixels per wall cell (FindNearestWall), one row at a time.
+class WallCellStream {
+ public:
+  void Begin(cv::Size image, const WallOptions& options);
+  std::uint16_t* SinkForRow(int y);  // per-column yellow counts that row y adds to
+  WallCells End(const WallOptions& options);
+
+ private:
+  cv::Size image_;
+  BinGrid cells_;
+  std::vector<std::uint16_t> counts_;
+  Band band_;
+};
+
+// Labels rgb into labels (CV_8UC1, reallocated when needed), feeding the non-null streams
+// (which the caller has begun, and ends afterwards).
+void ClassifyFrame(const cv::Mat& rgb, const ColorRules& rules, cv::Mat& labels,
+                   CheckerCellStream* checker, WallCellStream* wall);
+
 struct WayPointScratch {
-  std::vector<std::uint8_t> column_counts;  // packed red/blue nibbles (CountRedBlue)
+  CheckerCellStream checker;
   std::vector<std::uint8_t> need;
   std::vector<std::uint16_t> count;
   std::vector<std::uint16_t> row_sum;
-  CheckerCells cells;
   BinGrid bins;
 };
 
-// FindWayPoint over labels. When `candidates` is non-null it receives the candidate mask.
+// FindWayPoint once ClassifyFrame has fed scratch.checker (after scratch.checker.Begin).
+// When `candidates` is non-null it receives the candidate mask.
 WayPointEstimate EstimateWayPoint(const cv::Mat& labels, const WayPointOptions& options,
                                   WayPointScratch& scratch, cv::Mat* candidates = nullptr);
-
-struct WallScratch {
-  std::vector<std::uint16_t> count;
-  BinGrid cells;
-};
-
-WallCells CountWallCellsInLabels(const cv::Mat& labels, const WallOptions& options,
-                                 WallScratch& scratch);
 
 struct MovementScratch {
   std::vector<float> distance;
@@ -51,18 +82,12 @@ MovementEstimate EstimateMovement(const cv::Mat& previous, const cv::Mat& curren
 // Rethrows Validate()'s std::invalid_argument of a nested options struct with `prefix` in front,
 // e.g. "WayPointOptions.color: ColorOptions.min_value = 0: must be in [1, 255]".
 template <typename Options>
-void ValidateNested(const Options& options, const char* prefix);
-
-}  // namespace overwatch::vision::detail
-
-#include <stdexcept>
-#include <string>
-
-template <typename Options>
-void overwatch::vision::detail::ValidateNested(const Options& options, const char* prefix) {
+void ValidateNested(const Options& options, const char* prefix) {
   try {
     options.Validate();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(prefix) + ": " + e.what());
   }
 }
+
+}  // namespace overwatch::vision::detail

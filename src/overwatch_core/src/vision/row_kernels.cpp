@@ -9,7 +9,10 @@ namespace overwatch::vision::detail {
 #define OVERWATCH_DECLARE_ROW_PREFIXES(ns)                                                    \
   namespace ns {                                                                              \
   int LabelRowPrefix(const std::uint8_t* rgb, std::uint8_t* labels, int width,                \
-                     const ColorRules& rules);                                                \
+                     const ColorRules& rules, const LabelSinks& sinks);                       \
+  int CountCandidatesPrefix(const std::uint8_t* labels, const std::uint8_t* need, int width,   \
+                            std::uint16_t row_in_band, std::uint16_t* count,                  \
+                            std::uint16_t* row_sum);                                          \
   int AccumulateDistanceRowPrefix(const std::uint8_t* previous, const std::uint8_t* current,  \
                                   int width, std::int32_t threshold_sq,                       \
                                   std::uint16_t row_in_band, const DistanceColumns& out);     \
@@ -32,40 +35,37 @@ SimdLevel DetectSimdLevel() {
   return SimdLevel::kBaseline;
 }
 
-int LabelPrefix(const std::uint8_t* rgb, std::uint8_t* labels, int width,
-                const ColorRules& rules, SimdLevel level) {
-  switch (level) {
-    case SimdLevel::kScalar: return 0;
-    case SimdLevel::kBaseline: return baseline::LabelRowPrefix(rgb, labels, width, rules);
-    case SimdLevel::kAvx2:
+// Calls ns::fn(args...) for the namespace of `level` (0 for kScalar: no SIMD prefix).
 #if OVERWATCH_HAVE_AVX2_VARIANT
-      return avx2::LabelRowPrefix(rgb, labels, width, rules);
+#define OVERWATCH_DISPATCH(level, fn, ...)                                 \
+  ((level) == SimdLevel::kScalar     ? 0                                   \
+   : (level) == SimdLevel::kBaseline ? baseline::fn(__VA_ARGS__)           \
+                                     : avx2::fn(__VA_ARGS__))
 #else
-      return baseline::LabelRowPrefix(rgb, labels, width, rules);
+#define OVERWATCH_DISPATCH(level, fn, ...) \
+  ((level) == SimdLevel::kScalar ? 0 : baseline::fn(__VA_ARGS__))
 #endif
-  }
-  return 0;
+
+int LabelPrefix(const std::uint8_t* rgb, std::uint8_t* labels, int width,
+                const ColorRules& rules, const LabelSinks& sinks, SimdLevel level) {
+  return OVERWATCH_DISPATCH(level, LabelRowPrefix, rgb, labels, width, rules, sinks);
 }
 
 int DistancePrefix(const std::uint8_t* previous, const std::uint8_t* current, int width,
                    std::int32_t threshold_sq, std::uint16_t row_in_band,
                    const DistanceColumns& out, SimdLevel level) {
-  switch (level) {
-    case SimdLevel::kScalar: return 0;
-    case SimdLevel::kBaseline:
-      return baseline::AccumulateDistanceRowPrefix(previous, current, width, threshold_sq,
-                                                   row_in_band, out);
-    case SimdLevel::kAvx2:
-#if OVERWATCH_HAVE_AVX2_VARIANT
-      return avx2::AccumulateDistanceRowPrefix(previous, current, width, threshold_sq,
-                                               row_in_band, out);
-#else
-      return baseline::AccumulateDistanceRowPrefix(previous, current, width, threshold_sq,
-                                                   row_in_band, out);
-#endif
-  }
-  return 0;
+  return OVERWATCH_DISPATCH(level, AccumulateDistanceRowPrefix, previous, current, width,
+                            threshold_sq, row_in_band, out);
 }
+
+int CandidatesPrefix(const std::uint8_t* labels, const std::uint8_t* need, int width,
+                     std::uint16_t row_in_band, std::uint16_t* count, std::uint16_t* row_sum,
+                     SimdLevel level) {
+  return OVERWATCH_DISPATCH(level, CountCandidatesPrefix, labels, need, width, row_in_band, count,
+                            row_sum);
+}
+
+#undef OVERWATCH_DISPATCH
 
 }  // namespace
 
@@ -85,10 +85,27 @@ SimdLevel BestSimdLevel() {
 }
 
 void LabelRow(const std::uint8_t* rgb, std::uint8_t* labels, int width, const ColorRules& rules,
-              SimdLevel level) {
-  for (int x = LabelPrefix(rgb, labels, width, rules, level); x < width; ++x) {
+              const LabelSinks& sinks, SimdLevel level) {
+  for (int x = LabelPrefix(rgb, labels, width, rules, sinks, level); x < width; ++x) {
     const std::uint8_t* p = rgb + 3 * x;
-    labels[x] = LabelOf(p[0], p[1], p[2], rules);
+    const std::uint8_t label = LabelOf(p[0], p[1], p[2], rules);
+    labels[x] = label;
+    if (sinks.yellow != nullptr && (label & kYellowBit)) ++sinks.yellow[x];
+    if (sinks.red_blue != nullptr) {
+      sinks.red_blue[x] = static_cast<std::uint8_t>(sinks.red_blue[x] + (label & kRedBit) +
+                                                    ((label & kBlueBit) ? 16 : 0));
+    }
+  }
+}
+
+void CountCandidatesRow(const std::uint8_t* labels, const std::uint8_t* need, int width,
+                        std::uint16_t row_in_band, std::uint16_t* count, std::uint16_t* row_sum,
+                        SimdLevel level) {
+  int x = CandidatesPrefix(labels, need, width, row_in_band, count, row_sum, level);
+  for (; x < width; ++x) {
+    if ((labels[x] & need[x]) == 0) continue;
+    ++count[x];
+    row_sum[x] = static_cast<std::uint16_t>(row_sum[x] + row_in_band);
   }
 }
 

@@ -17,9 +17,22 @@ std::string_view to_string(SimdLevel level);
 // The fastest level this CPU runs (kAvx2 needs AVX2 and FMA), detected once.
 SimdLevel BestSimdLevel();
 
-// Writes LabelOf(pixel) for `width` RGB pixels (3 * width bytes at rgb) into labels[0, width).
+// Per-column counts a LabelRow call adds to (arrays of length >= width; null: not wanted).
+struct LabelSinks {
+  std::uint16_t* yellow = nullptr;   // += 1 where the label has kYellowBit
+  std::uint8_t* red_blue = nullptr;  // += 1 where kRedBit, += 16 where kBlueBit (packed nibbles)
+};
+
+// Writes LabelOf(pixel) for `width` RGB pixels (3 * width bytes at rgb) into labels[0, width)
+// and adds the pixels to `sinks`.
 void LabelRow(const std::uint8_t* rgb, std::uint8_t* labels, int width, const ColorRules& rules,
-              SimdLevel level = BestSimdLevel());
+              const LabelSinks& sinks = {}, SimdLevel level = BestSimdLevel());
+
+// Candidate pixels are those with (labels[x] & need[x]) != 0: count[x] += 1 and
+// row_sum[x] += row_in_band for each.
+void CountCandidatesRow(const std::uint8_t* labels, const std::uint8_t* need, int width,
+                        std::uint16_t row_in_band, std::uint16_t* count, std::uint16_t* row_sum,
+                        SimdLevel level = BestSimdLevel());
 
 // Per-column sums over the rows of a band, one slot per image column (each of length >= width).
 // Non-owning; the caller keeps the arrays alive and zeroes them when a band starts.

@@ -29,7 +29,9 @@ using cv::vx_load;
 using cv::vx_setall_s16;
 using cv::vx_setall_s32;
 using cv::vx_setall_u16;
+using cv::vx_setall_u8;
 using cv::vx_setzero_s16;
+using cv::vx_setzero_u8;
 
 // ColorRules broadcast to vector registers (int16 lanes; see color_rules.hpp for the algebra).
 struct SimdRules {
@@ -89,16 +91,50 @@ inline v_int16 LabelLanes(const v_int16& r, const v_int16& g, const v_int16& b,
   return (((red & k.red_bit) | (blue & k.blue_bit)) & valid) | (yellow & k.yellow_bit);
 }
 
-// Labels the SIMD-sized prefix of the row; returns how many pixels were done.
+// Adds one vector of labels to the sinks (see LabelSinks).
+inline void AddToSinks(const v_uint8& label, int x, const LabelSinks& sinks) {
+  if (sinks.yellow != nullptr) {
+    const v_uint8 bit = vx_setall_u8(kYellowBit);
+    v_int16 y0, y1;  // -1 where yellow
+    v_expand(v_reinterpret_as_s8((label & bit) == bit), y0, y1);
+    const int half = v_int16::nlanes;
+    v_store(sinks.yellow + x,
+            v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(sinks.yellow + x)) - y0));
+    v_store(sinks.yellow + x + half,
+            v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(sinks.yellow + x + half)) - y1));
+  }
+  if (sinks.red_blue != nullptr) {
+    const v_uint8 red = label & vx_setall_u8(kRedBit);  // kRedBit == 1: +1 per red pixel
+    const v_uint8 blue_bit = vx_setall_u8(kBlueBit);
+    const v_uint8 blue = ((label & blue_bit) == blue_bit) & vx_setall_u8(16);
+    v_store(sinks.red_blue + x, vx_load(sinks.red_blue + x) + red + blue);
+  }
+}
+
+// Labels the SIMD-sized prefix of the row; returns how many pixels were done. Vectors whose
+// pixels are all too dark or too grey for any class (V < min_value or C < min_chroma, tested on
+// the 8-bit channels) skip the hue tests: their labels are 0 and the sinks are left unchanged.
 template <bool kSharedValidity>
 int LabelRowPrefixT(const std::uint8_t* rgb, std::uint8_t* labels, int width,
-                 const ColorRules& rules) {
+                    const ColorRules& rules, const LabelSinks& sinks) {
+  static_assert(kRedBit == 1, "AddToSinks counts red with the bit itself");
   const SimdRules k(rules);
+  const auto floor = [](std::int16_t a, std::int16_t b) {
+    return static_cast<std::uint8_t>(a < b ? a : b);
+  };
+  const v_uint8 vmin = vx_setall_u8(floor(rules.red_blue.min_value, rules.yellow.min_value));
+  const v_uint8 cmin = vx_setall_u8(floor(rules.red_blue.min_chroma, rules.yellow.min_chroma));
   constexpr int kLanes = v_uint8::nlanes;
   int x = 0;
   for (; x <= width - kLanes; x += kLanes) {
     v_uint8 r8, g8, b8;
     v_load_deinterleave(rgb + 3 * x, r8, g8, b8);
+    const v_uint8 v8 = v_max(v_max(r8, g8), b8);
+    const v_uint8 c8 = v8 - v_min(v_min(r8, g8), b8);
+    if (!v_check_any((v8 >= vmin) & (c8 >= cmin))) {
+      v_store(labels + x, vx_setzero_u8());
+      continue;
+    }
     v_uint16 r0, r1, g0, g1, b0, b1;
     v_expand(r8, r0, r1);
     v_expand(g8, g0, g1);
@@ -107,7 +143,9 @@ int LabelRowPrefixT(const std::uint8_t* rgb, std::uint8_t* labels, int width,
         v_reinterpret_as_s16(r0), v_reinterpret_as_s16(g0), v_reinterpret_as_s16(b0), k);
     const v_int16 l1 = LabelLanes<kSharedValidity>(
         v_reinterpret_as_s16(r1), v_reinterpret_as_s16(g1), v_reinterpret_as_s16(b1), k);
-    v_store(labels + x, v_pack_u(l0, l1));
+    const v_uint8 label = v_pack_u(l0, l1);
+    v_store(labels + x, label);
+    AddToSinks(label, x, sinks);
   }
   return x;
 }
@@ -167,14 +205,45 @@ int AccumulateDistanceRowPrefix(const std::uint8_t* previous, const std::uint8_t
 }
 
 int LabelRowPrefix(const std::uint8_t* rgb, std::uint8_t* labels, int width,
-                   const ColorRules& rules) {
-  return rules.shared_validity() ? LabelRowPrefixT<true>(rgb, labels, width, rules)
-                                 : LabelRowPrefixT<false>(rgb, labels, width, rules);
+                   const ColorRules& rules, const LabelSinks& sinks) {
+  return rules.shared_validity() ? LabelRowPrefixT<true>(rgb, labels, width, rules, sinks)
+                                 : LabelRowPrefixT<false>(rgb, labels, width, rules, sinks);
+}
+
+int CountCandidatesPrefix(const std::uint8_t* labels, const std::uint8_t* need, int width,
+                          std::uint16_t row_in_band, std::uint16_t* count,
+                          std::uint16_t* row_sum) {
+  constexpr int kLanes = v_uint8::nlanes;
+  constexpr int kHalf = v_int16::nlanes;
+  const v_int16 row = vx_setall_s16(static_cast<std::int16_t>(row_in_band));
+  const v_uint8 zero = vx_setzero_u8();
+  int x = 0;
+  for (; x <= width - kLanes; x += kLanes) {
+    const v_uint8 hit = (vx_load(labels + x) & vx_load(need + x)) != zero;
+    if (!v_check_any(hit)) continue;  // most of a frame: nothing to add
+    v_int16 h0, h1;  // -1 where candidate
+    v_expand(v_reinterpret_as_s8(hit), h0, h1);
+    v_store(count + x, v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(count + x)) - h0));
+    v_store(count + x + kHalf,
+            v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(count + x + kHalf)) - h1));
+    v_store(row_sum + x,
+            v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(row_sum + x)) + (h0 & row)));
+    v_store(row_sum + x + kHalf,
+            v_reinterpret_as_u16(v_reinterpret_as_s16(vx_load(row_sum + x + kHalf)) + (h1 & row)));
+  }
+  return x;
 }
 
 #else  // no SIMD: the caller's scalar loop does the whole row
 
-int LabelRowPrefix(const std::uint8_t*, std::uint8_t*, int, const ColorRules&) { return 0; }
+int LabelRowPrefix(const std::uint8_t*, std::uint8_t*, int, const ColorRules&,
+                   const LabelSinks&) {
+  return 0;
+}
+int CountCandidatesPrefix(const std::uint8_t*, const std::uint8_t*, int, std::uint16_t,
+                          std::uint16_t*, std::uint16_t*) {
+  return 0;
+}
 int AccumulateDistanceRowPrefix(const std::uint8_t*, const std::uint8_t*, int, std::int32_t,
                                 std::uint16_t, const DistanceColumns&) {
   return 0;

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "color_rules.hpp"
-#include "column_ops.hpp"
 #include "perception_steps.hpp"
 
 namespace overwatch::vision {
@@ -88,32 +87,37 @@ bool WallCells::IsWall(int row, int col) const {
 
 namespace detail {
 
-WallCells CountWallCellsInLabels(const cv::Mat& labels, const WallOptions& options,
-                                 WallScratch& scratch) {
-  const cv::Size size = labels.size();
-  const cv::Size cell(ScalePx(options.cell_width_px, size), ScalePx(options.cell_height_px, size));
-  scratch.cells.Reset(size, cell);
-  scratch.count.resize(static_cast<std::size_t>(size.width));
-  for (int y = 0; y < size.height;) {
-    const Band band = BandFrom(y, cell.height, size.height);
-    std::fill(scratch.count.begin(), scratch.count.end(), std::uint16_t{0});
-    for (; y < band.end; ++y) {
-      CountBit(labels.ptr<std::uint8_t>(y), kYellowBit, size.width, scratch.count.data());
-    }
-    scratch.cells.AddCounts(band.begin, scratch.count.data(), nullptr);
+void WallCellStream::Begin(cv::Size image, const WallOptions& options) {
+  image_ = image;
+  cells_.Reset(image, cv::Size(ScalePx(options.cell_width_px, image),
+                               ScalePx(options.cell_height_px, image)));
+  counts_.assign(static_cast<std::size_t>(image.width), 0);
+  band_ = BandFrom(0, cells_.bin_size().height, image.height);
+}
+
+std::uint16_t* WallCellStream::SinkForRow(int y) {
+  if (y >= band_.end) {
+    cells_.AddCounts(band_.begin, counts_.data(), nullptr);
+    std::fill(counts_.begin(), counts_.end(), std::uint16_t{0});
+    band_ = BandFrom(y, cells_.bin_size().height, image_.height);
   }
+  return counts_.data();
+}
+
+WallCells WallCellStream::End(const WallOptions& options) {
+  cells_.AddCounts(band_.begin, counts_.data(), nullptr);
   WallCells out;
-  out.image_px = size;
-  out.cell_px = cell;
+  out.image_px = image_;
+  out.cell_px = cells_.bin_size();
   out.min_yellow_per_cell = options.min_yellow_per_cell;
   out.reference_cell_area_px = options.cell_width_px * options.cell_height_px;
-  out.yellow_count.create(scratch.cells.rows(), scratch.cells.cols(), CV_32SC1);
-  for (int i = 0; i < scratch.cells.size(); ++i) {
-    out.yellow_count.at<int>(i / scratch.cells.cols(), i % scratch.cells.cols()) =
-        static_cast<int>(scratch.cells.at(i).count);
+  out.yellow_count.create(cells_.rows(), cells_.cols(), CV_32SC1);
+  for (int i = 0; i < cells_.size(); ++i) {
+    out.yellow_count.at<int>(i / cells_.cols(), i % cells_.cols()) =
+        static_cast<int>(cells_.at(i).count);
   }
-  const double yellow = static_cast<double>(scratch.cells.Total().count);
-  out.percent_yellow = 100.0 * yellow / (static_cast<double>(size.width) * size.height);
+  const double yellow = static_cast<double>(cells_.Total().count);
+  out.percent_yellow = 100.0 * yellow / (static_cast<double>(image_.width) * image_.height);
   return out;
 }
 
@@ -123,9 +127,11 @@ WallCells CountWallCells(const cv::Mat& rgb, const WallOptions& options) {
   detail::RequireRgbImage(rgb, "CountWallCells");
   options.Validate();
   cv::Mat labels;
-  detail::LabelImage(rgb, detail::MakeColorRules(options.color, options.color), labels);
-  detail::WallScratch scratch;
-  return detail::CountWallCellsInLabels(labels, options, scratch);
+  detail::WallCellStream stream;
+  stream.Begin(rgb.size(), options);
+  detail::ClassifyFrame(rgb, detail::MakeColorRules(options.color, options.color), labels,
+                        nullptr, &stream);
+  return stream.End(options);
 }
 
 WallEstimate FindNearestWall(const WallCells& cells, const WallSearch& search) {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "color_rules.hpp"
-#include "column_ops.hpp"
 #include "perception_steps.hpp"
+#include "row_kernels.hpp"
 
 namespace overwatch::vision {
 namespace {
@@ -19,33 +19,23 @@ void RequireInRange(int value, int lo, int hi, const char* field) {
   }
 }
 
-// Pass 1: red and blue pixels per cell, then which cells have enough of each nearby.
-void BuildCheckerCells(const cv::Mat& labels, detail::WayPointScratch& s) {
-  const int cell = s.cells.geometry().cell_px;  // <= 8 rows: the packed nibbles cannot overflow
-  for (int cell_row = 0; cell_row < s.cells.rows(); ++cell_row) {
-    std::fill(s.column_counts.begin(), s.column_counts.end(), std::uint8_t{0});
-    const int y_end = std::min(labels.rows, (cell_row + 1) * cell);
-    for (int y = cell_row * cell; y < y_end; ++y) {
-      detail::CountRedBlue(labels.ptr<std::uint8_t>(y), labels.cols, s.column_counts.data());
-    }
-    s.cells.AddCellRow(cell_row, s.column_counts.data());
-  }
-  s.cells.ComputeSupport();
-}
-
-// Pass 2: candidate pixels counted into bins, band by band.
+// Candidate pixels counted into bins, band by band; cell rows without any possible candidate
+// (no need bit set) are skipped.
 void CountCandidatesIntoBins(const cv::Mat& labels, detail::WayPointScratch& s) {
-  const int cell = s.cells.geometry().cell_px;
+  const detail::CheckerCells& cells = s.checker.cells();
+  const int cell = cells.geometry().cell_px;
   int need_row = -1;
+  bool any_need = false;
   for (int y = 0; y < labels.rows;) {
     const detail::Band band = detail::BandFrom(y, s.bins.bin_size().height, labels.rows);
     std::fill(s.count.begin(), s.count.end(), std::uint16_t{0});
     std::fill(s.row_sum.begin(), s.row_sum.end(), std::uint16_t{0});
     for (; y < band.end; ++y) {
-      if (y / cell != need_row) s.cells.NeedRow(need_row = y / cell, s.need.data());
-      detail::CountCandidates(labels.ptr<std::uint8_t>(y), s.need.data(), labels.cols,
-                              static_cast<std::uint16_t>(y - band.begin), s.count.data(),
-                              s.row_sum.data());
+      if (y / cell != need_row) any_need = cells.NeedRow(need_row = y / cell, s.need.data());
+      if (!any_need) continue;
+      detail::CountCandidatesRow(labels.ptr<std::uint8_t>(y), s.need.data(), labels.cols,
+                                 static_cast<std::uint16_t>(y - band.begin), s.count.data(),
+                                 s.row_sum.data());
     }
     s.bins.AddCounts(band.begin, s.count.data(), s.row_sum.data());
   }
@@ -53,11 +43,12 @@ void CountCandidatesIntoBins(const cv::Mat& labels, detail::WayPointScratch& s) 
 
 void WriteCandidateMask(const cv::Mat& labels, detail::WayPointScratch& s, cv::Mat& mask) {
   mask.create(labels.size(), CV_8UC1);
-  const int cell = s.cells.geometry().cell_px;
+  const int cell = s.checker.cells().geometry().cell_px;
   for (int y = 0; y < labels.rows; ++y) {
-    if (y % cell == 0) s.cells.NeedRow(y / cell, s.need.data());
-    detail::CandidateMask(labels.ptr<std::uint8_t>(y), s.need.data(), labels.cols,
-                          mask.ptr<std::uint8_t>(y));
+    if (y % cell == 0) s.checker.cells().NeedRow(y / cell, s.need.data());
+    const std::uint8_t* label = labels.ptr<std::uint8_t>(y);
+    std::uint8_t* out = mask.ptr<std::uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x) out[x] = (label[x] & s.need[x]) != 0 ? 255 : 0;
   }
 }
 
@@ -77,6 +68,15 @@ WayPointEstimate EstimateFromBins(const detail::BinGrid& bins, const WayPointOpt
   return e;
 }
 
+// The classification sweep for FindWayPoint alone.
+void ClassifyForWayPoint(const cv::Mat& rgb, const WayPointOptions& options, cv::Mat& labels,
+                         detail::WayPointScratch& scratch) {
+  scratch.checker.Begin(rgb.size(), options);
+  detail::ClassifyFrame(rgb, detail::MakeColorRules(options.color, options.color), labels,
+                        &scratch.checker, nullptr);
+  scratch.checker.End();
+}
+
 }  // namespace
 
 void WayPointOptions::Validate() const {
@@ -90,19 +90,38 @@ void WayPointOptions::Validate() const {
 
 namespace detail {
 
+void CheckerCellStream::Begin(cv::Size image, const WayPointOptions& options) {
+  cells_.Reset(image, MakeCheckerGeometry(ScalePx(options.checker_radius_px, image),
+                                          ScaleCount(options.min_checker_support, image)));
+  counts_.assign(static_cast<std::size_t>(image.width), 0);
+  cell_row_ = -1;
+}
+
+std::uint8_t* CheckerCellStream::SinkForRow(int y) {
+  // A cell row is at most 8 image rows, so the packed nibble counts cannot overflow.
+  const int cell_row = y / cells_.geometry().cell_px;
+  if (cell_row != cell_row_) {
+    if (cell_row_ >= 0) cells_.AddCellRow(cell_row_, counts_.data());
+    std::fill(counts_.begin(), counts_.end(), std::uint8_t{0});
+    cell_row_ = cell_row;
+  }
+  return counts_.data();
+}
+
+void CheckerCellStream::End() {
+  if (cell_row_ >= 0) cells_.AddCellRow(cell_row_, counts_.data());
+  cells_.ComputeSupport();
+}
+
 WayPointEstimate EstimateWayPoint(const cv::Mat& labels, const WayPointOptions& options,
                                   WayPointScratch& scratch, cv::Mat* candidates) {
   const cv::Size size = labels.size();
   const auto width = static_cast<std::size_t>(size.width);
-  scratch.column_counts.resize(width);
   scratch.need.resize(width);
   scratch.count.resize(width);
   scratch.row_sum.resize(width);
-  scratch.cells.Reset(size, MakeCheckerGeometry(ScalePx(options.checker_radius_px, size),
-                                                ScaleCount(options.min_checker_support, size)));
   const int bin = ScalePx(options.bin_px, size);
   scratch.bins.Reset(size, cv::Size(bin, bin));
-  BuildCheckerCells(labels, scratch);
   CountCandidatesIntoBins(labels, scratch);
   if (candidates != nullptr) WriteCandidateMask(labels, scratch, *candidates);
   return EstimateFromBins(scratch.bins, options, size);
@@ -114,8 +133,8 @@ WayPointEstimate FindWayPoint(const cv::Mat& rgb, const WayPointOptions& options
   detail::RequireRgbImage(rgb, "FindWayPoint");
   options.Validate();
   cv::Mat labels;
-  detail::LabelImage(rgb, detail::MakeColorRules(options.color, options.color), labels);
   detail::WayPointScratch scratch;
+  ClassifyForWayPoint(rgb, options, labels, scratch);
   return detail::EstimateWayPoint(labels, options, scratch);
 }
 
@@ -123,8 +142,8 @@ cv::Mat CheckerboardCandidates(const cv::Mat& rgb, const WayPointOptions& option
   detail::RequireRgbImage(rgb, "CheckerboardCandidates");
   options.Validate();
   cv::Mat labels, mask;
-  detail::LabelImage(rgb, detail::MakeColorRules(options.color, options.color), labels);
   detail::WayPointScratch scratch;
+  ClassifyForWayPoint(rgb, options, labels, scratch);
   detail::EstimateWayPoint(labels, options, scratch, &mask);
   return mask;
 }

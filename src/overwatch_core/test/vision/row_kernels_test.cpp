@@ -38,12 +38,61 @@ TEST_P(RowKernelTest, LabelsMatchTheScalarReference) {
                                   MakeColorRules(ColorOptions{}, yellow_rules)}) {
     for (int width : kWidths) {
       const std::vector<std::uint8_t> rgb = RandomRow(width, static_cast<std::uint64_t>(width));
-      std::vector<std::uint8_t> simd(static_cast<std::size_t>(width));
-      std::vector<std::uint8_t> scalar(static_cast<std::size_t>(width));
-      LabelRow(rgb.data(), simd.data(), width, rules, GetParam());
-      LabelRow(rgb.data(), scalar.data(), width, rules, SimdLevel::kScalar);
+      const auto w = static_cast<std::size_t>(width);
+      std::vector<std::uint8_t> simd(w), scalar(w);
+      std::vector<std::uint16_t> yellow_simd(w, 3), yellow_scalar(w, 3);  // sinks add to these
+      std::vector<std::uint8_t> rb_simd(w, 1), rb_scalar(w, 1);
+      LabelRow(rgb.data(), simd.data(), width, rules, {yellow_simd.data(), rb_simd.data()},
+               GetParam());
+      LabelRow(rgb.data(), scalar.data(), width, rules, {yellow_scalar.data(), rb_scalar.data()},
+               SimdLevel::kScalar);
       EXPECT_EQ(simd, scalar) << "width " << width;
+      EXPECT_EQ(yellow_simd, yellow_scalar) << "width " << width;
+      EXPECT_EQ(rb_simd, rb_scalar) << "width " << width;
+      for (std::size_t x = 0; x < w; ++x) {  // the sinks' meaning, against the labels
+        EXPECT_EQ(yellow_scalar[x], 3 + ((scalar[x] & kYellowBit) ? 1 : 0));
+        EXPECT_EQ(rb_scalar[x], 1 + (scalar[x] & kRedBit) + ((scalar[x] & kBlueBit) ? 16 : 0));
+      }
     }
+  }
+}
+
+TEST_P(RowKernelTest, SkippedGreyVectorsStillGetZeroLabels) {
+  // Grey and dark pixels take the skip path; the stale contents of labels must be overwritten.
+  const int width = 96;
+  std::vector<std::uint8_t> rgb(3 * width, 128);
+  for (int x = 40; x < 42; ++x) {  // one red pixel pair in the middle vector
+    rgb[3 * x] = 220;
+    rgb[3 * x + 1] = rgb[3 * x + 2] = 30;
+  }
+  std::vector<std::uint8_t> labels(width, 0xAA);
+  std::vector<std::uint16_t> yellow(width, 0);
+  LabelRow(rgb.data(), labels.data(), width, MakeColorRules(ColorOptions{}, ColorOptions{}),
+           {yellow.data(), nullptr}, GetParam());
+  for (int x = 0; x < width; ++x) {
+    EXPECT_EQ(labels[x], (x == 40 || x == 41) ? kRedBit : 0) << x;
+    EXPECT_EQ(yellow[x], 0) << x;
+  }
+}
+
+TEST_P(RowKernelTest, CandidateCountsMatchTheScalarReference) {
+  for (int width : kWidths) {
+    const auto w = static_cast<std::size_t>(width);
+    std::vector<std::uint16_t> c_simd(w, 0), c_scalar(w, 0), r_simd(w, 0), r_scalar(w, 0);
+    for (std::uint16_t row = 0; row < 12; ++row) {
+      std::vector<std::uint8_t> labels(w), need(w);
+      cv::RNG rng(row + 17u * width);
+      for (std::size_t x = 0; x < w; ++x) {
+        labels[x] = static_cast<std::uint8_t>(rng.uniform(0, 8));
+        need[x] = static_cast<std::uint8_t>(rng.uniform(0, 4) & (row % 3 == 0 ? 0 : 3));
+      }
+      CountCandidatesRow(labels.data(), need.data(), width, row, c_simd.data(), r_simd.data(),
+                         GetParam());
+      CountCandidatesRow(labels.data(), need.data(), width, row, c_scalar.data(), r_scalar.data(),
+                         SimdLevel::kScalar);
+    }
+    EXPECT_EQ(c_simd, c_scalar) << "width " << width;
+    EXPECT_EQ(r_simd, r_scalar) << "width " << width;
   }
 }
 

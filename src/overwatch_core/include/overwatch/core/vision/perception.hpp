@@ -7,6 +7,7 @@
 // computed once and its scratch buffers are reused from frame to frame.
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 
@@ -15,6 +16,10 @@
 #include "overwatch/core/vision/waypoint.hpp"
 
 namespace overwatch::vision {
+
+// Which build of the per-row kernels this CPU runs: "avx2", "baseline" (SSE2 / NEON) or
+// "scalar". Every one gives bit-identical results; this is for logs and benchmark labels.
+std::string_view SimdImplementation();
 
 struct PerceptionOptions {
   WayPointOptions waypoint;
