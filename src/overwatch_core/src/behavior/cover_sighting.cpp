@@ -27,7 +27,18 @@ struct FrameContext {
 
 int YellowCount(const cv::Mat& yellow, int x) { return cv::countNonZero(yellow.col(x)); }
 
-// The contiguous run of wall columns containing x.
+// The yellow column nearest x within reach_px (FindNearestWall reports a cell's edge, which
+// need not be yellow itself).
+std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_px) {
+  for (int d = 0; d <= reach_px; ++d) {
+    for (int c : {x - d, x + d}) {
+      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx.yellow, c) >= ctx.min_column_px) return c;
+    }
+  }
+  return std::nullopt;
+}
+
+// The contiguous run of wall columns containing x (a wall column).
 Run TraceRun(const FrameContext& ctx, int x) {
   Run run{x, x};
   while (run.lo_x > 0 && YellowCount(ctx.yellow, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
@@ -104,7 +115,11 @@ void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bo
   for (int i = 0; i < max_pieces && search.lo_x <= search.hi_x; ++i) {
     const vision::WallEstimate wall = vision::FindNearestWall(rgb, search, options);
     if (!wall.found() || wall.wall_x < 0) return;
-    const Run run = TraceRun(ctx, std::clamp(wall.wall_x, 0, last_col));
+    const int reach = 2 * vision::ScalePx(options.cell_width_px, rgb.size());
+    const std::optional<int> column =
+        NearestWallColumn(ctx, std::clamp(wall.wall_x, 0, last_col), reach);
+    if (!column) return;
+    const Run run = TraceRun(ctx, *column);
     if (const auto piece = MeasurePiece(ctx, run, left_side)) out.push_back(*piece);
     if (left_side) {
       search.hi_x = run.lo_x - 1;

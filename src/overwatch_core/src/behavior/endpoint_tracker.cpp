@@ -35,19 +35,26 @@ bool EndpointTracker::Observe(const Eigen::Vector2d& from, double bearing_rad, d
   }
   const Eigen::Matrix2d s = cov_ + r;
   const Eigen::Vector2d innovation = z - mean_;
-  const double mahalanobis2 = innovation.dot(s.inverse() * innovation);
   const double gate = options_.gate_sigma * options_.gate_sigma;
-  if (mahalanobis2 > gate && ++rejections_ <= options_.max_rejections) return false;
-  if (mahalanobis2 > gate) {  // persistent disagreement: the old estimate is the one that is off
-    mean_ = z;
-    cov_ = r;
-    rejections_ = 0;
-    return true;
-  }
+  if (innovation.dot(s.inverse() * innovation) > gate) return Reject(z, r);
   rejections_ = 0;
   const Eigen::Matrix2d gain = cov_ * s.inverse();
   mean_ += gain * innovation;
   cov_ = (Eigen::Matrix2d::Identity() - gain) * cov_;
+  return true;
+}
+
+bool EndpointTracker::Reject(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) {
+  const Eigen::Vector2d d = z - candidate_;
+  const double gate = options_.gate_sigma * options_.gate_sigma;
+  const bool agrees = rejections_ > 0 && d.dot((candidate_cov_ + r).inverse() * d) <= gate;
+  rejections_ = agrees ? rejections_ + 1 : 1;
+  candidate_ = z;
+  candidate_cov_ = r;
+  if (rejections_ <= options_.max_rejections) return false;
+  mean_ = z;  // persistent, self-consistent disagreement: the old estimate is the one that is off
+  cov_ = r;
+  rejections_ = 0;
   return true;
 }
 

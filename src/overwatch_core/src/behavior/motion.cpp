@@ -9,7 +9,7 @@ namespace {
 constexpr double kTurnGain = 1.8;          // 1/s
 constexpr double kMinTurnRadps = 0.12;
 constexpr double kTurnInPlaceRad = 1.05;   // 60 degrees
-constexpr double kSideRepulsion = 1.5;     // rad/s per metre of missing side clearance
+constexpr double kSideRepulsion = 6.0;     // rad/s per metre of missing side clearance
 constexpr double kStillLinearMps = 0.02;
 constexpr double kStillAngularRadps = 0.03;
 
@@ -40,8 +40,11 @@ double SpeedForClearance(double free_m, double stop_m, const DriveContext& ctx) 
 
 Twist2D SteerToward(double bearing_rad, double speed_mps, const DriveContext& ctx) {
   Twist2D cmd;
-  cmd.angular_radps = TurnRateFor(bearing_rad, ctx);
   const double misalignment = std::abs(bearing_rad);
+  // Driving: proportional, no floor (a floor would make the heading chatter); in place: floored.
+  cmd.angular_radps = misalignment < kTurnInPlaceRad
+                          ? std::clamp(kTurnGain * bearing_rad, -ctx.turn_radps, ctx.turn_radps)
+                          : TurnRateFor(bearing_rad, ctx);
   if (misalignment < kTurnInPlaceRad) {
     const double c = std::cos(misalignment * 1.5);
     cmd.linear_mps = speed_mps * std::max(0.0, c);

@@ -10,7 +10,11 @@ namespace {
 
 constexpr double kSidestepClearM = 1.0;    // turn until this much is free ahead...
 constexpr double kSidestepMaxTurnRad = 1.6;// ...or this far
-constexpr double kSidestepDriveM = 0.8;
+constexpr double kSidestepDriveM = 0.8;    // drive on at least this far...
+constexpr double kSidestepMaxDriveM = 3.0; // ...and on while the way to the aim is blocked
+constexpr double kAimSectorHalfRad = 0.7;
+constexpr double kCornerClearM = 0.7;      // beams within 35 degrees of ahead
+constexpr double kFlankClearM = 0.4;       // beams within 63 degrees of ahead
 constexpr double kStopMarginM = 0.3;       // stopped by sonar this far inside the radius: END
 
 }  // namespace
@@ -69,12 +73,28 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
   return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
 }
 
+bool MoveToWaypoint::FrontClear(const WorldModel& world) {
+  // The body is 0.8 m across its collision circle: straight ahead is not enough, the front
+  // corners' beams must be clear too.
+  return world.sonar().ahead_m() >= kSidestepClearM &&
+         world.sonar().MinInSector(-0.6, 0.6) >= kCornerClearM &&
+         world.sonar().MinInSector(-1.1, 1.1) >= kFlankClearM;
+}
+
+bool MoveToWaypoint::AimBlocked(const DriveContext& ctx) const {
+  const std::optional<Eigen::Vector2d> endpoint = ctx.world.endpoint();
+  if (!endpoint) return false;
+  const double bearing = ctx.world.BearingBody(AimPoint(ctx, *endpoint));
+  return ctx.world.sonar().MinInSector(bearing - kAimSectorHalfRad, bearing + kAimSectorHalfRad) <
+         kSidestepClearM;
+}
+
 RoutineStep MoveToWaypoint::Sidestep(const DriveContext& ctx) {
   const WorldModel& world = ctx.world;
   if (phase_ == Phase::kSidestepTurn) {
     const double turned =
         std::abs(vision::AngleDifference(world.pose().yaw_rad, sidestep_start_yaw_));
-    if (world.sonar().ahead_m() < kSidestepClearM && turned < kSidestepMaxTurnRad) {
+    if (!FrontClear(world) && turned < kSidestepMaxTurnRad) {
       Twist2D cmd;
       cmd.angular_radps = sidestep_turn_sign_ * ctx.turn_radps * 0.6;
       return {cmd, RoutineStatus::kRunning};
@@ -84,7 +104,9 @@ RoutineStep MoveToWaypoint::Sidestep(const DriveContext& ctx) {
   }
   const double ahead = world.sonar().ahead_m();
   const double driven = (world.pose().position() - sidestep_start_).norm();
-  if (driven >= kSidestepDriveM || ahead <= ctx.options.wall_stop_m) {
+  const bool done = (driven >= kSidestepDriveM && !AimBlocked(ctx)) ||
+                    driven >= kSidestepMaxDriveM || ahead <= ctx.options.wall_stop_m;
+  if (done) {
     phase_ = Phase::kSeek;
     return {{}, RoutineStatus::kRunning};
   }

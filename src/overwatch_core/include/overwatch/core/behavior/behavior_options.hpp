@@ -41,7 +41,7 @@ struct BehaviorOptions {
   double open_clearance_m = 0.762;   // MoveIntoOpen: clearance from every obstacle
   double cover_offset_m = 0.6;       // cover goal: robot centre this far from the wall line
   double cover_inset_m = 0.5;        // cover goal: this far inside the wall's end
-  double min_side_clearance_m = 0.25;// sonar side distance below which driving steers away
+  double min_side_clearance_m = 0.30;// sonar side distance below which driving steers away
 
   // Cover choice.
   double min_progress_m = 1.0;       // a bound must bring the robot this much closer

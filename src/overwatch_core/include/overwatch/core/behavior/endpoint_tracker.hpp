@@ -16,7 +16,8 @@ struct EndpointTrackerOptions {
   double clipped_range_sigma_m = 3.0;  // range known only as an upper bound
   double drift_sigma_per_sqrt_m = 0.05;// odometry: position variance grows by sigma^2 per metre
   double gate_sigma = 5.0;             // sightings this many sigma off are outliers...
-  int max_rejections = 4;              // ...until this many in a row, then the filter restarts
+  int max_rejections = 4;              // ...until this many in a row AGREE with each other: then
+                                       // the estimate is the one that is off, and is replaced
 };
 
 class EndpointTracker {
@@ -37,12 +38,15 @@ class EndpointTracker {
 
  private:
   Eigen::Matrix2d SightingCovariance(double bearing_rad, double range_m, bool clipped) const;
+  bool Reject(const Eigen::Vector2d& z, const Eigen::Matrix2d& r);
 
   EndpointTrackerOptions options_;
   bool initialized_ = false;
   Eigen::Vector2d mean_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d cov_ = Eigen::Matrix2d::Identity();
-  int rejections_ = 0;
+  int rejections_ = 0;                 // consecutive outliers consistent with candidate_
+  Eigen::Vector2d candidate_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d candidate_cov_ = Eigen::Matrix2d::Identity();
   int sightings_ = 0;
 };
 

@@ -4,7 +4,8 @@
 // end_lateral_m beside the beacon on the chosen side (the seed's WayPointSide) so that the two
 // robots park side by side, not one behind the other. Done (ReachedDestination) at end_range_m,
 // or when the sonar stops it inside the endpoint radius. Blocked further out, it sidesteps:
-// turns toward the freer front quarter and drives on a short way, a few times at most.
+// turns toward the freer front quarter and drives on until the way toward the aim point is
+// clear, a few times at most.
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -30,6 +31,9 @@ class MoveToWaypoint {
   enum class Phase : std::uint8_t { kSeek, kSidestepTurn, kSidestepDrive };
   RoutineStep Seek(const DriveContext& ctx, const Eigen::Vector2d& endpoint);
   RoutineStep Sidestep(const DriveContext& ctx);
+  // The sonar sees something within a metre in the direction of the aim point.
+  bool AimBlocked(const DriveContext& ctx) const;
+  static bool FrontClear(const WorldModel& world);
   Eigen::Vector2d AimPoint(const DriveContext& ctx, const Eigen::Vector2d& endpoint) const;
 
   WayPointSide side_ = WayPointSide::kLeft;

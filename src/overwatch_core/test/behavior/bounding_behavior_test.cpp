@@ -1,0 +1,217 @@
+// The top-level state machine (ARL-MR-589 Figure 1) driven with scripted companion messages.
+#include "overwatch/core/behavior/bounding_behavior.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "test_world.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+using protocol::MakeMessage;
+using protocol::MessageType;
+using protocol::ParseMessage;
+using testing::TestBeacon;
+using testing::TestScene;
+using testing::TestWorld;
+
+TestScene Room(bool with_cover) {
+  TestScene scene;
+  scene.walls.push_back({{10.05, -4.0}, {10.05, 4.0}, false});
+  scene.walls.push_back({{-2.0, -4.0}, {10.05, -4.0}, false});
+  scene.walls.push_back({{-2.0, 4.0}, {10.05, 4.0}, false});
+  if (with_cover) scene.walls.push_back({{3.8, -0.9}, {5.0, -0.9}, true});
+  scene.beacon = TestBeacon{{10.0, 0.0}, M_PI, 0.6, 0.5};
+  return scene;
+}
+
+class Rig {
+ public:
+  explicit Rig(TestScene scene, Pose2D start = Pose2D{0, 0, 0})
+      : options_(Options()), world_(std::move(scene), start, options_.camera), behavior_(options_) {}
+
+  static BehaviorOptions Options() {
+    BehaviorOptions o;
+    o.robot_name = "r4";
+    o.companion_name = "r5";
+    return o;
+  }
+
+  // Queues a companion message for the next tick.
+  void Tell(const std::string& text) {
+    world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), ++companion_number_));
+  }
+  void Repeat(const std::string& text, std::uint32_t number) {
+    world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), number));
+  }
+
+  // One 20 Hz tick (frames at 10 Hz).
+  const Outputs& Tick() {
+    const bool frames_due = (ticks_++ % 2) == 0;
+    last_ = behavior_.Step(world_.Sense(last_.want_frames, frames_due));
+    world_.Apply(last_, 0.05);
+    for (const auto& m : last_.outbox) sent_.push_back(m);
+    return last_;
+  }
+  // Ticks until pred holds or limit_s of sim time passed; returns whether it held.
+  bool RunUntil(const std::function<bool(const Outputs&)>& pred, double limit_s) {
+    for (int i = 0; i < static_cast<int>(limit_s * 20); ++i) {
+      if (pred(Tick())) return true;
+    }
+    return false;
+  }
+  void Run(double seconds) { RunUntil([](const Outputs&) { return false; }, seconds); }
+
+  // Sent texts of one type since the start.
+  std::vector<protocol::RobotMessage> Sent(MessageType type) const {
+    std::vector<protocol::RobotMessage> out;
+    for (const auto& m : sent_) {
+      if (ParseMessage(m.text).type == type) out.push_back(m);
+    }
+    return out;
+  }
+  double t_s() const { return world_.now_ns() * 1e-9; }
+
+  BehaviorOptions options_;
+  TestWorld world_;
+  BoundingBehavior behavior_;
+  Outputs last_;
+  std::vector<protocol::RobotMessage> sent_;
+  std::uint32_t companion_number_ = 0;
+  int ticks_ = 0;
+};
+
+bool Moving(const Outputs& o) {
+  return std::abs(o.cmd_vel.linear_mps) > 1e-9 || std::abs(o.cmd_vel.angular_radps) > 1e-9;
+}
+
+// Brings the rig's robot into WATCH as the nearer robot.
+void MakeWatcher(Rig& rig) {
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  rig.Tell("READY 30.00");
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kWatch; }, 1));
+}
+
+TEST(BoundingBehavior, StartsInStartAndAnnouncesItsRange) {
+  Rig rig(Room(false));
+  EXPECT_EQ(rig.Tick().state, State::kStart);
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  const auto ready = ParseMessage(rig.Sent(MessageType::kReady).front().text);
+  ASSERT_TRUE(ready.argument);
+  EXPECT_NEAR(*ready.argument, 10.0, 1.0);
+  rig.Run(3);
+  EXPECT_EQ(rig.last_.state, State::kStart);  // alone, it never leaves START
+  for (const auto& m : rig.Sent(MessageType::kReady)) EXPECT_EQ(m.text, rig.Sent(MessageType::kReady)[0].text);
+}
+
+TEST(BoundingBehavior, FartherRobotBoundsFirst) {
+  Rig rig(Room(false));
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  rig.Tell("READY 4.00");
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 1));
+  EXPECT_TRUE(rig.last_.state_changed);
+  EXPECT_EQ(rig.Sent(MessageType::kMoving).back().text, "MOVING 0");
+}
+
+TEST(BoundingBehavior, NearerRobotWatchesAndNeverMovesOnItsOwn) {
+  Rig rig(Room(false));
+  MakeWatcher(rig);
+  EXPECT_EQ(rig.Sent(MessageType::kWatching).back().text, "WATCHING 0");
+  const Pose2D before = rig.world_.pose();
+  std::uint32_t reused = rig.companion_number_;
+  for (int second = 0; second < 60; ++second) {
+    rig.Tell("MOVING 0");
+    rig.Tell("WATCHING 0");    // stale: turn 0 is the one it issued
+    rig.Repeat("WATCHING 5", reused);  // a duplicate number: dropped
+    rig.Tell("READY 2.00");
+    rig.Tell("DANGER 10.00");
+    ASSERT_FALSE(rig.RunUntil([](const Outputs& o) { return Moving(o) || o.state != State::kWatch; }, 1.0))
+        << "moved at " << rig.t_s() << " s";
+  }
+  EXPECT_DOUBLE_EQ(rig.world_.pose().x_m, before.x_m);
+  EXPECT_DOUBLE_EQ(rig.world_.pose().yaw_rad, before.yaw_rad);
+}
+
+TEST(BoundingBehavior, NewerWatchingStartsTheBoundAndIsAnswered) {
+  Rig rig(Room(false));
+  MakeWatcher(rig);
+  rig.Tell("WATCHING 1");
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 0.2));
+  EXPECT_EQ(rig.Sent(MessageType::kMoving).back().text, "MOVING 1");
+  EXPECT_EQ(rig.behavior_.coordinator().turn(), 1);
+}
+
+TEST(BoundingBehavior, WatchingIsReannouncedAboutEverySecond) {
+  Rig rig(Room(false));
+  MakeWatcher(rig);
+  const std::size_t before = rig.Sent(MessageType::kWatching).size();
+  rig.Run(10.0);
+  const auto all = rig.Sent(MessageType::kWatching);
+  const std::size_t during = all.size() - before;
+  EXPECT_GE(during, 9u);
+  EXPECT_LE(during, 11u);
+  for (std::size_t i = before + 1; i < all.size(); ++i) {
+    EXPECT_NEAR((all[i].stamp_ns - all[i - 1].stamp_ns) * 1e-9, 1.0, 0.051);
+  }
+}
+
+TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
+  Rig rig(Room(false));
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  rig.Tell("READY 4.00");
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
+    return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint && o.cmd_vel.linear_mps > 0.25;
+  }, 40));
+  rig.Run(1.0);
+  EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
+  rig.Tell("DANGER 45.00");
+  const double t0 = rig.t_s();
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
+    return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1;
+  }, 1.0));
+  EXPECT_LE(rig.t_s() - t0, 1.0);
+  EXPECT_TRUE(rig.behavior_.danger_active());
+}
+
+TEST(BoundingBehavior, OnStoppedTheWatcherFinishesAloneAndEnds) {
+  Rig rig(Room(false));
+  MakeWatcher(rig);
+  rig.Tell("STOPPED");
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 0.2));
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kEnd; }, 90));
+  rig.Run(1.5);
+  EXPECT_FALSE(rig.Sent(MessageType::kStopped).empty());
+  EXPECT_LT((rig.world_.pose().position() - Eigen::Vector2d(10.0, 0.0)).norm(), 1.5);
+  EXPECT_FALSE(Moving(rig.last_));
+}
+
+TEST(BoundingBehavior, BoundsToCoverStopsThenHandsOff) {
+  Rig rig(Room(true));
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  rig.Tell("READY 4.00");
+  bool moving_when_handed_off = true;
+  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
+    for (const auto& m : o.outbox) {
+      if (m.text == "WATCHING 1") {
+        moving_when_handed_off = Moving(o) || std::abs(rig.world_.last_cmd().linear_mps) > 0;
+        return true;
+      }
+    }
+    return false;
+  }, 90));
+  EXPECT_FALSE(moving_when_handed_off);
+  EXPECT_EQ(rig.last_.state, State::kWatch);
+  ASSERT_TRUE(rig.behavior_.cover());
+  // Parked beside the cover wall (y = -0.9, x 3.8..5.0).
+  const Pose2D p = rig.world_.pose();
+  EXPECT_GT(p.x_m, 3.6);
+  EXPECT_LT(p.x_m, 5.1);
+  EXPECT_NEAR(p.y_m, -0.3, 0.25);
+}
+
+}  // namespace
+}  // namespace overwatch::behavior
