@@ -4,10 +4,14 @@ project(overwatch_nodes CXX)
 # The DDS deployment: thin executables over small libraries.
 #   overwatch_nodes_ipc    world IPC (wire, sockets, client), RobotBackend + SimBackend; no DDS
 #   overwatch_nodes_world  the world server over overwatch_sim; no DDS
+#   overwatch_nodes_report the deployment's report (logs replayed into overwatch_mission)
+#   overwatch_nodes_logic  DDS-free node logic (watchdog, companion monitor, behavior driver)
+#   overwatch_nodes_dds    the node classes on overwatch_dds
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(overwatch_mission REQUIRED)
+find_package(overwatch_dds REQUIRED)
 # The installed overwatch_core export names its target overwatch::overwatch_core; accept both.
 if(NOT TARGET overwatch::core)
   add_library(overwatch::core INTERFACE IMPORTED)
@@ -39,10 +43,6 @@ add_library(overwatch_nodes_world
 overwatch_target_defaults(overwatch_nodes_world)
 target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_ipc overwatch::sim)
 
-add_executable(overwatch_world apps/world_main.cpp)
-overwatch_target_defaults(overwatch_world)
-target_link_libraries(overwatch_world PRIVATE overwatch_nodes_world CLI11::CLI11
-                                              nlohmann_json::nlohmann_json)
 
 # The deployment's report: truth + behavior logs replayed into overwatch_mission's metrics.
 add_library(overwatch_nodes_report
@@ -56,7 +56,32 @@ add_executable(overwatch_deploy_report apps/deploy_report_main.cpp)
 overwatch_target_defaults(overwatch_deploy_report)
 target_link_libraries(overwatch_deploy_report PRIVATE overwatch_nodes_report CLI11::CLI11)
 
-install(TARGETS overwatch_world overwatch_deploy_report RUNTIME DESTINATION bin)
+# The nodes' DDS-free logic: command watchdog, companion monitor, behavior driver.
+add_library(overwatch_nodes_logic
+  src/bridge/command_watchdog.cpp
+  src/behavior/companion_monitor.cpp
+  src/behavior/behavior_driver.cpp)
+overwatch_target_defaults(overwatch_nodes_logic)
+target_link_libraries(overwatch_nodes_logic PUBLIC overwatch_nodes_report overwatch::mission)
+
+# The DDS side: one node class per executable.
+add_library(overwatch_nodes_dds
+  src/bridge/bridge_node.cpp
+  src/behavior/behavior_node.cpp
+  src/map/map_inputs.cpp
+  src/map/map_server_node.cpp)
+overwatch_target_defaults(overwatch_nodes_dds)
+target_link_libraries(overwatch_nodes_dds PUBLIC overwatch_nodes_logic overwatch::dds)
+
+foreach(_app world bridge behavior map_server)
+  add_executable(overwatch_${_app} apps/${_app}_main.cpp)
+  overwatch_target_defaults(overwatch_${_app})
+  target_link_libraries(overwatch_${_app} PRIVATE overwatch_nodes_dds CLI11::CLI11
+                                                 nlohmann_json::nlohmann_json)
+endforeach()
+
+install(TARGETS overwatch_world overwatch_bridge overwatch_behavior overwatch_map_server
+                overwatch_deploy_report RUNTIME DESTINATION bin)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -70,4 +95,7 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_report_test
     SOURCES test/deploy_report_test.cpp
     LIBS overwatch_nodes_report)
+  overwatch_add_gtest(overwatch_nodes_logic_test
+    SOURCES test/node_logic_test.cpp
+    LIBS overwatch_nodes_logic)
 endif()

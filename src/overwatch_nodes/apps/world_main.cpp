@@ -2,8 +2,11 @@
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //   overwatch_world --arena FILE --list-robots
+//                   [--wait-readers N]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
-// SIGINT/SIGTERM (or --max-sim-time). Exit codes: 0 clean stop, 1 runtime failure, 2 bad input.
+// SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
+// connected and rt/clock has --wait-readers readers (unless --no-wait).
+// Exit codes: 0 clean stop, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +15,11 @@
 #include <memory>
 #include <optional>
 
+#include "overwatch/dds/conversions.hpp"
+#include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/dds/topics.hpp"
+#include "overwatch/dds/writer.hpp"
 #include "overwatch/nodes/report/truth_log.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 #include "overwatch/nodes/world/world_loop.hpp"
@@ -32,6 +40,7 @@ struct Args {
   bool no_wait = false;
   bool list_robots = false;
   int domain = 0;
+  int wait_readers = 0;
   nw::WorldLoopOptions loop;
 };
 
@@ -58,8 +67,19 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   std::optional<overwatch::nodes::report::TruthLogWriter> truth;
   if (!args.truth_log.empty()) truth.emplace(args.truth_log);
 
+  const overwatch::dds::Participant participant(
+      overwatch::dds::ParticipantOptions::FromEnvironment(args.domain, "world"));
+  overwatch::dds::Writer<overwatch::msgs::Clock> clock(
+      participant, std::string(overwatch::dds::topics::kClock),
+      overwatch::dds::QosProfile::Clock());
+
   nw::WorldLoopHooks hooks;
-  if (!args.no_wait) hooks.ready = [&] { return server.all_connected(); };
+  hooks.clock = [&](std::int64_t t) { clock.Write(overwatch::dds::ToClock(t)); };
+  if (!args.no_wait) {
+    hooks.ready = [&] {
+      return server.all_connected() && clock.events().counts().matched >= args.wait_readers;
+    };
+  }
   hooks.truth = [&](double t, const std::string& robot, const overwatch::sim::GroundTruth& g) {
     if (truth) truth->Add({t, robot, {g.pose, g.velocity, g.distance_m, g.collisions}});
   };
@@ -93,6 +113,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-wait", args.no_wait, "start sim time without waiting for the bridges");
   app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
   app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--wait-readers", args.wait_readers,
+                 "also hold sim time until rt/clock has this many readers")
+      ->check(CLI::Range(0, 100));
   try {
     app.parse(argc, argv);
     args.loop.Validate();
@@ -109,6 +132,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_world: " << args.arena << ": " << e.what() << '\n';
+    return 2;
+  } catch (const overwatch::dds::DdsError& e) {
+    std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "overwatch_world: " << e.what() << '\n';

@@ -1,0 +1,98 @@
+// overwatch_behavior: one robot's bounding-overwatch behavior (the same as `overwatch
+// mission` runs) fed from DDS, on the sim clock from rt/clock.
+//   overwatch_behavior --robot r4 [--companion r5] [--domain N] [--log FILE.jsonl]
+//                      [--max-sim-time S] [--linger S] [--use-ladar] [--lease-ms N]
+// Vendor: OVERWATCH_DDS, config: OVERWATCH_DDS_CONFIG.
+// Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 companion lost
+// (robot stopped), 4 clock lost (robot stopped), 5 stopped by SIGINT/SIGTERM.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <optional>
+
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/nodes/behavior/behavior_node.hpp"
+#include "overwatch/nodes/util/shutdown_signal.hpp"
+
+namespace {
+
+namespace nodes = overwatch::nodes;
+using overwatch::nodes::report::EndReason;
+
+struct Args {
+  nodes::BehaviorNodeOptions behavior;
+  nodes::BehaviorDdsOptions dds;
+  int domain = 0;
+  int lease_ms = 1000;
+  std::string log;
+};
+
+int ExitCode(EndReason reason) {
+  switch (reason) {
+    case EndReason::kMissionDone: return 0;
+    case EndReason::kTimedOut: return 1;
+    case EndReason::kCompanionLost: return 3;
+    case EndReason::kSensorsLost: return 4;
+    case EndReason::kShutdown: return 5;
+  }
+  return 1;
+}
+
+int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
+  nodes::BehaviorDriver driver(args.behavior, nodes::MakeMissionController(args.behavior));
+  std::optional<nodes::report::BehaviorLogWriter> log;
+  if (!args.log.empty()) log.emplace(args.log);
+  const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
+      args.domain, args.behavior.robot + "_behavior"));
+  nodes::BehaviorNode node(participant, driver, log ? &*log : nullptr, args.dds);
+  std::cerr << "overwatch_behavior: " << args.behavior.robot << " (companion "
+            << (args.behavior.companion.empty() ? "none" : args.behavior.companion) << ") on "
+            << to_string(participant.vendor()) << ", domain " << args.domain << '\n';
+  std::optional<EndReason> end;
+  while (!end) {
+    if (shutdown.Wait(std::chrono::milliseconds(0))) {
+      node.StopRobot();
+      end = EndReason::kShutdown;
+      if (log) log->End(node.now_s(), *end);
+      break;
+    }
+    end = node.Spin(std::chrono::milliseconds(5));
+  }
+  std::cerr << "overwatch_behavior: " << args.behavior.robot << " ended at t=" << node.now_s()
+            << " s: " << to_string(*end) << " (companion " << to_string(driver.companion())
+            << ")\n";
+  return ExitCode(*end);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nodes::ShutdownSignal shutdown;  // first: before DDS starts its threads
+  Args args;
+  CLI::App app{"overwatch_behavior: the bounding-overwatch behavior of one robot, over DDS"};
+  app.add_option("--robot", args.behavior.robot, "this robot, e.g. r4")->required();
+  app.add_option("--companion", args.behavior.companion, "the other robot, e.g. r5");
+  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--log", args.log, "write the behavior log (JSON lines) here");
+  app.add_option("--max-sim-time", args.behavior.max_sim_time_s, "give up at this sim time");
+  app.add_option("--linger", args.behavior.linger_s, "sim seconds in END before ending");
+  app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
+  app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")
+      ->check(CLI::Range(100, 60000));
+  try {
+    app.parse(argc, argv);
+    args.behavior.Validate();
+    args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_behavior: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    return Run(args, shutdown);
+  } catch (const std::exception& e) {  // DDS setup (vendor, config), log file, bad names
+    std::cerr << "overwatch_behavior: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,91 @@
+// overwatch_bridge: one robot's hardware (RobotBackend) on its DDS topics.
+//   overwatch_bridge --robot r4 [--backend sim] [--world-socket PATH] [--domain N]
+//                    [--clock sim|wall] [--sonar-hz X] [--odometry-hz X] [--camera-hz X]
+//                    [--ladar-hz X] [--command-deadline S]
+// Vendor: OVERWATCH_DDS (fastdds | cyclonedds), config: OVERWATCH_DDS_CONFIG (default: the
+// shipped loopback-only file). Runs until SIGINT/SIGTERM or until the robot is lost.
+// Exit codes: 0 stopped by signal, 1 robot lost, 2 bad input or setup failure.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/nodes/backend/backend_factory.hpp"
+#include "overwatch/nodes/bridge/bridge_node.hpp"
+#include "overwatch/nodes/util/shutdown_signal.hpp"
+
+namespace {
+
+namespace nodes = overwatch::nodes;
+
+struct Args {
+  std::string backend = "sim";
+  std::string clock = "sim";
+  int domain = 0;
+  nodes::BackendOptions backend_options;
+  nodes::BridgeOptions bridge;
+};
+
+int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
+  std::unique_ptr<nodes::RobotBackend> backend = nodes::MakeBackend(args.backend_options);
+  const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
+      args.domain, args.backend_options.robot + "_bridge"));
+  nodes::BridgeNode node(participant, *backend, args.bridge);
+  std::cerr << "overwatch_bridge: " << backend->robot() << " on "
+            << to_string(participant.vendor()) << ", domain " << args.domain << ", backend "
+            << args.backend << ", clock " << to_string(args.bridge.clock) << '\n';
+  try {
+    while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(5));
+  } catch (const nodes::BackendError& e) {
+    std::cerr << "overwatch_bridge: " << args.backend_options.robot << " lost: " << e.what() << '\n';
+    return 1;
+  }
+  backend->Stop();
+  std::cerr << "overwatch_bridge: " << backend->robot() << " stopped (watchdog stops: "
+            << node.watchdog().stops() << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nodes::ShutdownSignal shutdown;  // first: before DDS starts its threads
+  Args args;
+  CLI::App app{"overwatch_bridge: a robot's servers on DDS"};
+  app.add_option("--robot", args.backend_options.robot, "robot name, e.g. r4")->required();
+  app.add_option("--backend", args.backend, "robot backend: sim");
+  app.add_option("--world-socket", args.backend_options.world_socket,
+                 "sim backend: the world's socket for this robot (default "
+                 "/tmp/overwatch_world/<robot>.sock)");
+  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--clock", args.clock, "sim (rt/clock) or wall")
+      ->check(CLI::IsMember({"sim", "wall"}));
+  app.add_option("--sonar-hz", args.bridge.sonar_hz);
+  app.add_option("--odometry-hz", args.bridge.odometry_hz);
+  app.add_option("--camera-hz", args.bridge.camera_hz);
+  app.add_option("--ladar-hz", args.bridge.ladar_hz);
+  app.add_option("--command-deadline", args.bridge.command_deadline_s, "seconds of wall time");
+  try {
+    app.parse(argc, argv);
+    args.backend_options.kind = nodes::ParseBackendKind(args.backend);
+    args.bridge.clock = args.clock == "wall" ? nodes::ClockSource::kWall : nodes::ClockSource::kSim;
+    if (args.backend_options.world_socket.empty()) {
+      args.backend_options.world_socket =
+          "/tmp/overwatch_world/" + args.backend_options.robot + ".sock";
+    }
+    args.backend_options.Validate();
+    args.bridge.Validate();
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_bridge: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    return Serve(args, shutdown);
+  } catch (const std::exception& e) {  // backend unreachable, DDS setup (vendor, config)
+    std::cerr << "overwatch_bridge: " << e.what() << '\n';
+    return 2;
+  }
+}

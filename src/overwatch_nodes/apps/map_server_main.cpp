@@ -1,0 +1,107 @@
+// overwatch_map_server: the shared obstacle map of up to five robots (ARL-MR-589 2.2).
+//   overwatch_map_server --robots r4,r5 [--domain N] [--png FILE.png] [--png-period S]
+//                        [--publish-period S] [--extent X0,Y0,X1,Y1] [--resolution M]
+//                        [--ladar-forward M]
+// Publishes rt/map; writes the PNG every --png-period and once more on SIGINT/SIGTERM.
+// Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+
+#include "overwatch/core/map/map_snapshot.hpp"
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/nodes/map/map_server_node.hpp"
+#include "overwatch/nodes/util/shutdown_signal.hpp"
+
+namespace {
+
+namespace nodes = overwatch::nodes;
+
+struct Args {
+  std::vector<std::string> robots;
+  int domain = 0;
+  std::string png;
+  double png_period_s = 10;
+  double publish_period_s = 1;
+  std::vector<double> extent{-5, -5, 25, 25};
+  double resolution_m = 0.05;
+  double ladar_forward_m = 0.20;  // the simulator's LADAR mount (sim::LadarOptions)
+};
+
+std::chrono::milliseconds Millis(double s) {
+  return std::chrono::milliseconds(static_cast<long>(std::lround(s * 1000)));
+}
+
+nodes::MapServerOptions ToOptions(const Args& a) {
+  if (a.extent.size() != 4 || !(a.extent[2] > a.extent[0]) || !(a.extent[3] > a.extent[1])) {
+    throw std::invalid_argument("--extent: expected X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
+  }
+  if (!(a.png_period_s > 0) || !(a.publish_period_s > 0)) {
+    throw std::invalid_argument("--png-period and --publish-period must be > 0");
+  }
+  nodes::MapServerOptions o;
+  o.robots = a.robots;
+  o.map.grid.resolution_m = a.resolution_m;
+  o.map.grid.origin_x_m = a.extent[0];
+  o.map.grid.origin_y_m = a.extent[1];
+  o.map.grid.width_cells = static_cast<int>(std::ceil((a.extent[2] - a.extent[0]) / a.resolution_m));
+  o.map.grid.height_cells = static_cast<int>(std::ceil((a.extent[3] - a.extent[1]) / a.resolution_m));
+  o.map.ladar_mount = {a.ladar_forward_m, 0, 0};
+  o.png_path = a.png;
+  o.png_period = Millis(a.png_period_s);
+  o.publish_period = Millis(a.publish_period_s);
+  o.Validate();
+  return o;
+}
+
+int Run(const nodes::MapServerOptions& options, int domain, nodes::ShutdownSignal& shutdown) {
+  const overwatch::dds::Participant participant(
+      overwatch::dds::ParticipantOptions::FromEnvironment(domain, "map_server"));
+  nodes::MapServerNode node(participant, options);
+  std::cerr << "overwatch_map_server: " << options.robots.size() << " robots on "
+            << to_string(participant.vendor()) << ", domain " << domain << '\n';
+  while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(20));
+  node.PublishGrid();
+  node.WriteSnapshot();
+  for (const auto& [what, n] : node.counts().outcomes) {
+    std::cerr << "overwatch_map_server: " << what << ": " << n << '\n';
+  }
+  if (!options.png_path.empty()) std::cerr << "overwatch_map_server: wrote " << options.png_path << '\n';
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nodes::ShutdownSignal shutdown;  // first: before DDS starts its threads
+  Args args;
+  CLI::App app{"overwatch_map_server: the robots' shared occupancy grid"};
+  app.add_option("--robots", args.robots, "robot names, e.g. r4,r5")->required()->delimiter(',');
+  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--png", args.png, "snapshot PNG path");
+  app.add_option("--png-period", args.png_period_s, "wall seconds between snapshots");
+  app.add_option("--publish-period", args.publish_period_s, "wall seconds between rt/map samples");
+  app.add_option("--extent", args.extent, "X0,Y0,X1,Y1 in metres")->delimiter(',');
+  app.add_option("--resolution", args.resolution_m, "metres per cell");
+  app.add_option("--ladar-forward", args.ladar_forward_m, "LADAR mount, body x, metres");
+  nodes::MapServerOptions options;
+  try {
+    app.parse(argc, argv);
+    options = ToOptions(args);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    return Run(options, args.domain, shutdown);
+  } catch (const overwatch::map::SnapshotWriteError& e) {
+    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+    return 2;
+  }
+}

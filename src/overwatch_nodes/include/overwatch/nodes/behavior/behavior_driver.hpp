@@ -1,0 +1,84 @@
+#pragma once
+// The DDS-free core of overwatch_behavior: runs one robot's Controller (the same behavior as
+// `overwatch mission`, built by mission::DefaultControllerFactory) on the sim clock, feeding it
+// what arrived since the previous tick, and decides when the node ends.
+//
+// Time: sim nanoseconds from rt/clock, passed to Step. Ticks at exact multiples of the
+// behavior period (mission::Periodic), as the in-process runner does.
+// End rules (docs/deployment.md, "Ending"):
+//   kMissionDone   in END and the companion finished (said STOPPED) or is gone, for linger_s
+//   kCompanionLost the companion's behavior lost liveliness before this robot reached END:
+//                  the robot stops where it is (it does not finish alone)
+//   kTimedOut      sim time reached max_sim_time_s
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "overwatch/core/behavior/behavior_io.hpp"
+#include "overwatch/mission/controller.hpp"
+#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/nodes/behavior/companion_monitor.hpp"
+#include "overwatch/nodes/report/behavior_log.hpp"
+
+namespace overwatch::nodes {
+
+struct BehaviorNodeOptions {
+  std::string robot;             // e.g. "r4"
+  std::string companion;         // e.g. "r5"; empty: no companion
+  double behavior_hz = 20.0;     // as overwatch mission's TickRates::behavior_hz; [1, 1000]
+  double max_sim_time_s = 900.0; // (0, 86400]
+  double linger_s = 3.0;         // sim seconds kept in END re-announcing before ending; [0, 60]
+  bool use_ladar = false;        // feed LADAR scans to the behavior (mission default: off)
+  // Throws std::invalid_argument naming the field and its allowed range.
+  void Validate() const;
+};
+
+struct DriverStep {
+  std::optional<behavior::Outputs> outputs;  // set on a behavior tick: publish these
+  std::optional<report::EndReason> end;      // set once: stop the robot and end the node
+};
+
+class BehaviorDriver {
+ public:
+  // Throws std::invalid_argument for invalid options or a null controller.
+  BehaviorDriver(const BehaviorNodeOptions& options,
+                 std::unique_ptr<mission::Controller> controller);
+
+  // Samples since the previous tick; for sensors the newest wins.
+  void OnSonar(const sonar::SonarRing& ring) { pending_.sonar = ring; }
+  void OnCompass(double yaw_rad) { pending_.compass_yaw_rad = yaw_rad; }
+  void OnOdometry(const Odometry2D& odometry) { pending_.odometry = odometry; }
+  // Dropped unless the behavior asked for this camera at its last tick.
+  void OnFrame(int camera, behavior::CameraFrame frame);
+  void OnLadar(behavior::LadarScan scan);
+  // Everything on the companion's line, in arrival order, malformed or not (the behavior's
+  // protocol parser makes anything it does not understand UNKNOWN).
+  void OnCompanionMessage(const protocol::RobotMessage& message);
+  void OnCompanionLiveliness(int alive_writers) { companion_.OnLiveliness(alive_writers); }
+
+  // Call whenever the clock has advanced. After an end, further calls return nothing.
+  DriverStep Step(std::int64_t now_ns);
+
+  const behavior::Outputs& last() const { return last_; }
+  CompanionStatus companion() const { return companion_.status(); }
+  const BehaviorNodeOptions& options() const { return options_; }
+
+ private:
+  std::optional<report::EndReason> EndDue(std::int64_t now_ns);
+
+  BehaviorNodeOptions options_;
+  std::unique_ptr<mission::Controller> controller_;
+  mission::Periodic tick_;
+  behavior::Inputs pending_;
+  behavior::Outputs last_;
+  CompanionMonitor companion_;
+  std::optional<std::int64_t> done_since_ns_;
+  bool ended_ = false;
+};
+
+// The product's behavior for a robot, built exactly as `overwatch mission` builds it.
+std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options);
+
+}  // namespace overwatch::nodes

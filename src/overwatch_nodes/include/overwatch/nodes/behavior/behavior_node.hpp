@@ -1,0 +1,79 @@
+#pragma once
+// overwatch_behavior's node: a BehaviorDriver fed from DDS (docs/topics.md).
+//
+//   subscribes  rt/clock; rt/<r>/sonar, compass, odom, scan (sensor_data);
+//               rt/<r>/camera/{left,right}/image_raw (images) + .../pan_tilt/state;
+//               rt/<companion>/message (messages, with a liveliness lease)
+//   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
+//               rt/<r>/message (messages, with the same liveliness lease)
+// Commands are published at every behavior tick and repeated at least every
+// heartbeat period of wall time, so that the bridge's command deadline only fires when this
+// node is gone or stuck. A frame's pan angle is the pan-tilt state with the frame's stamp.
+#include <array>
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/dds/reader.hpp"
+#include "overwatch/dds/writer.hpp"
+#include "overwatch/nodes/behavior/behavior_driver.hpp"
+#include "overwatch/nodes/report/behavior_log.hpp"
+
+namespace overwatch::nodes {
+
+struct BehaviorDdsOptions {
+  std::chrono::milliseconds liveliness_lease{1000};  // companion considered gone after this
+  std::chrono::milliseconds heartbeat{100};          // command re-publish period, wall time
+  std::chrono::seconds clock_timeout{10};            // no clock this long (after the first) ends
+  std::chrono::seconds start_timeout{120};           // no clock at all this long ends
+};
+
+class BehaviorNode {
+ public:
+  // All borrowed; they must outlive the node. log may be null.
+  BehaviorNode(const dds::Participant& participant, BehaviorDriver& driver,
+               report::BehaviorLogWriter* log, const BehaviorDdsOptions& options = {});
+
+  // One iteration: waits up to `wait` for the clock, feeds what arrived, steps the driver,
+  // publishes. Returns the end reason once the node must end (the robot is already stopped).
+  std::optional<report::EndReason> Spin(std::chrono::milliseconds wait);
+  // Publishes a zero drive command (used on shutdown too).
+  void StopRobot();
+  double now_s() const { return now_ns_ ? static_cast<double>(*now_ns_) * 1e-9 : 0.0; }
+
+ private:
+  struct Camera {
+    std::unique_ptr<dds::Reader<msgs::Image>> image;
+    std::unique_ptr<dds::Reader<msgs::PanTiltState>> state;
+    std::unique_ptr<dds::Writer<msgs::PanTiltCommand>> command;
+    std::deque<std::pair<std::int64_t, double>> pans;  // (stamp, pan), newest last
+  };
+  bool UpdateClock(std::chrono::milliseconds wait);  // true when time advanced
+  void TakeSensors();
+  void TakeFrames(int camera);
+  void TakeMessages();
+  void Publish(const behavior::Outputs& out);
+  void PublishCommands();
+  std::optional<report::EndReason> ClockLost() const;
+
+  BehaviorDriver& driver_;
+  report::BehaviorLogWriter* log_;
+  BehaviorDdsOptions options_;
+  std::string robot_;
+  dds::Reader<msgs::Clock> clock_;
+  dds::Reader<msgs::SonarRing> sonar_;
+  dds::Reader<msgs::CompassHeading> compass_;
+  dds::Reader<msgs::Odometry> odometry_;
+  dds::Reader<msgs::LaserScan> scan_;
+  std::unique_ptr<dds::Reader<msgs::RobotMessage>> companion_;
+  dds::Writer<msgs::Twist> cmd_vel_;
+  dds::Writer<msgs::RobotMessage> message_;
+  std::array<Camera, behavior::kNumCameras> cameras_;
+  std::optional<std::int64_t> now_ns_;
+  behavior::State state_ = behavior::State::kStart;
+  std::chrono::steady_clock::time_point started_, last_clock_, last_commands_;
+};
+
+}  // namespace overwatch::nodes

@@ -1,0 +1,91 @@
+#pragma once
+// overwatch_bridge's node: one robot's RobotBackend on its DDS topics (docs/topics.md).
+//
+//   subscribes  rt/<r>/cmd_vel (commands), rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
+//               rt/clock (clock; with ClockSource::kSim)
+//   publishes   rt/<r>/sonar, rt/<r>/compass, rt/<r>/odom, rt/<r>/scan (sensor_data),
+//               rt/<r>/camera/{left,right}/image_raw (images) and .../pan_tilt/state
+//               (sensor_data, stamped like the frame it goes with), rt/map/position
+//               (sensor_data: odometry and compass position reports for the map server)
+// Sensors are sampled at their rates on the node's clock: sim time from rt/clock for the
+// simulator, the monotonic wall clock for hardware.
+// Safety: no drive command for command_deadline_s of wall time -> the base is stopped (the
+// `commands` deadline; CommandWatchdog).
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/dds/reader.hpp"
+#include "overwatch/dds/writer.hpp"
+#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/nodes/backend/robot_backend.hpp"
+#include "overwatch/nodes/bridge/command_watchdog.hpp"
+
+namespace overwatch::nodes {
+
+enum class ClockSource : std::uint8_t { kSim, kWall };
+std::string_view to_string(ClockSource source);
+
+struct BridgeOptions {
+  ClockSource clock = ClockSource::kSim;
+  // Rates in Hz of the node's clock, as overwatch mission's TickRates; 0 = not published.
+  double sonar_hz = 10.0;       // [0, 1000]
+  double odometry_hz = 20.0;    // odometry, compass and position reports; [0, 1000]
+  double camera_hz = 10.0;      // both cameras and their pan-tilt states; [0, 1000]
+  double ladar_hz = 5.0;        // for the map server; [0, 1000]
+  double command_deadline_s = 0.5;  // (0, 10]
+  // Throws std::invalid_argument naming the field and its allowed range.
+  void Validate() const;
+};
+
+class BridgeNode {
+ public:
+  // participant and backend are borrowed and must outlive the node. Throws dds errors when an
+  // entity cannot be created, std::invalid_argument for invalid options.
+  BridgeNode(const dds::Participant& participant, RobotBackend& backend,
+             const BridgeOptions& options);
+
+  // One iteration: waits up to `wait` for the clock, applies new commands, runs the watchdog,
+  // publishes the sensors that are due. Throws BackendError when the robot is lost.
+  void Spin(std::chrono::milliseconds wait);
+
+  const CommandWatchdog& watchdog() const { return watchdog_; }
+  std::optional<std::int64_t> now_ns() const { return now_ns_; }
+
+ private:
+  struct Camera {
+    std::unique_ptr<dds::Reader<msgs::PanTiltCommand>> command;
+    std::unique_ptr<dds::Writer<msgs::Image>> image;
+    std::unique_ptr<dds::Writer<msgs::PanTiltState>> state;
+    std::string frame_id;
+  };
+  void UpdateClock(std::chrono::milliseconds wait);
+  void ApplyCommands();
+  void PublishDue();
+  void PublishSonar();
+  void PublishOdometry();
+  void PublishCamera(int camera);
+  void PublishLadar();
+
+  RobotBackend& backend_;
+  BridgeOptions options_;
+  std::string robot_;
+  dds::Reader<msgs::Clock> clock_;
+  dds::Reader<msgs::Twist> cmd_vel_;
+  dds::Writer<msgs::SonarRing> sonar_;
+  dds::Writer<msgs::CompassHeading> compass_;
+  dds::Writer<msgs::Odometry> odometry_;
+  dds::Writer<msgs::LaserScan> scan_;
+  dds::Writer<msgs::PositionReport> position_;
+  std::array<Camera, behavior::kNumCameras> cameras_;
+  CommandWatchdog watchdog_;
+  std::optional<mission::Periodic> sonar_tick_, odometry_tick_, camera_tick_, ladar_tick_;
+  std::optional<std::int64_t> now_ns_;
+  std::chrono::steady_clock::time_point wall_start_;
+};
+
+}  // namespace overwatch::nodes

@@ -1,0 +1,70 @@
+#pragma once
+// overwatch_map_server's node (ARL-MR-589 2.2): position reports (rt/map/position) and sonar
+// and LADAR obstacle data (rt/<robot>/sonar, rt/<robot>/scan) from up to five robots fused by
+// overwatch::map::SharedMap into a log-odds occupancy grid, published on rt/map with the `map`
+// QoS (reliable, transient-local: a late joiner gets the latest grid) and written as a PNG
+// snapshot (grid + tracks) periodically and on request.
+//
+// Reports are fused in arrival order; obstacle data is placed at the robot's latest position.
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "overwatch/core/map/shared_map.hpp"
+#include "overwatch/dds/participant.hpp"
+#include "overwatch/dds/reader.hpp"
+#include "overwatch/dds/writer.hpp"
+
+namespace overwatch::nodes {
+
+struct MapServerOptions {
+  std::vector<std::string> robots;        // 1 to map.max_robots names
+  map::SharedMapOptions map;
+  std::chrono::milliseconds publish_period{1000};  // wall time between rt/map samples
+  std::chrono::milliseconds png_period{10000};     // wall time between snapshots
+  std::string png_path;                   // empty: no snapshots
+  // Throws std::invalid_argument naming the field.
+  void Validate() const;
+};
+
+// Counts of fused and dropped reports, by kind.
+struct MapServerCounts {
+  std::map<std::string, std::size_t> outcomes;  // "<kind> <outcome>" -> count
+};
+
+class MapServerNode {
+ public:
+  // participant borrowed. Throws dds errors, std::invalid_argument for invalid options.
+  MapServerNode(const dds::Participant& participant, const MapServerOptions& options);
+
+  // One iteration: waits up to `wait` for position data, fuses everything that arrived,
+  // publishes and snapshots when due.
+  void Spin(std::chrono::milliseconds wait);
+  void PublishGrid();
+  // Throws map::SnapshotWriteError.
+  void WriteSnapshot();
+
+  const map::SharedMap& map() const { return map_; }
+  const MapServerCounts& counts() const { return counts_; }
+
+ private:
+  struct Robot {
+    std::string name;
+    std::unique_ptr<dds::Reader<msgs::SonarRing>> sonar;
+    std::unique_ptr<dds::Reader<msgs::LaserScan>> scan;
+  };
+  void Count(const std::string& kind, map::ReportOutcome outcome);
+
+  MapServerOptions options_;
+  map::SharedMap map_;
+  dds::Reader<msgs::PositionReport> positions_;
+  dds::Writer<msgs::OccupancyGrid> grid_;
+  std::vector<Robot> robots_;
+  MapServerCounts counts_;
+  std::int64_t latest_stamp_ns_ = 0;  // newest position report: the grid's stamp
+  std::chrono::steady_clock::time_point next_publish_, next_png_;
+};
+
+}  // namespace overwatch::nodes

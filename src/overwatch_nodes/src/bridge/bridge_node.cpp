@@ -1,0 +1,198 @@
+#include "overwatch/nodes/bridge/bridge_node.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+#include "overwatch/dds/conversions.hpp"
+#include "overwatch/dds/topics.hpp"
+
+namespace overwatch::nodes {
+namespace {
+
+namespace topics = dds::topics;
+using dds::QosProfile;
+
+std::int64_t WallNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void RequireRate(const char* field, double hz) {
+  if (!std::isfinite(hz) || hz < 0 || hz > 1000) {
+    throw std::invalid_argument(std::string("bridge ") + field + " = " + std::to_string(hz) +
+                                " out of range [0, 1000]");
+  }
+}
+
+std::optional<mission::Periodic> Every(double hz) {
+  if (hz <= 0) return std::nullopt;
+  return mission::Periodic(hz);
+}
+
+// True (and marks it done) when the optional schedule has an occurrence due at now_ns.
+bool Due(std::optional<mission::Periodic>& tick, std::int64_t now_ns) {
+  if (!tick || !tick->Due(now_ns)) return false;
+  tick->Done(now_ns);
+  return true;
+}
+
+topics::CameraSide Side(int camera) {
+  return camera == 0 ? topics::CameraSide::kLeft : topics::CameraSide::kRight;
+}
+
+// The drive-command QoS with this bridge's deadline.
+QosProfile CommandQos(double deadline_s) {
+  return QosProfile::Commands(std::chrono::nanoseconds(static_cast<std::int64_t>(deadline_s * 1e9)));
+}
+
+const BridgeOptions& Validated(const BridgeOptions& options) {
+  options.Validate();
+  return options;
+}
+
+}  // namespace
+
+std::string_view to_string(ClockSource source) {
+  switch (source) {
+    case ClockSource::kSim: return "sim";
+    case ClockSource::kWall: return "wall";
+  }
+  return "?";
+}
+
+void BridgeOptions::Validate() const {
+  RequireRate("sonar_hz", sonar_hz);
+  RequireRate("odometry_hz", odometry_hz);
+  RequireRate("camera_hz", camera_hz);
+  RequireRate("ladar_hz", ladar_hz);
+  if (!std::isfinite(command_deadline_s) || command_deadline_s <= 0 || command_deadline_s > 10) {
+    throw std::invalid_argument("bridge command_deadline_s = " + std::to_string(command_deadline_s) +
+                                " out of range (0, 10]");
+  }
+}
+
+BridgeNode::BridgeNode(const dds::Participant& participant, RobotBackend& backend,
+                       const BridgeOptions& options)
+    : backend_(backend),
+      options_(Validated(options)),
+      robot_(backend.robot()),
+      clock_(participant, std::string(topics::kClock), QosProfile::Clock()),
+      cmd_vel_(participant, topics::CmdVel(robot_), CommandQos(options.command_deadline_s)),
+      sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
+      compass_(participant, topics::Compass(robot_), QosProfile::SensorData()),
+      odometry_(participant, topics::Odometry(robot_), QosProfile::SensorData()),
+      scan_(participant, topics::Scan(robot_), QosProfile::SensorData()),
+      position_(participant, std::string(topics::kMapPositions), QosProfile::SensorData()),
+      watchdog_(static_cast<std::int64_t>(options.command_deadline_s * 1e9)),
+      sonar_tick_(Every(options.sonar_hz)),
+      odometry_tick_(Every(options.odometry_hz)),
+      camera_tick_(Every(options.camera_hz)),
+      ladar_tick_(Every(options.ladar_hz)),
+      wall_start_(std::chrono::steady_clock::now()) {
+  for (int c = 0; c < behavior::kNumCameras; ++c) {
+    Camera& cam = cameras_[c];
+    cam.command = std::make_unique<dds::Reader<msgs::PanTiltCommand>>(
+        participant, topics::PanTiltCommand(robot_, Side(c)), CommandQos(options.command_deadline_s));
+    cam.image = std::make_unique<dds::Writer<msgs::Image>>(
+        participant, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
+    cam.state = std::make_unique<dds::Writer<msgs::PanTiltState>>(
+        participant, topics::PanTiltState(robot_, Side(c)), QosProfile::SensorData());
+    cam.frame_id = robot_ + "/camera_" + std::string(topics::to_string(Side(c)));
+  }
+}
+
+void BridgeNode::UpdateClock(std::chrono::milliseconds wait) {
+  if (options_.clock == ClockSource::kWall) {
+    cmd_vel_.WaitForData(wait);  // wake early for a command
+    now_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                  std::chrono::steady_clock::now() - wall_start_)
+                  .count();
+    return;
+  }
+  clock_.WaitForData(wait);
+  for (const msgs::Clock& c : clock_.Take()) {
+    const std::int64_t t = dds::ToNanoseconds(c.clock);
+    if (!now_ns_ || t > *now_ns_) now_ns_ = t;
+  }
+}
+
+void BridgeNode::ApplyCommands() {
+  const std::vector<msgs::Twist> cmds = cmd_vel_.Take();
+  const std::int64_t wall = WallNs();
+  if (!cmds.empty()) {
+    backend_.SetCommand(dds::ToCore(cmds.back()));
+    watchdog_.OnCommand(wall);
+  }
+  if (watchdog_.StopDue(wall)) {
+    backend_.Stop();
+    std::cerr << "overwatch_bridge: " << robot_ << ": no drive command for "
+              << options_.command_deadline_s << " s: base stopped\n";
+  }
+  for (int c = 0; c < behavior::kNumCameras; ++c) {
+    const std::vector<msgs::PanTiltCommand> pans = cameras_[c].command->Take();
+    if (!pans.empty() && std::isfinite(pans.back().pan)) backend_.SetPan(c, pans.back().pan);
+  }
+}
+
+void BridgeNode::PublishSonar() {
+  const Stamped<sonar::SonarRing> ring = backend_.ReadSonar();
+  sonar_.Write(dds::ToMsg(ring.value, dds::MakeHeader(ring.stamp_ns, robot_ + "/base_link")));
+}
+
+void BridgeNode::PublishOdometry() {
+  const Stamped<Odometry2D> odo = backend_.ReadOdometry();
+  odometry_.Write(dds::ToMsg(odo.value, dds::MakeHeader(odo.stamp_ns, robot_ + "/odom"),
+                             robot_ + "/base_link"));
+  const Stamped<double> yaw = backend_.ReadCompass();
+  compass_.Write(dds::ToCompassMsg(yaw.value, dds::MakeHeader(yaw.stamp_ns, robot_ + "/base_link")));
+  msgs::PositionReport report;
+  report.header = dds::MakeHeader(odo.stamp_ns, "map");
+  report.robot = robot_;
+  report.source = msgs::ReportSource::kOdometry;
+  report.x = odo.value.pose.x_m;
+  report.y = odo.value.pose.y_m;
+  report.yaw = odo.value.pose.yaw_rad;
+  position_.Write(report);
+  report.header = dds::MakeHeader(yaw.stamp_ns, "map");
+  report.source = msgs::ReportSource::kCompass;
+  report.x = report.y = 0;
+  report.yaw = yaw.value;
+  position_.Write(report);
+}
+
+void BridgeNode::PublishCamera(int camera) {
+  Camera& cam = cameras_[camera];
+  const behavior::CameraFrame frame = backend_.GrabFrame(camera);
+  msgs::PanTiltState state;
+  state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
+  state.pan = frame.pan_rad;
+  cam.state->Write(state);
+  cam.image->Write(dds::ToImageMsg(frame.rgb, dds::MakeHeader(frame.stamp_ns, cam.frame_id)));
+}
+
+void BridgeNode::PublishLadar() {
+  const std::optional<Stamped<behavior::LadarScan>> scan = backend_.ReadLadar();
+  if (!scan) return;
+  scan_.Write(dds::ToMsg(scan->value, dds::MakeHeader(scan->stamp_ns, robot_ + "/laser")));
+}
+
+void BridgeNode::PublishDue() {
+  if (!now_ns_) return;  // no clock yet
+  const std::int64_t now = *now_ns_;
+  if (Due(sonar_tick_, now)) PublishSonar();
+  if (Due(odometry_tick_, now)) PublishOdometry();
+  if (Due(camera_tick_, now)) {
+    for (int c = 0; c < behavior::kNumCameras; ++c) PublishCamera(c);
+  }
+  if (Due(ladar_tick_, now)) PublishLadar();
+}
+
+void BridgeNode::Spin(std::chrono::milliseconds wait) {
+  UpdateClock(wait);
+  ApplyCommands();
+  PublishDue();
+}
+
+}  // namespace overwatch::nodes

@@ -1,0 +1,104 @@
+#include "overwatch/nodes/map/map_server_node.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "overwatch/core/map/map_snapshot.hpp"
+#include "overwatch/dds/conversions.hpp"
+#include "overwatch/dds/topics.hpp"
+#include "overwatch/nodes/map/map_inputs.hpp"
+
+namespace overwatch::nodes {
+namespace {
+
+namespace topics = dds::topics;
+using dds::QosProfile;
+using Clock = std::chrono::steady_clock;
+
+const MapServerOptions& Validated(const MapServerOptions& options) {
+  options.Validate();
+  return options;
+}
+
+}  // namespace
+
+void MapServerOptions::Validate() const {
+  map.Validate();
+  if (robots.empty() || static_cast<int>(robots.size()) > map.max_robots) {
+    throw std::invalid_argument("map server robots: " + std::to_string(robots.size()) +
+                                " given, allowed 1 to " + std::to_string(map.max_robots));
+  }
+  for (const auto& r : robots) {
+    if (!topics::IsValidRobotName(r)) {
+      throw std::invalid_argument("map server robots: '" + r + "' is not a valid robot name");
+    }
+  }
+  if (publish_period.count() <= 0 || png_period.count() <= 0) {
+    throw std::invalid_argument("map server publish/png period: must be > 0");
+  }
+}
+
+MapServerNode::MapServerNode(const dds::Participant& participant, const MapServerOptions& options)
+    : options_(Validated(options)),
+      map_(options.map),
+      positions_(participant, std::string(topics::kMapPositions), QosProfile::SensorData()),
+      grid_(participant, std::string(topics::kMap), QosProfile::Map()),
+      next_publish_(Clock::now()),
+      next_png_(Clock::now() + options.png_period) {
+  for (const std::string& name : options_.robots) {
+    Robot r;
+    r.name = name;
+    r.sonar = std::make_unique<dds::Reader<msgs::SonarRing>>(participant, topics::Sonar(name),
+                                                             QosProfile::SensorData());
+    r.scan = std::make_unique<dds::Reader<msgs::LaserScan>>(participant, topics::Scan(name),
+                                                            QosProfile::SensorData());
+    robots_.push_back(std::move(r));
+  }
+}
+
+void MapServerNode::Count(const std::string& kind, map::ReportOutcome outcome) {
+  ++counts_.outcomes[kind + " " + std::string(map::to_string(outcome))];
+}
+
+void MapServerNode::Spin(std::chrono::milliseconds wait) {
+  positions_.WaitForData(wait);
+  for (const msgs::PositionReport& p : positions_.Take()) {
+    const std::optional<map::PositionReport> report = ToMapReport(p);
+    if (report) latest_stamp_ns_ = std::max(latest_stamp_ns_, report->stamp_ns);
+    Count("position", report ? map_.Add(*report) : map::ReportOutcome::kInvalid);
+  }
+  for (Robot& r : robots_) {
+    for (const msgs::SonarRing& ring : r.sonar->Take()) {
+      Count("sonar", map_.Add(ToSonarReport(r.name, ring)));
+    }
+    for (const msgs::LaserScan& scan : r.scan->Take()) {
+      Count("ladar", map_.Add(ToLadarReport(r.name, scan)));
+    }
+  }
+  const auto now = Clock::now();
+  if (now >= next_publish_) {
+    PublishGrid();
+    next_publish_ = now + options_.publish_period;
+  }
+  if (!options_.png_path.empty() && now >= next_png_) {
+    WriteSnapshot();
+    next_png_ = now + options_.png_period;
+  }
+}
+
+void MapServerNode::PublishGrid() {
+  const map::OccupancyGrid& grid = map_.grid();
+  std::vector<std::int8_t> data = grid.ToOccupancyData();
+  const cv::Mat cells(grid.height(), grid.width(), CV_8SC1, data.data());
+  const map::GridOptions& g = grid.options();
+  grid_.Write(dds::ToOccupancyGridMsg(cells, static_cast<float>(g.resolution_m),
+                                      {g.origin_x_m, g.origin_y_m, 0.0},
+                                      dds::MakeHeader(latest_stamp_ns_, "map")));
+}
+
+void MapServerNode::WriteSnapshot() {
+  if (options_.png_path.empty()) return;
+  map::WriteSnapshotPng(options_.png_path, map::RenderSnapshot(map_));
+}
+
+}  // namespace overwatch::nodes
