@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstring>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -39,6 +40,40 @@ void ExpandWholeCells(const std::uint8_t* cell_need, int cells, std::uint8_t* ne
   for (int i = 0; i < cells; ++i) {
     const Word w = static_cast<Word>(cell_need[i] * kByteOnes<Word>);
     std::memcpy(need + static_cast<std::size_t>(i) * sizeof(Word), &w, sizeof(Word));
+  }
+}
+
+// One output row: out[j] = 255 where sums[min(cols, j + r + 1)] - sums[max(0, j - r)] reaches
+// threshold. The interior (no clipping) is a plain loop the compiler vectorises.
+void ThresholdWindowRow(const int* sums, int cols, int r, int threshold, std::uint8_t* out) {
+  const auto at_least = [threshold](int sum) -> std::uint8_t { return sum >= threshold ? 255 : 0; };
+  const int interior_begin = std::min(r, cols);
+  const int interior_end = std::max(interior_begin, cols - r - 1);
+  for (int j = 0; j < interior_begin; ++j) {
+    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[0]);
+  }
+  const int* hi = sums + 2 * r + 1;
+  for (int j = interior_begin; j < interior_end; ++j) out[j] = at_least(hi[j - r] - sums[j - r]);
+  for (int j = interior_end; j < cols; ++j) {
+    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[std::max(0, j - r)]);
+  }
+}
+
+// out(i, j) = 255 where the sum of counts over the cells within `radius` of (i, j) (clipped to
+// the grid) reaches `threshold`, else 0. `integral` is cv::integral of the counts (CV_32S).
+void WindowSumAtLeast(const cv::Mat& integral, int radius, int threshold,
+                      std::vector<int>& column_sums, cv::Mat& out) {
+  const int rows = integral.rows - 1;
+  const int cols = integral.cols - 1;
+  out.create(rows, cols, CV_8UC1);
+  column_sums.resize(static_cast<std::size_t>(cols + 1));
+  int* sums = column_sums.data();
+  for (int i = 0; i < rows; ++i) {
+    const int* top = integral.ptr<int>(std::max(0, i - radius));
+    const int* bottom = integral.ptr<int>(std::min(rows, i + radius + 1));
+    // sums[c]: the counts in the window's rows and in cell columns [0, c).
+    for (int c = 0; c <= cols; ++c) sums[c] = bottom[c] - top[c];
+    ThresholdWindowRow(sums, cols, radius, threshold, out.ptr<std::uint8_t>(i));
   }
 }
 
@@ -86,15 +121,13 @@ void CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
 }
 
 void CheckerCells::ComputeSupport() {
-  const int side = 2 * geometry_.radius_cells + 1;
-  const cv::Size window(side, side);
-  // Unnormalised box sums; cells beyond the image count as empty.
-  cv::boxFilter(red_count_, red_sum_, CV_16U, window, cv::Point(-1, -1), false,
-                cv::BORDER_CONSTANT);
-  cv::boxFilter(blue_count_, blue_sum_, CV_16U, window, cv::Point(-1, -1), false,
-                cv::BORDER_CONSTANT);
-  cv::compare(red_sum_, geometry_.min_support, near_red_, cv::CMP_GE);
-  cv::compare(blue_sum_, geometry_.min_support, near_blue_, cv::CMP_GE);
+  // Window sums from integral images (cells beyond the image count as empty).
+  cv::integral(red_count_, red_sum_, CV_32S);
+  cv::integral(blue_count_, blue_sum_, CV_32S);
+  WindowSumAtLeast(red_sum_, geometry_.radius_cells, geometry_.min_support, column_sums_,
+                   near_red_);
+  WindowSumAtLeast(blue_sum_, geometry_.radius_cells, geometry_.min_support, column_sums_,
+                   near_blue_);
 }
 
 bool CheckerCells::NeedRow(int cell_row, std::uint8_t* need) const {

@@ -9,6 +9,7 @@
 // A pixel has support when that count reaches min_support: one stray noise pixel of the other
 // colour is not a checkerboard.
 #include <cstdint>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -45,8 +46,9 @@ class CheckerCells {
   int cols_ = 0;
   int rows_ = 0;
   cv::Mat red_count_, blue_count_;  // CV_8UC1 rows_ x cols_, pixels per cell (<= 64)
-  cv::Mat red_sum_, blue_sum_;      // CV_16UC1, the same summed over the window
+  cv::Mat red_sum_, blue_sum_;      // CV_32SC1 integral images of the counts
   cv::Mat near_red_, near_blue_;    // CV_8UC1, 255 where the window sum reaches min_support
+  std::vector<int> column_sums_;    // scratch of ComputeSupport
 };
 
 }  // namespace overwatch::vision::detail

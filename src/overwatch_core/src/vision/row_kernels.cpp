@@ -4,8 +4,8 @@
 
 namespace overwatch::vision::detail {
 
-// The instruction-set variants of the SIMD prefixes: row_kernels_baseline.cpp and
-// row_kernels_avx2.cpp (the latter only where HasAvx2Variant()).
+// The instruction-set variants of the SIMD prefixes: row_kernels_baseline.cpp,
+// row_kernels_avx2.cpp and row_kernels_avx512.cpp (the last two with GCC on x86-64 only).
 #define OVERWATCH_DECLARE_ROW_PREFIXES(ns)                                                    \
   namespace ns {                                                                              \
   int LabelRowPrefix(const std::uint8_t* rgb, std::uint8_t* labels, int width,                \
@@ -21,6 +21,7 @@ OVERWATCH_DECLARE_ROW_PREFIXES(baseline)
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define OVERWATCH_HAVE_AVX2_VARIANT 1
 OVERWATCH_DECLARE_ROW_PREFIXES(avx2)
+OVERWATCH_DECLARE_ROW_PREFIXES(avx512)
 #else
 #define OVERWATCH_HAVE_AVX2_VARIANT 0
 #endif
@@ -30,17 +31,24 @@ namespace {
 
 SimdLevel DetectSimdLevel() {
 #if OVERWATCH_HAVE_AVX2_VARIANT
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return SimdLevel::kAvx2;
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") &&
+                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
+                      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+  if (avx512) return SimdLevel::kAvx512;
+  if (avx2) return SimdLevel::kAvx2;
 #endif
   return SimdLevel::kBaseline;
 }
 
 // Calls ns::fn(args...) for the namespace of `level` (0 for kScalar: no SIMD prefix).
+// (A level the build lacks falls back to the next lower one it has.)
 #if OVERWATCH_HAVE_AVX2_VARIANT
 #define OVERWATCH_DISPATCH(level, fn, ...)                                 \
   ((level) == SimdLevel::kScalar     ? 0                                   \
    : (level) == SimdLevel::kBaseline ? baseline::fn(__VA_ARGS__)           \
-                                     : avx2::fn(__VA_ARGS__))
+   : (level) == SimdLevel::kAvx2     ? avx2::fn(__VA_ARGS__)               \
+                                     : avx512::fn(__VA_ARGS__))
 #else
 #define OVERWATCH_DISPATCH(level, fn, ...) \
   ((level) == SimdLevel::kScalar ? 0 : baseline::fn(__VA_ARGS__))
@@ -74,6 +82,7 @@ std::string_view to_string(SimdLevel level) {
     case SimdLevel::kScalar: return "scalar";
     case SimdLevel::kBaseline: return "baseline";
     case SimdLevel::kAvx2: return "avx2";
+    case SimdLevel::kAvx512: return "avx512";
   }
   return "invalid";
 }

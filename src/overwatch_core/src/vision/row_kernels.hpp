@@ -10,11 +10,13 @@
 namespace overwatch::vision::detail {
 
 // Which implementation runs: kScalar is the reference loop, kBaseline the universal intrinsics
-// at the compiler's baseline (SSE2 / NEON), kAvx2 the same code at 256 bits (x86-64 with GCC).
-// Every level gives bit-identical results.
-enum class SimdLevel : std::uint8_t { kScalar, kBaseline, kAvx2 };
+// at the compiler's baseline (SSE2 / NEON), kAvx2 and kAvx512 the same code at 256 and 512 bits
+// (x86-64 with GCC). Every level gives bit-identical results; a CPU that runs a level runs all
+// the lower ones.
+enum class SimdLevel : std::uint8_t { kScalar, kBaseline, kAvx2, kAvx512 };
 std::string_view to_string(SimdLevel level);
-// The fastest level this CPU runs (kAvx2 needs AVX2 and FMA), detected once.
+// The fastest level this CPU runs (kAvx2: AVX2 + FMA; kAvx512: also AVX-512 F/BW/CD/DQ/VL),
+// detected once.
 SimdLevel BestSimdLevel();
 
 // Per-column counts a LabelRow call adds to (arrays of length >= width; null: not wanted).

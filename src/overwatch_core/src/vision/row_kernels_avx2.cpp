@@ -1,5 +1,5 @@
 // The row kernels compiled for AVX2 + FMA, chosen at run time by row_kernels.cpp when the CPU
-// has them. Only GCC on x86-64 builds this variant; elsewhere the file is empty.
+// has them (and not AVX-512, see row_kernels_avx512.cpp). Only GCC on x86-64 builds this variant; elsewhere the file is empty.
 //
 // OpenCV compiles its universal intrinsics at SSE2 width for code outside OpenCV itself. To get
 // the 256-bit ones, this file does what OpenCV's own dispatched sources do: it declares the

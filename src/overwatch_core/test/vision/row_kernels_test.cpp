@@ -15,9 +15,12 @@ namespace {
 
 const int kWidths[] = {1, 7, 15, 16, 17, 31, 32, 33, 47, 63, 64, 65, 320, 333, 640};
 
+// Every SIMD level this CPU runs (those up to the best one).
 std::vector<SimdLevel> Levels() {
-  std::vector<SimdLevel> levels{SimdLevel::kBaseline};
-  if (BestSimdLevel() == SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
+  std::vector<SimdLevel> levels;
+  for (SimdLevel level : {SimdLevel::kBaseline, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (level <= BestSimdLevel()) levels.push_back(level);
+  }
   return levels;
 }
 
@@ -138,6 +141,7 @@ TEST(RowKernelLevelTest, NamesEveryLevel) {
   EXPECT_EQ(to_string(SimdLevel::kScalar), "scalar");
   EXPECT_EQ(to_string(SimdLevel::kBaseline), "baseline");
   EXPECT_EQ(to_string(SimdLevel::kAvx2), "avx2");
+  EXPECT_EQ(to_string(SimdLevel::kAvx512), "avx512");
 }
 
 }  // namespace

@@ -17,8 +17,8 @@
 
 namespace overwatch::vision {
 
-// Which build of the per-row kernels this CPU runs: "avx2", "baseline" (SSE2 / NEON) or
-// "scalar". Every one gives bit-identical results; this is for logs and benchmark labels.
+// Which build of the per-row kernels this CPU runs: "avx512", "avx2", "baseline" (SSE2 / NEON)
+// or "scalar". Every one gives bit-identical results; this is for logs and benchmark labels.
 std::string_view SimdImplementation();
 
 struct PerceptionOptions {
