@@ -1,8 +1,12 @@
 // mission_bench: how fast `overwatch mission` runs and how much memory it needs.
-//   mission_bench [--arena FILE] [--seeds N] [--camera-size WxH]
+//   mission_bench [--arena FILE] [--seeds N] [--width W --height H] [--camera-hz HZ]
 // Runs the mission for seeds 1..N (no pictures, no progress) and prints, per run and overall,
-// sim_time_s / wall_time_s, then the process's peak RSS (VmHWM of /proc/self/status).
-// Exit code 0 when the overall ratio is >= 50 and peak RSS < 200 MB (issue 3 section 5), else 1.
+// sim_time_s / wall_time_s, sim time per CPU second of this process (which a busy shared
+// machine does not distort), frames rendered, then the peak RSS (VmHWM of /proc/self/status).
+// Exit code 0 when the overall wall ratio is >= 50 and peak RSS < 200 MiB (issue 3 section 5),
+// 1 otherwise, 2 on bad input.
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -30,41 +34,60 @@ double PeakRssMiB() {
   return -1;
 }
 
+// User + system CPU seconds of this process so far.
+double CpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+struct Totals {
+  double sim_s = 0;
+  double wall_s = 0;
+  double cpu_s = 0;
+  int succeeded = 0;
+};
+
+void RunOnce(const overwatch::sim::Arena& arena, const overwatch::mission::MissionOptions& options,
+             int seed, Totals& totals) {
+  const double cpu0 = CpuSeconds();
+  overwatch::mission::MissionRunner runner(arena, options, static_cast<std::uint64_t>(seed));
+  const auto r = runner.Run();
+  const double cpu = CpuSeconds() - cpu0;
+  totals.sim_s += r.sim_time_s;
+  totals.wall_s += r.wall_time_s;
+  totals.cpu_s += cpu;
+  totals.succeeded += r.success ? 1 : 0;
+  std::printf("seed %2d: %s  sim %6.1f s  wall %6.2f s  cpu %6.2f s  sim/wall %6.1f  "
+              "sim/cpu %6.1f  frames %llu\n",
+              seed, r.success ? "success" : "FAILED ", r.sim_time_s, r.wall_time_s, cpu,
+              r.sim_time_s / r.wall_time_s, r.sim_time_s / cpu,
+              static_cast<unsigned long long>(r.frames_rendered));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string arena_file = std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml";
   int seeds = 3;
-  int width = 320;
-  int height = 240;
+  overwatch::mission::MissionOptions options;
   CLI::App app{"mission_bench: sim/wall speed and peak RSS of the mission runner"};
   app.add_option("--arena", arena_file)->capture_default_str();
   app.add_option("--seeds", seeds, "runs with seeds 1..N")->check(CLI::Range(1, 1000));
-  app.add_option("--width", width)->check(CLI::Range(16, 4096));
-  app.add_option("--height", height)->check(CLI::Range(16, 4096));
+  app.add_option("--width", options.sim.camera.width_px)->check(CLI::Range(16, 4096));
+  app.add_option("--height", options.sim.camera.height_px)->check(CLI::Range(16, 4096));
+  app.add_option("--camera-hz", options.rates.camera_hz)->check(CLI::Range(0.1, 1000.0));
   CLI11_PARSE(app, argc, argv);
   try {
     const auto arena = overwatch::sim::LoadArena(arena_file);
-    overwatch::mission::MissionOptions options;
-    options.sim.camera.width_px = width;
-    options.sim.camera.height_px = height;
-    double sim_s = 0;
-    double wall_s = 0;
-    int ok = 0;
-    for (int seed = 1; seed <= seeds; ++seed) {
-      overwatch::mission::MissionRunner runner(arena, options, static_cast<std::uint64_t>(seed));
-      const auto r = runner.Run();
-      sim_s += r.sim_time_s;
-      wall_s += r.wall_time_s;
-      ok += r.success ? 1 : 0;
-      std::printf("seed %2d: %s  sim %7.1f s  wall %6.2f s  ratio %6.1f\n", seed,
-                  r.success ? "success" : "FAILED ", r.sim_time_s, r.wall_time_s,
-                  r.sim_time_s / r.wall_time_s);
-    }
-    const double ratio = sim_s / wall_s;
+    Totals totals;
+    for (int seed = 1; seed <= seeds; ++seed) RunOnce(arena, options, seed, totals);
+    const double ratio = totals.sim_s / totals.wall_s;
     const double rss = PeakRssMiB();
-    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, peak RSS %.1f MiB\n",
-                arena.name.c_str(), width, height, ok, seeds, ratio, rss);
+    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, sim/cpu %.1f, peak RSS %.1f MiB\n",
+                arena.name.c_str(), options.sim.camera.width_px, options.sim.camera.height_px,
+                totals.succeeded, seeds, ratio, totals.sim_s / totals.cpu_s, rss);
     return ratio >= 50 && rss < 200 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "mission_bench: error: " << e.what() << '\n';

@@ -130,6 +130,7 @@ void DrawLegend(cv::Mat& img, const sim::Arena& arena, int x0) {
   }
   Label(img, "ring: start, dot: end of track", {x0, y + 8}, kText);
   Label(img, "outlined dot: state change", {x0, y + 30}, kText);
+  Label(img, "x: collision", {x0, y + 52}, kText);
 }
 
 }  // namespace
@@ -145,7 +146,7 @@ cv::Scalar StateColor(State state) {
 }
 
 cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
-                       const ArenaMapOptions& options) {
+                       const std::vector<Collision>& collisions, const ArenaMapOptions& options) {
   const double longest_m = std::max({arena.size.x(), arena.size.y(), 1e-3});
   const MapFrame f{options.longest_side_px / longest_m, options.margin_px, arena.size.y()};
   const int room_w = f.Len(arena.size.x()) + 2 * f.margin_px;
@@ -159,6 +160,9 @@ cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& t
   DrawEndpoint(img, f, arena.endpoint, options.endpoint_radius_m);
   DrawIntruders(img, f, arena.intruders);
   for (const auto& track : tracks) DrawTrack(img, f, track);
+  for (const auto& c : collisions) {
+    cv::drawMarker(img, f.Px(c.pose.position()), kText, cv::MARKER_TILTED_CROSS, 14, 2, cv::LINE_AA);
+  }
   DrawLegend(img, arena, room_w + 8);
   return img;
 }

@@ -99,6 +99,10 @@ void MissionMetrics::EnterState(double t_s, const std::string& robot, State to,
   record.state = to;
 }
 
+void MissionMetrics::OnCollision(double t_s, const std::string& robot, const Pose2D& truth) {
+  collisions_.push_back(Collision{t_s, robot, truth});
+}
+
 std::optional<std::string> MissionMetrics::Mover(const std::string& sender) const {
   for (const auto& [name, record] : robots_) {
     if (name != sender && record.state == State::kBoundForward) return name;

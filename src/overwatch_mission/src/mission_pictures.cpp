@@ -8,6 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "overwatch/core/vision/debug_image.hpp"
+#include "overwatch/core/vision/wall.hpp"
+#include "overwatch/core/vision/waypoint.hpp"
 #include "overwatch/mission/arena_map.hpp"
 
 namespace overwatch::mission {
@@ -53,17 +56,23 @@ void MissionPictures::OnStateChange(
   }
 }
 
-// STAND-IN until overwatch_core's vision debug images (RenderWayPointImage, RenderYellowImage,
-// WriteDebugImage) land: the captioned raw frame as PNG, under the same file naming.
+// PrintImage and PrintYellowImage of the frame, each with the caption under it.
 void MissionPictures::WriteAnnotated(const std::string& robot, int camera, int number,
                                      const cv::Mat& rgb, const std::string& caption) {
-  char stem[160];
-  std::snprintf(stem, sizeof stem, "%s_cam%d_image_%05d.png", robot.c_str(), camera, number);
-  const std::string path = (std::filesystem::path(out_dir_) / stem).string();
-  cv::Mat bgr;
-  cv::cvtColor(Captioned(rgb, caption), bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite(path, bgr)) throw std::runtime_error(path + ": cannot write a camera frame");
-  frame_files_.push_back(path);
+  const double centre_x = rgb.cols / 2.0;
+  const vision::WayPointEstimate beacon = vision::FindWayPoint(rgb);
+  vision::WallSearch search;
+  search.waypoint_x = beacon.found() ? beacon.centroid.x : centre_x;
+  const vision::WallEstimate wall = vision::FindNearestWall(rgb, search);
+  const cv::Mat image =
+      vision::RenderWayPointImage(rgb, beacon.centroid, beacon.best_bin, centre_x);
+  const cv::Mat yellow = vision::RenderYellowImage(rgb, wall.wall_x, static_cast<int>(centre_x),
+                                                   search.lo_x, rgb.cols - 1);
+  for (const auto& [kind, picture] : {std::pair{"image", image}, std::pair{"yellow", yellow}}) {
+    const auto written = vision::WriteDebugImage(
+        out_dir_, vision::DebugImageName{robot, camera, number, kind}, Captioned(picture, caption));
+    frame_files_.insert(frame_files_.end(), written.begin(), written.end());
+  }
 }
 
 std::string MissionPictures::WriteArenaMap(const MissionMetrics& metrics,
@@ -75,7 +84,7 @@ std::string MissionPictures::WriteArenaMap(const MissionMetrics& metrics,
   ArenaMapOptions options;
   options.endpoint_radius_m = endpoint_radius_m;
   cv::Mat bgr;
-  cv::cvtColor(RenderArenaMap(arena_, tracks, options), bgr, cv::COLOR_RGB2BGR);
+  cv::cvtColor(RenderArenaMap(arena_, tracks, metrics.collisions(), options), bgr, cv::COLOR_RGB2BGR);
   const std::string path = (std::filesystem::path(out_dir_) / "arena.png").string();
   if (!cv::imwrite(path, bgr)) throw std::runtime_error(path + ": cannot write the arena map");
   return path;

@@ -58,6 +58,10 @@ json TransitionJson(const Transition& t) {
           {"pose", PoseJson(t.pose)}};
 }
 
+json CollisionJson(const Collision& c) {
+  return {{"t_s", c.t_s}, {"robot", c.robot}, {"pose", PoseJson(c.pose)}};
+}
+
 json OptionsJson(const MissionOptions& o) {
   return {{"rates_hz",
            {{"physics", o.rates.physics_hz},
@@ -111,8 +115,10 @@ json ReportJson(const MissionResult& r, const MissionOptions& options) {
             {"received", r.messages.received},
             {"dropped", r.messages.dropped},
             {"in_flight", r.messages.in_flight}}},
+          {"work", {{"frames_rendered", r.frames_rendered}, {"behavior_steps", r.behavior_steps}}},
           {"bounds", Array(r.bounds, BoundJson)},
           {"transitions", Array(r.transitions, TransitionJson)},
+          {"collision_events", Array(r.collisions, CollisionJson)},
           {"pictures", {{"arena_map", r.arena_map_png}, {"frames", r.frame_files}}},
           {"options", OptionsJson(options)}};
 }

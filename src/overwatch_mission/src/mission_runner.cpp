@@ -92,6 +92,7 @@ void MissionRunner::SampleSensors() {
     for (int c = 0; camera && c < behavior::kNumCameras; ++c) {
       if (!robot.last.want_frames[c]) continue;
       robot.pending.frames[c] = world_->RenderCamera(robot.name, c);
+      ++frames_rendered_;
       robot.latest_frames[c] = robot.pending.frames[c];
     }
   }
@@ -109,6 +110,7 @@ void MissionRunner::StepBehaviors() {
   for (auto& robot : robots_) {
     robot.pending.now_ns = now_ns_;
     behavior::Outputs out = robot.controller->Step(robot.pending);
+    ++behavior_steps_;
     robot.pending = behavior::Inputs{};
     world_->SetCommand(robot.name, out.cmd_vel);
     for (int c = 0; c < behavior::kNumCameras; ++c) world_->SetPan(robot.name, c, out.pan_cmd_rad[c]);
@@ -138,7 +140,12 @@ void MissionRunner::StepPhysics(std::int64_t until_ns) {
   world_->Step(dt_s);
   now_ns_ = until_ns;
   std::map<std::string, Twist2D> velocity;
-  for (const auto& robot : robots_) velocity[robot.name] = world_->Truth(robot.name).velocity;
+  for (auto& robot : robots_) {
+    const sim::GroundTruth truth = world_->Truth(robot.name);
+    velocity[robot.name] = truth.velocity;
+    if (truth.collisions > robot.collisions) metrics_.OnCollision(time_s(), robot.name, truth.pose);
+    robot.collisions = truth.collisions;
+  }
   metrics_.OnPhysics(time_s(), dt_s, velocity);
 }
 
@@ -259,7 +266,10 @@ MissionResult MissionRunner::Result() const {
   result.danger_responses = metrics_.danger_responses();
   result.bounds = metrics_.bounds();
   result.transitions = metrics_.transitions();
+  result.collisions = metrics_.collisions();
   result.messages = channel_.counts();
+  result.frames_rendered = frames_rendered_;
+  result.behavior_steps = behavior_steps_;
   result.arena_map_png = arena_map_png_;
   if (pictures_) result.frame_files = pictures_->frame_files();
   return result;

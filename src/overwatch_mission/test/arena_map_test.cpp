@@ -46,6 +46,14 @@ TEST(ArenaMap, DrawsCoverAndTracksColouredByState) {
   EXPECT_TRUE(Near(img.at<cv::Vec3b>(Px(7.0, 4.0)), {246, 244, 238})) << "plain floor";
 }
 
+TEST(ArenaMap, MarksCollisions) {
+  const auto arena = sim::ParseArenaText(kRoom, "room.yaml");
+  const cv::Mat plain = RenderArenaMap(arena, {});
+  const cv::Mat marked = RenderArenaMap(arena, {}, {Collision{3.0, "r4", Pose2D{7.0, 4.0, 0}}});
+  EXPECT_TRUE(Near(plain.at<cv::Vec3b>(Px(7.0, 4.0)), {246, 244, 238}));
+  EXPECT_TRUE(Near(marked.at<cv::Vec3b>(Px(7.0, 4.0)), {20, 20, 20}));
+}
+
 TEST(ArenaMap, StatesHaveDistinctColours) {
   const State all[] = {State::kStart, State::kBoundForward, State::kWatch, State::kEnd};
   for (const State a : all) {

@@ -29,8 +29,10 @@ cv::Scalar StateColor(behavior::State state);
 
 // CV_8UC3 RGB. Room floor and walls, obstacles grey, cover yellow, the beacon as its red/blue
 // squares with the endpoint circle, intruder paths dashed magenta, each track coloured by state
-// with its start (hollow) and end (filled) labelled, and a legend on the right.
+// with its start (hollow) and end (filled) labelled, collisions as black crosses, and a legend
+// on the right.
 cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
+                       const std::vector<Collision>& collisions = {},
                        const ArenaMapOptions& options = {});
 
 }  // namespace overwatch::mission

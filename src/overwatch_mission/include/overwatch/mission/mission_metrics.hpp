@@ -63,6 +63,13 @@ struct Transition {
   Pose2D pose;  // ground truth
 };
 
+// A new contact of a robot with a wall, cover, obstacle or the other robot.
+struct Collision {
+  double t_s = 0;
+  std::string robot;
+  Pose2D pose;  // ground truth
+};
+
 // One behavior tick of one robot.
 struct TrackPoint {
   double t_s = 0;
@@ -89,6 +96,8 @@ class MissionMetrics {
   // After each behavior step of `robot` at t_s: its outputs and its true pose.
   void OnBehavior(double t_s, const std::string& robot, const behavior::Outputs& outputs,
                   const Pose2D& truth);
+  // A robot's collision counter rose during the physics step ending at t_s.
+  void OnCollision(double t_s, const std::string& robot, const Pose2D& truth);
   // Every message a robot publishes, as it is handed to the channel.
   void OnPublish(double t_s, const protocol::RobotMessage& message);
   // Closes open bounds at the end of the run.
@@ -98,6 +107,7 @@ class MissionMetrics {
   const std::vector<Bound>& bounds() const { return bounds_; }
   const std::vector<DangerResponse>& danger_responses() const { return dangers_; }
   const std::vector<Transition>& transitions() const { return transitions_; }
+  const std::vector<Collision>& collisions() const { return collisions_; }
   int danger_messages() const { return danger_messages_; }
   const RobotRecord& robot(const std::string& name) const { return robots_.at(name); }
   int bounds_in_cover() const;
@@ -121,6 +131,7 @@ class MissionMetrics {
   std::vector<Bound> bounds_;
   std::vector<DangerResponse> dangers_;
   std::vector<Transition> transitions_;
+  std::vector<Collision> collisions_;
   double both_moving_s_ = 0;
   int danger_messages_ = 0;
 };

@@ -54,7 +54,10 @@ struct MissionResult {
   std::vector<DangerResponse> danger_responses;
   std::vector<Bound> bounds;
   std::vector<Transition> transitions;
+  std::vector<Collision> collisions;
   ChannelCounts messages;
+  std::uint64_t frames_rendered = 0;  // camera frames the World rendered for the behaviors
+  std::uint64_t behavior_steps = 0;   // Step calls, all robots
   std::string arena_map_png;             // empty when no out dir
   std::vector<std::string> frame_files;  // annotated frames written at state changes
 };

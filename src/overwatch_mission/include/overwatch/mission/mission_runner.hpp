@@ -71,6 +71,7 @@ class MissionRunner {
     behavior::Inputs pending;   // sensor samples gathered since the last Step
     behavior::Outputs last;     // held until the next Step
     std::array<std::optional<behavior::CameraFrame>, behavior::kNumCameras> latest_frames;
+    int collisions = 0;         // the World's count after the last physics step
   };
   void SampleSensors();
   void StepBehaviors();
@@ -95,6 +96,8 @@ class MissionRunner {
   std::int64_t max_ns_;
   double next_progress_s_ = 0;
   bool finished_ = false;
+  std::uint64_t frames_rendered_ = 0;
+  std::uint64_t behavior_steps_ = 0;
   std::string arena_map_png_;
   ProgressFn progress_;
   std::chrono::steady_clock::time_point wall_start_;
