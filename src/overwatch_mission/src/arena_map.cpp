@@ -85,8 +85,19 @@ void DrawChange(cv::Mat& img, cv::Point at, State to) {
   cv::circle(img, at, radius, kText, 1, cv::LINE_AA);
 }
 
-void DrawTrack(cv::Mat& img, const MapFrame& f, const RobotTrack& track) {
+// Pale per-robot underlay, so that two tracks in the same state stay apart.
+cv::Scalar RobotHalo(std::size_t index) {
+  static const cv::Scalar kHalos[] = {{255, 196, 128}, {200, 170, 255}, {150, 225, 225},
+                                      {230, 230, 140}};
+  return kHalos[index % (sizeof kHalos / sizeof kHalos[0])];
+}
+
+void DrawTrack(cv::Mat& img, const MapFrame& f, const RobotTrack& track, std::size_t index) {
   const auto& pts = track.points;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    cv::line(img, f.Px(pts[i - 1].pose.position()), f.Px(pts[i].pose.position()),
+             RobotHalo(index), 7, cv::LINE_AA);
+  }
   for (std::size_t i = 1; i < pts.size(); ++i) {
     cv::line(img, f.Px(pts[i - 1].pose.position()), f.Px(pts[i].pose.position()),
              StateColor(pts[i].state), 2, cv::LINE_AA);
@@ -110,7 +121,8 @@ void DrawTrack(cv::Mat& img, const MapFrame& f, const RobotTrack& track) {
   Label(img, track.name, end + cv::Point(8, 14), kText);
 }
 
-void DrawLegend(cv::Mat& img, const sim::Arena& arena, int x0) {
+void DrawLegend(cv::Mat& img, const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
+                int x0) {
   const std::vector<std::pair<std::string, cv::Scalar>> lines = {
       {"track: START", StateColor(State::kStart)},
       {"track: BOUND FORWARD", StateColor(State::kBoundForward)},
@@ -131,6 +143,11 @@ void DrawLegend(cv::Mat& img, const sim::Arena& arena, int x0) {
   Label(img, "ring: start, dot: end of track", {x0, y + 8}, kText);
   Label(img, "outlined dot: state change", {x0, y + 30}, kText);
   Label(img, "x: collision", {x0, y + 52}, kText);
+  y += 84;
+  for (std::size_t i = 0; i < tracks.size(); ++i, y += 22) {
+    cv::line(img, {x0, y - 4}, {x0 + 24, y - 4}, RobotHalo(i), 7);
+    Label(img, "robot " + tracks[i].name, {x0 + 32, y}, kText);
+  }
 }
 
 }  // namespace
@@ -159,11 +176,11 @@ cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& t
   DrawSegments(img, f, arena.cover, kCover, 5);
   DrawEndpoint(img, f, arena.endpoint, options.endpoint_radius_m);
   DrawIntruders(img, f, arena.intruders);
-  for (const auto& track : tracks) DrawTrack(img, f, track);
+  for (std::size_t i = 0; i < tracks.size(); ++i) DrawTrack(img, f, tracks[i], i);
   for (const auto& c : collisions) {
     cv::drawMarker(img, f.Px(c.pose.position()), kText, cv::MARKER_TILTED_CROSS, 14, 2, cv::LINE_AA);
   }
-  DrawLegend(img, arena, room_w + 8);
+  DrawLegend(img, arena, tracks, room_w + 8);
   return img;
 }
 

@@ -95,9 +95,12 @@ void PrintSummary(const MissionResult& r, const std::string& report, std::ostrea
   for (const auto& f : r.failures) out << "  failure: " << f.detail << '\n';
   if (!report.empty()) out << "report: " << report << '\n';
   if (!r.arena_map_png.empty()) {
-    out << "pictures: " << r.arena_map_png << " and " << r.frame_files.size()
-        << " annotated frames in " << std::filesystem::path(r.arena_map_png).parent_path().string()
-        << '\n';
+    const auto pngs = std::count_if(r.frame_files.begin(), r.frame_files.end(), [](const auto& f) {
+      return std::filesystem::path(f).extension() == ".png";
+    });
+    out << "pictures: " << r.arena_map_png << " and " << pngs
+        << " annotated camera frames (PNG, with PPM copies) in "
+        << std::filesystem::path(r.arena_map_png).parent_path().string() << '\n';
   }
 }
 

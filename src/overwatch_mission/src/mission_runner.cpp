@@ -49,7 +49,7 @@ MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& opti
       sonar_(options.rates.sonar_hz),
       odometry_(options.rates.odometry_hz),
       camera_(options.rates.camera_hz),
-      max_ns_(static_cast<std::int64_t>(options.max_sim_time_s * 1e9)) {
+      max_ns_(std::llround(options.max_sim_time_s * 1e9)) {
   if (options.rates.ladar_hz > 0) ladar_.emplace(options.rates.ladar_hz);
   world_ = std::make_unique<sim::World>(arena, options.sim, seed);
   const auto names = RobotNames(arena);
@@ -136,7 +136,7 @@ std::int64_t MissionRunner::NextEventNs() const {
 }
 
 void MissionRunner::StepPhysics(std::int64_t until_ns) {
-  const double dt_s = static_cast<double>(until_ns - now_ns_) * 1e-9;
+  const double dt_s = static_cast<double>(until_ns - now_ns_) / 1e9;
   world_->Step(dt_s);
   now_ns_ = until_ns;
   std::map<std::string, Twist2D> velocity;

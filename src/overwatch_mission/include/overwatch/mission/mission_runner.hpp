@@ -59,7 +59,7 @@ class MissionRunner {
   bool Tick();
   MissionResult Result() const;
 
-  double time_s() const { return static_cast<double>(now_ns_) * 1e-9; }
+  double time_s() const { return static_cast<double>(now_ns_) / 1e9; }  // correctly rounded
   const sim::World& world() const { return *world_; }
   const MissionMetrics& metrics() const { return metrics_; }
   behavior::State state(const std::string& robot) const;
