@@ -104,6 +104,47 @@ void PrintSummary(const MissionResult& r, const std::string& report, std::ostrea
   }
 }
 
+// The MissionOptions the command line describes; throws std::invalid_argument naming the option
+// or field that is out of range.
+MissionOptions ResolveOptions(const MissionCliArgs& args) {
+  MissionOptions options = args.options;
+  ApplyCameraSize(args.camera_size, options.sim.camera);
+  options.channel.delay_s = args.msg_delay_ms / 1000.0;
+  options.channel.jitter_s = args.msg_jitter_ms / 1000.0;
+  options.realtime_factor = args.realtime ? 1.0 : 0.0;
+  options.write_frames = !args.no_frames;
+  options.Validate();
+  return options;
+}
+
+void InstallDrops(MissionRunner& runner, const std::vector<std::uint64_t>& drop_messages) {
+  if (drop_messages.empty()) return;
+  const std::set<std::uint64_t> drops(drop_messages.begin(), drop_messages.end());
+  runner.channel().SetDropPredicate(
+      [drops](std::uint64_t k, const protocol::RobotMessage&) { return drops.count(k) > 0; });
+}
+
+// Runs, reports, summarises. A failure inside the run is a failed mission (1); a report that
+// cannot be written is bad input (2), like a report directory that does not exist.
+ExitCode Execute(MissionRunner& runner, const MissionOptions& options, const std::string& report,
+                 std::ostream& out, std::ostream& err) {
+  MissionResult result;
+  try {
+    result = runner.Run();
+  } catch (const std::exception& e) {
+    err << kPrefix << "the run failed: " << e.what() << '\n';
+    return ExitCode::kMissionFailed;
+  }
+  try {
+    if (!report.empty()) WriteReport(report, ReportJson(result, options));
+  } catch (const std::exception& e) {
+    err << kPrefix << e.what() << '\n';
+    return ExitCode::kBadInput;
+  }
+  PrintSummary(result, report, out);
+  return result.success ? ExitCode::kSuccess : ExitCode::kMissionFailed;
+}
+
 }  // namespace
 
 CLI::App* AddMissionCommand(CLI::App& app, MissionCliArgs& args) {
@@ -126,44 +167,26 @@ CLI::App* AddMissionCommand(CLI::App& app, MissionCliArgs& args) {
 }
 
 ExitCode RunMissionCommand(MissionCliArgs args, std::ostream& out, std::ostream& err) {
-  MissionOptions& options = args.options;
   std::unique_ptr<sim::Arena> arena;
   std::unique_ptr<MissionRunner> runner;
   const std::string report = ReportPath(args);
   try {
-    ApplyCameraSize(args.camera_size, options.sim.camera);
-    options.channel.delay_s = args.msg_delay_ms / 1000.0;
-    options.channel.jitter_s = args.msg_jitter_ms / 1000.0;
-    options.realtime_factor = args.realtime ? 1.0 : 0.0;
-    options.write_frames = !args.no_frames;
-    options.Validate();
+    args.options = ResolveOptions(args);
     CreateOutDir(args.out_dir);
     CheckReportPath(report);
     arena = std::make_unique<sim::Arena>(sim::LoadArena(args.arena));
-    runner = std::make_unique<MissionRunner>(*arena, options, args.seed,
+    runner = std::make_unique<MissionRunner>(*arena, args.options, args.seed,
                                              DefaultControllerFactory(), args.out_dir);
   } catch (const sim::ArenaError& e) {
     err << kPrefix << e.what() << '\n';
     return ExitCode::kBadInput;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // options, out dir, or an arena the World rejects
     err << kPrefix << (arena ? args.arena + ": " : std::string()) << e.what() << '\n';
     return ExitCode::kBadInput;
   }
-  const std::set<std::uint64_t> drops(args.drop_messages.begin(), args.drop_messages.end());
-  if (!drops.empty()) {
-    runner->channel().SetDropPredicate(
-        [drops](std::uint64_t k, const protocol::RobotMessage&) { return drops.count(k) > 0; });
-  }
+  InstallDrops(*runner, args.drop_messages);
   if (!args.quiet) runner->SetProgress(ProgressPrinter(err, isatty(STDERR_FILENO) == 1));
-  try {
-    const MissionResult result = runner->Run();
-    if (!report.empty()) WriteReport(report, ReportJson(result, options));
-    PrintSummary(result, report, out);
-    return result.success ? ExitCode::kSuccess : ExitCode::kMissionFailed;
-  } catch (const std::exception& e) {
-    err << kPrefix << e.what() << '\n';
-    return ExitCode::kMissionFailed;
-  }
+  return Execute(*runner, args.options, report, out, err);
 }
 
 int RunOverwatch(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {

@@ -35,6 +35,32 @@ ChannelOptions SeededChannel(const MissionOptions& options, std::uint64_t seed) 
   return channel;
 }
 
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+// Why one robot's outcome is not a success; empty when it is.
+std::vector<Failure> RobotFailures(const RobotResult& r, double sim_time_s, double radius_m) {
+  std::vector<Failure> failures;
+  if (r.final_state != State::kEnd) {
+    failures.push_back({FailureKind::kTimedOut, r.name,
+                        r.name + " still in " + std::string(to_string(r.final_state)) + " at " +
+                            Fixed(sim_time_s, 1) + " s"});
+  } else if (!r.reached_endpoint) {
+    failures.push_back({FailureKind::kNotAtEndpoint, r.name,
+                        r.name + " ended " + Fixed(r.endpoint_distance_m, 2) +
+                            " m from the beacon (radius " + Fixed(radius_m, 2) + " m)"});
+  }
+  if (r.collisions > 0) {
+    failures.push_back({FailureKind::kCollision, r.name,
+                        r.name + " collided " + std::to_string(r.collisions) + " times"});
+  }
+  return failures;
+}
+
+
 }  // namespace
 
 MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& options,
@@ -201,18 +227,6 @@ MissionResult MissionRunner::Run() {
   return Result();
 }
 
-}  // namespace overwatch::mission
-
-namespace overwatch::mission {
-namespace {
-
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
-}  // namespace
 
 RobotResult MissionRunner::RobotOutcome(const Robot& robot) const {
   const sim::GroundTruth truth = world_->Truth(robot.name);
@@ -241,20 +255,8 @@ MissionResult MissionRunner::Result() const {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   for (const auto& robot : robots_) {
     RobotResult r = RobotOutcome(robot);
-    if (r.final_state != State::kEnd) {
-      result.failures.push_back({FailureKind::kTimedOut, r.name,
-                                 r.name + " still in " + std::string(to_string(r.final_state)) +
-                                     " at " + Fixed(result.sim_time_s, 1) + " s"});
-    } else if (!r.reached_endpoint) {
-      result.failures.push_back({FailureKind::kNotAtEndpoint, r.name,
-                                 r.name + " ended " + Fixed(r.endpoint_distance_m, 2) +
-                                     " m from the beacon (radius " +
-                                     Fixed(options_.endpoint_radius_m, 2) + " m)"});
-    }
-    if (r.collisions > 0) {
-      result.failures.push_back({FailureKind::kCollision, r.name,
-                                 r.name + " collided " + std::to_string(r.collisions) + " times"});
-    }
+    const auto failures = RobotFailures(r, result.sim_time_s, options_.endpoint_radius_m);
+    result.failures.insert(result.failures.end(), failures.begin(), failures.end());
     result.robots.push_back(std::move(r));
   }
   result.success = finished_ && result.failures.empty();

@@ -270,6 +270,17 @@ TEST(MissionRunner, ProgressIsReportedAndEndsWithAFinalCall) {
   EXPECT_EQ(calls.front().states.size(), 2u);
 }
 
+TEST(MissionRunner, RealtimeFactorPacesTheRunToTheWallClock) {
+  const auto arena = Room();
+  Harness h;
+  MissionOptions options = Short(1.0);
+  options.realtime_factor = 10.0;  // 1 s of sim time may not take less than 0.1 s
+  MissionRunner runner(arena, options, 1, h.Factory([](const std::string&, const Inputs&) {
+    return Hold(State::kWatch);
+  }));
+  EXPECT_GE(runner.Run().wall_time_s, 0.099);
+}
+
 TEST(MissionRunner, RejectsInvalidOptions) {
   const auto arena = Room();
   MissionOptions options;
