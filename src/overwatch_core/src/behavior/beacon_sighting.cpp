@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "overwatch/core/behavior/camera_geometry.hpp"
@@ -26,9 +25,9 @@ std::optional<cv::Rect> PanelBox(const cv::Mat& rgb, cv::Point seed, int search_
   cv::Mat stats;
   cv::Mat centroids;
   cv::connectedComponentsWithStats(panel, labels, stats, centroids, 8, CV_32S);
-  const cv::Rect window = cv::Rect(seed.x - search_px, seed.y - search_px, 2 * search_px + 1,
-                                   2 * search_px + 1) &
-                          cv::Rect(0, 0, rgb.cols, rgb.rows);
+  const cv::Rect window =
+      cv::Rect(seed.x - search_px, seed.y - search_px, 2 * search_px + 1, 2 * search_px + 1) &
+      cv::Rect(0, 0, rgb.cols, rgb.rows);
   int best_label = 0;
   int best_area = 0;
   for (int y = window.y; y < window.y + window.height; ++y) {
@@ -40,16 +39,14 @@ std::optional<cv::Rect> PanelBox(const cv::Mat& rgb, cv::Point seed, int search_
     }
   }
   if (best_label == 0) return std::nullopt;
-  return cv::Rect(stats.at<int>(best_label, cv::CC_STAT_LEFT),
-                  stats.at<int>(best_label, cv::CC_STAT_TOP),
-                  stats.at<int>(best_label, cv::CC_STAT_WIDTH),
-                  stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
+  return cv::Rect(
+      stats.at<int>(best_label, cv::CC_STAT_LEFT), stats.at<int>(best_label, cv::CC_STAT_TOP),
+      stats.at<int>(best_label, cv::CC_STAT_WIDTH), stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
 }
 
 }  // namespace
 
-std::optional<BeaconSighting> SightBeacon(const cv::Mat& rgb, double hfov_rad,
-                                          double beacon_side_m,
+std::optional<BeaconSighting> SightBeacon(const cv::Mat& rgb, double hfov_rad, double beacon_side_m,
                                           const vision::WayPointOptions& options) {
   const vision::WayPointEstimate estimate = vision::FindWayPoint(rgb, options);
   if (!estimate.found()) return std::nullopt;

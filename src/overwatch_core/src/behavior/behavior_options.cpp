@@ -35,8 +35,9 @@ void CameraCalibration::Validate() const {
 
 void BehaviorOptions::Validate() const {
   if (robot_name.empty() || companion_name.empty() || robot_name == companion_name) {
-    throw std::invalid_argument("robot_name and companion_name must be non-empty and differ, got '" +
-                                robot_name + "' and '" + companion_name + "'");
+    throw std::invalid_argument(
+        "robot_name and companion_name must be non-empty and differ, got '" + robot_name +
+        "' and '" + companion_name + "'");
   }
   InRange(beacon_side_m, 0.05, 5.0, "beacon_side_m");
   InRange(endpoint_radius_m, 0.5, 10.0, "endpoint_radius_m");
@@ -47,8 +48,9 @@ void BehaviorOptions::Validate() const {
   InRange(danger_hold_s, 0.5, 120.0, "danger_hold_s");
   InRange(max_turn_rate_radps, 0.1, 3.0, "max_turn_rate_radps");
   InRange(approach_gain_per_s, 0.1, 5.0, "approach_gain_per_s");
-  InRange(wall_stop_m, 0.1, 2.0, "wall_stop_m");
-  InRange(open_clearance_m, wall_stop_m, 5.0, "open_clearance_m");
+  InRange(safe_distance_m, 0.15, 2.0, "safe_distance_m");
+  InRange(wall_stop_m, 0.15, 2.0, "wall_stop_m");
+  InRange(open_clearance_m, safe_distance_m, 5.0, "open_clearance_m");
   InRange(cover_offset_m, 0.3, 2.0, "cover_offset_m");
   InRange(cover_inset_m, 0.0, 2.0, "cover_inset_m");
   InRange(min_side_clearance_m, 0.0, 1.0, "min_side_clearance_m");

@@ -5,14 +5,17 @@
 
 #include "overwatch/core/behavior/cover_sighting.hpp"
 #include "overwatch/core/behavior/eyes.hpp"
+#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/core/vision/bearing.hpp"
 
 namespace overwatch::behavior {
 namespace {
 
 constexpr double kScanPanToleranceRad = 0.03;
-constexpr double kRefineMaxRangeM = 4.0;   // later sightings closer than this replace the wall
-constexpr double kRefineMatchM = 1.0;      // a sighting is the same wall if its near end is this close
+constexpr double kRefineMaxRangeM = 4.0;  // later sightings closer than this replace the wall
+constexpr double kRefineMatchM = 1.0;  // a sighting is the same wall if its near end is this close
+constexpr double kRefineMaxShiftM = 0.5;     // ...its goal moves less than this...
+constexpr double kRefineMaxTurnCos = 0.966;  // ...and its direction turns by less than 15 degrees
 constexpr double kRefineMaxTurnRadps = 0.3;
 
 // Column where the endpoint estimate falls in a frame (may lie outside the image).
@@ -43,31 +46,56 @@ std::vector<WallSegment> WallsIn(const FrameRecord& frame, const WorldModel& wor
 
 std::string_view to_string(BoundPhase p) {
   switch (p) {
-    case BoundPhase::kIntoOpen: return "INTO_OPEN";
-    case BoundPhase::kOrient: return "ORIENT";
-    case BoundPhase::kScan: return "SCAN";
-    case BoundPhase::kToWall: return "TO_WALL";
-    case BoundPhase::kRotate: return "ROTATE_INTO_WALL";
-    case BoundPhase::kToWaypoint: return "TO_WAYPOINT";
-    case BoundPhase::kFinished: return "FINISHED";
+    case BoundPhase::kIntoOpen:
+      return "INTO_OPEN";
+    case BoundPhase::kSearch:
+      return "SEARCH";
+    case BoundPhase::kOrient:
+      return "ORIENT";
+    case BoundPhase::kScan:
+      return "SCAN";
+    case BoundPhase::kToWall:
+      return "TO_WALL";
+    case BoundPhase::kRotate:
+      return "ROTATE_INTO_WALL";
+    case BoundPhase::kToWaypoint:
+      return "TO_WAYPOINT";
+    case BoundPhase::kFinished:
+      return "FINISHED";
   }
   return "UNKNOWN";
 }
 
 std::string_view to_string(BoundOutcome o) {
   switch (o) {
-    case BoundOutcome::kRunning: return "RUNNING";
-    case BoundOutcome::kReachedCover: return "REACHED_COVER";
-    case BoundOutcome::kReachedEndpoint: return "REACHED_ENDPOINT";
-    case BoundOutcome::kProblem: return "PROBLEM";
+    case BoundOutcome::kRunning:
+      return "RUNNING";
+    case BoundOutcome::kReachedCover:
+      return "REACHED_COVER";
+    case BoundOutcome::kReachedEndpoint:
+      return "REACHED_ENDPOINT";
+    case BoundOutcome::kProblem:
+      return "PROBLEM";
   }
   return "UNKNOWN";
 }
 
-BoundForward::BoundForward(const BehaviorOptions& options) : options_(options) {}
+WayPointSide ApproachSide(const WorldModel& world, WayPointSide fallback) {
+  const std::optional<Eigen::Vector2d> companion = world.CompanionPosition();
+  const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
+  if (!companion || !endpoint) return fallback;
+  const Eigen::Vector2d to_end = *endpoint - world.pose().position();
+  const Eigen::Vector2d to_companion = *companion - world.pose().position();
+  const double cross = to_end.x() * to_companion.y() - to_end.y() * to_companion.x();
+  return cross > 0 ? WayPointSide::kLeft : WayPointSide::kRight;
+}
+
+BoundForward::BoundForward(const BehaviorOptions& options)
+    : options_(options), search_(options.camera) {}
 
 void BoundForward::Start(const BoundRequest& request, const WorldModel& world) {
   request_ = request;
+  relocations_ = 0;
   outcome_ = BoundOutcome::kRunning;
   hurry_ = false;
   cover_.reset();
@@ -83,7 +111,12 @@ void BoundForward::Enter(BoundPhase phase, const WorldModel& world) {
       into_open_.Start(world);
       break;
     case BoundPhase::kOrient:
-      if (world.endpoint()) orient_.StartFacing(*world.endpoint(), world.now_ns());
+      if (!world.endpoint()) return Enter(BoundPhase::kSearch, world);
+      orient_.StartFacing(*world.endpoint(), world.now_ns());
+      break;
+    case BoundPhase::kSearch:
+      search_sweeps_seen_ = search_.completed_sweeps();
+      relocating_ = false;
       break;
     case BoundPhase::kScan:
       scanned_ = {};
@@ -95,7 +128,7 @@ void BoundForward::Enter(BoundPhase phase, const WorldModel& world) {
       rotate_.Start(cover_->face_heading_rad, cover_->wall_on_left, world.now_ns());
       break;
     case BoundPhase::kToWaypoint:
-      to_waypoint_.Start(request_.side, world);
+      to_waypoint_.Start(ApproachSide(world, request_.fallback_side), world);
       break;
     case BoundPhase::kFinished:
       break;
@@ -111,6 +144,7 @@ std::array<double, kNumCameras> BoundForward::ScanPans(const WorldModel& world) 
 
 std::array<double, kNumCameras> BoundForward::Pans(const WorldModel& world) const {
   if (phase_ == BoundPhase::kScan) return ScanPans(world);
+  if (phase_ == BoundPhase::kSearch) return search_pans_;
   const double eyes = KeepEyesOnWaypoint(world, 0, options_.camera).value_or(0.0);
   double wall = eyes;
   if (cover_ && (phase_ == BoundPhase::kToWall || phase_ == BoundPhase::kRotate)) {
@@ -137,7 +171,7 @@ void BoundForward::CollectScan(const WorldModel& world) {
 void BoundForward::FinishScan(const WorldModel& world) {
   const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
   if (endpoint) {
-    cover_ = ChooseCover(walls_, world.pose().position(), *endpoint, request_.companion,
+    cover_ = ChooseCover(walls_, world.pose().position(), *endpoint, world.CompanionPosition(),
                          CoverChoiceOptions::From(options_));
   }
   Enter(cover_ ? BoundPhase::kToWall : BoundPhase::kToWaypoint, world);
@@ -153,10 +187,12 @@ void BoundForward::RefineCover(const WorldModel& world) {
     const bool close = world.DistanceTo(wall.near) < kRefineMaxRangeM;
     const bool same = (wall.near - cover_->wall.near).norm() < kRefineMatchM;
     if (!close || !same) continue;
-    const std::optional<CoverGoal> goal =
-        GoalBeside(wall, world.pose().position(), *world.endpoint(),
-                   CoverChoiceOptions::From(options_));
-    if (goal && (goal->goal - cover_->goal).norm() < kRefineMatchM) {
+    const std::optional<CoverGoal> goal = GoalBeside(
+        wall, world.pose().position(), *world.endpoint(), CoverChoiceOptions::From(options_));
+    const Eigen::Vector2d old_dir = (cover_->wall.far - cover_->wall.near).normalized();
+    const Eigen::Vector2d new_dir = (wall.far - wall.near).normalized();
+    const bool parallel = std::abs(old_dir.dot(new_dir)) > kRefineMaxTurnCos;
+    if (goal && parallel && (goal->goal - cover_->goal).norm() < kRefineMaxShiftM) {
       cover_ = goal;
       to_wall_.UpdateGoal(*goal);
     }
@@ -164,9 +200,60 @@ void BoundForward::RefineCover(const WorldModel& world) {
   }
 }
 
+void BoundForward::StartRelocation(const WorldModel& world) {
+  // Toward the sonar that sees farthest (no echo counts as far), nearest to ahead on ties.
+  double best_yaw = 0;
+  double best_range = -1;
+  for (int i = 0; i < sonar::kNumSonars; ++i) {
+    const double range = std::min(world.sonar().reading(i), sonar::kMaxRangeM);
+    const double yaw = sonar::kSonarLayout[static_cast<std::size_t>(i)].yaw_rad;
+    if (range > best_range + 1e-6 ||
+        (std::abs(range - best_range) <= 1e-6 && std::abs(yaw) < std::abs(best_yaw))) {
+      best_range = range;
+      best_yaw = yaw;
+    }
+  }
+  relocating_ = true;
+  relocate_turned_ = false;
+  relocate_from_ = world.pose().position();
+  relocate_turn_.StartHeading(vision::WrapAngle(world.pose().yaw_rad + best_yaw), world.now_ns());
+}
+
+RoutineStep BoundForward::StepSearch(const DriveContext& ctx) {
+  const WorldModel& world = ctx.world;
+  search_pans_ = search_.Step(world);
+  if (world.endpoint()) {
+    Enter(BoundPhase::kOrient, world);
+    return {{}, RoutineStatus::kRunning};
+  }
+  if (!relocating_) {
+    if (search_.completed_sweeps() == search_sweeps_seen_) return {{}, RoutineStatus::kRunning};
+    if (++relocations_ > kMaxRelocations) return {{}, RoutineStatus::kFailed};
+    StartRelocation(world);
+  }
+  if (!relocate_turned_) {
+    const RoutineStep turn = relocate_turn_.Step(ctx);
+    relocate_turned_ = turn.status != RoutineStatus::kRunning;
+    if (!relocate_turned_) return turn;
+  }
+  const double ahead = world.sonar().MinInSector(-0.6, 0.6);
+  const double driven = (world.pose().position() - relocate_from_).norm();
+  if (driven >= kRelocateM || ahead <= ctx.options.open_clearance_m) {
+    Enter(BoundPhase::kSearch, world);  // sweep again from here
+    return {{}, RoutineStatus::kRunning};
+  }
+  const double speed = SpeedForClearance(ahead, ctx.options.open_clearance_m, ctx);
+  return {SteerToward(0.0, speed, ctx), RoutineStatus::kRunning};
+}
+
 RoutineStep BoundForward::StepPhase(const DriveContext& ctx) {
   const WorldModel& world = ctx.world;
   switch (phase_) {
+    case BoundPhase::kSearch: {
+      const RoutineStep step = StepSearch(ctx);
+      if (step.status == RoutineStatus::kFailed) outcome_ = BoundOutcome::kProblem;
+      return step;
+    }
     case BoundPhase::kIntoOpen: {
       const RoutineStep step = into_open_.Step(ctx);
       if (step.status != RoutineStatus::kRunning) Enter(BoundPhase::kOrient, world);
@@ -224,7 +311,8 @@ BoundStep BoundForward::Step(const DriveContext& ctx) {
   }
   out.outcome = outcome_;
   out.pan_rad = Pans(ctx.world);
-  const bool wall_camera = phase_ == BoundPhase::kScan || phase_ == BoundPhase::kToWall;
+  const bool wall_camera =
+      phase_ == BoundPhase::kScan || phase_ == BoundPhase::kToWall || phase_ == BoundPhase::kSearch;
   out.want_frames = {true, wall_camera};
   return out;
 }

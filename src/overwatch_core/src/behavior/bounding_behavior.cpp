@@ -11,7 +11,7 @@ namespace {
 
 using protocol::MessageType;
 
-constexpr int kStartSightings = 5;       // beacon sightings averaged for the START range
+constexpr int kStartSightings = 5;  // beacon sightings averaged for the START range
 constexpr int kStartSweepsBeforeGivingUp = 2;
 constexpr double kDangerTurnFactor = 1.3;
 
@@ -92,8 +92,7 @@ void BoundingBehavior::OnMessage(const Incoming& message) {
       coordinator_.OnCompanionStopped();
       break;
     case MessageType::kDanger:
-      danger_until_ns_ =
-          world_.now_ns() + static_cast<std::int64_t>(options_.danger_hold_s * 1e9);
+      danger_until_ns_ = world_.now_ns() + static_cast<std::int64_t>(options_.danger_hold_s * 1e9);
       bound_.Hurry();
       break;
     case MessageType::kUnknown:
@@ -130,24 +129,9 @@ void BoundingBehavior::StartBound(bool solo) {
   still_since_ns_.reset();
   BoundRequest request;
   request.solo = solo;
-  request.side = ChooseSide();
-  request.companion = world_.CompanionPosition();
+  request.fallback_side =
+      options_.robot_name < options_.companion_name ? WayPointSide::kLeft : WayPointSide::kRight;
   bound_.Start(request, world_);
-}
-
-WayPointSide BoundingBehavior::ChooseSide() const {
-  const std::optional<Eigen::Vector2d> companion = world_.CompanionPosition();
-  const std::optional<Eigen::Vector2d> endpoint = world_.endpoint();
-  if (companion && endpoint) {
-    const Eigen::Vector2d to_end = *endpoint - world_.pose().position();
-    const Eigen::Vector2d to_companion = *companion - world_.pose().position();
-    const double cross = to_end.x() * to_companion.y() - to_end.y() * to_companion.x();
-    // Companion left of the line to the endpoint: pass the beacon on its right, keeping it on
-    // the robot's left.
-    return cross > 0 ? WayPointSide::kLeft : WayPointSide::kRight;
-  }
-  return options_.robot_name < options_.companion_name ? WayPointSide::kLeft
-                                                       : WayPointSide::kRight;
 }
 
 DriveContext BoundingBehavior::Drive() const {
@@ -218,6 +202,10 @@ void BoundingBehavior::StepWatch(Outputs& out) {
   const WatchOutput watch = eyes_.Step(world_);
   out.pan_cmd_rad = watch.pan_rad;
   out.want_frames = watch.want_frames;
+  if (!world_.endpoint() && !watch.want_frames[1]) {  // never saw the beacon: camera 1 sweeps
+    out.pan_cmd_rad[1] = search_.Step(world_, {false, true})[1];
+    out.want_frames[1] = true;
+  }
   if (watch.danger_bearing_rad) {
     const double degrees = Round(vision::RadToDeg(*watch.danger_bearing_rad), 0.1);
     messenger_.SendOnce(protocol::FormatMessage(MessageType::kDanger, degrees));

@@ -12,16 +12,13 @@ CameraPose CameraPoseAt(const Pose2D& robot, int camera, double pan_rad,
   const double c = std::cos(robot.yaw_rad);
   const double s = std::sin(robot.yaw_rad);
   CameraPose pose;
-  pose.position = robot.position() +
-                  Eigen::Vector2d(c * calibration.mount_forward_m - s * lateral,
-                                  s * calibration.mount_forward_m + c * lateral);
+  pose.position = robot.position() + Eigen::Vector2d(c * calibration.mount_forward_m - s * lateral,
+                                                     s * calibration.mount_forward_m + c * lateral);
   pose.yaw_rad = vision::WrapAngle(robot.yaw_rad + pan_rad);
   return pose;
 }
 
-double FocalPx(int width_px, double hfov_rad) {
-  return 0.5 * width_px / std::tan(0.5 * hfov_rad);
-}
+double FocalPx(int width_px, double hfov_rad) { return 0.5 * width_px / std::tan(0.5 * hfov_rad); }
 
 double ColumnAngle(double x_px, int width_px, double hfov_rad) {
   vision::CameraModel model;
@@ -41,8 +38,8 @@ Eigen::Vector2d PointOnRay(const CameraPose& camera, double depth_m, double angl
   const Eigen::Vector2d local(depth_m, depth_m * std::tan(angle_rad));
   const double c = std::cos(camera.yaw_rad);
   const double s = std::sin(camera.yaw_rad);
-  return camera.position + Eigen::Vector2d(c * local.x() - s * local.y(),
-                                           s * local.x() + c * local.y());
+  return camera.position +
+         Eigen::Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y());
 }
 
 }  // namespace overwatch::behavior

@@ -25,8 +25,7 @@ std::string_view to_string(Role r) {
   return "UNKNOWN";
 }
 
-Coordinator::Coordinator(std::string self_name, std::string companion_name,
-                         double tie_tolerance_m)
+Coordinator::Coordinator(std::string self_name, std::string companion_name, double tie_tolerance_m)
     : self_(std::move(self_name)),
       companion_(std::move(companion_name)),
       tie_tolerance_m_(tie_tolerance_m) {

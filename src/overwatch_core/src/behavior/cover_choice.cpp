@@ -57,8 +57,8 @@ CoverChoiceOptions CoverChoiceOptions::From(const BehaviorOptions& options) {
   return out;
 }
 
-bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
-                   const Eigen::Vector2d& b0, const Eigen::Vector2d& b1) {
+bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,
+                   const Eigen::Vector2d& b1) {
   const Eigen::Vector2d r = a1 - a0;
   const Eigen::Vector2d s = b1 - b0;
   const double denom = Cross(r, s);
@@ -77,7 +77,9 @@ std::optional<CoverGoal> GoalBeside(const WallSegment& wall, const Eigen::Vector
   Eigen::Vector2d normal(-along.y(), along.x());
   if (normal.dot(self - wall.near) < 0) normal = -normal;  // toward the robot's side
   const double first = std::min(options.inset_m, 0.5 * length);
-  const auto spot = [&](double t) { return Eigen::Vector2d(wall.near + t * along + options.offset_m * normal); };
+  const auto spot = [&](double t) {
+    return Eigen::Vector2d(wall.near + t * along + options.offset_m * normal);
+  };
   if (normal.dot(endpoint - wall.near) < 0) {  // the endpoint is beyond the wall: look for a hide
     for (double t = first; t <= length - first + 1e-9; t += kStepM) {
       if (Hidden(spot(t), wall, endpoint, options.hide_half_width_m)) {
@@ -102,8 +104,7 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
     if (bound < options.min_bound_m || bound > options.max_bound_m) continue;
     if (PathBlocked(self, goal->goal, walls)) continue;
     if (companion) {
-      const double keepout =
-          options.companion_keepout_m + 0.1 * (*companion - endpoint).norm();
+      const double keepout = options.companion_keepout_m + 0.1 * (*companion - endpoint).norm();
       if ((goal->goal - *companion).norm() < keepout) continue;
     }
     const auto score = [&](const CoverGoal& g) {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
-
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "overwatch/core/vision/color.hpp"
 #include "overwatch/core/vision/detection.hpp"
@@ -22,7 +21,7 @@ struct FrameContext {
   const CameraPose& camera;
   const CameraCalibration& calibration;
   double focal_px;
-  int min_column_px;      // yellow pixels a column needs to count as wall
+  int min_column_px;  // yellow pixels a column needs to count as wall
 };
 
 int YellowCount(const cv::Mat& yellow, int x) { return cv::countNonZero(yellow.col(x)); }
@@ -32,7 +31,8 @@ int YellowCount(const cv::Mat& yellow, int x) { return cv::countNonZero(yellow.c
 std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_px) {
   for (int d = 0; d <= reach_px; ++d) {
     for (int c : {x - d, x + d}) {
-      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx.yellow, c) >= ctx.min_column_px) return c;
+      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx.yellow, c) >= ctx.min_column_px)
+        return c;
     }
   }
   return std::nullopt;
@@ -42,7 +42,8 @@ std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_p
 Run TraceRun(const FrameContext& ctx, int x) {
   Run run{x, x};
   while (run.lo_x > 0 && YellowCount(ctx.yellow, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
-  while (run.hi_x + 1 < ctx.yellow.cols && YellowCount(ctx.yellow, run.hi_x + 1) >= ctx.min_column_px)
+  while (run.hi_x + 1 < ctx.yellow.cols &&
+         YellowCount(ctx.yellow, run.hi_x + 1) >= ctx.min_column_px)
     ++run.hi_x;
   return run;
 }
@@ -107,8 +108,7 @@ std::optional<CoverPiece> MeasurePiece(const FrameContext& ctx, const Run& run, 
 
 // One side of the beacon: [lo, hi] shrinks away from the beacon past each piece found.
 void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bool left_side,
-                const vision::WallOptions& options, int max_pieces,
-                std::vector<CoverPiece>& out) {
+                const vision::WallOptions& options, int max_pieces, std::vector<CoverPiece>& out) {
   const int last_col = rgb.cols - 1;
   const int edge = std::clamp(static_cast<int>(std::lround(beacon_x)), 0, last_col);
   vision::WallSearch search{left_side ? 0 : edge, left_side ? edge : last_col, beacon_x};

@@ -1,11 +1,10 @@
 #include "overwatch/core/behavior/endpoint_tracker.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 namespace overwatch::behavior {
 
@@ -15,16 +14,17 @@ Eigen::Matrix2d EndpointTracker::SightingCovariance(double bearing_rad, double r
                                                     bool clipped) const {
   const Eigen::Vector2d along(std::cos(bearing_rad), std::sin(bearing_rad));
   const Eigen::Vector2d across(-along.y(), along.x());
-  const double sr = clipped ? options_.clipped_range_sigma_m
-                            : options_.range_sigma_fraction * range_m + options_.range_sigma_floor_m;
+  const double sr = clipped
+                        ? options_.clipped_range_sigma_m
+                        : options_.range_sigma_fraction * range_m + options_.range_sigma_floor_m;
   const double st = options_.bearing_sigma_rad * range_m + 0.02;
   return sr * sr * along * along.transpose() + st * st * across * across.transpose();
 }
 
 bool EndpointTracker::Observe(const Eigen::Vector2d& from, double bearing_rad, double range_m,
                               bool range_is_upper_bound) {
-  const Eigen::Vector2d z = from + range_m * Eigen::Vector2d(std::cos(bearing_rad),
-                                                             std::sin(bearing_rad));
+  const Eigen::Vector2d z =
+      from + range_m * Eigen::Vector2d(std::cos(bearing_rad), std::sin(bearing_rad));
   const Eigen::Matrix2d r = SightingCovariance(bearing_rad, range_m, range_is_upper_bound);
   ++sightings_;
   if (!initialized_) {

@@ -46,12 +46,12 @@ std::array<double, kNumCameras> BeaconSearch::PansFor(int step) const {
           std::max(calibration_.pan_min_rad, -step * step_rad)};
 }
 
-std::array<double, kNumCameras> BeaconSearch::Step(const WorldModel& world) {
+std::array<double, kNumCameras> BeaconSearch::Step(const WorldModel& world,
+                                                   const std::array<bool, kNumCameras>& use) {
   std::array<double, kNumCameras> pans = PansFor(step_);
   for (int camera = 0; camera < kNumCameras; ++camera) {
-    if (FreshFrameAt(world, camera, pans[static_cast<std::size_t>(camera)])) {
-      seen_[static_cast<std::size_t>(camera)] = true;
-    }
+    const auto c = static_cast<std::size_t>(camera);
+    if (!use[c] || FreshFrameAt(world, camera, pans[c])) seen_[c] = true;
   }
   if (seen_[0] && seen_[1]) {
     seen_ = {};

@@ -55,8 +55,8 @@ bool Messenger::Due(Channel channel, std::int64_t now_ns) const {
   if (slot.texts.empty()) return false;
   if (!slot.last_sent_ns) return true;
   if (channel == Channel::kState && slot.changed) return true;
-  const double period_s = channel == Channel::kState ? options_.reannounce_period_s
-                                                     : options_.position_period_s;
+  const double period_s =
+      channel == Channel::kState ? options_.reannounce_period_s : options_.position_period_s;
   return static_cast<double>(now_ns - *slot.last_sent_ns) >= period_s * kNsPerS;
 }
 

@@ -6,10 +6,10 @@
 namespace overwatch::behavior {
 namespace {
 
-constexpr double kTurnGain = 1.8;          // 1/s
+constexpr double kTurnGain = 1.8;  // 1/s
 constexpr double kMinTurnRadps = 0.12;
-constexpr double kTurnInPlaceRad = 1.05;   // 60 degrees
-constexpr double kSideRepulsion = 6.0;     // rad/s per metre of missing side clearance
+constexpr double kTurnInPlaceRad = 1.05;  // 60 degrees
+constexpr double kSideRepulsion = 6.0;    // rad/s per metre of missing side clearance
 constexpr double kStillLinearMps = 0.02;
 constexpr double kStillAngularRadps = 0.03;
 
@@ -51,10 +51,11 @@ Twist2D SteerToward(double bearing_rad, double speed_mps, const DriveContext& ct
   }
   const sonar::SideDistances& sides = ctx.world.sonar().check().nearest;
   const double min_side = ctx.options.min_side_clearance_m;
-  const double push = std::max(0.0, min_side - sides.right_m) - std::max(0.0, min_side - sides.left_m);
+  const double push =
+      std::max(0.0, min_side - sides.right_m) - std::max(0.0, min_side - sides.left_m);
   if (cmd.linear_mps > 0) {
-    cmd.angular_radps = std::clamp(cmd.angular_radps + kSideRepulsion * push, -ctx.turn_radps,
-                                   ctx.turn_radps);
+    cmd.angular_radps =
+        std::clamp(cmd.angular_radps + kSideRepulsion * push, -ctx.turn_radps, ctx.turn_radps);
   }
   return cmd;
 }

@@ -43,9 +43,9 @@ RoutineStep MoveIntoOpen::Step(const DriveContext& ctx) {
     cmd.angular_radps = TurnRateFor(best, ctx);
     return {cmd, RoutineStatus::kRunning};
   }
-  const double speed = std::min(
-      kSpeedFactor * ctx.cruise_mps,
-      SpeedForClearance(world.sonar().ahead_m(), ctx.options.wall_stop_m, ctx));
+  const double speed =
+      std::min(kSpeedFactor * ctx.cruise_mps,
+               SpeedForClearance(world.sonar().ahead_m(), ctx.options.safe_distance_m, ctx));
   if (speed <= 0) return {{}, RoutineStatus::kFailed};  // boxed in
   // Mostly straight on (past the wall's end), edging gently away from the obstacles.
   const double steer = std::clamp(0.15 * best, -0.2, 0.2);

@@ -38,12 +38,12 @@ RoutineStep MoveToWall::Step(const DriveContext& ctx) {
   const bool passed = distance < kPassedM && std::abs(bearing) > 1.5708;
   if (distance < kArrivedM || passed) return {{}, RoutineStatus::kDone};
   const double ahead = world.sonar().ahead_m();
-  if (ahead <= ctx.options.wall_stop_m) {
+  if (world.sonar().ahead_settled_m() <= ctx.options.wall_stop_m) {
     return {{}, EchoIsWall(world, ahead) ? RoutineStatus::kDone : RoutineStatus::kFailed};
   }
-  const double speed = std::min({ctx.cruise_mps,
-                                 SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
-                                 ctx.options.approach_gain_per_s * distance + 0.05});
+  const double speed =
+      std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
+                ctx.options.approach_gain_per_s * distance + 0.05});
   return {SteerToward(bearing, speed, ctx), RoutineStatus::kRunning};
 }
 

@@ -8,20 +8,18 @@
 namespace overwatch::behavior {
 namespace {
 
-constexpr double kSidestepClearM = 1.0;    // turn until this much is free ahead...
-constexpr double kSidestepMaxTurnRad = 1.6;// ...or this far
-constexpr double kSidestepDriveM = 0.8;    // drive on at least this far...
-constexpr double kSidestepMaxDriveM = 3.0; // ...and on while the way to the aim is blocked
+constexpr double kSidestepClearM = 1.0;      // turn until this much is free ahead...
+constexpr double kSidestepMaxTurnRad = 1.6;  // ...or this far
+constexpr double kSidestepDriveM = 0.8;      // drive on at least this far...
+constexpr double kSidestepMaxDriveM = 3.0;   // ...and on while the way to the aim is blocked
 constexpr double kAimSectorHalfRad = 0.7;
-constexpr double kCornerClearM = 0.7;      // beams within 35 degrees of ahead
-constexpr double kFlankClearM = 0.4;       // beams within 63 degrees of ahead
-constexpr double kStopMarginM = 0.3;       // stopped by sonar this far inside the radius: END
+constexpr double kCornerClearM = 0.7;  // beams within 35 degrees of ahead
+constexpr double kFlankClearM = 0.4;   // beams within 63 degrees of ahead
+constexpr double kStopMarginM = 0.3;   // stopped by sonar this far inside the radius: END
 
 }  // namespace
 
-std::string_view to_string(WayPointSide s) {
-  return s == WayPointSide::kLeft ? "LEFT" : "RIGHT";
-}
+std::string_view to_string(WayPointSide s) { return s == WayPointSide::kLeft ? "LEFT" : "RIGHT"; }
 
 void MoveToWaypoint::Start(WayPointSide side, const WorldModel& world) {
   side_ = side;
@@ -55,7 +53,7 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
   const double range = world.DistanceTo(endpoint);
   if (range <= ctx.options.end_range_m) return {{}, RoutineStatus::kDone};
   const double ahead = world.sonar().ahead_m();
-  if (ahead <= ctx.options.wall_stop_m) {
+  if (ahead <= ctx.options.safe_distance_m) {
     if (range <= ctx.options.endpoint_radius_m - kStopMarginM) return {{}, RoutineStatus::kDone};
     if (++sidesteps_ > kMaxSidesteps) return {{}, RoutineStatus::kFailed};
     const double left = world.sonar().MinInSector(0.2, 1.3);
@@ -66,10 +64,9 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
     return {{}, RoutineStatus::kRunning};
   }
   const Eigen::Vector2d aim = AimPoint(ctx, endpoint);
-  const double speed = std::min({ctx.cruise_mps,
-                                 SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
-                                 ctx.options.approach_gain_per_s *
-                                         (range - ctx.options.end_range_m) + 0.05});
+  const double speed =
+      std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.safe_distance_m, ctx),
+                ctx.options.approach_gain_per_s * (range - ctx.options.end_range_m) + 0.05});
   return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
 }
 
@@ -105,12 +102,12 @@ RoutineStep MoveToWaypoint::Sidestep(const DriveContext& ctx) {
   const double ahead = world.sonar().ahead_m();
   const double driven = (world.pose().position() - sidestep_start_).norm();
   const bool done = (driven >= kSidestepDriveM && !AimBlocked(ctx)) ||
-                    driven >= kSidestepMaxDriveM || ahead <= ctx.options.wall_stop_m;
+                    driven >= kSidestepMaxDriveM || ahead <= ctx.options.safe_distance_m;
   if (done) {
     phase_ = Phase::kSeek;
     return {{}, RoutineStatus::kRunning};
   }
-  const double speed = SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx);
+  const double speed = SpeedForClearance(ahead, ctx.options.safe_distance_m, ctx);
   return {SteerToward(0.0, speed, ctx), RoutineStatus::kRunning};
 }
 

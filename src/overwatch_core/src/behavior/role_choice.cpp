@@ -17,8 +17,8 @@ std::string_view to_string(StartRole r) {
 }
 
 StartRole ChooseStartRole(std::string_view self_name, std::optional<double> self_range_m,
-                          std::string_view companion_name,
-                          std::optional<double> companion_range_m, double tie_tolerance_m) {
+                          std::string_view companion_name, std::optional<double> companion_range_m,
+                          double tie_tolerance_m) {
   assert(self_name != companion_name);
   constexpr double kUnknown = std::numeric_limits<double>::infinity();
   const double self = self_range_m.value_or(kUnknown);

@@ -32,6 +32,8 @@ void SonarView::Update(const sonar::SonarRing& ring, std::int64_t now_ns) {
   }
   has_data_ = true;
   check_ = sonar::CheckSonar(held_);
+  recent_ahead_[static_cast<std::size_t>(updates_ % 3)] = ahead_m();
+  ++updates_;
 }
 
 double SonarView::MinInSector(double lo_rad, double hi_rad) const {
@@ -43,6 +45,20 @@ double SonarView::MinInSector(double lo_rad, double hi_rad) const {
   return best;
 }
 
-double SonarView::ahead_m() const { return MinInSector(-kAheadHalfRad, kAheadHalfRad); }
+double SonarView::ahead_m() const {
+  double best = kInf;
+  for (std::size_t i = 0; i < held_.size(); ++i) {
+    const double yaw = sonar::kSonarLayout[i].yaw_rad;
+    if (std::abs(yaw) <= kAheadHalfRad) best = std::min(best, held_[i] * std::cos(yaw));
+  }
+  return best;
+}
+
+double SonarView::ahead_settled_m() const {
+  if (updates_ < 3) return ahead_m();
+  std::array<double, 3> sorted = recent_ahead_;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[1];
+}
 
 }  // namespace overwatch::behavior

@@ -29,17 +29,17 @@ std::optional<double> WatchEyes::Look(int camera, const WorldModel& world) {
   const FrameRecord* frame = world.frame(camera);
   if (!frame || !frame->fresh) return std::nullopt;
   History& h = history_[static_cast<std::size_t>(camera)];
-  const bool comparable = h.valid && h.previous.size() == frame->rgb.size() &&
-                          std::abs(h.pan_rad - frame->pan_rad) < kSamePanRad &&
-                          std::abs(vision::AngleDifference(h.yaw_rad, frame->pose.yaw_rad)) <
-                              kSameYawRad;
+  const bool comparable =
+      h.valid && h.previous.size() == frame->rgb.size() &&
+      std::abs(h.pan_rad - frame->pan_rad) < kSamePanRad &&
+      std::abs(vision::AngleDifference(h.yaw_rad, frame->pose.yaw_rad)) < kSameYawRad;
   std::optional<double> bearing;
   if (comparable) {
     const vision::MovementEstimate m =
         vision::LookForMovement(h.previous, frame->rgb, options_.movement);
     if (m.detected) {
-      bearing = vision::WrapAngle(frame->pose.yaw_rad +
-                                  ColumnAngle(m.centroid.x, frame->rgb.cols, calibration_.hfov_rad));
+      bearing = vision::WrapAngle(
+          frame->pose.yaw_rad + ColumnAngle(m.centroid.x, frame->rgb.cols, calibration_.hfov_rad));
     }
   }
   frame->rgb.copyTo(h.previous);
@@ -92,8 +92,7 @@ WatchOutput WatchEyes::Step(const WorldModel& world) {
       out.danger_bearing_rad = world.ToAbsolute(*seen);
     }
   }
-  if (follow_pan_rad_ &&
-      ElapsedS(last_movement_ns_, world.now_ns()) > options_.follow_timeout_s) {
+  if (follow_pan_rad_ && ElapsedS(last_movement_ns_, world.now_ns()) > options_.follow_timeout_s) {
     follow_pan_rad_.reset();
     history_[1].valid = false;
   }

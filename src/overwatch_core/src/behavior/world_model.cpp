@@ -135,8 +135,8 @@ std::optional<Eigen::Vector2d> WorldModel::CompanionPosition() const {
     return std::nullopt;
   }
   const double toward_endpoint = ToOdom(*companion_bearing_rad_);
-  return *endpoint() -
-         *companion_range_m_ * Eigen::Vector2d(std::cos(toward_endpoint), std::sin(toward_endpoint));
+  return *endpoint() - *companion_range_m_ *
+                           Eigen::Vector2d(std::cos(toward_endpoint), std::sin(toward_endpoint));
 }
 
 double WorldModel::SecondsSinceCompanionReport() const {

@@ -19,7 +19,8 @@ BehaviorOptions Valid() {
   return o;
 }
 
-void ExpectRejected(const std::function<void(BehaviorOptions&)>& breakit, const std::string& field) {
+void ExpectRejected(const std::function<void(BehaviorOptions&)>& breakit,
+                    const std::string& field) {
   BehaviorOptions o = Valid();
   breakit(o);
   try {
@@ -39,6 +40,7 @@ TEST(BehaviorOptions, RejectionsNameTheField) {
   ExpectRejected([](BehaviorOptions& o) { o.danger_speed_mps = 0.1; }, "danger_speed_mps");
   ExpectRejected([](BehaviorOptions& o) { o.end_range_m = 2.0; }, "end_range_m");
   ExpectRejected([](BehaviorOptions& o) { o.open_clearance_m = 0.2; }, "open_clearance_m");
+  ExpectRejected([](BehaviorOptions& o) { o.wall_stop_m = 0.05; }, "wall_stop_m");
   ExpectRejected([](BehaviorOptions& o) { o.normal_speed_mps = NAN; }, "normal_speed_mps");
   ExpectRejected([](BehaviorOptions& o) { o.camera.hfov_rad = 3.0; }, "camera.hfov_rad");
   ExpectRejected([](BehaviorOptions& o) { o.camera.pan_max_rad = -1.0; }, "camera.pan_max_rad");

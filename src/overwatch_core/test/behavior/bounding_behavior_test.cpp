@@ -32,7 +32,9 @@ TestScene Room(bool with_cover) {
 class Rig {
  public:
   explicit Rig(TestScene scene, Pose2D start = Pose2D{0, 0, 0})
-      : options_(Options()), world_(std::move(scene), start, options_.camera), behavior_(options_) {}
+      : options_(Options()),
+        world_(std::move(scene), start, options_.camera),
+        behavior_(options_) {}
 
   static BehaviorOptions Options() {
     BehaviorOptions o;
@@ -64,7 +66,9 @@ class Rig {
     }
     return false;
   }
-  void Run(double seconds) { RunUntil([](const Outputs&) { return false; }, seconds); }
+  void Run(double seconds) {
+    RunUntil([](const Outputs&) { return false; }, seconds);
+  }
 
   // Sent texts of one type since the start.
   std::vector<protocol::RobotMessage> Sent(MessageType type) const {
@@ -91,7 +95,8 @@ bool Moving(const Outputs& o) {
 
 // Brings the rig's robot into WATCH as the nearer robot.
 void MakeWatcher(Rig& rig) {
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   rig.Tell("READY 30.00");
   ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kWatch; }, 1));
 }
@@ -99,18 +104,21 @@ void MakeWatcher(Rig& rig) {
 TEST(BoundingBehavior, StartsInStartAndAnnouncesItsRange) {
   Rig rig(Room(false));
   EXPECT_EQ(rig.Tick().state, State::kStart);
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   const auto ready = ParseMessage(rig.Sent(MessageType::kReady).front().text);
   ASSERT_TRUE(ready.argument);
   EXPECT_NEAR(*ready.argument, 10.0, 1.0);
   rig.Run(3);
   EXPECT_EQ(rig.last_.state, State::kStart);  // alone, it never leaves START
-  for (const auto& m : rig.Sent(MessageType::kReady)) EXPECT_EQ(m.text, rig.Sent(MessageType::kReady)[0].text);
+  for (const auto& m : rig.Sent(MessageType::kReady))
+    EXPECT_EQ(m.text, rig.Sent(MessageType::kReady)[0].text);
 }
 
 TEST(BoundingBehavior, FartherRobotBoundsFirst) {
   Rig rig(Room(false));
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   rig.Tell("READY 4.00");
   ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 1));
   EXPECT_TRUE(rig.last_.state_changed);
@@ -125,11 +133,12 @@ TEST(BoundingBehavior, NearerRobotWatchesAndNeverMovesOnItsOwn) {
   std::uint32_t reused = rig.companion_number_;
   for (int second = 0; second < 60; ++second) {
     rig.Tell("MOVING 0");
-    rig.Tell("WATCHING 0");    // stale: turn 0 is the one it issued
+    rig.Tell("WATCHING 0");            // stale: turn 0 is the one it issued
     rig.Repeat("WATCHING 5", reused);  // a duplicate number: dropped
     rig.Tell("READY 2.00");
     rig.Tell("DANGER 10.00");
-    ASSERT_FALSE(rig.RunUntil([](const Outputs& o) { return Moving(o) || o.state != State::kWatch; }, 1.0))
+    ASSERT_FALSE(
+        rig.RunUntil([](const Outputs& o) { return Moving(o) || o.state != State::kWatch; }, 1.0))
         << "moved at " << rig.t_s() << " s";
   }
   EXPECT_DOUBLE_EQ(rig.world_.pose().x_m, before.x_m);
@@ -161,18 +170,22 @@ TEST(BoundingBehavior, WatchingIsReannouncedAboutEverySecond) {
 
 TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
   Rig rig(Room(false));
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   rig.Tell("READY 4.00");
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
-    return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint && o.cmd_vel.linear_mps > 0.25;
-  }, 40));
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) {
+        return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint &&
+               o.cmd_vel.linear_mps > 0.25;
+      },
+      40));
   rig.Run(1.0);
   EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
   rig.Tell("DANGER 45.00");
   const double t0 = rig.t_s();
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
-    return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1;
-  }, 1.0));
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
+      1.0));
   EXPECT_LE(rig.t_s() - t0, 1.0);
   EXPECT_TRUE(rig.behavior_.danger_active());
 }
@@ -191,18 +204,21 @@ TEST(BoundingBehavior, OnStoppedTheWatcherFinishesAloneAndEnds) {
 
 TEST(BoundingBehavior, BoundsToCoverStopsThenHandsOff) {
   Rig rig(Room(true));
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   rig.Tell("READY 4.00");
   bool moving_when_handed_off = true;
-  ASSERT_TRUE(rig.RunUntil([&](const Outputs& o) {
-    for (const auto& m : o.outbox) {
-      if (m.text == "WATCHING 1") {
-        moving_when_handed_off = Moving(o) || std::abs(rig.world_.last_cmd().linear_mps) > 0;
-        return true;
-      }
-    }
-    return false;
-  }, 90));
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) {
+        for (const auto& m : o.outbox) {
+          if (m.text == "WATCHING 1") {
+            moving_when_handed_off = Moving(o) || std::abs(rig.world_.last_cmd().linear_mps) > 0;
+            return true;
+          }
+        }
+        return false;
+      },
+      90));
   EXPECT_FALSE(moving_when_handed_off);
   EXPECT_EQ(rig.last_.state, State::kWatch);
   ASSERT_TRUE(rig.behavior_.cover());

@@ -35,9 +35,9 @@ TEST(CoverChoice, WallAcrossThePathGivesAHiddenSpot) {
 
 TEST(CoverChoice, MostProgressWithinTheBoundLimit) {
   const std::vector<WallSegment> walls = {
-      {{4.2, 2.7}, {3.0, 2.7}},   // 2.4 m away
-      {{6.4, 5.3}, {5.2, 5.3}},   // about 5 m
-      {{8.6, 2.7}, {7.4, 2.7}},   // too far for one bound
+      {{4.2, 2.7}, {3.0, 2.7}},  // 2.4 m away
+      {{6.4, 5.3}, {5.2, 5.3}},  // about 5 m
+      {{8.6, 2.7}, {7.4, 2.7}},  // too far for one bound
   };
   const auto goal = ChooseCover(walls, {1.3, 3.2}, kEndpoint, std::nullopt, Options());
   ASSERT_TRUE(goal);
@@ -47,8 +47,7 @@ TEST(CoverChoice, MostProgressWithinTheBoundLimit) {
 
 TEST(CoverChoice, NotWhereTheCompanionIs) {
   const std::vector<WallSegment> walls = {{{4.2, 2.7}, {3.0, 2.7}}, {{6.4, 5.3}, {5.2, 5.3}}};
-  const auto goal =
-      ChooseCover(walls, {1.3, 4.8}, kEndpoint, Eigen::Vector2d(5.9, 4.7), Options());
+  const auto goal = ChooseCover(walls, {1.3, 4.8}, kEndpoint, Eigen::Vector2d(5.9, 4.7), Options());
   ASSERT_TRUE(goal);
   EXPECT_NEAR(goal->goal.x(), 3.7, 1e-9);
 }

@@ -12,7 +12,8 @@ namespace {
 using testing::RenderScene;
 using testing::TestScene;
 
-double DistanceToLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double DistanceToLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                      const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = (b - a).normalized();
   const Eigen::Vector2d w = p - a;
   return std::abs(d.x() * w.y() - d.y() * w.x());

@@ -51,7 +51,8 @@ struct RoutineRig {
     double best = 1e9;
     for (const TestWall& w : world_scene().walls) {
       const Eigen::Vector2d ab = w.b - w.a;
-      const double u = std::clamp((world.pose().position() - w.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double u =
+          std::clamp((world.pose().position() - w.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       best = std::min(best, (world.pose().position() - (w.a + u * ab)).norm());
     }
     return best;

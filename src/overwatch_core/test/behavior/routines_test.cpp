@@ -30,12 +30,13 @@ TEST(OrientVehicle, EndsFacingTheTargetAndStill) {
   RoutineRig rig(TestScene{}, Pose2D{0, 0, 0});
   OrientVehicle orient;
   orient.StartFacing({5.0, 3.0}, rig.model.now_ns());
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return orient.Step(c); }, 20), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return orient.Step(c); }, 20),
+            RoutineStatus::kDone);
   EXPECT_NEAR(rig.world.pose().yaw_rad, std::atan2(3.0, 5.0), OrientVehicle::kToleranceRad);
   EXPECT_NEAR(rig.world.pose().x_m, 0.0, 1e-9);  // turned in place
 }
 
-TEST(MoveToWall, HeadOnStopsAtTheSeedsFifteenInches) {
+TEST(MoveToWall, HeadOnStopsAboutFifteenInchesFromTheWall) {
   TestScene scene;
   scene.walls.push_back({{4.0, -2.0}, {4.0, 2.0}, true});
   RoutineRig rig(scene, Pose2D{0, 0, 0});
@@ -44,10 +45,12 @@ TEST(MoveToWall, HeadOnStopsAtTheSeedsFifteenInches) {
   goal.goal = {3.4, 0.0};
   MoveToWall routine;
   routine.Start(goal, rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40),
+            RoutineStatus::kDone);
   const double front_gap = 4.0 - (rig.world.pose().x_m + 0.40);
-  EXPECT_NEAR(front_gap, 0.381, 0.03);
-  EXPECT_LE(4.0 - rig.world.pose().x_m, 0.8);  // within the cover radius
+  EXPECT_NEAR(front_gap, rig.options.wall_stop_m, 0.02);
+  EXPECT_NEAR(front_gap, 0.381, 0.06);          // "about 15 in"
+  EXPECT_LE(4.0 - rig.world.pose().x_m, 0.75);  // centre well inside the 0.8 m cover radius
 }
 
 TEST(MoveToWall, BesideAWallItStopsAtTheGoal) {
@@ -59,7 +62,8 @@ TEST(MoveToWall, BesideAWallItStopsAtTheGoal) {
   goal.goal = {3.7, -0.2};
   MoveToWall routine;
   routine.Start(goal, rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40),
+            RoutineStatus::kDone);
   EXPECT_LT((rig.world.pose().position() - goal.goal).norm(), 0.15);
   EXPECT_GT(rig.min_clearance_m, 0.45);
 }
@@ -84,7 +88,8 @@ TEST(MoveIntoOpen, DrivesOnAlongAWallUntilThirtyInchesClear) {
   RoutineRig rig(scene, Pose2D{0, 0, 0});
   MoveIntoOpen routine;
   routine.Start(rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 30), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 30),
+            RoutineStatus::kDone);
   EXPECT_GE(rig.model.sonar().nearest_m(), rig.options.open_clearance_m);
   EXPECT_GT(rig.world.pose().x_m, 0.5);
 }
@@ -95,7 +100,8 @@ TEST(MoveIntoOpen, TurnsAwayFromAWallAhead) {
   RoutineRig rig(scene, Pose2D{0, 0, 0});
   MoveIntoOpen routine;
   routine.Start(rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 40),
+            RoutineStatus::kDone);
   EXPECT_GE(rig.model.sonar().nearest_m(), rig.options.open_clearance_m);
   EXPECT_GT(rig.min_clearance_m, 0.4);
 }
@@ -113,7 +119,8 @@ TEST(RotateIntoWall, EndsParallelWithTheWallOnTheChosenSide) {
   RoutineRig rig(scene, Pose2D{0, 0, 1.2});
   RotateIntoWall routine;
   routine.Start(0.0, true, rig.model.now_ns());
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 20), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 20),
+            RoutineStatus::kDone);
   EXPECT_NEAR(rig.world.pose().yaw_rad, 0.0, 0.05);
 }
 
@@ -123,7 +130,8 @@ TEST(RotateIntoWall, SquaresUpOnTheSideSonars) {
   RoutineRig rig(scene, Pose2D{0, 0, 1.0});
   RotateIntoWall routine;
   routine.Start(0.15, true, rig.model.now_ns());  // the cameras' wall estimate is 9 deg off
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 20), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 20),
+            RoutineStatus::kDone);
   EXPECT_NEAR(rig.world.pose().yaw_rad, 0.0, 0.07);
 }
 
@@ -132,7 +140,8 @@ TEST(MoveToWaypoint, StopsNearTheBeaconBesideIt) {
   ASSERT_TRUE(rig.model.endpoint());
   MoveToWaypoint routine;
   routine.Start(WayPointSide::kLeft, rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 80), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 80),
+            RoutineStatus::kDone);
   const double range = (rig.world.pose().position() - Eigen::Vector2d(8.0, 0.0)).norm();
   EXPECT_LT(range, 1.5);
   EXPECT_GT(range, 0.5);
@@ -147,7 +156,8 @@ TEST(MoveToWaypoint, SidestepsAnObstacleOnTheWay) {
   rig.world.scene().walls.push_back({{4.0, -0.5}, {4.0, 0.7}, false});
   MoveToWaypoint routine;
   routine.Start(WayPointSide::kRight, rig.model);
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 120), RoutineStatus::kDone);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 120),
+            RoutineStatus::kDone);
   EXPECT_LT((rig.world.pose().position() - Eigen::Vector2d(8.0, 0.0)).norm(), 1.5);
   EXPECT_GT(rig.min_clearance_m, 0.4);
 }

@@ -31,8 +31,8 @@ std::optional<std::pair<double, double>> Hit(const Eigen::Vector2d& o, const Eig
   return std::make_pair(t, u);
 }
 
-void PaintRows(cv::Mat& rgb, int x, double z0, double z1, double depth, double focal,
-               double cam_h, const cv::Vec3b& colour) {
+void PaintRows(cv::Mat& rgb, int x, double z0, double z1, double depth, double focal, double cam_h,
+               const cv::Vec3b& colour) {
   const double cy = 0.5 * rgb.rows;
   const int y0 = static_cast<int>(std::ceil(cy - (z1 - cam_h) * focal / depth - 0.5));
   const int y1 = static_cast<int>(std::floor(cy - (z0 - cam_h) * focal / depth - 0.5));
@@ -104,8 +104,8 @@ Inputs TestWorld::Sense(const std::array<bool, kNumCameras>& want, bool frames_d
   const double s = std::sin(pose_.yaw_rad);
   for (int i = 0; i < sonar::kNumSonars; ++i) {
     const sonar::SonarMount& m = sonar::kSonarLayout[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d at = pose_.position() +
-                               Eigen::Vector2d(c * m.x_m - s * m.y_m, s * m.x_m + c * m.y_m);
+    const Eigen::Vector2d at =
+        pose_.position() + Eigen::Vector2d(c * m.x_m - s * m.y_m, s * m.x_m + c * m.y_m);
     double best = kInf;
     for (double k : {-0.5, -0.25, 0.0, 0.25, 0.5}) {
       best = std::min(best, RayDistance(at, pose_.yaw_rad + m.yaw_rad + k * sonar::kBeamWidthRad));

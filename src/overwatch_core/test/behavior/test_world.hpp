@@ -3,13 +3,12 @@
 // obeyed at once), walls as segments, the checkerboard beacon, and sensors rendered from them
 // (sonar by ray casting along each mount's cone, level pinhole cameras by column casting).
 // Not the simulator: just enough geometry to drive the routines with synthetic inputs.
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/core/behavior/behavior_options.hpp"
@@ -38,8 +37,7 @@ struct TestScene {
 
 // Renders camera `pose` (level, calibration.height_m above the floor) as a CV_8UC3 RGB frame.
 cv::Mat RenderScene(const TestScene& scene, const CameraPose& pose,
-                    const CameraCalibration& calibration, int width_px = 320,
-                    int height_px = 240);
+                    const CameraCalibration& calibration, int width_px = 320, int height_px = 240);
 
 class TestWorld {
  public:

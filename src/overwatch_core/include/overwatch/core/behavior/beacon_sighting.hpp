@@ -5,9 +5,8 @@
 // width shrinks, and something in front of it (a robot, a wall's end) shrinks its height or
 // width, but nothing makes it look bigger. So the larger of the two is the size, and a box that
 // is cut by the image border or clearly wider than high gives only an upper bound on the range.
-#include <optional>
-
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "overwatch/core/vision/waypoint.hpp"
 
@@ -25,8 +24,7 @@ struct BeaconSighting {
 };
 
 // rgb: CV_8UC3 RGB. Empty when FindWayPoint does not report the beacon.
-std::optional<BeaconSighting> SightBeacon(const cv::Mat& rgb, double hfov_rad,
-                                          double beacon_side_m,
+std::optional<BeaconSighting> SightBeacon(const cv::Mat& rgb, double hfov_rad, double beacon_side_m,
                                           const vision::WayPointOptions& options = {});
 
 }  // namespace overwatch::behavior

@@ -4,11 +4,10 @@
 // apply the same Outputs. Time is passed in; the behavior never reads a clock.
 #include <array>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string_view>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "overwatch/core/geometry/pose.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
@@ -39,25 +38,25 @@ struct LadarScan {
 
 // Everything new since the previous Step. Empty optionals mean "no new sample".
 struct Inputs {
-  std::int64_t now_ns = 0;                                   // the run's clock (sim time)
-  std::optional<sonar::SonarRing> sonar;                     // metres, by sonar index
-  std::optional<double> compass_yaw_rad;                     // world yaw, noisy
-  std::optional<Odometry2D> odometry;                        // drifting
+  std::int64_t now_ns = 0;                // the run's clock (sim time)
+  std::optional<sonar::SonarRing> sonar;  // metres, by sonar index
+  std::optional<double> compass_yaw_rad;  // world yaw, noisy
+  std::optional<Odometry2D> odometry;     // drifting
   std::array<std::optional<CameraFrame>, kNumCameras> frames;
   std::optional<LadarScan> ladar;
-  std::vector<protocol::RobotMessage> inbox;                 // companion's messages, in order
+  std::vector<protocol::RobotMessage> inbox;  // companion's messages, in order
 };
 
 // Commands for this tick. The runner holds them until the next Step.
 struct Outputs {
-  Twist2D cmd_vel;                                   // body frame
-  std::array<double, kNumCameras> pan_cmd_rad{};     // absolute pan targets, + = left
-  std::vector<protocol::RobotMessage> outbox;        // to publish on this robot's line
+  Twist2D cmd_vel;                                // body frame
+  std::array<double, kNumCameras> pan_cmd_rad{};  // absolute pan targets, + = left
+  std::vector<protocol::RobotMessage> outbox;     // to publish on this robot's line
   // Which cameras the behavior wants frames from at the next camera tick (the seed's GetImage
   // period: a runner may skip rendering or converting frames nobody reads).
   std::array<bool, kNumCameras> want_frames{true, true};
   State state = State::kStart;
-  bool state_changed = false;                        // true on the tick a transition happened
+  bool state_changed = false;  // true on the tick a transition happened
 };
 
 }  // namespace overwatch::behavior

@@ -10,48 +10,52 @@ namespace overwatch::behavior {
 
 // The robot's own camera calibration (both pan-tilt cameras alike; tilt is level).
 struct CameraCalibration {
-  double hfov_rad = 1.0472;          // horizontal field of view; square pixels assumed
-  double height_m = 0.50;            // optical centre above the floor
-  double mount_forward_m = 0.25;     // body x of both cameras
-  double lateral_offset_m = 0.10;    // left camera at +y, right camera at -y
-  double pan_min_rad = -2.8;         // reachable pan range, + = left
+  double hfov_rad = 1.0472;        // horizontal field of view; square pixels assumed
+  double height_m = 0.50;          // optical centre above the floor
+  double mount_forward_m = 0.25;   // body x of both cameras
+  double lateral_offset_m = 0.10;  // left camera at +y, right camera at -y
+  double pan_min_rad = -2.8;       // reachable pan range, + = left
   double pan_max_rad = 2.8;
   void Validate() const;
 };
 
 struct BehaviorOptions {
-  std::string robot_name;            // this robot, e.g. "r4"
-  std::string companion_name;        // the other robot; must differ
+  std::string robot_name;      // this robot, e.g. "r4"
+  std::string companion_name;  // the other robot; must differ
 
   // Mission: the beacon is a square panel of this side (the mission briefing gives it).
   double beacon_side_m = 0.6;
-  double endpoint_radius_m = 1.5;    // END must be within this of the beacon
-  double end_range_m = 1.0;          // stop short of the beacon at this range
-  double end_lateral_m = 0.6;        // final stop this far beside the beacon line, so two fit
+  double endpoint_radius_m = 1.5;  // END must be within this of the beacon
+  double end_range_m = 1.0;        // stop short of the beacon at this range
+  double end_lateral_m = 0.6;      // final stop this far beside the beacon line, so two fit
 
   // Driving (seed: NormalForwardSpeed 0.3 m/s; DANGER raises it).
   double normal_speed_mps = 0.3;
   double danger_speed_mps = 0.5;
-  double danger_hold_s = 6.0;        // how long one DANGER keeps the speed up
+  double danger_hold_s = 6.0;  // how long one DANGER keeps the speed up
   double max_turn_rate_radps = 0.8;
   double approach_gain_per_s = 0.8;  // speed <= gain * (free distance ahead - stop distance)
 
   // Distances of the seed (15 in and 30 in) and the cover goal.
-  double wall_stop_m = 0.381;        // MoveToWall: sonar distance ahead at which to stop
-  double open_clearance_m = 0.762;   // MoveIntoOpen: clearance from every obstacle
-  double cover_offset_m = 0.6;       // cover goal: robot centre this far from the wall line
-  double cover_inset_m = 0.5;        // cover goal: this far inside the wall's end
-  double min_side_clearance_m = 0.30;// sonar side distance below which driving steers away
+  double safe_distance_m = 0.381;  // the seed's SafeDistance (15 in): closest approach ahead
+  // MoveToWall stops with the wall this far ahead of the front sonars, "about 15 in". Not the full
+  // 0.381: the front sonars sit 0.40 m ahead of the centre, and the centre must end inside the
+  // 0.8 m cover radius with room for sonar noise and an oblique approach (docs/behavior.md).
+  double wall_stop_m = 0.33;
+  double open_clearance_m = 0.762;     // MoveIntoOpen: clearance from every obstacle
+  double cover_offset_m = 0.6;         // cover goal: robot centre this far from the wall line
+  double cover_inset_m = 0.5;          // cover goal: this far inside the wall's end
+  double min_side_clearance_m = 0.30;  // sonar side distance below which driving steers away
 
   // Cover choice.
-  double min_progress_m = 1.0;       // a bound must bring the robot this much closer
-  double max_bound_m = 6.0;          // longest bound: the watcher still sees the mover (docs)
-  double scan_pan_offset_rad = 0.40; // the two cameras look this far either side of the beacon
-  double start_tie_tolerance_m = 0.5;// START ranges closer than this are a tie (name decides)
+  double min_progress_m = 1.0;         // a bound must bring the robot this much closer
+  double max_bound_m = 6.0;            // longest bound: the watcher still sees the mover (docs)
+  double scan_pan_offset_rad = 0.40;   // the two cameras look this far either side of the beacon
+  double start_tie_tolerance_m = 0.5;  // START ranges closer than this are a tie (name decides)
 
   // Timing.
-  double stopped_hold_s = 0.3;       // measured still this long before WATCHING is sent
-  double routine_timeout_s = 60.0;   // any single movement routine gives up after this
+  double stopped_hold_s = 0.3;      // measured still this long before WATCHING is sent
+  double routine_timeout_s = 60.0;  // any single movement routine gives up after this
 
   CameraCalibration camera;
   MessengerOptions messages;

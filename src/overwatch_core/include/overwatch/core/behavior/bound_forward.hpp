@@ -1,6 +1,8 @@
 #pragma once
 // BoundForward (ARL-MR-589 3.3.6, Figure 2): one bound as a tick-driven sub-machine.
 //   set-up:  MoveIntoOpen -> OrientVehicle (toward the endpoint) -> scan for cover
+//   (no endpoint estimate yet: search first, sweeping both cameras and, after a fruitless
+//   sweep, driving a short way toward the freest direction the sonar shows)
 //   wall found:  MoveToWall (goal refined by camera 1 on the way) -> RotateIntoWall
 //   no wall:     MoveToWaypoint (ends the mission for this robot)
 // Camera 0 keeps its eyes on the waypoint throughout; camera 1 is used only to scan for cover
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "overwatch/core/behavior/cover_choice.hpp"
+#include "overwatch/core/behavior/eyes.hpp"
 #include "overwatch/core/behavior/move_into_open.hpp"
 #include "overwatch/core/behavior/move_to_wall.hpp"
 #include "overwatch/core/behavior/move_to_waypoint.hpp"
@@ -22,6 +25,7 @@ namespace overwatch::behavior {
 
 enum class BoundPhase : std::uint8_t {
   kIntoOpen,
+  kSearch,
   kOrient,
   kScan,
   kToWall,
@@ -43,14 +47,21 @@ struct BoundStep {
 };
 
 struct BoundRequest {
-  bool solo = false;                          // no watcher any more: straight to the endpoint
-  WayPointSide side = WayPointSide::kLeft;    // for the final approach
-  std::optional<Eigen::Vector2d> companion;   // odometry frame, for the cover keep-out
+  bool solo = false;  // no watcher any more: straight to the endpoint
+  // Side for the final approach when the companion's position is unknown (see ApproachSide).
+  WayPointSide fallback_side = WayPointSide::kLeft;
 };
+
+// The final approach passes the beacon on the side away from the companion: companion left of
+// the line to the endpoint -> keep the beacon on the left (park right of it), and vice versa.
+// Without a companion position or an endpoint estimate: fallback.
+WayPointSide ApproachSide(const WorldModel& world, WayPointSide fallback);
 
 class BoundForward {
  public:
   static constexpr double kScanTimeoutS = 5.0;
+  static constexpr int kMaxRelocations = 6;  // searches that move the robot, then kProblem
+  static constexpr double kRelocateM = 1.5;
 
   explicit BoundForward(const BehaviorOptions& options);
 
@@ -65,6 +76,8 @@ class BoundForward {
 
  private:
   RoutineStep StepPhase(const DriveContext& ctx);
+  RoutineStep StepSearch(const DriveContext& ctx);
+  void StartRelocation(const WorldModel& world);
   void Enter(BoundPhase phase, const WorldModel& world);
   void CollectScan(const WorldModel& world);
   void FinishScan(const WorldModel& world);
@@ -82,6 +95,14 @@ class BoundForward {
   MoveToWall to_wall_;
   RotateIntoWall rotate_;
   MoveToWaypoint to_waypoint_;
+  BeaconSearch search_;
+  std::array<double, kNumCameras> search_pans_{};
+  int search_sweeps_seen_ = 0;
+  int relocations_ = 0;
+  bool relocating_ = false;
+  Eigen::Vector2d relocate_from_ = Eigen::Vector2d::Zero();
+  OrientVehicle relocate_turn_;
+  bool relocate_turned_ = false;
   std::int64_t phase_start_ns_ = 0;
   std::array<bool, kNumCameras> scanned_{};
   std::vector<WallSegment> walls_;

@@ -52,7 +52,6 @@ class BoundingBehavior {
   void StepEnd(Outputs& out);
   void Announce();
   DriveContext Drive() const;
-  WayPointSide ChooseSide() const;
   void EyesOnWaypoint(Outputs& out) const;
 
   static BehaviorOptions Validated(const BehaviorOptions& options);

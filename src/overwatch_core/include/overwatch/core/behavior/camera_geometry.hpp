@@ -2,9 +2,8 @@
 // Pinhole geometry of the level pan cameras, for turning image columns and rows into bearings and
 // floor distances. Camera frame: x along the optical axis, y to the left (REP-103); an image
 // column right of centre has a negative angle (see vision/bearing.hpp).
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
 #include "overwatch/core/geometry/pose.hpp"

@@ -7,10 +7,9 @@
 // distance), is no longer than max_bound_m (how far the watcher can still see the mover), does
 // not cross another wall, and the spot is clear of the companion. The most progress wins, a
 // hidden spot counting hidden_bonus_m extra. All positions in the odometry frame, metres.
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
 
@@ -32,8 +31,8 @@ struct CoverGoal {
 };
 
 struct CoverChoiceOptions {
-  double offset_m = 0.6;             // goal distance from the wall line
-  double inset_m = 0.5;              // goal distance inside the near end
+  double offset_m = 0.6;  // goal distance from the wall line
+  double inset_m = 0.5;   // goal distance inside the near end
   double min_progress_m = 1.0;
   double max_bound_m = 6.0;
   double hidden_bonus_m = 1.0;
@@ -54,7 +53,7 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
                                      const CoverChoiceOptions& options);
 
 // True when segments [a0, a1] and [b0, b1] cross.
-bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
-                   const Eigen::Vector2d& b0, const Eigen::Vector2d& b1);
+bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,
+                   const Eigen::Vector2d& b1);
 
 }  // namespace overwatch::behavior

@@ -2,10 +2,9 @@
 // FindNearestWall (ARL-MR-589 3.1.6) turned into floor geometry: every yellow cover piece seen in
 // one frame, as a segment on the floor. The cameras are level at a known height and walls stand
 // on the floor, so the lowest yellow pixel of a column gives that column's distance.
-#include <vector>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
 #include "overwatch/core/behavior/camera_geometry.hpp"
@@ -19,7 +18,7 @@ struct CoverPiece {
   Eigen::Vector2d far_end = Eigen::Vector2d::Zero();
   bool near_end_cut = false;  // the piece runs into the image border there: the wall goes on
   bool far_end_cut = false;
-  int near_x_px = 0;          // columns of the two ends
+  int near_x_px = 0;  // columns of the two ends
   int far_x_px = 0;
   double length_m() const { return (far_end - near_end).norm(); }
 };

@@ -3,21 +3,20 @@
 // A sighting is precise in bearing and coarse in range, so its covariance is elongated along the
 // line of sight; odometry drift is modelled as growth of the covariance with distance driven.
 // Between sightings (beacon occluded by cover) the estimate carries the robot on dead reckoning.
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 namespace overwatch::behavior {
 
 struct EndpointTrackerOptions {
   double range_sigma_fraction = 0.07;  // range error per metre of range (apparent-size estimate)
   double range_sigma_floor_m = 0.05;
-  double bearing_sigma_rad = 0.012;    // about two pixels at 320 px over 60 degrees
-  double clipped_range_sigma_m = 3.0;  // range known only as an upper bound
-  double drift_sigma_per_sqrt_m = 0.05;// odometry: position variance grows by sigma^2 per metre
-  double gate_sigma = 5.0;             // sightings this many sigma off are outliers...
-  int max_rejections = 4;              // ...until this many in a row AGREE with each other: then
-                                       // the estimate is the one that is off, and is replaced
+  double bearing_sigma_rad = 0.012;      // about two pixels at 320 px over 60 degrees
+  double clipped_range_sigma_m = 3.0;    // range known only as an upper bound
+  double drift_sigma_per_sqrt_m = 0.05;  // odometry: position variance grows by sigma^2 per metre
+  double gate_sigma = 5.0;               // sightings this many sigma off are outliers...
+  int max_rejections = 4;                // ...until this many in a row AGREE with each other: then
+                                         // the estimate is the one that is off, and is replaced
 };
 
 class EndpointTracker {
@@ -44,7 +43,7 @@ class EndpointTracker {
   bool initialized_ = false;
   Eigen::Vector2d mean_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d cov_ = Eigen::Matrix2d::Identity();
-  int rejections_ = 0;                 // consecutive outliers consistent with candidate_
+  int rejections_ = 0;  // consecutive outliers consistent with candidate_
   Eigen::Vector2d candidate_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d candidate_cov_ = Eigen::Matrix2d::Identity();
   int sightings_ = 0;

@@ -3,10 +3,9 @@
 // GetWayPointBearing (the absolute bearing to the endpoint) and the START search that sweeps
 // both cameras until one of them sees the beacon. Pans are body-relative, + = left, clamped to
 // the calibration's range.
+#include <Eigen/Core>
 #include <array>
 #include <optional>
-
-#include <Eigen/Core>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/core/behavior/world_model.hpp"
@@ -25,8 +24,7 @@ std::optional<double> KeepEyesOnWaypoint(const WorldModel& world, int camera,
 std::optional<double> GetWayPointBearing(const WorldModel& world);
 
 // A fresh frame of `camera` taken with the pan within tolerance of pan_rad.
-bool FreshFrameAt(const WorldModel& world, int camera, double pan_rad,
-                  double tolerance_rad = 0.03);
+bool FreshFrameAt(const WorldModel& world, int camera, double pan_rad, double tolerance_rad = 0.03);
 
 // START: both cameras step through their half of the pan range (camera 0 left, camera 1
 // right), moving on when each has delivered a frame at its step's pan. The caller stops using
@@ -34,8 +32,10 @@ bool FreshFrameAt(const WorldModel& world, int camera, double pan_rad,
 class BeaconSearch {
  public:
   explicit BeaconSearch(const CameraCalibration& calibration);
-  // Pans for this tick, advancing the sweep on the frames just received.
-  std::array<double, kNumCameras> Step(const WorldModel& world);
+  // Pans for this tick, advancing the sweep once every camera in `use` has delivered a frame at
+  // its step's pan.
+  std::array<double, kNumCameras> Step(const WorldModel& world,
+                                       const std::array<bool, kNumCameras>& use = {true, true});
   int completed_sweeps() const { return sweeps_; }
 
  private:

@@ -4,9 +4,8 @@
 // edging away from a close side: after RotateIntoWall that carries it along the cover and past
 // the wall's end nearer the endpoint. Otherwise it first turns toward CheckSonar's best
 // direction. Facing the waypoint afterwards is OrientVehicle's job (BoundForward chains them).
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "overwatch/core/behavior/motion.hpp"
 

@@ -6,9 +6,8 @@
 // or when the sonar stops it inside the endpoint radius. Blocked further out, it sidesteps:
 // turns toward the freer front quarter and drives on until the way toward the aim point is
 // clear, a few times at most.
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "overwatch/core/behavior/motion.hpp"
 

@@ -2,10 +2,9 @@
 // OrientVehicle (ARL-MR-589 3.3.1): turn in place until the robot faces a target, here the
 // endpoint estimate (or any odometry-frame heading) rather than a pixel, so it works while the
 // beacon is briefly occluded. Done when within tolerance and no longer turning.
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
-
-#include <Eigen/Core>
 
 #include "overwatch/core/behavior/motion.hpp"
 

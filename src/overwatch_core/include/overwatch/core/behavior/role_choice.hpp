@@ -18,7 +18,7 @@ std::string_view to_string(StartRole r);
 
 // Precondition: self_name != companion_name.
 StartRole ChooseStartRole(std::string_view self_name, std::optional<double> self_range_m,
-                          std::string_view companion_name,
-                          std::optional<double> companion_range_m, double tie_tolerance_m);
+                          std::string_view companion_name, std::optional<double> companion_range_m,
+                          double tie_tolerance_m);
 
 }  // namespace overwatch::behavior

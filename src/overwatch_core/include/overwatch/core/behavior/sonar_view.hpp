@@ -22,8 +22,12 @@ class SonarView {
   const sonar::SonarCheck& check() const { return check_; }
   // Minimum over the sonars whose beam axis lies in [lo_rad, hi_rad] (body frame, CCW).
   double MinInSector(double lo_rad, double hi_rad) const;
-  // Straight ahead: beams within 20 degrees of forward (what a wall in the path shows first).
+  // Straight ahead: the forward component of the echoes of the beams within 20 degrees of
+  // forward, i.e. the free distance ahead of the front face along the heading.
   double ahead_m() const;
+  // ahead_m() as the median of the last three updates: one noisy low reading does not stop a
+  // routine early (what a stopping distance is compared with).
+  double ahead_settled_m() const;
   double nearest_m() const { return check_.nearest.Min(); }
   // One sonar's held reading; precondition 0 <= index < kNumSonars.
   double reading(int index) const { return held_[static_cast<std::size_t>(index)]; }
@@ -34,6 +38,8 @@ class SonarView {
   sonar::SonarRing held_{};
   std::array<std::int64_t, sonar::kNumSonars> echo_ns_{};
   sonar::SonarCheck check_{};
+  std::array<double, 3> recent_ahead_{};
+  int updates_ = 0;
 };
 
 }  // namespace overwatch::behavior

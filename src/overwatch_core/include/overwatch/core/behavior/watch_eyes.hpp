@@ -10,9 +10,8 @@
 // a report it is reported like any other (a documented false positive).
 #include <array>
 #include <cstdint>
-#include <optional>
-
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/core/behavior/behavior_options.hpp"
@@ -29,11 +28,11 @@ struct WatchOutput {
 
 struct WatchEyesOptions {
   vision::MovementOptions movement;
-  double reaim_rad = 0.15;         // camera 0 follows the endpoint only past this error
-  double danger_interval_s = 1.0;  // at most one danger report per interval
-  double follow_timeout_s = 3.0;   // FollowMovement ends after this long without movement
-  double companion_radius_m = 0.6; // the companion's own size in the mask...
-  double companion_speed_mps = 0.5;// ...plus how far it may have gone since its report
+  double reaim_rad = 0.15;           // camera 0 follows the endpoint only past this error
+  double danger_interval_s = 1.0;    // at most one danger report per interval
+  double follow_timeout_s = 3.0;     // FollowMovement ends after this long without movement
+  double companion_radius_m = 0.6;   // the companion's own size in the mask...
+  double companion_speed_mps = 0.5;  // ...plus how far it may have gone since its report
 };
 
 class WatchEyes {

@@ -4,13 +4,12 @@
 // that turns odometry bearings into absolute ones for messages, the sonar view, the endpoint
 // estimate and the newest frame of each camera with its beacon sighting, and the companion's
 // last reported position. No ground truth.
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <deque>
-#include <optional>
-
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "overwatch/core/behavior/beacon_sighting.hpp"
 #include "overwatch/core/behavior/behavior_io.hpp"
@@ -23,12 +22,12 @@ namespace overwatch::behavior {
 
 // A camera's newest frame, with where the camera was when it was taken (odometry frame).
 struct FrameRecord {
-  cv::Mat rgb;                             // CV_8UC3 RGB; shares the runner's buffer
+  cv::Mat rgb;  // CV_8UC3 RGB; shares the runner's buffer
   CameraPose pose;
   double pan_rad = 0;
   std::int64_t stamp_ns = 0;
   std::optional<BeaconSighting> beacon;
-  bool fresh = false;                      // arrived in the current Step
+  bool fresh = false;  // arrived in the current Step
 };
 
 class WorldModel {
