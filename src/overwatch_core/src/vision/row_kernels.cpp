@@ -1,5 +1,6 @@
 #include "row_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace overwatch::vision::detail {
@@ -29,7 +30,7 @@ OVERWATCH_DECLARE_ROW_PREFIXES(avx512)
 
 namespace {
 
-SimdLevel DetectSimdLevel() {
+SimdLevel DetectCpuLevel() {
 #if OVERWATCH_HAVE_AVX2_VARIANT
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") &&
@@ -40,6 +41,19 @@ SimdLevel DetectSimdLevel() {
 #endif
   return SimdLevel::kBaseline;
 }
+
+SimdLevel DetectSimdLevel() {
+#ifdef OVERWATCH_VISION_MAX_SIMD
+  // Build-time cap, to measure a lower level on a CPU that has higher ones:
+  // -DOVERWATCH_VISION_MAX_SIMD=0 (scalar), 1 (baseline), 2 (avx2) or 3 (avx512).
+  constexpr auto kCap = static_cast<SimdLevel>(OVERWATCH_VISION_MAX_SIMD);
+  static_assert(kCap <= SimdLevel::kAvx512, "OVERWATCH_VISION_MAX_SIMD must be 0..3");
+#else
+  constexpr SimdLevel kCap = SimdLevel::kAvx512;
+#endif
+  return std::min(DetectCpuLevel(), kCap);
+}
+
 
 // Calls ns::fn(args...) for the namespace of `level` (0 for kScalar: no SIMD prefix).
 // (A level the build lacks falls back to the next lower one it has.)
