@@ -12,6 +12,10 @@
       <transport_descriptor>
         <transport_id>overwatch_shm</transport_id>
         <type>SHM</type>
+        <!-- Per participant (a file in /dev/shm). The default, 512 KiB, holds less than one
+             640x480 RGB frame (900 KiB): fragments of a frame then find no room and are lost
+             when the reader is a little late. 8 MiB holds several frames. -->
+        <segment_size>8388608</segment_size>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>overwatch_udp_loopback</transport_id>

@@ -54,8 +54,19 @@ add_executable(overwatch_dds_peer tools/overwatch_dds_peer.cpp)
 overwatch_target_defaults(overwatch_dds_peer)
 target_link_libraries(overwatch_dds_peer PRIVATE overwatch_dds CLI11::CLI11 spdlog::spdlog)
 
+# The bench (not a test). Its raw-API baselines see one vendor's generated tree each.
+foreach(_vendor fastdds cyclone)
+  add_library(overwatch_dds_bench_raw_${_vendor} OBJECT bench/raw_${_vendor}.cpp)
+  overwatch_target_defaults(overwatch_dds_bench_raw_${_vendor})
+  target_link_libraries(overwatch_dds_bench_raw_${_vendor} PRIVATE overwatch_msgs::${_vendor})
+endforeach()
+add_executable(overwatch_dds_bench bench/dds_bench.cpp bench/dds_roles.cpp bench/child.cpp
+  $<TARGET_OBJECTS:overwatch_dds_bench_raw_fastdds> $<TARGET_OBJECTS:overwatch_dds_bench_raw_cyclone>)
+overwatch_target_defaults(overwatch_dds_bench)
+target_link_libraries(overwatch_dds_bench PRIVATE overwatch_dds CLI11::CLI11)
+
 install(TARGETS overwatch_dds EXPORT overwatch_ddsTargets ARCHIVE DESTINATION lib)
-install(TARGETS overwatch_dds_peer RUNTIME DESTINATION lib/overwatch_dds)
+install(TARGETS overwatch_dds_peer overwatch_dds_bench RUNTIME DESTINATION lib/overwatch_dds)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY "${OVERWATCH_CONFIG_SOURCE_DIR}/" DESTINATION share/overwatch_dds/config)
 install(EXPORT overwatch_ddsTargets NAMESPACE overwatch:: DESTINATION share/overwatch_dds/cmake)

@@ -103,7 +103,7 @@ QosProfile QosProfile::SensorData() {
 }
 
 QosProfile QosProfile::Images() {
-  QosProfile q = Make("images", Reliability::kBestEffort, Durability::kVolatile, 2);
+  QosProfile q = Make("images", Reliability::kBestEffort, Durability::kVolatile, 5);
   q.sample_size = SampleSize::kLarge;
   return q;
 }

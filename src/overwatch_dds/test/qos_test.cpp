@@ -23,6 +23,8 @@ TEST(QosProfile, NamedProfilesHaveTheDocumentedSettings) {
   EXPECT_EQ(sensors.depth, 5);
 
   EXPECT_EQ(QosProfile::Images().sample_size, SampleSize::kLarge);
+  EXPECT_EQ(QosProfile::Images().reliability, Reliability::kBestEffort);
+  EXPECT_EQ(QosProfile::Images().depth, 5);
 
   const QosProfile map = QosProfile::Map();
   EXPECT_EQ(map.reliability, Reliability::kReliable);

@@ -10,7 +10,7 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 
 TEST(FastDdsQos, ProfilesTranslateToWriterAndReaderQos) {
-  const auto map_writer = fastdds::ToWriterQos(QosProfile::Map());
+  const auto map_writer = fastdds::ToWriterQos(QosProfile::Map(), false);
   EXPECT_EQ(map_writer.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(map_writer.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(map_writer.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
@@ -18,21 +18,25 @@ TEST(FastDdsQos, ProfilesTranslateToWriterAndReaderQos) {
   ASSERT_EQ(map_writer.representation().m_value.size(), 1u);
   EXPECT_EQ(map_writer.representation().m_value[0], fdds::XCDR_DATA_REPRESENTATION);
 
-  const auto sensors = fastdds::ToReaderQos(QosProfile::SensorData());
+  const auto sensors = fastdds::ToReaderQos(QosProfile::SensorData(), false);
   EXPECT_EQ(sensors.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(sensors.history().depth, 5);
   EXPECT_EQ(sensors.deadline().period, eprosima::fastrtps::c_TimeInfinite);
 
-  const auto commands = fastdds::ToReaderQos(QosProfile::Commands(std::chrono::milliseconds(250)));
+  const auto commands = fastdds::ToReaderQos(QosProfile::Commands(std::chrono::milliseconds(250)), true);
   EXPECT_EQ(commands.deadline().period, eprosima::fastrtps::Duration_t(0, 250'000'000));
   EXPECT_EQ(commands.liveliness().lease_duration, eprosima::fastrtps::Duration_t(1, 0));
   EXPECT_EQ(commands.liveliness().kind, fdds::AUTOMATIC_LIVELINESS_QOS);
+  EXPECT_EQ(commands.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE);
+  EXPECT_EQ(sensors.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE);
 
-  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Images()).publish_mode().kind,
+  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Images(), false).publish_mode().kind,
             fdds::ASYNCHRONOUS_PUBLISH_MODE);
-  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Messages()).publish_mode().kind,
+  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Messages(), true).publish_mode().kind,
             fdds::SYNCHRONOUS_PUBLISH_MODE);
-  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Messages()).data_sharing().kind(), fdds::OFF);
+  EXPECT_EQ(fastdds::ToWriterQos(QosProfile::Messages(), true).data_sharing().kind(), fdds::OFF);
 }
 
 TEST(FastDdsQos, PolicyIdsMapToNames) {

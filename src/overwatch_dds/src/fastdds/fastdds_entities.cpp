@@ -36,6 +36,12 @@ fdds::Topic* TopicFor(FastDdsParticipant& participant, const std::string& name) 
   return participant.GetTopic(name, type);
 }
 
+// Whether T's wire type has a fixed maximum size (no unbounded string or sequence).
+template <class T>
+bool IsBounded() {
+  return typename Binding<T>::PubSub().is_bounded();
+}
+
 template <class T>
 class FastWriter : public detail::WriterImpl<T> {
  public:
@@ -43,7 +49,7 @@ class FastWriter : public detail::WriterImpl<T> {
       : participant_(std::move(participant)), listener_(*spec.events) {
     fdds::Topic* topic = TopicFor<T>(*participant_, spec.topic);
     writer_ = CheckCreated(participant_->publisher()->create_datawriter(
-                               topic, ToWriterQos(spec.qos), &listener_,
+                               topic, ToWriterQos(spec.qos, IsBounded<T>()), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS writer on " + spec.topic);
   }
@@ -77,7 +83,7 @@ class FastReader : public detail::ReaderImpl<T> {
       : participant_(std::move(participant)), listener_(*spec.events) {
     fdds::Topic* topic = TopicFor<T>(*participant_, spec.topic);
     reader_ = CheckCreated(participant_->subscriber()->create_datareader(
-                               topic, ToReaderQos(spec.qos), &listener_,
+                               topic, ToReaderQos(spec.qos, IsBounded<T>()), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS reader on " + spec.topic);
   }

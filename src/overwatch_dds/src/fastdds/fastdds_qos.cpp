@@ -49,7 +49,7 @@ fdds::PublishModeQosPolicyKind ToPublishMode(SampleSize s) {
 // The policies both entity kinds share. Data sharing is off (user data goes through the
 // configured transports); XCDR1 is the only representation (Cyclone interop, @final types).
 template <class Qos>
-void ApplyCommon(const QosProfile& p, Qos& qos) {
+void ApplyCommon(const QosProfile& p, bool bounded_type, Qos& qos) {
   qos.reliability().kind = ToKind(p.reliability);
   qos.durability().kind = ToKind(p.durability);
   qos.history().kind = ToKind(p.history);
@@ -61,23 +61,24 @@ void ApplyCommon(const QosProfile& p, Qos& qos) {
     qos.liveliness().announcement_period = ToDuration(*p.liveliness_lease / 3);
   }
   qos.endpoint().history_memory_policy =
-      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+      bounded_type ? eprosima::fastrtps::rtps::PREALLOCATED_MEMORY_MODE
+                   : eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.data_sharing().off();
 }
 
 }  // namespace
 
-fdds::DataWriterQos ToWriterQos(const QosProfile& profile) {
+fdds::DataWriterQos ToWriterQos(const QosProfile& profile, bool bounded_type) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  ApplyCommon(profile, qos);
+  ApplyCommon(profile, bounded_type, qos);
   qos.publish_mode().kind = ToPublishMode(profile.sample_size);
   qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
   return qos;
 }
 
-fdds::DataReaderQos ToReaderQos(const QosProfile& profile) {
+fdds::DataReaderQos ToReaderQos(const QosProfile& profile, bool bounded_type) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  ApplyCommon(profile, qos);
+  ApplyCommon(profile, bounded_type, qos);
   qos.type_consistency().representation.m_value = {fdds::XCDR_DATA_REPRESENTATION};
   return qos;
 }

@@ -8,8 +8,11 @@
 
 namespace overwatch::dds::fastdds {
 
-eprosima::fastdds::dds::DataWriterQos ToWriterQos(const QosProfile& profile);
-eprosima::fastdds::dds::DataReaderQos ToReaderQos(const QosProfile& profile);
+// bounded_type: the topic type has a fixed maximum serialized size (TopicDataType::is_bounded),
+// so histories preallocate exactly; otherwise they grow per sample (PREALLOCATED_WITH_REALLOC,
+// as ROS 2 does). Preallocating saves ~25 us per round trip here (docs/dds.md).
+eprosima::fastdds::dds::DataWriterQos ToWriterQos(const QosProfile& profile, bool bounded_type);
+eprosima::fastdds::dds::DataReaderQos ToReaderQos(const QosProfile& profile, bool bounded_type);
 
 // The policy named by an incompatible-QoS status.
 QosPolicy FromPolicyId(eprosima::fastdds::dds::QosPolicyId_t id);

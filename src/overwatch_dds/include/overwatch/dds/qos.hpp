@@ -70,7 +70,8 @@ struct QosProfile {
   static QosProfile Commands(Duration deadline = kDefaultCommandDeadline);
   // Sonar, compass, odometry, LADAR, pan-tilt state: best-effort, keep-last 5, volatile.
   static QosProfile SensorData();
-  // Camera frames (640x480 RGB, 921,600 bytes): best-effort, keep-last 2, volatile, large.
+  // Camera frames (640x480 RGB, 921,600 bytes): best-effort, keep-last 5 (a reader or writer
+  // may stall 160 ms at 30 Hz and lose nothing; ~4.6 MB per entity), volatile, large.
   static QosProfile Images();
   // The occupancy grid: reliable, keep-last 1, transient-local (late joiners get the map).
   static QosProfile Map();
