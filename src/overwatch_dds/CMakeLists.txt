@@ -96,7 +96,9 @@ if(BUILD_TESTING)
     OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
   add_dependencies(overwatch_dds_test overwatch_dds_peer)
   # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
-  target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc)
+  # config_files_test.cpp parses the vendor XML (Fast DDS's parser, tinyxml2).
+  find_package(tinyxml2 REQUIRED)
+  target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc tinyxml2::tinyxml2)
   # Each DDS test uses its own domain id (test_support.hpp), so ctest may run them in parallel.
   # The vendor-neutral core of overwatch_dds must not include vendor headers.
   add_test(NAME overwatch_dds_neutral_sources_have_no_vendor_includes
