@@ -2,12 +2,15 @@
 //   mission_bench [--arena FILE] [--seeds N] [--width W --height H] [--camera-hz HZ]
 // Runs the mission for seeds 1..N (no pictures, no progress) and prints, per run and overall,
 // sim_time_s / wall_time_s, sim time per CPU second of this process (which a busy shared
-// machine does not distort), frames rendered, then the peak RSS (VmHWM of /proc/self/status).
+// machine does not distort), frames rendered, the share of the run spent in the behaviors'
+// Step (the rest is the World and the runner), then the peak RSS (VmHWM of /proc/self/status).
 // Exit code 0 when the overall wall ratio is >= 50 and peak RSS < 200 MiB (issue 3 section 5),
 // 1 otherwise, 2 on bad input.
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdio>
+#include <memory>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -46,14 +49,40 @@ struct Totals {
   double sim_s = 0;
   double wall_s = 0;
   double cpu_s = 0;
+  double behavior_s = 0;  // wall time inside the behaviors' Step
   int succeeded = 0;
+};
+
+// Wraps the product behavior to time its Step calls; the rest of a run is the World (physics,
+// sensors, rendering) and the runner.
+class TimedController : public overwatch::mission::Controller {
+ public:
+  TimedController(std::unique_ptr<overwatch::mission::Controller> inner, double& seconds)
+      : inner_(std::move(inner)), seconds_(seconds) {}
+  overwatch::behavior::Outputs Step(const overwatch::behavior::Inputs& in) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto out = inner_->Step(in);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+
+ private:
+  std::unique_ptr<overwatch::mission::Controller> inner_;
+  double& seconds_;
 };
 
 void RunOnce(const overwatch::sim::Arena& arena, const overwatch::mission::MissionOptions& options,
              int seed, Totals& totals) {
   const double cpu0 = CpuSeconds();
-  overwatch::mission::MissionRunner runner(arena, options, static_cast<std::uint64_t>(seed));
+  double behavior_s = 0;
+  const auto product = overwatch::mission::DefaultControllerFactory();
+  overwatch::mission::MissionRunner runner(
+      arena, options, static_cast<std::uint64_t>(seed),
+      [&](const overwatch::mission::RobotSetup& setup) -> std::unique_ptr<overwatch::mission::Controller> {
+        return std::make_unique<TimedController>(product(setup), behavior_s);
+      });
   const auto r = runner.Run();
+  totals.behavior_s += behavior_s;
   const double cpu = CpuSeconds() - cpu0;
   totals.sim_s += r.sim_time_s;
   totals.wall_s += r.wall_time_s;
@@ -85,9 +114,11 @@ int main(int argc, char** argv) {
     for (int seed = 1; seed <= seeds; ++seed) RunOnce(arena, options, seed, totals);
     const double ratio = totals.sim_s / totals.wall_s;
     const double rss = PeakRssMiB();
-    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, sim/cpu %.1f, peak RSS %.1f MiB\n",
+    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, sim/cpu %.1f, behavior Step %.0f%% of "
+                "wall, peak RSS %.1f MiB\n",
                 arena.name.c_str(), options.sim.camera.width_px, options.sim.camera.height_px,
-                totals.succeeded, seeds, ratio, totals.sim_s / totals.cpu_s, rss);
+                totals.succeeded, seeds, ratio, totals.sim_s / totals.cpu_s,
+                100.0 * totals.behavior_s / totals.wall_s, rss);
     return ratio >= 50 && rss < 200 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "mission_bench: error: " << e.what() << '\n';
