@@ -53,7 +53,8 @@ void ExpectBadInput(const ChildResult& r, const std::vector<std::string>& needle
 
 TEST(Cli, SuccessExitsZeroWithReportAndPictures) {
   const fs::path dir = Scratch("success");
-  const auto r = Overwatch({"mission", "--arena", Lab(), "--seed", "1", "--out-dir", dir.string()});
+  const auto r = Overwatch({"mission", "--arena", Lab(), "--seed", "1", "--out-dir", dir.string(),
+                            "--no-frames"});  // frames: ReportHasTheIssueKeysAndPicturesDecode
   ASSERT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   ASSERT_TRUE(fs::exists(dir / "report.json")) << r.out;
