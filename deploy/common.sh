@@ -10,6 +10,7 @@ overwatch_build() {
   colcon build --base-paths src tests \
     "$@" >/tmp/overwatch_build.log 2>&1 || { tail -n 60 /tmp/overwatch_build.log; return 1; }
   tail -n 3 /tmp/overwatch_build.log
+  # local_setup.sh is POSIX sh and always generated (setup.bash needs colcon-bash).
   # shellcheck disable=SC1091
-  set +u; source "$OW_ROOT/install/setup.bash"; set -u
+  set +u; . "$OW_ROOT/install/local_setup.sh"; set -u
 }

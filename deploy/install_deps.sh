@@ -9,7 +9,7 @@ PACKAGES=(
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-defaults
   python3-colcon-metadata python3-colcon-package-selection python3-colcon-parallel-executor
   python3-colcon-output python3-colcon-library-path
-  python3-colcon-recursive-crawl python3-colcon-pkg-config python3-colcon-ros
+  python3-colcon-recursive-crawl python3-colcon-pkg-config python3-colcon-ros python3-colcon-bash
   python3-colcon-package-information
   libopencv-dev
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
