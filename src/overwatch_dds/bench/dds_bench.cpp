@@ -21,6 +21,7 @@
 #include "bench_roles.hpp"
 #include "dds_roles.hpp"
 #include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/stop_signal.hpp"
 
 namespace {
 
@@ -231,17 +232,8 @@ int main(int argc, char** argv) {
   app.add_flag("--reliable", a.reliable, "internal: reliable image sink");
   CLI11_PARSE(app, argc, argv);
 
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  std::atomic<bool> stop{false};
-  std::thread waiter([&] {
-    int signal = 0;
-    sigwait(&signals, &signal);
-    stop = true;
-  });
+  const overwatch::dds::StopSignal stop_signal;
+  const std::atomic<bool>& stop = stop_signal.flag();
   int code = 0;
   try {
     if (a.role.empty()) {
@@ -253,7 +245,5 @@ int main(int argc, char** argv) {
     std::cerr << "overwatch_dds_bench: " << e.what() << std::endl;
     code = overwatch::dds::kSetupExitCode;
   }
-  if (!stop) pthread_kill(waiter.native_handle(), SIGTERM);
-  waiter.join();
   return code;
 }

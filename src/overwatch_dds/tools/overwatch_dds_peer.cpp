@@ -26,6 +26,7 @@
 #include <spdlog/spdlog.h>
 
 #include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/stop_signal.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
@@ -148,18 +149,8 @@ int main(int argc, char** argv) {
     return overwatch::dds::kSetupExitCode;
   }
 
-  // SIGTERM/SIGINT are handled by one thread (sigwait), never asynchronously.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-  std::atomic<bool> stop{false};
-  std::thread waiter([&] {
-    int signal = 0;
-    sigwait(&signals, &signal);
-    stop = true;
-  });
+  const overwatch::dds::StopSignal stop_signal;
+  const std::atomic<bool>& stop = stop_signal.flag();
   int code = 0;
   try {
     code = Dispatch(a, stop);
@@ -173,7 +164,5 @@ int main(int argc, char** argv) {
     std::cerr << "overwatch_dds_peer: " << e.what() << std::endl;
     code = overwatch::dds::kSetupExitCode;
   }
-  if (!stop) pthread_kill(waiter.native_handle(), SIGTERM);
-  waiter.join();
   return code;
 }
