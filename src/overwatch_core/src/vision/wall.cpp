@@ -13,11 +13,7 @@ namespace overwatch::vision {
 namespace {
 
 void RequireInRange(int value, int lo, int hi, const char* field) {
-  if (value < lo || value > hi) {
-    throw std::invalid_argument(std::string("WallOptions.") + field + " = " +
-                                std::to_string(value) + ": must be in [" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "]");
-  }
+  detail::RequireInRange("WallOptions", value, lo, hi, field);
 }
 
 // One column of cells inside the search region, summarised.

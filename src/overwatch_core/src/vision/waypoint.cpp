@@ -12,11 +12,7 @@ namespace overwatch::vision {
 namespace {
 
 void RequireInRange(int value, int lo, int hi, const char* field) {
-  if (value < lo || value > hi) {
-    throw std::invalid_argument(std::string("WayPointOptions.") + field + " = " +
-                                std::to_string(value) + ": must be in [" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "]");
-  }
+  detail::RequireInRange("WayPointOptions", value, lo, hi, field);
 }
 
 // Candidate pixels counted into bins, band by band; cell rows without any possible candidate
