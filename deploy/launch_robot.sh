@@ -53,6 +53,7 @@ on_signal() {
 }
 trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
+trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was started
 
 ow_start bridge "$out_dir/${robot}_bridge.log" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \

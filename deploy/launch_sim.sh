@@ -41,6 +41,7 @@ ow_use_install || exit 2
 
 # The arena's robots, in file order (the world prints them and exits; it validates the arena).
 robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
+extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
 arena_name=$(basename "$arena" .yaml)
 out_dir="${out_dir:-$OW_ROOT/out/$arena_name}"
 report="${report:-$out_dir/report.json}"
@@ -64,6 +65,7 @@ for pair in "${pairs[@]}"; do
 done
 
 ow_shm_snapshot
+# Stops everything still running (idempotent); also on any unexpected exit of this script.
 finish() {
   trap - INT TERM
   ow_stop_all 10
@@ -72,22 +74,28 @@ finish() {
 }
 trap 'finish; exit 130' INT
 trap 'finish; exit 143' TERM
+trap 'finish' EXIT
 
 ow_vendor_env "${vendor_of[${robots%% *}]}"  # world and map server: the first robot's vendor
+# Sim time starts once every bridge is connected and every bridge and behavior reads rt/clock.
+n_robots=$(echo $robots | wc -w)
 ow_start world "$out_dir/world.log" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
-  --summary "$out_dir/world_summary.json"
+  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots))
 for r in $robots; do
   ow_wait_for_file "$run_dir/$r.sock" 20 "$(ow_pid world)" || {
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
     tail -n 5 "$out_dir/world.log" >&2; finish; exit 2; }
 done
 ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
-  --robots "$(echo $robots | tr ' ' ',')" --png "$out_dir/map.png"
+  --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png"
 
 robot_pids=()
 for r in $robots; do
-  companion=$(for o in $robots; do [ "$o" != "$r" ] && echo "$o"; done | head -n 1)
+  companion=""
+  for o in $robots; do
+    if [ "$o" != "$r" ]; then companion="$o"; break; fi
+  done
   ow_vendor_env "${vendor_of[$r]}"
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
     --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
@@ -114,9 +122,9 @@ while [ ${#remaining[@]} -gt 0 ]; do
   for pid in "${remaining[@]}"; do ow_alive "$pid" && still+=("$pid"); done
   remaining=("${still[@]+"${still[@]}"}")
   if ! ow_alive "$(ow_pid world)"; then echo "launch_sim: the world exited early" >&2; break; fi
-  [ $((ticks % 25)) -eq 0 ] && progress
+  if [ $((ticks % 25)) -eq 0 ]; then progress; fi
   ticks=$((ticks + 1))
-  [ ${#remaining[@]} -gt 0 ] && sleep 0.2  # polling PIDs for the progress loop
+  if [ ${#remaining[@]} -gt 0 ]; then sleep 0.2; fi  # polling PIDs for the progress loop
 done
 progress
 
@@ -124,11 +132,14 @@ progress
 # the report from the logs.
 trap - INT TERM
 finish
-behavior_logs=()
-for r in $robots; do behavior_logs+=(--behavior-log "$r=$out_dir/${r}_behavior.jsonl"); done
+behavior_logs=() vendor_list=""
+for r in $robots; do
+  behavior_logs+=(--behavior-log "$r=$out_dir/${r}_behavior.jsonl")
+  vendor_list+="${vendor_list:+,}$r=${vendor_of[$r]}"
+done
 rc=0
 overwatch_deploy_report --arena "$arena" --seed "$seed" --truth-log "$out_dir/truth.csv" \
-  --world-summary "$out_dir/world_summary.json" "${behavior_logs[@]}" \
+  --world-summary "$out_dir/world_summary.json" "${behavior_logs[@]}" --vendors "$vendor_list" \
   --report "$report" --out-dir "$out_dir" || rc=$?
 echo "launch_sim: report $report; pictures $out_dir/arena.png, $out_dir/map.png"
 exit "$rc"

@@ -25,8 +25,9 @@ ow_use_install() {
     echo "${OW_SELF:-launch}: overwatch_nodes is not built in $install" >&2; return 2; }
 }
 
-# ow_vendor_env VENDOR: exports the variables that select the DDS vendor and its loopback
-# config for the processes started afterwards. Exit code 2 for an unknown vendor.
+# ow_vendor_env VENDOR: selects the DDS vendor (OVERWATCH_DDS) for the processes started
+# afterwards. Their vendor config is overwatch_dds's shipped loopback-only file unless
+# OVERWATCH_DDS_CONFIG names another. Exit code 2 for an unknown vendor.
 ow_vendor_env() {
   case "$1" in
     fastdds|cyclonedds) ;;
@@ -34,8 +35,6 @@ ow_vendor_env() {
        return 2 ;;
   esac
   export OVERWATCH_DDS="$1"
-  export FASTRTPS_DEFAULT_PROFILES_FILE="${OW_FASTDDS_XML:-$OW_ROOT/config/dds/fastdds_loopback.xml}"
-  export CYCLONEDDS_URI="file://${OW_CYCLONEDDS_XML:-$OW_ROOT/config/dds/cyclonedds_loopback.xml}"
 }
 
 # ow_start NAME LOGFILE CMD...: runs CMD in the background, output to LOGFILE.
@@ -117,5 +116,5 @@ ow_shm_cleanup() {
     grep -E '^(fastrtps_|fast_datasharing_|sem\.fastrtps_)' |
     while read -r f; do
       if ! fuser -s "/dev/shm/$f" 2>/dev/null; then rm -f "/dev/shm/$f"; fi
-    done
+    done || true  # nothing to remove is fine
 }

@@ -30,7 +30,8 @@ add_library(overwatch_nodes_ipc
   src/world/pacer.cpp
   src/backend/sim_backend.cpp
   src/backend/backend_factory.cpp
-  src/util/shutdown_signal.cpp)
+  src/util/shutdown_signal.cpp
+  src/util/cpu_usage.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
 target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core)
@@ -98,4 +99,21 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_logic_test
     SOURCES test/node_logic_test.cpp
     LIBS overwatch_nodes_logic)
+
+  # DDS end to end: real processes on loopback, each test on its own domain id (220-229).
+  # Longer than overwatch_add_gtest's 300 s limit: a whole mission runs in each mission test.
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(overwatch_nodes_e2e_test test/e2e_bridge_test.cpp test/e2e_companion_test.cpp
+                                          test/e2e_mission_test.cpp)
+  overwatch_target_defaults(overwatch_nodes_e2e_test)
+  target_link_libraries(overwatch_nodes_e2e_test PRIVATE overwatch_nodes_dds GTest::gtest
+                                                         GTest::gtest_main)
+  target_compile_definitions(overwatch_nodes_e2e_test PRIVATE
+    OVERWATCH_NODES_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    OVERWATCH_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+  add_dependencies(overwatch_nodes_e2e_test overwatch_world overwatch_bridge overwatch_behavior
+                   overwatch_map_server overwatch_deploy_report)
+  gtest_discover_tests(overwatch_nodes_e2e_test DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS e2e)
 endif()

@@ -12,6 +12,7 @@
 
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/behavior/behavior_node.hpp"
+#include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 
 namespace {
@@ -60,7 +61,8 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   }
   std::cerr << "overwatch_behavior: " << args.behavior.robot << " ended at t=" << node.now_s()
             << " s: " << to_string(*end) << " (companion " << to_string(driver.companion())
-            << ")\n";
+            << "); cpu_s=" << nodes::ProcessCpuUsage().total_s()
+            << " peak_rss_mib=" << nodes::ProcessCpuUsage().peak_rss_mib << '\n';
   return ExitCode(*end);
 }
 

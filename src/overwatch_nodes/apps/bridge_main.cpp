@@ -13,6 +13,7 @@
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/backend/backend_factory.hpp"
 #include "overwatch/nodes/bridge/bridge_node.hpp"
+#include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 
 namespace {
@@ -42,8 +43,10 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
     return 1;
   }
   backend->Stop();
+  const nodes::CpuUsage cpu = nodes::ProcessCpuUsage();
   std::cerr << "overwatch_bridge: " << backend->robot() << " stopped (watchdog stops: "
-            << node.watchdog().stops() << ")\n";
+            << node.watchdog().stops() << "); cpu_s=" << cpu.total_s()
+            << " peak_rss_mib=" << cpu.peak_rss_mib << '\n';
   return 0;
 }
 

@@ -12,6 +12,7 @@
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/map/map_server_node.hpp"
+#include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 
 namespace {
@@ -68,6 +69,9 @@ int Run(const nodes::MapServerOptions& options, int domain, nodes::ShutdownSigna
     std::cerr << "overwatch_map_server: " << what << ": " << n << '\n';
   }
   if (!options.png_path.empty()) std::cerr << "overwatch_map_server: wrote " << options.png_path << '\n';
+  const nodes::CpuUsage cpu = nodes::ProcessCpuUsage();
+  std::cerr << "overwatch_map_server: stopped; cpu_s=" << cpu.total_s()
+            << " peak_rss_mib=" << cpu.peak_rss_mib << '\n';
   return 0;
 }
 

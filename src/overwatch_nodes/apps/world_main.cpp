@@ -1,7 +1,7 @@
 // overwatch_world: hosts the shared simulated world for the DDS deployment.
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
-//   overwatch_world --arena FILE --list-robots
+//   overwatch_world --arena FILE --list-robots | --print-extent
 //                   [--wait-readers N]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
@@ -21,6 +21,7 @@
 #include "overwatch/dds/topics.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/nodes/report/truth_log.hpp"
+#include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 #include "overwatch/nodes/world/world_loop.hpp"
 #include "overwatch/nodes/world/world_server.hpp"
@@ -39,6 +40,7 @@ struct Args {
   std::string summary;
   bool no_wait = false;
   bool list_robots = false;
+  bool print_extent = false;
   int domain = 0;
   int wait_readers = 0;
   nw::WorldLoopOptions loop;
@@ -49,7 +51,9 @@ void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunS
                       {"rtf_target", args.loop.pacer.rtf}, {"sim_time_s", s.sim_time_s},
                       {"wall_time_s", s.wall_time_s},  {"lost_s", s.lost_s},
                       {"bridge_disconnects", s.bridge_disconnects},
-                      {"reached_max_sim_time", s.reached_max_sim_time}};
+                      {"reached_max_sim_time", s.reached_max_sim_time},
+                      {"cpu_s", overwatch::nodes::ProcessCpuUsage().total_s()},
+                      {"peak_rss_mib", overwatch::nodes::ProcessCpuUsage().peak_rss_mib}};
   std::ofstream(path) << j.dump(2) << '\n';
 }
 
@@ -60,6 +64,11 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
       std::cout << (i ? " " : "") << arena.robots[i].name;
     }
     std::cout << '\n';
+    return 0;
+  }
+  if (args.print_extent) {  // the room with a 1 m margin, for the map server's --extent
+    std::cout << -1.0 << ',' << -1.0 << ',' << arena.size.x() + 1.0 << ',' << arena.size.y() + 1.0
+              << '\n';
     return 0;
   }
   overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
@@ -92,7 +101,8 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   if (truth) truth->Flush();
   if (!args.summary.empty()) WriteSummary(args.summary, args, summary);
   std::cerr << "overwatch_world: stopped at sim " << summary.sim_time_s << " s after "
-            << summary.wall_time_s << " s wall\n";
+            << summary.wall_time_s << " s wall; cpu_s=" << overwatch::nodes::ProcessCpuUsage().total_s()
+            << " peak_rss_mib=" << overwatch::nodes::ProcessCpuUsage().peak_rss_mib << '\n';
   return 0;
 }
 
@@ -112,6 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-sim-time", args.loop.max_sim_time_s, "stop at this sim time (0: never)");
   app.add_flag("--no-wait", args.no_wait, "start sim time without waiting for the bridges");
   app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
+  app.add_flag("--print-extent", args.print_extent,
+               "print the room with a 1 m margin as X0,Y0,X1,Y1 and exit");
   app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--wait-readers", args.wait_readers,
                  "also hold sim time until rt/clock has this many readers")

@@ -76,6 +76,18 @@ TEST(DeployReport, ALeapfrogRunSucceedsWithNoOverlap) {
   EXPECT_EQ(r.messages.dropped, 0u);
 }
 
+TEST(DeployReport, TicksBeforeTheFirstTruthSampleUseTheStartPose) {
+  const sim::Arena arena = Box();
+  DeployRun run = Leapfrog(arena);
+  run.truth.erase(run.truth.begin(), run.truth.begin() + 2);  // truth starts at 0.5 s
+  run.behaviors["r4"].ticks.insert(run.behaviors["r4"].ticks.begin(), {-0.1, State::kStart, {}});
+  const DeployOutcome out = Replay(run);
+  const auto& track = out.metrics->robot("r4").track;
+  ASSERT_FALSE(track.empty());
+  EXPECT_DOUBLE_EQ(track.front().pose.x_m, 1.0);  // not the origin
+  EXPECT_DOUBLE_EQ(track.front().pose.y_m, 2.0);
+}
+
 TEST(DeployReport, OverlappingMotionIsCounted) {
   const sim::Arena arena = Box();
   DeployRun run = Leapfrog(arena);
@@ -109,6 +121,20 @@ TEST(DeployReport, ASurvivorThatStoppedFailsAndSaysWhy) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_TRUE(json["robots"]["r4"].contains("final_state"));
+}
+
+TEST(DeployReport, CollisionsBecomeEventsAndAFailure) {
+  const sim::Arena arena = Box();
+  DeployRun run = Leapfrog(arena);
+  for (TruthRow& row : run.truth) {
+    if (row.robot == "r4" && row.t_s >= 3.0) row.truth.collisions = 1;
+  }
+  const DeployOutcome out = Replay(run);
+  EXPECT_FALSE(out.result.success);
+  ASSERT_EQ(out.result.collisions.size(), 1u);
+  EXPECT_EQ(out.result.collisions[0].robot, "r4");
+  EXPECT_DOUBLE_EQ(out.result.collisions[0].t_s, 3.0);
+  EXPECT_EQ(out.result.behavior_steps, 42u);
 }
 
 TEST(DeployReport, RobotsNotInTheArenaAreRejected) {

@@ -161,13 +161,15 @@ class ShmJanitor {
     }
     return names;
   }
-  // Paths under /dev/shm that some process maps or has open.
+  // Paths under /dev/shm that some other process maps or has open. This process is left out:
+  // Fast DDS keeps the segments of dead peers mapped after its participants are gone.
   static std::set<std::string> InUse() {
     std::set<std::string> used;
     std::error_code ec;
+    const std::string self = std::to_string(getpid());
     for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
       const std::string pid = proc.path().filename();
-      if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+      if (pid.find_first_not_of("0123456789") != std::string::npos || pid == self) continue;
       std::ifstream maps(proc.path() / "maps");
       std::string line;
       while (std::getline(maps, line)) {

@@ -188,7 +188,7 @@ TEST(WorldLoop, HoldsTimeUntilReadyThenPacesAndReportsClockAndTruth) {
   EXPECT_EQ(clock.front(), 0);
   EXPECT_TRUE(std::is_sorted(clock.begin(), clock.end()));
   EXPECT_EQ(clock.back(), 2000000000);
-  EXPECT_EQ(truth_rows, 2 * 20);  // two robots, every 0.1 s for 2 s
+  EXPECT_EQ(truth_rows, 2 * 21);  // two robots, at 0 and every 0.1 s for 2 s
   // 2 s of sim at 20x is 0.1 s of wall; allow a slow shared machine 10x that, but not 1x.
   EXPECT_LT(s.wall_time_s, 1.0);
   EXPECT_GT(s.wall_time_s, 0.09);

@@ -1,5 +1,6 @@
 #include "overwatch/core/behavior/behavior_options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -33,6 +34,10 @@ void CameraCalibration::Validate() const {
   InRange(pan_max_rad, 0.0, kPi, "camera.pan_max_rad");
 }
 
+double BehaviorOptions::EndRange() const {
+  return std::min(end_range_m, 2.0 / 3.0 * endpoint_radius_m);
+}
+
 void BehaviorOptions::Validate() const {
   if (robot_name.empty() || companion_name.empty() || robot_name == companion_name) {
     throw std::invalid_argument(
@@ -41,7 +46,7 @@ void BehaviorOptions::Validate() const {
   }
   InRange(beacon_side_m, 0.05, 5.0, "beacon_side_m");
   InRange(endpoint_radius_m, 0.5, 10.0, "endpoint_radius_m");
-  InRange(end_range_m, 0.3, endpoint_radius_m, "end_range_m");
+  InRange(end_range_m, 0.3, 10.0, "end_range_m");
   InRange(end_lateral_m, 0.0, end_range_m, "end_lateral_m");
   InRange(normal_speed_mps, 0.05, 2.0, "normal_speed_mps");
   InRange(danger_speed_mps, normal_speed_mps, 3.0, "danger_speed_mps");

@@ -36,7 +36,7 @@ Eigen::Vector2d MoveToWaypoint::AimPoint(const DriveContext& ctx,
   // Beacon kept on the left: pass it on its right-hand side, seen from the robot.
   const Eigen::Vector2d right(toward.y(), -toward.x());
   const double sign = side_ == WayPointSide::kLeft ? 1.0 : -1.0;
-  return endpoint + sign * ctx.options.end_lateral_m * right;
+  return endpoint + sign * std::min(ctx.options.end_lateral_m, ctx.options.EndRange()) * right;
 }
 
 RoutineStep MoveToWaypoint::Step(const DriveContext& ctx) {
@@ -51,7 +51,7 @@ RoutineStep MoveToWaypoint::Step(const DriveContext& ctx) {
 RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d& endpoint) {
   const WorldModel& world = ctx.world;
   const double range = world.DistanceTo(endpoint);
-  if (range <= ctx.options.end_range_m) return {{}, RoutineStatus::kDone};
+  if (range <= ctx.options.EndRange()) return {{}, RoutineStatus::kDone};
   const double ahead = world.sonar().ahead_m();
   if (ahead <= ctx.options.safe_distance_m) {
     if (range <= ctx.options.endpoint_radius_m - kStopMarginM) return {{}, RoutineStatus::kDone};
@@ -66,7 +66,7 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
   const Eigen::Vector2d aim = AimPoint(ctx, endpoint);
   const double speed =
       std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.safe_distance_m, ctx),
-                ctx.options.approach_gain_per_s * (range - ctx.options.end_range_m) + 0.05});
+                ctx.options.approach_gain_per_s * (range - ctx.options.EndRange()) + 0.05});
   return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
 }
 

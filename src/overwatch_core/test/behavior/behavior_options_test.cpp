@@ -38,7 +38,7 @@ TEST(BehaviorOptions, RejectionsNameTheField) {
   ExpectRejected([](BehaviorOptions& o) { o.robot_name.clear(); }, "robot_name");
   ExpectRejected([](BehaviorOptions& o) { o.beacon_side_m = 0; }, "beacon_side_m");
   ExpectRejected([](BehaviorOptions& o) { o.danger_speed_mps = 0.1; }, "danger_speed_mps");
-  ExpectRejected([](BehaviorOptions& o) { o.end_range_m = 2.0; }, "end_range_m");
+  ExpectRejected([](BehaviorOptions& o) { o.end_range_m = 0.1; }, "end_range_m");
   ExpectRejected([](BehaviorOptions& o) { o.open_clearance_m = 0.2; }, "open_clearance_m");
   ExpectRejected([](BehaviorOptions& o) { o.wall_stop_m = 0.05; }, "wall_stop_m");
   ExpectRejected([](BehaviorOptions& o) { o.normal_speed_mps = NAN; }, "normal_speed_mps");
@@ -46,6 +46,14 @@ TEST(BehaviorOptions, RejectionsNameTheField) {
   ExpectRejected([](BehaviorOptions& o) { o.camera.pan_max_rad = -1.0; }, "camera.pan_max_rad");
   ExpectRejected([](BehaviorOptions& o) { o.messages.position_period_s = 100; },
                  "position_period_s");
+}
+
+TEST(BehaviorOptions, EndRangeStaysWellInsideTheEndpointRadius) {
+  BehaviorOptions o = Valid();
+  EXPECT_DOUBLE_EQ(o.EndRange(), 1.0);
+  o.endpoint_radius_m = 0.9;
+  EXPECT_NO_THROW(o.Validate());
+  EXPECT_DOUBLE_EQ(o.EndRange(), 0.6);
 }
 
 TEST(BehaviorOptions, StateNames) {

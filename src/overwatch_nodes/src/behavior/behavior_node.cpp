@@ -51,9 +51,9 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
       last_clock_(started_),
       last_commands_(started_) {
   if (!driver.options().companion.empty()) {
+    // Requests the lease: only then do the vendors report the writers' liveliness.
     companion_ = std::make_unique<dds::Reader<msgs::RobotMessage>>(
-        participant, topics::Message(driver.options().companion),
-        MessageQos(options.liveliness_lease));
+        participant, topics::Message(driver.options().companion), MessageQos(options.liveliness_lease));
   }
   for (int c = 0; c < behavior::kNumCameras; ++c) {
     cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
@@ -68,14 +68,15 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
 bool BehaviorNode::UpdateClock(std::chrono::milliseconds wait) {
   clock_.WaitForData(wait);
   bool advanced = false;
-  for (const msgs::Clock& c : clock_.Take()) {
+  const std::vector<msgs::Clock> samples = clock_.Take();
+  for (const msgs::Clock& c : samples) {
     const std::int64_t t = dds::ToNanoseconds(c.clock);
     if (!now_ns_ || t > *now_ns_) {
       now_ns_ = t;
       advanced = true;
     }
   }
-  if (advanced) last_clock_ = Clock::now();
+  if (!samples.empty()) last_clock_ = Clock::now();  // a held clock is still a live world
   return advanced;
 }
 

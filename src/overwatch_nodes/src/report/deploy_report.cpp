@@ -68,14 +68,24 @@ std::vector<Event> Events(const DeployRun& run, const std::vector<Sample>& sampl
   return events;
 }
 
+// The robot's pose at a tick: its latest truth row, or before its first one that first row.
+Pose2D PoseAt(const DeployRun& run, const std::map<std::string, TruthRow>& latest,
+              const std::string& robot) {
+  const auto it = latest.find(robot);
+  if (it != latest.end()) return it->second.truth.pose;
+  for (const TruthRow& row : run.truth) {
+    if (row.robot == robot) return row.truth.pose;
+  }
+  return Pose2D{};
+}
+
 void Tick(const DeployRun& run, const Event& e, const std::map<std::string, TruthRow>& latest,
           mission::MissionMetrics& metrics) {
   const TickRecord& tick = run.behaviors.at(e.robot).ticks[e.index];
   behavior::Outputs out;
   out.state = tick.state;
   out.cmd_vel = tick.cmd;
-  const auto it = latest.find(e.robot);
-  metrics.OnBehavior(tick.t_s, e.robot, out, it == latest.end() ? Pose2D{} : it->second.truth.pose);
+  metrics.OnBehavior(tick.t_s, e.robot, out, PoseAt(run, latest, e.robot));
 }
 
 // Feeds the metrics; returns each robot's latest truth.
@@ -87,6 +97,9 @@ std::map<std::string, TruthRow> Feed(const DeployRun& run, mission::MissionMetri
     if (e.order == 0) {
       std::map<std::string, Twist2D> velocity;
       for (const auto& [robot, row] : samples[e.index].rows) {
+        const auto before = latest.find(robot);
+        const int had = before == latest.end() ? 0 : before->second.truth.collisions;
+        if (row->truth.collisions > had) metrics.OnCollision(e.t_s, robot, row->truth.pose);
         latest[robot] = *row;
         velocity[robot] = row->truth.velocity;
       }
@@ -200,7 +213,9 @@ DeployOutcome Replay(const DeployRun& run) {
   r.danger_messages = out.metrics->danger_messages();
   r.bounds = out.metrics->bounds();
   r.transitions = out.metrics->transitions();
+  r.collisions = out.metrics->collisions();
   r.messages = MessageCounts(run);
+  for (const auto& [robot, log] : run.behaviors) r.behavior_steps += log.ticks.size();
   return out;
 }
 

@@ -90,6 +90,9 @@ WorldRunSummary WorldLoop::Run(int shutdown_fd) {
   Pacer pacer(options_.pacer, start_ns);
   std::int64_t next_progress_ns = start_ns + 1000000000;
   hooks_.clock(world_.time_ns());
+  for (const std::string& robot : world_.robot_names()) {  // the start of every track
+    hooks_.truth(world_.time_s(), robot, world_.Truth(robot));
+  }
   for (;;) {
     if (options_.max_sim_time_s > 0 && world_.time_s() >= options_.max_sim_time_s - 1e-9) {
       summary.reached_max_sim_time = true;

@@ -26,7 +26,8 @@ struct BehaviorOptions {
   // Mission: the beacon is a square panel of this side (the mission briefing gives it).
   double beacon_side_m = 0.6;
   double endpoint_radius_m = 1.5;  // END must be within this of the beacon
-  double end_range_m = 1.0;        // stop short of the beacon at this range
+  double end_range_m = 1.0;        // stop short of the beacon at this range (at most 2/3 of
+                                   // endpoint_radius_m is used: see EndRange())
   double end_lateral_m = 0.6;      // final stop this far beside the beacon line, so two fit
 
   // Driving (seed: NormalForwardSpeed 0.3 m/s; DANGER raises it).
@@ -62,6 +63,9 @@ struct BehaviorOptions {
 
   // Throws std::invalid_argument naming the field and its allowed range.
   void Validate() const;
+  // The range at which MoveToWaypoint ends: end_range_m, but never beyond two thirds of the
+  // endpoint radius (noise in the range estimate must not put the robot outside it).
+  double EndRange() const;
 };
 
 }  // namespace overwatch::behavior

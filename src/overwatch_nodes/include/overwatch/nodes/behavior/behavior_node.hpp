@@ -3,12 +3,17 @@
 //
 //   subscribes  rt/clock; rt/<r>/sonar, compass, odom, scan (sensor_data);
 //               rt/<r>/camera/{left,right}/image_raw (images) + .../pan_tilt/state;
-//               rt/<companion>/message (messages, with a liveliness lease)
+//               rt/<companion>/message (messages, requesting the liveliness lease)
 //   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
-//               rt/<r>/message (messages, with the same liveliness lease)
+//               rt/<r>/message (messages, offering the same liveliness lease)
 // Commands are published at every behavior tick and repeated at least every
 // heartbeat period of wall time, so that the bridge's command deadline only fires when this
 // node is gone or stuck. A frame's pan angle is the pan-tilt state with the frame's stamp.
+// Contract for outside writers on a robot's line (tools, injectors): they must offer an
+// automatic liveliness lease of at most liveliness_lease, or they do not match (incompatible
+// QoS, liveliness). Requesting no lease instead is no way out: neither Fast DDS nor Cyclone
+// then reports the writers' liveliness, and the companion's loss would go unseen (measured).
+// A matched outside writer that stays alive masks the companion's loss until it leaves.
 #include <array>
 #include <chrono>
 #include <deque>
@@ -26,7 +31,8 @@ namespace overwatch::nodes {
 struct BehaviorDdsOptions {
   std::chrono::milliseconds liveliness_lease{1000};  // companion considered gone after this
   std::chrono::milliseconds heartbeat{100};          // command re-publish period, wall time
-  std::chrono::seconds clock_timeout{10};            // no clock this long (after the first) ends
+  std::chrono::seconds clock_timeout{10};            // no clock sample this long (after the
+                                                     // first) ends
   std::chrono::seconds start_timeout{120};           // no clock at all this long ends
 };
 

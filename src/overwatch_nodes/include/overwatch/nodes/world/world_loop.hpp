@@ -30,7 +30,7 @@ struct WorldLoopOptions {
 struct WorldLoopHooks {
   std::function<bool()> ready = [] { return true; };           // start gate, polled while held
   std::function<void(std::int64_t sim_ns)> clock = [](std::int64_t) {};
-  // Every truth_period_s, once per robot: sim time, robot name, its ground truth.
+  // At the start and every truth_period_s, once per robot: sim time, robot, its ground truth.
   std::function<void(double t_s, const std::string&, const sim::GroundTruth&)> truth =
       [](double, const std::string&, const sim::GroundTruth&) {};
   // About once per wall second: a one-line status for the operator.

@@ -1,0 +1,134 @@
+// DDS end to end: the whole lab mission through deploy/launch_sim.sh (world, map server, both
+// robots' bridges and behaviors as separate processes) with both robots on Fast DDS, both on
+// Cyclone DDS, and mixed; and with malformed messages injected on a robot's line.
+//
+// OW_E2E_RTF (default 2) sets the real-time factor of these runs.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "e2e_common.hpp"
+#include "overwatch/core/protocol/robot_message.hpp"
+#include "overwatch/dds/conversions.hpp"
+#include "overwatch/dds/topics.hpp"
+#include "overwatch/dds/writer.hpp"
+#include "overwatch/nodes/report/behavior_log.hpp"
+
+namespace overwatch::nodes::testing {
+namespace {
+
+using std::chrono::milliseconds;
+
+std::string Rtf() {
+  const char* v = std::getenv("OW_E2E_RTF");
+  return v && *v ? v : "2";
+}
+
+std::unique_ptr<Child> LaunchSim(const TempDir& dir, int domain, const std::string& vendors) {
+  const char* path = std::getenv("PATH");
+  const std::map<std::string, std::string> env{
+      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")}};
+  const std::vector<std::string> argv{
+      "/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed", "1",
+      "--vendor", vendors, "--domain", std::to_string(domain), "--out-dir", dir / "out",
+      "--rtf", Rtf()};
+  return std::make_unique<Child>(argv, env, dir / "launch_sim.log");
+}
+
+nlohmann::json Report(const TempDir& dir) {
+  std::ifstream in(dir / "out/report.json");
+  return nlohmann::json::parse(in);
+}
+
+constexpr milliseconds kMissionDeadline{1500 * 1000};
+
+void ExpectSuccessfulMission(const TempDir& dir, Child& launch, const std::string& vendors) {
+  const std::optional<int> code = launch.WaitExit(kMissionDeadline);
+  ASSERT_TRUE(code.has_value()) << "mission still running:\n" << launch.Log();
+  EXPECT_EQ(*code, 0) << launch.Log();
+  const nlohmann::json r = Report(dir);
+  EXPECT_TRUE(r.at("success").get<bool>()) << r.at("failures").dump();
+  EXPECT_EQ(r.at("both_moving_s").get<double>(), 0.0);
+  for (const char* robot : {"r4", "r5"}) {
+    EXPECT_TRUE(r.at("robots").at(robot).at("reached_endpoint").get<bool>()) << robot;
+    EXPECT_EQ(r.at("robots").at(robot).at("collisions").get<int>(), 0) << robot;
+    EXPECT_EQ(r.at("deployment").at("behavior_end").at(robot), "MISSION_DONE") << robot;
+  }
+  EXPECT_GT(r.at("messages").at("received").get<int>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/arena.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/map.png"));
+  EXPECT_NE(launch.Log().find("launch_sim: report"), std::string::npos);
+  ::testing::Test::RecordProperty("vendors", vendors);
+  ::testing::Test::RecordProperty("sim_time_s", std::to_string(r.at("sim_time_s").get<double>()));
+  ::testing::Test::RecordProperty("wall_time_s", std::to_string(r.at("wall_time_s").get<double>()));
+}
+
+class E2eMission : public ::testing::TestWithParam<std::pair<int, std::string>> {};
+
+TEST_P(E2eMission, LabSucceeds) {
+  TempDir dir;
+  ShmJanitor janitor;
+  const auto& [domain, vendors] = GetParam();
+  auto launch = LaunchSim(dir, domain, vendors);
+  ExpectSuccessfulMission(dir, *launch, vendors);
+}
+
+std::string CaseName(const ::testing::TestParamInfo<std::pair<int, std::string>>& info) {
+  const char* names[] = {"BothFastDds", "BothCyclone", "Mixed"};
+  return names[info.index];
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, E2eMission,
+                         ::testing::Values(std::make_pair(220, "r4=fastdds,r5=fastdds"),
+                                           std::make_pair(221, "r4=cyclonedds,r5=cyclonedds"),
+                                           std::make_pair(222, "r4=fastdds,r5=cyclonedds")),
+                         CaseName);
+
+// Texts an outside participant puts on r5's line; each must parse as UNKNOWN.
+const std::vector<std::string> kGarbage = {
+    "MOVING banana", "BEARING 9999", "DANGER 1 2 3", "\x01\x02\x7f binary", "", "READY -3",
+    "WATCHING 1 extra words", "stopped"};
+
+TEST(E2eBadInput, MalformedMessagesOnARobotsLineAreUnknownAndTheMissionGoesOn) {
+  for (const std::string& text : kGarbage) {
+    ASSERT_EQ(protocol::ParseMessage(text).type, protocol::MessageType::kUnknown) << text;
+  }
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 223;
+  auto launch = LaunchSim(dir, kDomain, "r4=fastdds,r5=cyclonedds");
+  const dds::Participant p = TestParticipant(kDomain, dds::Vendor::kCycloneDds);
+  // The behaviors request a 1 s liveliness lease on their companion's line; an outside writer
+  // must offer one no longer (behavior_node.hpp), or it never matches.
+  dds::Writer<msgs::RobotMessage> intruder(
+      p, dds::topics::Message("r5"),
+      dds::QosProfile::Messages().WithLivelinessLease(std::chrono::milliseconds(1000)));
+  // Inject one every 2 s of wall time while the mission runs, numbered far above r5's own.
+  std::uint32_t number = 1000000;
+  std::size_t injected = 0;
+  WaitUntil([&] {
+    msgs::RobotMessage m;
+    m.sender = "r5";
+    m.text = kGarbage[injected % kGarbage.size()];
+    m.number = number++;
+    intruder.Write(m);
+    ++injected;
+    return launch->Poll().has_value();
+  }, kMissionDeadline, milliseconds(2000));
+  ExpectSuccessfulMission(dir, *launch, "r4=fastdds,r5=cyclonedds");
+  // r4 received the garbage (its log keeps every sample taken from r5's line).
+  const report::BehaviorLog log = report::ReadBehaviorLog(dir / "out/r4_behavior.jsonl");
+  int garbage_seen = 0;
+  for (const auto& rec : log.received) {
+    if (rec.message.number >= 1000000) {
+      ++garbage_seen;
+      EXPECT_EQ(protocol::ParseMessage(rec.message.text).type, protocol::MessageType::kUnknown);
+    }
+  }
+  EXPECT_GT(garbage_seen, 0) << injected << " injected";
+}
+
+}  // namespace
+}  // namespace overwatch::nodes::testing
