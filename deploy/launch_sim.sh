@@ -66,9 +66,13 @@ done
 
 ow_shm_snapshot
 # Stops everything still running (idempotent); also on any unexpected exit of this script.
+# Robots first (each launcher stops its behavior and bridge, 5 s deadline), so that bridges
+# still reach the world to stop their bases; then the map server and the world.
+robot_pids=()
 finish() {
   trap - INT TERM
-  ow_stop_all 10
+  if [ ${#robot_pids[@]} -gt 0 ]; then ow_stop_pids 8 "${robot_pids[@]}"; fi
+  ow_stop_all 5
   ow_shm_cleanup
   rm -rf "$run_dir"
 }
@@ -90,7 +94,6 @@ done
 ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
   --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png"
 
-robot_pids=()
 for r in $robots; do
   companion=""
   for o in $robots; do

@@ -56,29 +56,33 @@ ow_pid() {
 
 ow_alive() { kill -0 "$1" 2>/dev/null; }
 
-# ow_stop PID [DEADLINE_S]: SIGTERM, wait up to the deadline (default 5 s), then SIGKILL; reaps.
-# Returns the process's exit status (or 143/137 when it had to be signalled).
-ow_stop() {
-  local pid="$1" deadline="${2:-5}" waited=0
-  if ow_alive "$pid"; then
-    kill -TERM "$pid" 2>/dev/null || true
-    while ow_alive "$pid" && [ "$waited" -lt $((deadline * 10)) ]; do
-      sleep 0.1  # polling a PID against a deadline
-      waited=$((waited + 1))
-    done
-    ow_alive "$pid" && kill -KILL "$pid" 2>/dev/null
-  fi
-  local rc=0
-  wait "$pid" 2>/dev/null || rc=$?
-  return "$rc"
+# ow_stop_pids DEADLINE_S PID...: SIGTERM to all at once, one shared deadline for all of them
+# to exit, then SIGKILL to the rest; reaps them. Parallel, so that stopping N processes takes
+# about as long as stopping the slowest one (DDS participants can take a second to leave).
+ow_stop_pids() {
+  local deadline="$1" waited=0 pid any
+  shift
+  for pid in "$@"; do kill -TERM "$pid" 2>/dev/null || true; done
+  while [ "$waited" -lt $((deadline * 10)) ]; do
+    any=0
+    for pid in "$@"; do ow_alive "$pid" && any=1; done
+    [ "$any" -eq 0 ] && break
+    sleep 0.1  # polling PIDs against a deadline
+    waited=$((waited + 1))
+  done
+  for pid in "$@"; do
+    if ow_alive "$pid"; then
+      echo "${OW_SELF:-launch}: pid $pid did not stop within ${deadline} s; killed" >&2
+      kill -KILL "$pid" 2>/dev/null || true
+    fi
+    wait "$pid" 2>/dev/null || true
+  done
 }
 
-# Stops every process started with ow_start, newest first.
+# ow_stop_all [DEADLINE_S]: stops every process started with ow_start (ow_stop_pids, default
+# deadline 5 s) and forgets them. Idempotent.
 ow_stop_all() {
-  local i
-  for ((i = ${#OW_PIDS[@]} - 1; i >= 0; i--)); do
-    ow_stop "${OW_PIDS[$i]}" "${1:-5}" || true
-  done
+  if [ ${#OW_PIDS[@]} -gt 0 ]; then ow_stop_pids "${1:-5}" "${OW_PIDS[@]}"; fi
   OW_NAMES=()
   OW_PIDS=()
 }

@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # The main job on its embedded default: installs the Debian packages, builds, and runs the
-# two-robot bounding-overwatch mission on the `lab` arena, everything on this machine.
-# Extra arguments are passed to `overwatch mission` (e.g. --seed 7 --realtime).
-# Output: out/lab/report.json and the pictures in out/lab/.
+# two-robot bounding-overwatch mission on the `lab` arena as a DDS deployment on this machine
+# (deploy/launch_sim.sh: the simulated world, each robot's bridge and behavior, the map server,
+# as separate processes; DDS confined to loopback).
+# Extra arguments are passed to launch_sim.sh (e.g. --seed 7 --vendor r4=fastdds,r5=cyclonedds
+# --rtf 2). Output: out/lab/report.json, out/lab/arena.png (tracks), out/lab/map.png (map).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 bash "$OW_ROOT/deploy/install_deps.sh"
-overwatch_build --packages-up-to overwatch_mission
-out="$OW_ROOT/out/lab"
-mkdir -p "$out"
-exec overwatch mission --arena "$OW_ROOT/config/arenas/lab.yaml" --seed 1 \
-  --report "$out/report.json" --out-dir "$out" "$@"
+overwatch_build --packages-up-to overwatch_nodes
+exec bash "$OW_ROOT/deploy/launch_sim.sh" "$@"

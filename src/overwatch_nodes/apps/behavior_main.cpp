@@ -61,8 +61,7 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   }
   std::cerr << "overwatch_behavior: " << args.behavior.robot << " ended at t=" << node.now_s()
             << " s: " << to_string(*end) << " (companion " << to_string(driver.companion())
-            << "); cpu_s=" << nodes::ProcessCpuUsage().total_s()
-            << " peak_rss_mib=" << nodes::ProcessCpuUsage().peak_rss_mib << '\n';
+            << "); " << nodes::CpuUsageFields() << '\n';
   return ExitCode(*end);
 }
 

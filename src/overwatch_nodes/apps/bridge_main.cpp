@@ -39,14 +39,18 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
   try {
     while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(5));
   } catch (const nodes::BackendError& e) {
-    std::cerr << "overwatch_bridge: " << args.backend_options.robot << " lost: " << e.what() << '\n';
+    std::cerr << "overwatch_bridge: " << args.backend_options.robot << " lost: " << e.what()
+              << "; " << nodes::CpuUsageFields() << '\n';
     return 1;
   }
-  backend->Stop();
-  const nodes::CpuUsage cpu = nodes::ProcessCpuUsage();
+  try {
+    backend->Stop();
+  } catch (const nodes::BackendError& e) {  // e.g. the world was stopped first (Ctrl-C)
+    std::cerr << "overwatch_bridge: " << args.backend_options.robot
+              << ": could not stop the base: " << e.what() << '\n';
+  }
   std::cerr << "overwatch_bridge: " << backend->robot() << " stopped (watchdog stops: "
-            << node.watchdog().stops() << "); cpu_s=" << cpu.total_s()
-            << " peak_rss_mib=" << cpu.peak_rss_mib << '\n';
+            << node.watchdog().stops() << "); " << nodes::CpuUsageFields() << '\n';
   return 0;
 }
 

@@ -69,9 +69,7 @@ int Run(const nodes::MapServerOptions& options, int domain, nodes::ShutdownSigna
     std::cerr << "overwatch_map_server: " << what << ": " << n << '\n';
   }
   if (!options.png_path.empty()) std::cerr << "overwatch_map_server: wrote " << options.png_path << '\n';
-  const nodes::CpuUsage cpu = nodes::ProcessCpuUsage();
-  std::cerr << "overwatch_map_server: stopped; cpu_s=" << cpu.total_s()
-            << " peak_rss_mib=" << cpu.peak_rss_mib << '\n';
+  std::cerr << "overwatch_map_server: stopped; " << nodes::CpuUsageFields() << '\n';
   return 0;
 }
 

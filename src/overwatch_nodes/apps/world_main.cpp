@@ -47,13 +47,13 @@ struct Args {
 };
 
 void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunSummary& s) {
+  const overwatch::nodes::CpuUsage cpu = overwatch::nodes::ProcessCpuUsage();
   nlohmann::json j = {{"arena", args.arena},           {"seed", args.seed},
                       {"rtf_target", args.loop.pacer.rtf}, {"sim_time_s", s.sim_time_s},
                       {"wall_time_s", s.wall_time_s},  {"lost_s", s.lost_s},
                       {"bridge_disconnects", s.bridge_disconnects},
                       {"reached_max_sim_time", s.reached_max_sim_time},
-                      {"cpu_s", overwatch::nodes::ProcessCpuUsage().total_s()},
-                      {"peak_rss_mib", overwatch::nodes::ProcessCpuUsage().peak_rss_mib}};
+                      {"cpu_s", cpu.total_s()}, {"peak_rss_mib", cpu.peak_rss_mib}};
   std::ofstream(path) << j.dump(2) << '\n';
 }
 
@@ -101,8 +101,7 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   if (truth) truth->Flush();
   if (!args.summary.empty()) WriteSummary(args.summary, args, summary);
   std::cerr << "overwatch_world: stopped at sim " << summary.sim_time_s << " s after "
-            << summary.wall_time_s << " s wall; cpu_s=" << overwatch::nodes::ProcessCpuUsage().total_s()
-            << " peak_rss_mib=" << overwatch::nodes::ProcessCpuUsage().peak_rss_mib << '\n';
+            << summary.wall_time_s << " s wall; " << overwatch::nodes::CpuUsageFields() << '\n';
   return 0;
 }
 

@@ -4,7 +4,10 @@
 // shipped loopback-only configs, and stops what it started by PID.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,6 +34,46 @@ inline dds::Participant TestParticipant(int domain, dds::Vendor vendor = dds::Ve
   o.domain_id = domain;
   o.name = "e2e_test";
   return dds::Participant(o);
+}
+
+// OW_E2E_RTF (default 2) sets the real-time factor of the whole-mission runs.
+inline std::string Rtf() {
+  const char* v = std::getenv("OW_E2E_RTF");
+  return v && *v ? v : "2";
+}
+
+// deploy/launch_sim.sh on lab seed 1 with these vendors ("r4=fastdds,r5=cyclonedds"), its out
+// dir <dir>/out, the nodes taken from this build tree; in its own process group (see Child).
+inline std::unique_ptr<Child> LaunchSim(const TempDir& dir, int domain, const std::string& vendors) {
+  const char* path = std::getenv("PATH");
+  const std::map<std::string, std::string> env{
+      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")}};
+  const std::vector<std::string> argv{
+      "/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed", "1",
+      "--vendor", vendors, "--domain", std::to_string(domain), "--out-dir", dir / "out",
+      "--rtf", Rtf()};
+  return std::make_unique<Child>(argv, env, dir / "launch_sim.log", /*own_group=*/true);
+}
+
+// PIDs of live overwatch_* executables whose command line has "--domain <domain>": the nodes
+// of a run (not the launch scripts).
+inline std::vector<pid_t> NodesOnDomain(int domain) {
+  std::vector<pid_t> pids;
+  const std::string wanted = std::string("--domain") + '\0' + std::to_string(domain) + '\0';
+  std::error_code ec;
+  for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string pid = proc.path().filename();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(proc.path() / "cmdline", std::ios::binary);
+    const std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ifstream comm_in(proc.path() / "comm");
+    std::string comm;
+    std::getline(comm_in, comm);
+    if (comm.rfind("overwatch_", 0) == 0 && cmdline.find(wanted) != std::string::npos) {
+      pids.push_back(std::stoi(pid));
+    }
+  }
+  return pids;
 }
 
 // The world process and one bridge per robot, each robot on its own vendor.

@@ -2,9 +2,7 @@
 // robots' bridges and behaviors as separate processes) with both robots on Fast DDS, both on
 // Cyclone DDS, and mixed; and with malformed messages injected on a robot's line.
 //
-// OW_E2E_RTF (default 2) sets the real-time factor of these runs.
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -20,22 +18,6 @@ namespace overwatch::nodes::testing {
 namespace {
 
 using std::chrono::milliseconds;
-
-std::string Rtf() {
-  const char* v = std::getenv("OW_E2E_RTF");
-  return v && *v ? v : "2";
-}
-
-std::unique_ptr<Child> LaunchSim(const TempDir& dir, int domain, const std::string& vendors) {
-  const char* path = std::getenv("PATH");
-  const std::map<std::string, std::string> env{
-      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")}};
-  const std::vector<std::string> argv{
-      "/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed", "1",
-      "--vendor", vendors, "--domain", std::to_string(domain), "--out-dir", dir / "out",
-      "--rtf", Rtf()};
-  return std::make_unique<Child>(argv, env, dir / "launch_sim.log");
-}
 
 nlohmann::json Report(const TempDir& dir) {
   std::ifstream in(dir / "out/report.json");

@@ -43,9 +43,11 @@ inline bool WaitUntil(const std::function<bool()>& pred, std::chrono::millisecon
 class Child {
  public:
   // argv[0] is the program path; env entries "K=V" are added to (or replace) this process's.
+  // own_group: the child leads a new process group (SignalGroup() then reaches it and
+  // everything it starts, as a terminal's Ctrl-C does).
   Child(std::vector<std::string> argv, const std::map<std::string, std::string>& env,
-        const std::string& log_path)
-      : name_(std::filesystem::path(argv.at(0)).filename()), log_(log_path) {
+        const std::string& log_path, bool own_group = false)
+      : name_(std::filesystem::path(argv.at(0)).filename()), log_(log_path), own_group_(own_group) {
     std::map<std::string, std::string> merged;
     for (char** e = environ; *e; ++e) {
       const std::string kv(*e);
@@ -69,7 +71,12 @@ class Child {
     sigset_t none;
     sigemptyset(&none);
     posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+    short flags = POSIX_SPAWN_SETSIGMASK;
+    if (own_group) {
+      posix_spawnattr_setpgroup(&attr, 0);
+      flags |= POSIX_SPAWN_SETPGROUP;
+    }
+    posix_spawnattr_setflags(&attr, flags);
     const int rc = posix_spawn(&pid_, cargv[0], &actions, &attr, cargv.data(), cenv.data());
     posix_spawn_file_actions_destroy(&actions);
     posix_spawnattr_destroy(&attr);
@@ -99,14 +106,23 @@ class Child {
   void Signal(int sig) {
     if (!Poll()) kill(pid_, sig);
   }
-  // SIGTERM, up to `deadline` to exit, then SIGKILL. Returns the exit status.
+  // To the child's whole process group (only for own_group children).
+  void SignalGroup(int sig) {
+    if (!Poll()) kill(-pid_, sig);
+  }
+  // SIGTERM, up to `deadline` to exit, then SIGKILL. Returns the exit status. An own_group
+  // child gets both as a group, and SIGKILL goes to its group in any case: nothing it started
+  // outlives the test.
   int Stop(std::chrono::milliseconds deadline = std::chrono::milliseconds(5000)) {
-    if (Poll()) return *status_;
-    kill(pid_, SIGTERM);
-    if (!WaitExit(deadline)) {
-      kill(pid_, SIGKILL);
-      WaitExit(std::chrono::milliseconds(5000));
+    const pid_t target = own_group_ ? -pid_ : pid_;
+    if (!Poll()) {
+      kill(target, SIGTERM);
+      if (!WaitExit(own_group_ ? 3 * deadline : deadline)) {
+        kill(target, SIGKILL);
+        WaitExit(std::chrono::milliseconds(5000));
+      }
     }
+    if (own_group_) kill(-pid_, SIGKILL);  // stragglers of a leader that has exited; ESRCH if none
     return status_.value_or(-1);
   }
   std::string Log() const {
@@ -119,6 +135,7 @@ class Child {
  private:
   std::string name_;
   std::string log_;
+  bool own_group_ = false;
   pid_t pid_ = -1;
   std::optional<int> status_;
 };

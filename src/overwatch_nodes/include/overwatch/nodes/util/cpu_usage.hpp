@@ -1,6 +1,8 @@
 #pragma once
 // CPU time this process has used so far (user + system, all threads), seconds; and its peak
 // resident set size, MiB. For the nodes' exit lines and the deployment benchmark.
+#include <string>
+
 namespace overwatch::nodes {
 
 struct CpuUsage {
@@ -11,5 +13,9 @@ struct CpuUsage {
 };
 
 CpuUsage ProcessCpuUsage();
+
+// "cpu_s=<user+system> peak_rss_mib=<peak RSS>" for this process now: the fields every node
+// prints on its exit line and deploy/launch_bench.sh collects.
+std::string CpuUsageFields();
 
 }  // namespace overwatch::nodes
