@@ -13,7 +13,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ -z "$robot" ] || [[ "$robot" == -* ]]; then usage >&2; exit 2; fi
