@@ -1,8 +1,10 @@
 #include "overwatch/nodes/map/map_server_node.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
+#include "overwatch/core/map/map_legend.hpp"
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/topics.hpp"
@@ -98,7 +100,12 @@ void MapServerNode::PublishGrid() {
 
 void MapServerNode::WriteSnapshot() {
   if (options_.png_path.empty()) return;
-  map::WriteSnapshotPng(options_.png_path, map::RenderSnapshot(map_));
+  const map::SnapshotOptions snapshot;
+  char caption[64];
+  std::snprintf(caption, sizeof caption, "sim %.1f s", static_cast<double>(latest_stamp_ns_) * 1e-9);
+  map::WriteSnapshotPng(options_.png_path,
+                        map::AddMapLegend(map::RenderSnapshot(map_, snapshot), map_.grid(),
+                                          map_.tracks(), snapshot.pixels_per_cell, caption));
 }
 
 }  // namespace overwatch::nodes
