@@ -6,15 +6,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "overwatch/core/util/require.hpp"
+
 namespace overwatch::mission {
 namespace {
 
+// Throws "ChannelOptions.<field> = <value>: must be in [lo, hi]" unless lo <= value <= hi.
 void RequireRange(const char* field, double value, double lo, double hi) {
-  if (!std::isfinite(value) || value < lo || value > hi) {
-    throw std::invalid_argument(std::string("ChannelOptions.") + field + " = " +
-                                std::to_string(value) + " is outside [" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "]");
-  }
+  util::RequireInRange(std::string("ChannelOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 }  // namespace

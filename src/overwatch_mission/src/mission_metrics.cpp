@@ -6,17 +6,16 @@
 #include <stdexcept>
 #include <utility>
 
+#include "overwatch/core/util/require.hpp"
+
 namespace overwatch::mission {
 namespace {
 
 using behavior::State;
 
+// Throws "MetricsOptions.<field> = <value>: must be in (lo, hi]" unless lo < value <= hi.
 void RequireRange(const char* field, double value, double lo, double hi) {
-  if (!std::isfinite(value) || value <= lo || value > hi) {
-    throw std::invalid_argument(std::string("MetricsOptions.") + field + " = " +
-                                std::to_string(value) + " is outside (" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "]");
-  }
+  util::RequireInRange(std::string("MetricsOptions.") + field, value, util::Range::OpenLow(lo, hi));
 }
 
 }  // namespace

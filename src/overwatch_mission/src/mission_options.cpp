@@ -1,24 +1,20 @@
 #include "overwatch/mission/mission_options.hpp"
 
-#include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "overwatch/core/util/require.hpp"
 
 namespace overwatch::mission {
 namespace {
 
-void RequireRange(const std::string& field, double value, double lo, double hi) {
-  if (!std::isfinite(value) || value < lo || value > hi) {
-    throw std::invalid_argument(field + " = " + std::to_string(value) + " is outside [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
+// Throws "MissionOptions.<field> = <value>: must be in [lo, hi]" unless lo <= value <= hi.
+void RequireRange(const char* field, double value, double lo, double hi) {
+  util::RequireInRange(std::string("MissionOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
-void RequirePositive(const std::string& field, double value, double hi) {
-  if (!std::isfinite(value) || value <= 0 || value > hi) {
-    throw std::invalid_argument(field + " = " + std::to_string(value) + " is outside (0, " +
-                                std::to_string(hi) + "]");
-  }
+// The same for (0, hi].
+void RequirePositive(const char* field, double value, double hi) {
+  util::RequireInRange(std::string("MissionOptions.") + field, value, util::Range::OpenLow(0, hi));
 }
 
 }  // namespace

@@ -1,27 +1,22 @@
 #include "overwatch/sim/sim_options.hpp"
 
-#include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "overwatch/core/util/require.hpp"
 
 namespace overwatch::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Throws "<field> = <value>, must be in <range>" unless lo (<|<=) value <= hi.
-void Check(const char* field, double value, double lo, double hi, bool lo_open) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    std::ostringstream msg;
-    msg << field << " = " << value << ", must be in " << (lo_open ? "(" : "[") << lo << ", " << hi
-        << "]";
-    throw std::invalid_argument(msg.str());
-  }
+// Throw "<field> = <value>, must be in (lo, hi]" (Open) or "... [lo, hi]" (Closed); the comma
+// is where the loader (sim_options_loader.cpp) splits key and value from the problem.
+void Open(const char* field, double value, double lo, double hi) {
+  util::RequireInRange(field, value, util::Range::OpenLow(lo, hi), util::RangeMessage::kComma);
 }
-
-void Open(const char* field, double value, double lo, double hi) { Check(field, value, lo, hi, true); }
-void Closed(const char* field, double value, double lo, double hi) { Check(field, value, lo, hi, false); }
+void Closed(const char* field, double value, double lo, double hi) {
+  util::RequireInRange(field, value, util::Range::Closed(lo, hi), util::RangeMessage::kComma);
+}
 
 }  // namespace
 
@@ -42,7 +37,7 @@ void SonarSimOptions::Validate() const {
   Closed("sonar.rays_per_cone", rays_per_cone, 1, 32);
   Closed("sonar.noise_sigma_m", noise_sigma_m, 0.0, 1.0);
   Closed("sonar.noise_sigma_fraction", noise_sigma_fraction, 0.0, 0.5);
-  Check("sonar.dropout_probability", dropout_probability, 0.0, 0.999, false);
+  Closed("sonar.dropout_probability", dropout_probability, 0.0, 0.999);
 }
 
 void CameraOptions::Validate() const {

@@ -1,26 +1,19 @@
 #include "overwatch/core/behavior/behavior_options.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "overwatch/core/util/require.hpp"
 
 namespace overwatch::behavior {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void Require(bool ok, const char* field, double value, const char* range) {
-  if (ok) return;
-  std::ostringstream out;
-  out << field << " must be " << range << ", got " << value;
-  throw std::invalid_argument(out.str());
-}
-
+// Throws "BehaviorOptions.<field> = <value>: must be in [lo, hi]" unless lo <= value <= hi.
 void InRange(double value, double lo, double hi, const char* field) {
-  std::ostringstream range;
-  range << "in [" << lo << ", " << hi << "]";
-  Require(std::isfinite(value) && value >= lo && value <= hi, field, value, range.str().c_str());
+  util::RequireInRange(std::string("BehaviorOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 }  // namespace

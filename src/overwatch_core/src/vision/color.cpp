@@ -6,13 +6,14 @@
 #include <opencv2/core.hpp>
 
 #include "color_rules.hpp"
+#include "overwatch/core/util/require.hpp"
 #include "row_kernels.hpp"
 
 namespace overwatch::vision {
 namespace {
 
 void RequireRange(int value, int lo, int hi, const char* field) {
-  detail::RequireInRange("ColorOptions", value, lo, hi, field);
+  util::RequireInRange(std::string("ColorOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 void RequireOrdered(int lo, int hi, const char* lo_field, const char* hi_field) {
@@ -76,14 +77,6 @@ ColorRules MakeColorRules(const ColorOptions& red_blue, const ColorOptions& yell
 void RequireRgbImage(const cv::Mat& rgb, const char* what) {
   if (rgb.empty() || rgb.type() != CV_8UC3) {
     throw std::invalid_argument(std::string(what) + ": expected a non-empty CV_8UC3 RGB image");
-  }
-}
-
-void RequireInRange(const char* owner, int value, int lo, int hi, const char* field) {
-  if (value < lo || value > hi) {
-    throw std::invalid_argument(std::string(owner) + "." + field + " = " + std::to_string(value) +
-                                ": must be in [" + std::to_string(lo) + ", " +
-                                std::to_string(hi) + "]");
   }
 }
 

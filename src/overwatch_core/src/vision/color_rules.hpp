@@ -56,10 +56,6 @@ ColorRules MakeColorRules(const ColorOptions& red_blue, const ColorOptions& yell
 // Throws std::invalid_argument("<what>: expected ...") unless rgb is a non-empty CV_8UC3 image.
 void RequireRgbImage(const cv::Mat& rgb, const char* what);
 
-// Throws std::invalid_argument "<owner>.<field> = <value>: must be in [lo, hi]" when value is
-// outside [lo, hi]; the options Validate()s of this directory share it.
-void RequireInRange(const char* owner, int value, int lo, int hi, const char* field);
-
 // (Re)allocates labels as CV_8UC1 of rgb's size and fills it with LabelOf of every pixel.
 void LabelImage(const cv::Mat& rgb, const ColorRules& rules, cv::Mat& labels);
 

@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "color_rules.hpp"
+#include "overwatch/core/util/require.hpp"
 #include "perception_steps.hpp"
 
 namespace overwatch::vision {
 namespace {
 
 void RequireInRange(int value, int lo, int hi, const char* field) {
-  detail::RequireInRange("WallOptions", value, lo, hi, field);
+  util::RequireInRange(std::string("WallOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 // One column of cells inside the search region, summarised.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "color_rules.hpp"
+#include "overwatch/core/util/require.hpp"
 #include "perception_steps.hpp"
 #include "row_kernels.hpp"
 
@@ -12,7 +13,7 @@ namespace overwatch::vision {
 namespace {
 
 void RequireInRange(int value, int lo, int hi, const char* field) {
-  detail::RequireInRange("WayPointOptions", value, lo, hi, field);
+  util::RequireInRange(std::string("WayPointOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 // Candidate pixels counted into bins, band by band; cell rows without any possible candidate
