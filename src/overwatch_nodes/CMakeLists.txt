@@ -100,13 +100,30 @@ if(BUILD_TESTING)
     SOURCES test/node_logic_test.cpp
     LIBS overwatch_nodes_logic)
 
+  # Bad command lines, environments and files for every executable and launch script: each case
+  # runs the real program and expects exit 2 with one line; none starts a DDS participant.
+  # Label cli (not e2e): the cases run in parallel, in well under 10 s in all.
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(overwatch_nodes_cli_test test/cli_bad_input_test.cpp)
+  overwatch_target_defaults(overwatch_nodes_cli_test)
+  target_link_libraries(overwatch_nodes_cli_test PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_definitions(overwatch_nodes_cli_test PRIVATE
+    OVERWATCH_NODES_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    OVERWATCH_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../..")
+  add_dependencies(overwatch_nodes_cli_test overwatch_world overwatch_bridge overwatch_behavior
+                   overwatch_map_server overwatch_deploy_report)
+  gtest_discover_tests(overwatch_nodes_cli_test DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 60 LABELS cli)
+
   # DDS end to end: real processes on loopback, each test on its own domain id (220-229).
   # Longer than overwatch_add_gtest's 300 s limit: a whole mission runs in each mission test.
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(overwatch_nodes_e2e_test test/e2e_bridge_test.cpp test/e2e_companion_test.cpp
                                           test/e2e_mission_test.cpp
-                                          test/e2e_launch_test.cpp)
+                                          test/e2e_launch_test.cpp
+                                          test/e2e_map_server_test.cpp)
   overwatch_target_defaults(overwatch_nodes_e2e_test)
   target_link_libraries(overwatch_nodes_e2e_test PRIVATE overwatch_nodes_dds GTest::gtest
                                                          GTest::gtest_main)

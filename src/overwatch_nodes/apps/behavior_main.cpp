@@ -9,7 +9,9 @@
 
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
+#include "cli_exit.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/behavior/behavior_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
@@ -41,10 +43,11 @@ int ExitCode(EndReason reason) {
 
 int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   nodes::BehaviorDriver driver(args.behavior, nodes::MakeMissionController(args.behavior));
-  std::optional<nodes::report::BehaviorLogWriter> log;
-  if (!args.log.empty()) log.emplace(args.log);
+  // DDS first: a bad vendor or config fails before the log file is created.
   const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
       args.domain, args.behavior.robot + "_behavior"));
+  std::optional<nodes::report::BehaviorLogWriter> log;
+  if (!args.log.empty()) log.emplace(args.log);
   nodes::BehaviorNode node(participant, driver, log ? &*log : nullptr, args.dds);
   std::cerr << "overwatch_behavior: " << args.behavior.robot << " (companion "
             << (args.behavior.companion.empty() ? "none" : args.behavior.companion) << ") on "
@@ -82,10 +85,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(100, 60000));
   try {
     app.parse(argc, argv);
+    if (args.behavior.companion == args.behavior.robot) {
+      throw std::invalid_argument("--companion '" + args.behavior.companion +
+                                  "': must differ from --robot '" + args.behavior.robot + "'");
+    }
     args.behavior.Validate();
     args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_behavior");
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_behavior: " << e.what() << '\n';
     return 2;

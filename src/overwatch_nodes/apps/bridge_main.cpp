@@ -9,6 +9,7 @@
 
 #include <iostream>
 
+#include "cli_exit.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/backend/backend_factory.hpp"
@@ -29,9 +30,10 @@ struct Args {
 };
 
 int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
-  std::unique_ptr<nodes::RobotBackend> backend = nodes::MakeBackend(args.backend_options);
+  // DDS first: a bad vendor or config fails before the backend connects to the robot.
   const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
       args.domain, args.backend_options.robot + "_bridge"));
+  std::unique_ptr<nodes::RobotBackend> backend = nodes::MakeBackend(args.backend_options);
   nodes::BridgeNode node(participant, *backend, args.bridge);
   std::cerr << "overwatch_bridge: " << backend->robot() << " on "
             << to_string(participant.vendor()) << ", domain " << args.domain << ", backend "
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
     args.backend_options.Validate();
     args.bridge.Validate();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_bridge");
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_bridge: " << e.what() << '\n';
     return 2;

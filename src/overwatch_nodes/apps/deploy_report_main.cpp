@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "cli_exit.hpp"
 #include "overwatch/mission/mission_pictures.hpp"
 #include "overwatch/mission/mission_report.hpp"
 #include "overwatch/nodes/report/deploy_report.hpp"
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_deploy_report");
   }
   try {
     return Run(args);

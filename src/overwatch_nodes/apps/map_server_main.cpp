@@ -6,9 +6,14 @@
 // Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 
-#include <cmath>
-#include <iostream>
+#include <unistd.h>
 
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli_exit.hpp"
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/nodes/map/map_server_node.hpp"
@@ -34,13 +39,35 @@ std::chrono::milliseconds Millis(double s) {
   return std::chrono::milliseconds(static_cast<long>(std::lround(s * 1000)));
 }
 
+std::string Joined(const std::vector<double>& values) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+  return out.str();
+}
+
+// The snapshot's directory must exist and be writable at start, not at the first snapshot.
+void CheckPngPath(const std::string& png) {
+  if (png.empty()) return;
+  std::filesystem::path dir = std::filesystem::path(png).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec) || access(dir.c_str(), W_OK) != 0) {
+    throw std::invalid_argument("--png '" + png + "': directory '" + dir.string() +
+                                "' does not exist or is not writable");
+  }
+}
+
 nodes::MapServerOptions ToOptions(const Args& a) {
   if (a.extent.size() != 4 || !(a.extent[2] > a.extent[0]) || !(a.extent[3] > a.extent[1])) {
-    throw std::invalid_argument("--extent: expected X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
+    throw std::invalid_argument("--extent '" + Joined(a.extent) +
+                                "': expected X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
   }
   if (!(a.png_period_s > 0) || !(a.publish_period_s > 0)) {
-    throw std::invalid_argument("--png-period and --publish-period must be > 0");
+    throw std::invalid_argument("--png-period " + std::to_string(a.png_period_s) +
+                                ", --publish-period " + std::to_string(a.publish_period_s) +
+                                ": both must be > 0");
   }
+  CheckPngPath(a.png);
   nodes::MapServerOptions o;
   o.robots = a.robots;
   o.map.grid.resolution_m = a.resolution_m;
@@ -92,7 +119,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     options = ToOptions(args);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_map_server");
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_map_server: " << e.what() << '\n';
     return 2;

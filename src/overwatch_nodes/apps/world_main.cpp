@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli_exit.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/participant.hpp"
@@ -71,16 +72,16 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
               << '\n';
     return 0;
   }
-  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
-  nw::WorldServer server(world, args.socket_dir);
-  std::optional<overwatch::nodes::report::TruthLogWriter> truth;
-  if (!args.truth_log.empty()) truth.emplace(args.truth_log);
-
+  // DDS first: a bad vendor or config fails before any socket or log file is created.
   const overwatch::dds::Participant participant(
       overwatch::dds::ParticipantOptions::FromEnvironment(args.domain, "world"));
   overwatch::dds::Writer<overwatch::msgs::Clock> clock(
       participant, std::string(overwatch::dds::topics::kClock),
       overwatch::dds::QosProfile::Clock());
+  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
+  nw::WorldServer server(world, args.socket_dir);
+  std::optional<overwatch::nodes::report::TruthLogWriter> truth;
+  if (!args.truth_log.empty()) truth.emplace(args.truth_log);
 
   nw::WorldLoopHooks hooks;
   hooks.clock = [&](std::int64_t t) { clock.Write(overwatch::dds::ToClock(t)); };
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     args.loop.Validate();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_world");
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;

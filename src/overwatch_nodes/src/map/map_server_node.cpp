@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "overwatch/core/map/map_legend.hpp"
@@ -103,9 +104,16 @@ void MapServerNode::WriteSnapshot() {
   const map::SnapshotOptions snapshot;
   char caption[64];
   std::snprintf(caption, sizeof caption, "sim %.1f s", static_cast<double>(latest_stamp_ns_) * 1e-9);
-  map::WriteSnapshotPng(options_.png_path,
+  // Written beside the target and renamed over it: a reader never sees half a PNG.
+  const std::string partial = options_.png_path + ".part.png";
+  map::WriteSnapshotPng(partial,
                         map::AddMapLegend(map::RenderSnapshot(map_, snapshot), map_.grid(),
                                           map_.tracks(), snapshot.pixels_per_cell, caption));
+  std::error_code ec;
+  std::filesystem::rename(partial, options_.png_path, ec);
+  if (ec) {
+    throw map::SnapshotWriteError("map snapshot " + options_.png_path + ": " + ec.message());
+  }
 }
 
 }  // namespace overwatch::nodes

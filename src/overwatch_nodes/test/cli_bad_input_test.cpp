@@ -1,0 +1,288 @@
+// Bad input on the command line, in the environment and in the files the deployment's
+// executables and launch scripts read (house rule: one line naming the option / file / key and
+// the value, exit code 2; never a crash, a hang or a silent success). Each case runs the real
+// executable from this build tree; none of them gets as far as starting a DDS participant (the
+// few that could are on domain 228 and must fail before any DDS entity exists).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "process_harness.hpp"
+#include "temp_dir.hpp"
+
+namespace overwatch::nodes::testing {
+namespace {
+
+using std::chrono::milliseconds;
+
+// One bad invocation. In argv and env values, @BIN@ is the build tree's executables directory,
+// @SRC@ the repository root and @DIR@ the test's temp dir (fixtures: WriteFixtures).
+struct BadInput {
+  BadInput(std::string n, std::vector<std::string> a, std::vector<std::string> e,
+           std::map<std::string, std::string> v = {}, std::vector<std::string> x = {})
+      : name(std::move(n)), argv(std::move(a)), expect(std::move(e)), env(std::move(v)),
+        absent(std::move(x)) {}
+  std::string name;
+  std::vector<std::string> argv;
+  std::vector<std::string> expect;  // substrings of the one line of output
+  std::map<std::string, std::string> env;
+  std::vector<std::string> absent;  // files that must not exist afterwards (nothing created)
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+std::string Expand(std::string s, const TempDir& dir) {
+  const std::map<std::string, std::string> vars{
+      {"@BIN@", OVERWATCH_NODES_BIN_DIR}, {"@SRC@", OVERWATCH_SOURCE_ROOT}, {"@DIR@", dir.path()}};
+  for (const auto& [key, value] : vars) {
+    for (auto at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size())) {
+      s.replace(at, key.size(), value);
+    }
+  }
+  return s;
+}
+
+void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string Lab() { return std::string(OVERWATCH_SOURCE_ROOT) + "/config/arenas/lab.yaml"; }
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The files the cases name: arenas with one bad key or value, valid and broken logs.
+void WriteFixtures(const TempDir& dir) {
+  const std::string lab = ReadAll(Lab());
+  std::string bad_key = lab, bad_value = lab;
+  bad_key.replace(bad_key.find("wall_height:"), 12, "wal_height:");
+  bad_value.replace(bad_value.find("wall_height: 1.0"), 16, "wall_height: tall");
+  Write(dir / "bad_key.yaml", bad_key);
+  Write(dir / "bad_value.yaml", bad_value);
+  const std::string header =
+      "t_s,robot,x_m,y_m,yaw_rad,linear_mps,angular_radps,distance_m,collisions\n";
+  Write(dir / "truth.csv", header + "0,r4,1.3,3.2,0,0,0,0,0\n0,r5,1.3,4.8,0,0,0,0,0\n");
+  Write(dir / "truth_truncated.csv", header + "0,r4,1.3,3.2,0,0,0,0,0\n0,r5,1.3,4.");
+  Write(dir / "truth_garbage.csv", header + "\x01\xff garbage \x7f\n0,r5,1.3,4.8,0,0,0,0,0\n");
+  const std::string tick = R"({"t":0,"state":"START","v":0,"w":0})";
+  Write(dir / "behavior.jsonl", tick + "\n" + R"({"t":1,"end":"MISSION_DONE"})" + "\n");
+  Write(dir / "behavior_garbage.jsonl", tick + "\n\x01\xfe{{not json\n" + tick + "\n");
+  Write(dir / "behavior_truncated.jsonl", tick + "\n" + R"({"t":1,"sta)" + "\n" + tick + "\n");
+  Write(dir / "behavior_bad_state.jsonl", R"({"t":0,"state":"DANCING","v":0,"w":0})" "\n");
+}
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
+  const BadInput& c = GetParam();
+  TempDir dir;
+  WriteFixtures(dir);
+  std::vector<std::string> argv;
+  for (const std::string& a : c.argv) argv.push_back(Expand(a, dir));
+  const char* path = std::getenv("PATH");
+  std::map<std::string, std::string> env{
+      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
+      {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
+  for (const auto& [k, v] : c.env) env[k] = Expand(v, dir);
+  Child child(argv, env, dir / "output.log", /*own_group=*/true);
+  const std::optional<int> code = child.WaitExit(milliseconds(10000));
+  const std::string out = child.Log();
+  ASSERT_TRUE(code.has_value()) << "no exit within 10 s; output:\n" << out;
+  EXPECT_EQ(*code, 2) << out;
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.find('\n'), out.size() - 1) << "expected exactly one line:\n" << out;
+  for (const std::string& e : c.expect) {
+    EXPECT_NE(out.find(Expand(e, dir)), std::string::npos) << "'" << e << "' not in: " << out;
+  }
+  for (const std::string& f : c.absent) {
+    EXPECT_FALSE(std::filesystem::exists(Expand(f, dir))) << f << " was created";
+  }
+}
+
+// Shorthands for the tables.
+const std::string kWorld = "@BIN@/overwatch_world";
+const std::string kBridge = "@BIN@/overwatch_bridge";
+const std::string kBehavior = "@BIN@/overwatch_behavior";
+const std::string kMap = "@BIN@/overwatch_map_server";
+const std::string kReport = "@BIN@/overwatch_deploy_report";
+const std::map<std::string, std::string> kBogusVendor{{"OVERWATCH_DDS", "bogus"}};
+const std::map<std::string, std::string> kNoConfig{{"OVERWATCH_DDS_CONFIG", "@DIR@/none.xml"}};
+
+std::vector<BadInput> WorldCases() {
+  const std::string lab = Lab();
+  const std::vector<std::string> run{kWorld, "--arena", lab, "--domain", "228", "--socket-dir",
+                                     "@DIR@/sock", "--truth-log", "@DIR@/t.csv"};
+  const std::vector<std::string> nothing{"@DIR@/sock/r4.sock", "@DIR@/t.csv"};
+  return {
+      {"world_unknown_option", {kWorld, "--arena", lab, "--bogus", "1"}, {"--bogus"}},
+      {"world_missing_arena", {kWorld, "--seed", "3"}, {"--arena", "required"}},
+      {"world_domain_999", {kWorld, "--arena", lab, "--domain", "999"}, {"--domain", "999"}},
+      {"world_domain_minus_1", {kWorld, "--arena", lab, "--domain", "-1"}, {"--domain", "-1"}},
+      {"world_rtf_0", {kWorld, "--arena", lab, "--rtf", "0"}, {"rtf", "= 0"}},
+      {"world_rtf_minus_1", {kWorld, "--arena", lab, "--rtf", "-1"}, {"rtf", "-1"}},
+      {"world_rtf_nan", {kWorld, "--arena", lab, "--rtf", "nan"}, {"rtf", "nan"}},
+      {"world_rtf_text", {kWorld, "--arena", lab, "--rtf", "fast"}, {"--rtf", "fast"}},
+      {"world_arena_missing", {kWorld, "--arena", "@DIR@/none.yaml"}, {"@DIR@/none.yaml"}},
+      {"world_arena_bad_key", {kWorld, "--arena", "@DIR@/bad_key.yaml"},
+       {"@DIR@/bad_key.yaml", "wal_height"}},
+      {"world_arena_bad_value", {kWorld, "--arena", "@DIR@/bad_value.yaml"},
+       {"@DIR@/bad_value.yaml", "wall_height", "tall"}},
+      {"world_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, nothing},
+      {"world_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, nothing},
+  };
+}
+
+std::vector<BadInput> BridgeCases() {
+  const std::vector<std::string> run{kBridge, "--robot", "r4", "--domain", "228",
+                                     "--world-socket", "@DIR@/r4.sock"};
+  return {
+      {"bridge_unknown_option", {kBridge, "--robot", "r4", "--bogus"}, {"--bogus"}},
+      {"bridge_missing_robot", {kBridge, "--backend", "sim"}, {"--robot", "required"}},
+      {"bridge_domain_999", {kBridge, "--robot", "r4", "--domain", "999"}, {"--domain", "999"}},
+      {"bridge_domain_minus_1", {kBridge, "--robot", "r4", "--domain", "-1"}, {"--domain", "-1"}},
+      {"bridge_backend_bogus", {kBridge, "--robot", "r4", "--backend", "bogus"},
+       {"backend", "bogus"}},
+      {"bridge_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
+      {"bridge_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+  };
+}
+
+std::vector<BadInput> BehaviorCases() {
+  const std::vector<std::string> run{kBehavior, "--robot", "r4", "--companion", "r5",
+                                     "--domain", "228", "--log", "@DIR@/b.jsonl"};
+  const std::vector<std::string> r4{kBehavior, "--robot", "r4", "--companion", "r5"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> v = r4;
+    v.insert(v.end(), extra.begin(), extra.end());
+    return v;
+  };
+  return {
+      {"behavior_unknown_option", with({"--bogus"}), {"--bogus"}},
+      {"behavior_missing_robot", {kBehavior, "--companion", "r5"}, {"--robot", "required"}},
+      {"behavior_domain_999", with({"--domain", "999"}), {"--domain", "999"}},
+      {"behavior_domain_minus_1", with({"--domain", "-1"}), {"--domain", "-1"}},
+      {"behavior_companion_is_robot", {kBehavior, "--robot", "r4", "--companion", "r4"},
+       {"companion", "r4"}},
+      {"behavior_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, {"@DIR@/b.jsonl"}},
+      {"behavior_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, {"@DIR@/b.jsonl"}},
+  };
+}
+
+std::vector<BadInput> MapServerCases() {
+  const std::vector<std::string> run{kMap, "--robots", "r4,r5", "--domain", "228"};
+  return {
+      {"map_unknown_option", {kMap, "--robots", "r4", "--bogus"}, {"--bogus"}},
+      {"map_missing_robots", {kMap, "--domain", "228"}, {"--robots", "required"}},
+      {"map_domain_999", {kMap, "--robots", "r4", "--domain", "999"}, {"--domain", "999"}},
+      {"map_domain_minus_1", {kMap, "--robots", "r4", "--domain", "-1"}, {"--domain", "-1"}},
+      {"map_six_robots", {kMap, "--robots", "r1,r2,r3,r4,r5,r6"}, {"robots", "6", "5"}},
+      {"map_extent_reversed", {kMap, "--robots", "r4", "--extent", "5,5,1,1"},
+       {"--extent", "5,5,1,1"}},
+      {"map_extent_three", {kMap, "--robots", "r4", "--extent", "1,2,3"}, {"--extent", "1,2,3"}},
+      {"map_extent_text", {kMap, "--robots", "r4", "--extent", "a,b,c,d"}, {"--extent", "a"}},
+      {"map_png_missing_dir", {kMap, "--robots", "r4", "--png", "@DIR@/nodir/map.png"},
+       {"--png", "@DIR@/nodir"}},
+      {"map_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
+      {"map_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+  };
+}
+
+std::vector<BadInput> DeployReportCases() {
+  auto report = [](const std::string& arena, const std::string& truth,
+                   const std::string& behavior) {
+    return std::vector<std::string>{kReport, "--arena", arena, "--truth-log", truth,
+                                    "--behavior-log", "r4=" + behavior, "--behavior-log",
+                                    "r5=@DIR@/behavior.jsonl", "--report", "@DIR@/report.json"};
+  };
+  const std::string lab = Lab();
+  const std::string truth = "@DIR@/truth.csv", behavior = "@DIR@/behavior.jsonl";
+  std::vector<std::string> unknown = report(lab, truth, behavior);
+  unknown.push_back("--bogus");
+  const std::vector<std::string> report_absent{"@DIR@/report.json"};
+  return {
+      {"report_unknown_option", unknown, {"--bogus"}, {}, report_absent},
+      {"report_missing_truth_log", {kReport, "--arena", lab, "--report", "@DIR@/report.json"},
+       {"required"}, {}, report_absent},
+      {"report_arena_missing", report("@DIR@/none.yaml", truth, behavior), {"@DIR@/none.yaml"},
+       {}, report_absent},
+      {"report_arena_bad_key", report("@DIR@/bad_key.yaml", truth, behavior),
+       {"@DIR@/bad_key.yaml", "wal_height"}, {}, report_absent},
+      {"report_arena_bad_value", report("@DIR@/bad_value.yaml", truth, behavior),
+       {"@DIR@/bad_value.yaml", "wall_height", "tall"}, {}, report_absent},
+      {"report_truth_truncated", report(lab, "@DIR@/truth_truncated.csv", behavior),
+       {"@DIR@/truth_truncated.csv:3"}, {}, report_absent},
+      {"report_truth_garbage", report(lab, "@DIR@/truth_garbage.csv", behavior),
+       {"@DIR@/truth_garbage.csv:2"}, {}, report_absent},
+      {"report_truth_missing", report(lab, "@DIR@/none.csv", behavior), {"@DIR@/none.csv"}, {},
+       report_absent},
+      {"report_behavior_garbage", report(lab, truth, "@DIR@/behavior_garbage.jsonl"),
+       {"@DIR@/behavior_garbage.jsonl:2"}, {}, report_absent},
+      {"report_behavior_truncated", report(lab, truth, "@DIR@/behavior_truncated.jsonl"),
+       {"@DIR@/behavior_truncated.jsonl:2"}, {}, report_absent},
+      {"report_behavior_bad_state", report(lab, truth, "@DIR@/behavior_bad_state.jsonl"),
+       {"@DIR@/behavior_bad_state.jsonl:1", "DANCING"}, {}, report_absent},
+      {"report_behavior_no_robot", {kReport, "--arena", lab, "--truth-log", truth,
+                                    "--behavior-log", behavior, "--report", "@DIR@/report.json"},
+       {"--behavior-log", behavior}, {}, report_absent},
+  };
+}
+
+// The launch scripts: every check before anything starts (the out dir is the temp dir's).
+std::vector<std::string> LaunchSim(std::vector<std::string> extra) {
+  std::vector<std::string> v{"/bin/bash", "@SRC@/deploy/launch_sim.sh", "--domain", "228",
+                             "--out-dir", "@DIR@/out"};
+  v.insert(v.end(), extra.begin(), extra.end());
+  return v;
+}
+const std::string kLaunchRobot = "@SRC@/deploy/launch_robot.sh";
+
+std::vector<BadInput> LaunchCases() {
+  return {
+      {"launch_sim_unknown_option", LaunchSim({"--bogus"}), {"--bogus"}},
+      {"launch_sim_vendor_bogus", LaunchSim({"--vendor", "r4=bogus"}), {"bogus"}},
+      {"launch_sim_vendor_robot_not_in_arena", LaunchSim({"--vendor", "r9=fastdds"}),
+       {"--vendor", "r9"}},
+      {"launch_sim_arena_missing", LaunchSim({"--arena", "@DIR@/none.yaml"}),
+       {"--arena", "@DIR@/none.yaml"}},
+      {"launch_robot_vendor_bogus",
+       {"/bin/bash", kLaunchRobot, "r4", "--vendor", "bogus", "--domain", "228", "--out-dir",
+        "@DIR@/out"},
+       {"bogus"}},
+  };
+}
+
+// Cases deploy/ does not meet yet (today: several lines, or bash's "unbound variable" exit 1).
+// Enable them (drop DISABLED_ below) once deploy/ checks these (proposed: helper-9 report).
+std::vector<BadInput> LaunchPendingCases() {
+  return {
+      {"launch_sim_seed_text", LaunchSim({"--seed", "abc"}), {"--seed", "abc"}},
+      {"launch_sim_rtf_text", LaunchSim({"--rtf", "abc"}), {"--rtf", "abc"}},
+      {"launch_sim_option_without_value", LaunchSim({"--seed"}), {"--seed"}},
+      {"launch_robot_no_robot", {"/bin/bash", kLaunchRobot}, {"ROBOT"}},
+      {"launch_robot_option_without_value", {"/bin/bash", kLaunchRobot, "r4", "--vendor"},
+       {"--vendor"}},
+  };
+}
+
+INSTANTIATE_TEST_SUITE_P(World, CliBadInput, ::testing::ValuesIn(WorldCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Bridge, CliBadInput, ::testing::ValuesIn(BridgeCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Behavior, CliBadInput, ::testing::ValuesIn(BehaviorCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(MapServer, CliBadInput, ::testing::ValuesIn(MapServerCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(DeployReport, CliBadInput, ::testing::ValuesIn(DeployReportCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Launch, CliBadInput, ::testing::ValuesIn(LaunchCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(DISABLED_LaunchPending, CliBadInput,
+                         ::testing::ValuesIn(LaunchPendingCases()),
+                         [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace overwatch::nodes::testing
