@@ -16,11 +16,18 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
-if [ -z "$robot" ] || [[ "$robot" == -* ]]; then usage >&2; exit 2; fi
+if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
+if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
+  echo "launch_robot: the first argument must be the ROBOT name (got '${robot}'; see --help)" >&2
+  exit 2
+fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
 world_socket="" out_dir="" max_sim_time=""
 while [ $# -gt 0 ]; do
+  if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
+    echo "launch_robot: option '$1' needs a value" >&2; exit 2
+  fi
   case "$1" in
     --companion) companion="$2"; shift 2 ;;
     --vendor) vendor="$2"; shift 2 ;;

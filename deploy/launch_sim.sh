@@ -21,6 +21,9 @@ usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
 domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900
 while [ $# -gt 0 ]; do
+  if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
+    echo "launch_sim: option '$1' needs a value" >&2; exit 2
+  fi
   case "$1" in
     --arena) arena="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
@@ -35,6 +38,12 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$arena" ] || { echo "launch_sim: --arena '$arena': no such file" >&2; exit 2; }
+[[ "$seed" =~ ^[0-9]+$ ]] || {
+  echo "launch_sim: --seed '$seed' must be a non-negative integer" >&2; exit 2; }
+[[ "$rtf" =~ ^([0-9]+\.?[0-9]*|\.[0-9]+)$ ]] && awk -v x="$rtf" 'BEGIN { exit !(x > 0 && x <= 1000) }' || {
+  echo "launch_sim: --rtf '$rtf' must be a number in (0, 1000]" >&2; exit 2; }
+[[ "$max_sim_time" =~ ^([0-9]+\.?[0-9]*|\.[0-9]+)$ ]] || {
+  echo "launch_sim: --max-sim-time '$max_sim_time' must be a non-negative number" >&2; exit 2; }
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 ow_use_install || exit 2
@@ -42,13 +51,6 @@ ow_use_install || exit 2
 # The arena's robots, in file order (the world prints them and exits; it validates the arena).
 robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
 extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
-arena_name=$(basename "$arena" .yaml)
-out_dir="${out_dir:-$OW_ROOT/out/$arena_name}"
-report="${report:-$out_dir/report.json}"
-mkdir -p "$out_dir" "$(dirname "$report")"
-out_dir="$(cd "$out_dir" && pwd)"
-run_dir=$(mktemp -d /tmp/overwatch_sim.XXXXXX)  # sockets: short path (sun_path limit)
-
 # --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
 declare -A vendor_of=()
 for r in $robots; do vendor_of[$r]=fastdds; done
@@ -63,6 +65,13 @@ for pair in "${pairs[@]}"; do
   ( ow_vendor_env "$v" ) || exit 2
   vendor_of[$r]="$v"
 done
+
+arena_name=$(basename "$arena" .yaml)
+out_dir="${out_dir:-$OW_ROOT/out/$arena_name}"
+report="${report:-$out_dir/report.json}"
+mkdir -p "$out_dir" "$(dirname "$report")"
+out_dir="$(cd "$out_dir" && pwd)"
+run_dir=$(mktemp -d /tmp/overwatch_sim.XXXXXX)  # sockets: short path (sun_path limit)
 
 ow_shm_snapshot
 # Stops everything still running (idempotent); also on any unexpected exit of this script.

@@ -255,9 +255,8 @@ std::vector<BadInput> LaunchCases() {
   };
 }
 
-// Cases deploy/ does not meet yet (today: several lines, or bash's "unbound variable" exit 1).
-// Enable them (drop DISABLED_ below) once deploy/ checks these (proposed: helper-9 report).
-std::vector<BadInput> LaunchPendingCases() {
+// The launch scripts' argument checks: values checked at parse time, options without a value.
+std::vector<BadInput> LaunchArgCases() {
   return {
       {"launch_sim_seed_text", LaunchSim({"--seed", "abc"}), {"--seed", "abc"}},
       {"launch_sim_rtf_text", LaunchSim({"--rtf", "abc"}), {"--rtf", "abc"}},
@@ -280,8 +279,8 @@ INSTANTIATE_TEST_SUITE_P(DeployReport, CliBadInput, ::testing::ValuesIn(DeployRe
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Launch, CliBadInput, ::testing::ValuesIn(LaunchCases()),
                          [](const auto& info) { return info.param.name; });
-INSTANTIATE_TEST_SUITE_P(DISABLED_LaunchPending, CliBadInput,
-                         ::testing::ValuesIn(LaunchPendingCases()),
+INSTANTIATE_TEST_SUITE_P(LaunchArgs, CliBadInput,
+                         ::testing::ValuesIn(LaunchArgCases()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace
