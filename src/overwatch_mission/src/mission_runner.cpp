@@ -1,7 +1,6 @@
 #include "overwatch/mission/mission_runner.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 #include <thread>
@@ -34,32 +33,6 @@ ChannelOptions SeededChannel(const MissionOptions& options, std::uint64_t seed) 
   channel.seed = options.channel_seed.value_or(DeriveSeed(seed));
   return channel;
 }
-
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
-// Why one robot's outcome is not a success; empty when it is.
-std::vector<Failure> RobotFailures(const RobotResult& r, double sim_time_s, double radius_m) {
-  std::vector<Failure> failures;
-  if (r.final_state != State::kEnd) {
-    failures.push_back({FailureKind::kTimedOut, r.name,
-                        r.name + " still in " + std::string(to_string(r.final_state)) + " at " +
-                            Fixed(sim_time_s, 1) + " s"});
-  } else if (!r.reached_endpoint) {
-    failures.push_back({FailureKind::kNotAtEndpoint, r.name,
-                        r.name + " ended " + Fixed(r.endpoint_distance_m, 2) +
-                            " m from the beacon (radius " + Fixed(radius_m, 2) + " m)"});
-  }
-  if (r.collisions > 0) {
-    failures.push_back({FailureKind::kCollision, r.name,
-                        r.name + " collided " + std::to_string(r.collisions) + " times"});
-  }
-  return failures;
-}
-
 
 }  // namespace
 
@@ -260,15 +233,7 @@ MissionResult MissionRunner::Result() const {
     result.robots.push_back(std::move(r));
   }
   result.success = finished_ && result.failures.empty();
-  result.both_moving_s = metrics_.both_moving_s();
-  result.bounds_in_cover = metrics_.bounds_in_cover();
-  result.bounds_total = metrics_.bounds_total();
-  result.danger_events = static_cast<int>(metrics_.danger_responses().size());
-  result.danger_messages = metrics_.danger_messages();
-  result.danger_responses = metrics_.danger_responses();
-  result.bounds = metrics_.bounds();
-  result.transitions = metrics_.transitions();
-  result.collisions = metrics_.collisions();
+  CopyMetrics(metrics_, result);
   result.messages = channel_.counts();
   result.frames_rendered = frames_rendered_;
   result.behavior_steps = behavior_steps_;

@@ -1,7 +1,6 @@
 #include "overwatch/nodes/report/deploy_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 #include <tuple>
 
@@ -23,12 +22,6 @@ struct Event {
     return std::tie(t_s, order, robot, index) < std::tie(o.t_s, o.order, o.robot, o.index);
   }
 };
-
-std::string Fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 std::vector<mission::Segment> Covers(const sim::Arena& arena) {
   std::vector<mission::Segment> covers;
@@ -134,30 +127,12 @@ mission::RobotResult Outcome(const DeployRun& run, const mission::MissionMetrics
   return r;
 }
 
+// Appended to a timed-out robot's failure text: how its behavior node ended.
 std::string EndNote(const DeployRun& run, const std::string& robot) {
   const auto log = run.behaviors.find(robot);
   if (log == run.behaviors.end()) return " (no behavior log)";
   if (!log->second.end) return " (behavior ended without a record)";
   return " (behavior ended: " + std::string(to_string(*log->second.end)) + ")";
-}
-
-void AddFailures(const DeployRun& run, const mission::RobotResult& r, double sim_time_s,
-                 std::vector<mission::Failure>& failures) {
-  using mission::FailureKind;
-  if (r.final_state != State::kEnd) {
-    failures.push_back({FailureKind::kTimedOut, r.name,
-                        r.name + " still in " + std::string(behavior::to_string(r.final_state)) +
-                            " at " + Fixed(sim_time_s, 1) + " s" + EndNote(run, r.name)});
-  } else if (!r.reached_endpoint) {
-    failures.push_back({FailureKind::kNotAtEndpoint, r.name,
-                        r.name + " ended " + Fixed(r.endpoint_distance_m, 2) +
-                            " m from the beacon (radius " +
-                            Fixed(run.options.endpoint_radius_m, 2) + " m)"});
-  }
-  if (r.collisions > 0) {
-    failures.push_back({FailureKind::kCollision, r.name,
-                        r.name + " collided " + std::to_string(r.collisions) + " times"});
-  }
 }
 
 mission::ChannelCounts MessageCounts(const DeployRun& run) {
@@ -202,18 +177,12 @@ DeployOutcome Replay(const DeployRun& run) {
     const auto it = latest.find(name);
     if (it == latest.end()) throw std::invalid_argument("deployment report: no truth for " + name);
     r.robots.push_back(Outcome(run, *out.metrics, name, it->second));
-    AddFailures(run, r.robots.back(), sim_time_s, r.failures);
+    const auto failures = mission::RobotFailures(r.robots.back(), sim_time_s,
+                                                 run.options.endpoint_radius_m, EndNote(run, name));
+    r.failures.insert(r.failures.end(), failures.begin(), failures.end());
   }
   r.success = r.failures.empty();
-  r.both_moving_s = out.metrics->both_moving_s();
-  r.bounds_in_cover = out.metrics->bounds_in_cover();
-  r.bounds_total = out.metrics->bounds_total();
-  r.danger_responses = out.metrics->danger_responses();
-  r.danger_events = static_cast<int>(r.danger_responses.size());
-  r.danger_messages = out.metrics->danger_messages();
-  r.bounds = out.metrics->bounds();
-  r.transitions = out.metrics->transitions();
-  r.collisions = out.metrics->collisions();
+  mission::CopyMetrics(*out.metrics, r);
   r.messages = MessageCounts(run);
   for (const auto& [robot, log] : run.behaviors) r.behavior_steps += log.ticks.size();
   return out;

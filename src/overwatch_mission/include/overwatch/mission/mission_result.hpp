@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
@@ -61,5 +62,18 @@ struct MissionResult {
   std::string arena_map_png;             // empty when no out dir
   std::vector<std::string> frame_files;  // annotated frames written at state changes
 };
+
+// Why one robot's outcome is not a success, in this order: kTimedOut (not in END) or else
+// kNotAtEndpoint (in END but not reached_endpoint), then kCollision (collisions > 0); empty when
+// it is a success. sim_time_s is when the run stopped and endpoint_radius_m the success radius,
+// both only quoted in the texts; end_note is appended verbatim to the kTimedOut text (the
+// deployment's " (behavior ended: X)"), empty for none.
+std::vector<Failure> RobotFailures(const RobotResult& robot, double sim_time_s,
+                                   double endpoint_radius_m, std::string_view end_note = {});
+
+// Copies the metrics' measures into result: both_moving_s, bounds_in_cover, bounds_total,
+// danger_responses and their count danger_events, danger_messages, bounds, transitions and
+// collisions. Every other field is left as it is. Call after metrics.Finish().
+void CopyMetrics(const MissionMetrics& metrics, MissionResult& result);
 
 }  // namespace overwatch::mission
