@@ -135,7 +135,8 @@ int main(int argc, char** argv) {
   app.add_option("role", a.role, "check | publish | subscribe | echo")
       ->required()
       ->check(CLI::IsMember({"check", "publish", "subscribe", "echo"}));
-  app.add_option("--domain", a.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", a.domain, "DDS domain id")
+      ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--topic", a.topic, "topic of RobotMessages");
   app.add_option("--reply", a.reply, "echo: topic to republish on");
   app.add_option("--count", a.count, "publish/subscribe: messages")->check(CLI::PositiveNumber);

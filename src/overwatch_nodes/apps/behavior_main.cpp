@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
   CLI::App app{"overwatch_behavior: the bounding-overwatch behavior of one robot, over DDS"};
   app.add_option("--robot", args.behavior.robot, "this robot, e.g. r4")->required();
   app.add_option("--companion", args.behavior.companion, "the other robot, e.g. r5");
-  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", args.domain, "DDS domain id")
+      ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--log", args.log, "write the behavior log (JSON lines) here");
   app.add_option("--max-sim-time", args.behavior.max_sim_time_s, "give up at this sim time");
   app.add_option("--linger", args.behavior.linger_s, "sim seconds in END before ending");

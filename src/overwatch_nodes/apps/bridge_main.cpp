@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
   app.add_option("--world-socket", args.backend_options.world_socket,
                  "sim backend: the world's socket for this robot (default "
                  "/tmp/overwatch_world/<robot>.sock)");
-  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", args.domain, "DDS domain id")
+      ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--clock", args.clock, "sim (rt/clock) or wall")
       ->check(CLI::IsMember({"sim", "wall"}));
   app.add_option("--sonar-hz", args.bridge.sonar_hz);

@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
   Args args;
   CLI::App app{"overwatch_map_server: the robots' shared occupancy grid"};
   app.add_option("--robots", args.robots, "robot names, e.g. r4,r5")->required()->delimiter(',');
-  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", args.domain, "DDS domain id")
+      ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--png", args.png, "snapshot PNG path");
   app.add_option("--png-period", args.png_period_s, "wall seconds between snapshots");
   app.add_option("--publish-period", args.publish_period_s, "wall seconds between rt/map samples");

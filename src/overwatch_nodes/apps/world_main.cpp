@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
   app.add_flag("--print-extent", args.print_extent,
                "print the room with a 1 m margin as X0,Y0,X1,Y1 and exit");
-  app.add_option("--domain", args.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--domain", args.domain, "DDS domain id")
+      ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--wait-readers", args.wait_readers,
                  "also hold sim time until rt/clock has this many readers")
       ->check(CLI::Range(0, 100));
