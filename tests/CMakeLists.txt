@@ -20,6 +20,6 @@ if(BUILD_TESTING)
   # Every TEST / TEST_P instance is its own CTest case, so `ctest -j2` spreads the missions
   # over both cores (see docs/mission.md for the budget).
   file(GLOB ACCEPTANCE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/acceptance/*_test.cpp)
-  overwatch_add_gtest(overwatch_acceptance_test SOURCES ${ACCEPTANCE_TESTS}
+  overwatch_add_gtest(overwatch_acceptance_test LABEL acceptance SOURCES ${ACCEPTANCE_TESTS}
     LIBS overwatch_tests_support opencv_imgcodecs)
 endif()

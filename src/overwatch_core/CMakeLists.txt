@@ -39,9 +39,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_coreConfig.cmake DESTINATION
 include(CTest)
 if(BUILD_TESTING)
   file(GLOB_RECURSE CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
-  overwatch_add_gtest(overwatch_core_test SOURCES ${CORE_TESTS} LIBS overwatch_core)
+  overwatch_add_gtest(overwatch_core_test LABEL unit SOURCES ${CORE_TESTS} LIBS overwatch_core)
   # The include contract, checked on the sources themselves.
-  add_test(NAME overwatch_core_has_no_dds_includes
+  overwatch_add_check(overwatch_core_has_no_dds_includes LABEL unit
     COMMAND sh -c "! grep -rEn '#include *[<\"](fastdds|fastrtps|fastcdr|dds/|ddsc)' include src"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

@@ -89,7 +89,7 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 include(CTest)
 if(BUILD_TESTING)
   file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
-  overwatch_add_gtest(overwatch_dds_test SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
+  overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
     LIBS overwatch_dds spdlog::spdlog)
   target_compile_definitions(overwatch_dds_test PRIVATE
     OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
@@ -101,7 +101,7 @@ if(BUILD_TESTING)
   target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc tinyxml2::tinyxml2)
   # Each DDS test uses its own domain id (test_support.hpp), so ctest may run them in parallel.
   # The vendor-neutral core of overwatch_dds must not include vendor headers.
-  add_test(NAME overwatch_dds_neutral_sources_have_no_vendor_includes
+  overwatch_add_check(overwatch_dds_neutral_sources_have_no_vendor_includes LABEL unit
     COMMAND sh -c "! grep -En '#include *[<\"](fastdds|fastrtps|fastcdr|dds/)' src/*.cpp src/*.hpp include -r"
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

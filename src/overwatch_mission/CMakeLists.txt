@@ -46,11 +46,20 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
 
 include(CTest)
 if(BUILD_TESTING)
+  # Whole missions (the runner, the CLI's child runs) are integration; the rest is unit.
+  set(MISSION_INTEGRATION_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test/mission_runner_test.cpp
+                                ${CMAKE_CURRENT_SOURCE_DIR}/test/mission_cli_test.cpp)
   file(GLOB_RECURSE MISSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
-  overwatch_add_gtest(overwatch_mission_test SOURCES ${MISSION_TESTS} LIBS overwatch_mission)
-  target_include_directories(overwatch_mission_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_definitions(overwatch_mission_test PRIVATE
-    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+  list(REMOVE_ITEM MISSION_TESTS ${MISSION_INTEGRATION_TESTS})
+  overwatch_add_gtest(overwatch_mission_unit_test LABEL unit SOURCES ${MISSION_TESTS}
+    LIBS overwatch_mission)
+  overwatch_add_gtest(overwatch_mission_test LABEL integration SOURCES ${MISSION_INTEGRATION_TESTS}
+    LIBS overwatch_mission)
+  foreach(_t overwatch_mission_unit_test overwatch_mission_test)
+    target_include_directories(${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_compile_definitions(${_t} PRIVATE
+      OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+  endforeach()
 endif()
 
 option(OVERWATCH_BUILD_BENCHMARKS "Build the benchmark executables" ON)

@@ -119,6 +119,6 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/overwatch_msgsConfig.cmake"
 include(CTest)
 if(BUILD_TESTING)
   # Generated code lives in the build tree only: no generator output next to the sources.
-  add_test(NAME overwatch_msgs_nothing_generated_in_the_source_tree
+  overwatch_add_check(overwatch_msgs_nothing_generated_in_the_source_tree LABEL unit
     COMMAND sh -c "test -z \"$(find '${IDL_ROOT}' '${CMAKE_CURRENT_SOURCE_DIR}' -name '*.cxx' -o -name '*.c' -o -name '*PubSubTypes.h' | head -1)\"")
 endif()

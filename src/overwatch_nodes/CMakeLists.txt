@@ -86,17 +86,17 @@ install(TARGETS overwatch_world overwatch_bridge overwatch_behavior overwatch_ma
 
 include(CTest)
 if(BUILD_TESTING)
-  overwatch_add_gtest(overwatch_nodes_ipc_test
+  overwatch_add_gtest(overwatch_nodes_ipc_test LABEL unit
     SOURCES test/wire_test.cpp test/protocol_test.cpp test/unix_socket_test.cpp
             test/pacer_test.cpp test/world_client_test.cpp
     LIBS overwatch_nodes_ipc)
-  overwatch_add_gtest(overwatch_nodes_world_test
+  overwatch_add_gtest(overwatch_nodes_world_test LABEL integration
     SOURCES test/world_server_test.cpp
     LIBS overwatch_nodes_world)
-  overwatch_add_gtest(overwatch_nodes_report_test
+  overwatch_add_gtest(overwatch_nodes_report_test LABEL unit
     SOURCES test/deploy_report_test.cpp
     LIBS overwatch_nodes_report)
-  overwatch_add_gtest(overwatch_nodes_logic_test
+  overwatch_add_gtest(overwatch_nodes_logic_test LABEL unit
     SOURCES test/node_logic_test.cpp
     LIBS overwatch_nodes_logic)
 
@@ -114,7 +114,7 @@ if(BUILD_TESTING)
   add_dependencies(overwatch_nodes_cli_test overwatch_world overwatch_bridge overwatch_behavior
                    overwatch_map_server overwatch_deploy_report)
   gtest_discover_tests(overwatch_nodes_cli_test DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 60 LABELS cli)
+                       PROPERTIES TIMEOUT 120 LABELS "integration;cli")
 
   # DDS end to end: real processes on loopback, each test on its own domain id (220-229).
   # Longer than overwatch_add_gtest's 300 s limit: a whole mission runs in each mission test.

@@ -41,7 +41,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_simConfig.cmake DESTINATION 
 include(CTest)
 if(BUILD_TESTING)
   file(GLOB_RECURSE SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
-  overwatch_add_gtest(overwatch_sim_test SOURCES ${SIM_TESTS} LIBS overwatch_sim yaml-cpp)
+  overwatch_add_gtest(overwatch_sim_test LABEL unit SOURCES ${SIM_TESTS} LIBS overwatch_sim yaml-cpp)
   target_include_directories(overwatch_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(overwatch_sim_test PRIVATE
     OVERWATCH_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

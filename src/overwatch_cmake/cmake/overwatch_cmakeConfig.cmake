@@ -14,14 +14,56 @@ function(overwatch_target_defaults target)
   endif()
 endfunction()
 
-# overwatch_add_gtest(<name> SOURCES ... LIBS ...)
-#   One gtest executable, each TEST registered with CTest via gtest_discover_tests.
+# Test labels and their per-test timeouts (seconds). Every test carries exactly one of these:
+#   unit         pure logic, no process, no network, no whole mission     `ctest -L unit`: seconds
+#   integration  several parts together in one process, or a real child process (CLI cases)
+#   dds          real DDS participants (both vendors), each test on its own domain id
+#   acceptance   whole in-process missions on shipped and generated arenas
+#   e2e          the DDS deployment: several real processes, whole missions
+set(OVERWATCH_TEST_TIMEOUT_unit 30)
+set(OVERWATCH_TEST_TIMEOUT_integration 120)
+set(OVERWATCH_TEST_TIMEOUT_dds 180)
+set(OVERWATCH_TEST_TIMEOUT_acceptance 600)
+set(OVERWATCH_TEST_TIMEOUT_e2e 1800)
+
+# overwatch_test_timeout(<label> <out-var>): fails the configure step for an unknown label.
+function(overwatch_test_timeout label out)
+  if(NOT DEFINED OVERWATCH_TEST_TIMEOUT_${label})
+    message(FATAL_ERROR "overwatch test label '${label}': must be unit, integration, dds, acceptance or e2e")
+  endif()
+  set(${out} ${OVERWATCH_TEST_TIMEOUT_${label}} PARENT_SCOPE)
+endfunction()
+
+# overwatch_add_gtest(<name> LABEL <label> SOURCES ... LIBS ... [EXTRA_LABELS ...] [RUN_SERIAL])
+#   One gtest executable, each TEST registered with CTest via gtest_discover_tests, with the
+#   label's timeout. EXTRA_LABELS adds finer labels (e.g. cli) beside the one main label.
 function(overwatch_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "LABEL" "SOURCES;LIBS;EXTRA_LABELS" ${ARGN})
+  if(NOT ARG_LABEL)
+    message(FATAL_ERROR "overwatch_add_gtest(${name}): LABEL is required")
+  endif()
+  overwatch_test_timeout(${ARG_LABEL} _timeout)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(${name} ${ARG_SOURCES})
   overwatch_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(_props TIMEOUT ${_timeout} LABELS "${ARG_LABEL};${ARG_EXTRA_LABELS}")
+  if(ARG_RUN_SERIAL)
+    list(APPEND _props RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
+endfunction()
+
+# overwatch_add_check(<name> LABEL <label> COMMAND ... [WORKING_DIRECTORY dir])
+#   A plain CTest command (source greps, link checks) with a label and its timeout.
+function(overwatch_add_check name)
+  cmake_parse_arguments(ARG "" "LABEL;WORKING_DIRECTORY" "COMMAND" ${ARGN})
+  overwatch_test_timeout(${ARG_LABEL} _timeout)
+  if(ARG_WORKING_DIRECTORY)
+    add_test(NAME ${name} COMMAND ${ARG_COMMAND} WORKING_DIRECTORY ${ARG_WORKING_DIRECTORY})
+  else()
+    add_test(NAME ${name} COMMAND ${ARG_COMMAND})
+  endif()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${_timeout} LABELS ${ARG_LABEL})
 endfunction()
