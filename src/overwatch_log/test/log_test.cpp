@@ -1,0 +1,95 @@
+#include "overwatch/log/log.hpp"
+
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+namespace overwatch::log {
+namespace {
+
+struct Captured {
+  std::ostringstream text;
+  spdlog::sink_ptr sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(text);
+};
+
+TEST(Log, EveryLineCarriesTheNodeNameAndTheLevel) {
+  Captured out;
+  Init("r4/bridge", "info", out.sink);
+  spdlog::info("connected to {}", "the world");
+  spdlog::warn("no drive command for {} ms", 500);
+  const std::string text = out.text.str();
+  EXPECT_NE(text.find("] [r4/bridge] [info] connected to the world\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("] [r4/bridge] [warning] no drive command for 500 ms\n"), std::string::npos)
+      << text;
+}
+
+TEST(Log, TheLevelFiltersLines) {
+  Captured out;
+  Init("world", "warn", out.sink);
+  spdlog::info("hidden");
+  spdlog::debug("hidden too");
+  spdlog::error("shown");
+  const std::string text = out.text.str();
+  EXPECT_EQ(text.find("hidden"), std::string::npos) << text;
+  EXPECT_NE(text.find("[world] [error] shown"), std::string::npos) << text;
+}
+
+TEST(Log, TheEnvironmentGivesTheLevelWhenNoOptionDoes) {
+  Captured out;
+  ASSERT_EQ(setenv(kLevelEnvVar, "error", 1), 0);
+  Init("map_server", {}, out.sink);
+  spdlog::warn("hidden");
+  spdlog::error("shown");
+  ASSERT_EQ(unsetenv(kLevelEnvVar), 0);
+  EXPECT_EQ(out.text.str().find("hidden"), std::string::npos);
+  EXPECT_NE(out.text.str().find("shown"), std::string::npos);
+}
+
+TEST(Log, TheOptionWinsOverTheEnvironment) {
+  Captured out;
+  ASSERT_EQ(setenv(kLevelEnvVar, "off", 1), 0);
+  Init("map_server", "debug", out.sink);
+  spdlog::debug("shown");
+  ASSERT_EQ(unsetenv(kLevelEnvVar), 0);
+  EXPECT_NE(out.text.str().find("[debug] shown"), std::string::npos);
+}
+
+TEST(Log, BadLevelsAreRejectedNamingWhereTheyCameFrom) {
+  try {
+    ParseLevel("loud");
+    FAIL() << "accepted 'loud'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "--log-level: 'loud' is not a log level (trace, debug, info, warn, error, "
+                 "critical, off)");
+  }
+  ASSERT_EQ(setenv(kLevelEnvVar, "verbose", 1), 0);
+  EXPECT_THROW(LevelFromEnvironment(), std::invalid_argument);
+  try {
+    Init("x");
+    FAIL() << "accepted OVERWATCH_LOG_LEVEL=verbose";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("OVERWATCH_LOG_LEVEL: 'verbose'"), std::string::npos);
+  }
+  ASSERT_EQ(unsetenv(kLevelEnvVar), 0);
+  EXPECT_EQ(ParseLevel("error"), spdlog::level::err);
+  EXPECT_EQ(ParseLevel("off"), spdlog::level::off);
+}
+
+TEST(Log, TheOptionIsParsedByCli11) {
+  CLI::App app;
+  std::string level;
+  AddLogLevelOption(app, level);
+  const char* argv[] = {"prog", "--log-level", "trace"};
+  app.parse(3, const_cast<char**>(argv));
+  EXPECT_EQ(level, "trace");
+}
+
+}  // namespace
+}  // namespace overwatch::log
