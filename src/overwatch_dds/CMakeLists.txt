@@ -91,6 +91,7 @@ if(BUILD_TESTING)
   file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
     LIBS overwatch_dds spdlog::spdlog)
+  overwatch_add_gtest(overwatch_dds_unit_test LABEL unit SOURCES test/endpoint_qos_unit.cpp LIBS overwatch_dds)
   target_compile_definitions(overwatch_dds_test PRIVATE
     OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
     OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")

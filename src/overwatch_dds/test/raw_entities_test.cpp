@@ -1,0 +1,67 @@
+// Raw entities with the project's real types, across vendors, both ways:
+//   typed Writer<T> (vendor A) -> RawReader (vendor B): the bytes on the wire;
+//   those bytes -> RawWriter (vendor B) -> typed Reader<T> (vendor A): the same sample.
+#include <gtest/gtest.h>
+
+#include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/topics.hpp"
+#include "raw_test_support.hpp"
+
+namespace overwatch::dds::test {
+namespace {
+
+constexpr const char* kTwistType = "geometry_msgs::msg::dds_::Twist_";
+constexpr const char* kImageType = "sensor_msgs::msg::dds_::Image_";
+
+TEST(RawEntities, FastDdsTypedToCycloneRawAndBack) {
+  Participant fast(Options(Vendor::kFastDds, kRawFastToCycloneAndBack, "raw_fast"));
+  Participant cyclone(Options(Vendor::kCycloneDds, kRawFastToCycloneAndBack, "raw_cyclone"));
+  const QosProfile qos = QosProfile::Commands(std::chrono::seconds(5));
+  Writer<msgs::Twist> typed_writer(fast, "rt/raw_test/out", qos);
+  RawReader raw_reader(cyclone, "rt/raw_test/out", kTwistType, qos);
+  RawWriter raw_writer(cyclone, "rt/raw_test/back", kTwistType, qos);
+  Reader<msgs::Twist> typed_reader(fast, "rt/raw_test/back", qos);
+  ASSERT_TRUE(raw_reader.WaitForWriters(1, kMatchTimeout));
+  ASSERT_TRUE(typed_reader.WaitForWriters(1, kMatchTimeout));
+
+  std::mt19937 rng(210);
+  const msgs::Twist sample = MakeSample<msgs::Twist>(rng);
+  const RawSample wire = WriteUntilRawReceived(typed_writer, raw_reader, sample);
+  ASSERT_EQ(wire.data.size(), 4u + 6 * 8) << "CDR header + two Vector3 of three doubles";
+  EXPECT_EQ(wire.data[0], 0);
+  EXPECT_EQ(wire.data[1], 1);  // CDR little endian
+  EXPECT_GT(wire.source_timestamp_ns, 0);
+
+  const auto back = RawWriteUntilReceived(raw_writer, typed_reader, wire.data);
+  ASSERT_FALSE(back.empty());
+  EXPECT_TRUE(back.front() == sample);
+
+  // Fast DDS keeps one type per name in a participant: the typed one came first.
+  EXPECT_THROW(RawReader(fast, "rt/raw_test/out", kTwistType, qos), EntityError);
+  // Not CDR: refused before anything is sent.
+  EXPECT_THROW(raw_writer.Write(std::vector<std::uint8_t>{0, 1, 0}), InvalidSampleError);
+  EXPECT_THROW(raw_writer.Write(std::vector<std::uint8_t>{0, 2, 0, 0, 1}), InvalidSampleError);
+}
+
+TEST(RawEntities, CycloneTypedToFastDdsRawAndBack) {
+  Participant fast(Options(Vendor::kFastDds, kRawCycloneToFastAndBack, "raw_fast"));
+  Participant cyclone(Options(Vendor::kCycloneDds, kRawCycloneToFastAndBack, "raw_cyclone"));
+  const QosProfile qos = QosProfile::Map();  // reliable, transient local: one-shot data arrives
+  Writer<msgs::Image> typed_writer(cyclone, "rt/raw_test/out", qos);
+  RawReader raw_reader(fast, "rt/raw_test/out", kImageType, qos);
+  RawWriter raw_writer(fast, "rt/raw_test/back", kImageType, qos);
+  Reader<msgs::Image> typed_reader(cyclone, "rt/raw_test/back", qos);
+  ASSERT_TRUE(raw_reader.WaitForWriters(1, kMatchTimeout));
+  ASSERT_TRUE(typed_reader.WaitForWriters(1, kMatchTimeout));
+
+  std::mt19937 rng(211);
+  const msgs::Image sample = MakeImage(rng, 64, 48);
+  const RawSample wire = WriteUntilRawReceived(typed_writer, raw_reader, sample);
+  ASSERT_GT(wire.data.size(), 64u * 48 * 3);
+  const auto back = RawWriteUntilReceived(raw_writer, typed_reader, wire.data);
+  ASSERT_FALSE(back.empty());
+  EXPECT_TRUE(back.front() == sample);
+}
+
+}  // namespace
+}  // namespace overwatch::dds::test
