@@ -17,7 +17,12 @@ PACKAGES=(
   fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
   cyclonedds-dev cyclonedds-tools
   iproute2 procps psmisc
+  zlib1g-dev libzstd-dev liblz4-dev
 )
+# node and npm run the MCAP interop test (npm's @mcap/core, pinned). Some images ship a
+# nodejs that bundles npm; Debian's npm package would conflict with it, so npm (and Debian's
+# nodejs with it) is installed only when no npm is on PATH.
+if ! command -v npm >/dev/null 2>&1; then PACKAGES+=(nodejs npm); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

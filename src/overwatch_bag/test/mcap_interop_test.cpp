@@ -18,14 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CommandResult {
   int exit_code = -1;
   std::string output;
 };
 
 // Runs a shell command line, capturing stdout and stderr.
-Run Shell(const std::string& command) {
-  Run run;
+CommandResult Shell(const std::string& command) {
+  CommandResult run;
   FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return run;
   char buffer[4096];
@@ -48,14 +48,14 @@ const fs::path& NodeDir() {
         "cd '" + d.string() + "' && flock .npm.lock sh -c 'test -f node_modules/@mcap/core/package.json"
         " && cmp -s package-lock.json node_modules/.package-lock.copy || (" OVERWATCH_BAG_NPM
         " ci --ignore-scripts --no-audit --no-fund && cp package-lock.json node_modules/.package-lock.copy)'";
-    const Run run = Shell(install);
+    const CommandResult run = Shell(install);
     if (run.exit_code != 0) ADD_FAILURE() << "npm ci failed:\n" << run.output;
     return d;
   }();
   return dir;
 }
 
-Run Node(const std::string& script, const std::string& args) {
+CommandResult Node(const std::string& script, const std::string& args) {
   return Shell("cd '" + NodeDir().string() + "' && " OVERWATCH_BAG_NODE " " + script + " " + args);
 }
 
@@ -68,7 +68,7 @@ TEST_P(OursReadByMcapCore, EveryRecordCrcIndexAndByteChecksOut) {
   options.chunk_size = 8192;
   const auto bag = WriteSampleBag(dir / "ours.mcap", options, 300);
   std::ofstream(dir / "expected.json") << ExpectedJson(bag, std::string(WireName(GetParam())), "humble");
-  const Run run = Node("validate.cjs", (dir / "ours.mcap").string() + " " + (dir / "expected.json").string());
+  const CommandResult run = Node("validate.cjs", (dir / "ours.mcap").string() + " " + (dir / "expected.json").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output.rfind("OK ", 0), 0u) << run.output;
   EXPECT_NE(run.output.find(" 300 messages, 300 index entries"), std::string::npos) << run.output;
@@ -110,7 +110,7 @@ std::vector<WrittenMessage> ExpectedFromNode(const fs::path& file) {
 
 TEST(McapCoreFilesReadByUs, UnchunkedAndChunkedNoneZstdLz4) {
   TempDir dir;
-  const Run run = Node("write.cjs", dir.path().string());
+  const CommandResult run = Node("write.cjs", dir.path().string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto expected = InLogTimeOrder(ExpectedFromNode(dir / "expected.json"));
   ASSERT_EQ(expected.size(), 240u);
@@ -125,7 +125,7 @@ TEST(McapCoreFilesReadByUs, UnchunkedAndChunkedNoneZstdLz4) {
     ASSERT_EQ(metadata.size(), 1u);
     EXPECT_EQ(metadata[0].metadata.at("ROS_DISTRO"), "humble");
     // The same through the tool, as a person runs it.
-    const Run info = Shell(std::string(OVERWATCH_BAG_INFO) + " " + (dir / name).string());
+    const CommandResult info = Shell(std::string(OVERWATCH_BAG_INFO) + " " + (dir / name).string());
     EXPECT_EQ(info.exit_code, 0) << info.output;
     EXPECT_NE(info.output.find("Messages:          240"), std::string::npos) << info.output;
   }
@@ -137,7 +137,7 @@ TEST(McapCoreFilesReadByUs, UnchunkedAndChunkedNoneZstdLz4) {
 TEST(BagInfoTool, ABadFileIsOneLineAndExitTwo) {
   TempDir dir;
   std::ofstream(dir / "bad.mcap") << "not a bag";
-  const Run run = Shell(std::string(OVERWATCH_BAG_INFO) + " " + (dir / "bad.mcap").string());
+  const CommandResult run = Shell(std::string(OVERWATCH_BAG_INFO) + " " + (dir / "bad.mcap").string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
   EXPECT_NE(run.output.find("not an MCAP file"), std::string::npos);

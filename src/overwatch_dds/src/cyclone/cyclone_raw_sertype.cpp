@@ -83,7 +83,9 @@ ddsi_serdata* FromKeyhash(const ddsi_sertype* type, const ddsi_keyhash*) {
 // sample: a RawSampleCopy (dds_write on a raw writer: not used by overwatch, kept correct).
 ddsi_serdata* FromSample(const ddsi_sertype* type, ddsi_serdata_kind kind, const void* sample) {
   const auto* s = static_cast<const RawSampleCopy*>(sample);
-  const ddsrt_iovec_t iov{static_cast<ddsrt_iov_len_t>(s->size), s->data};
+  ddsrt_iovec_t iov{};
+  iov.iov_base = s->data;
+  iov.iov_len = static_cast<ddsrt_iov_len_t>(s->size);
   return FromSerIov(type, kind, 1, &iov, s->size);
 }
 
@@ -215,7 +217,9 @@ ddsi_sertype* NewRawSertype(const std::string& type_name) {
 void FreeRawSertype(ddsi_sertype* sertype) { FreeType(sertype); }
 
 ddsi_serdata* RawSerdata(const ddsi_sertype* sertype, const std::uint8_t* data, std::size_t size) {
-  const ddsrt_iovec_t iov{static_cast<ddsrt_iov_len_t>(size), const_cast<std::uint8_t*>(data)};
+  ddsrt_iovec_t iov{};  // POSIX struct iovec here: set by name
+  iov.iov_base = const_cast<std::uint8_t*>(data);  // only read
+  iov.iov_len = static_cast<ddsrt_iov_len_t>(size);
   ddsi_serdata* d = ddsi_serdata_from_ser_iov(sertype, SDK_DATA, 1, &iov, size);
   d->timestamp.v = dds_time();
   return d;
