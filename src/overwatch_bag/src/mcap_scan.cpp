@@ -50,11 +50,12 @@ void McapReader::Scan() {
   source_->Read(0, data_start_, bytes);
   std::uint32_t crc = detail::Crc32(0, bytes.data(), bytes.size());
   Bytes scratch;
-  std::optional<DataBlock> loose;
+  DataBlock loose;  // the open run of messages outside chunks, when has_loose
+  bool has_loose = false;
   bool any_message = false;
   auto close_loose = [&] {
-    if (loose) blocks_.push_back(std::move(*loose));
-    loose.reset();
+    if (has_loose) blocks_.push_back(loose);
+    has_loose = false;
   };
   auto count = [&](ChannelId channel, Timestamp t) {
     stats_.message_start_time = any_message ? std::min(stats_.message_start_time, t) : t;
@@ -104,11 +105,14 @@ void McapReader::Scan() {
           throw McapError(pos, "message on unknown channel " + std::to_string(channel));
         }
         count(channel, t);
-        const bool first = !loose;
-        if (first) loose = DataBlock{false, pos, 0, t, t, {}, "", 0};
-        Extend(*loose, channel, t, first);
-        loose->length = pos + record.record_length() - loose->offset;
-        if (loose->length >= kLooseBlockBytes) close_loose();
+        const bool first = !has_loose;
+        if (first) {
+          loose = DataBlock{false, pos, 0, t, t, {}, "", 0};
+          has_loose = true;
+        }
+        Extend(loose, channel, t, first);
+        loose.length = pos + record.record_length() - loose.offset;
+        if (loose.length >= kLooseBlockBytes) close_loose();
         break;
       }
       case Opcode::kChunk: {

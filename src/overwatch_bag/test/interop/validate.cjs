@@ -19,13 +19,17 @@ function check(cond, what) {
 }
 const hex = (u8) => Buffer.from(u8).toString("hex");
 
-// The records in bytes[offset, offset + length), parsed by @mcap/core.
+// The records in bytes[offset, offset + length), parsed by @mcap/core. Its stream reader
+// refuses a message whose channel it has not seen: `prelude` (the summary's Schema and Channel
+// groups, raw) is parsed first and its records dropped.
+let prelude = { bytes: new Uint8Array(0), records: 0 };
 function recordsAt(bytes, offset, length, decompressHandlers, includeChunks = true) {
   const reader = new McapStreamReader({ noMagicPrefix: true, validateCrcs: true, includeChunks, decompressHandlers });
+  reader.append(prelude.bytes);
   reader.append(bytes.subarray(offset, offset + length));
   const out = [];
   for (let r; (r = reader.nextRecord()); ) out.push(r);
-  return out;
+  return out.slice(prelude.records);
 }
 
 async function main() {
@@ -58,6 +62,13 @@ async function main() {
   check(reader.footer.summaryCrc !== 0, "no summary CRC");
   check(reader.dataSectionCrc !== undefined, "no data section CRC");
   check(crc32(bytes.subarray(0, Number(reader.dataEndOffset))) === reader.dataSectionCrc, "data section CRC");
+
+  const groups = [3, 4].map((op) => reader.summaryOffsetsByOpcode.get(op));
+  check(groups.every((g) => g !== undefined), "no Schema or Channel group in the summary");
+  prelude = {
+    bytes: Buffer.concat(groups.map((g) => bytes.subarray(Number(g.groupStart), Number(g.groupStart + g.groupLength)))),
+    records: reader.schemasById.size + reader.channelsById.size,
+  };
 
   // 3. Summary offsets: each group covers exactly the summary records of its opcode.
   for (const opcode of [3, 4, 8, 11]) {
