@@ -106,9 +106,8 @@ TEST_P(DiscoveryTest, SeesBothVendorsAndPlainParticipantsComeAndGo) {
   EXPECT_EQ(Named(s, "fast_peer")->vendor_id, 0x010f);
   EXPECT_EQ(Named(s, "ros_fast")->user_data, kEnclave);
   EXPECT_EQ(Named(s, "ros_cyclone")->user_data, kEnclave);
-  if (vendor == Vendor::kFastDds) {
-    EXPECT_EQ(Named(s, "cyclone_peer")->vendor_id, 0x0110);
-  }
+  EXPECT_EQ(Named(s, "cyclone_peer")->vendor_id, 0x0110);  // Cyclone backend: from the prefix
+  EXPECT_EQ(Named(s, "ros_cyclone")->vendor_id, 0x0110);
   for (const auto& p : s.participants) EXPECT_FALSE(p.guid == discovery.self());
   EXPECT_GE(participants_new.load(), 4);
 
