@@ -35,19 +35,18 @@ CommandResult Shell(const std::string& command) {
   return run;
 }
 
-// The pinned packages in the build tree: `npm ci` once (under a lock: tests run in parallel).
+// The pinned packages in the build tree: `npm ci` once, and again only when the lock file
+// changed; under a lock, since the tests run in parallel processes.
 const fs::path& NodeDir() {
   static const fs::path dir = [] {
     const fs::path d = OVERWATCH_BAG_NODE_DIR;
     fs::create_directories(d);
-    for (const char* f : {"package.json", "package-lock.json", "validate.cjs", "write.cjs"}) {
-      fs::copy_file(fs::path(OVERWATCH_BAG_INTEROP_DIR) / f, d / f,
-                    fs::copy_options::overwrite_existing);
-    }
     const std::string install =
-        "cd '" + d.string() + "' && flock .npm.lock sh -c 'test -f node_modules/@mcap/core/package.json"
-        " && cmp -s package-lock.json node_modules/.package-lock.copy || (" OVERWATCH_BAG_NPM
-        " ci --ignore-scripts --no-audit --no-fund && cp package-lock.json node_modules/.package-lock.copy)'";
+        "cd '" + d.string() + "' && flock .npm.lock sh -c '"
+        "cp " OVERWATCH_BAG_INTEROP_DIR "/package.json " OVERWATCH_BAG_INTEROP_DIR "/package-lock.json "
+        OVERWATCH_BAG_INTEROP_DIR "/validate.cjs " OVERWATCH_BAG_INTEROP_DIR "/write.cjs . && "
+        "{ test -f node_modules/@mcap/core/package.json && cmp -s package-lock.json node_modules/.lock.copy || "
+        "{ " OVERWATCH_BAG_NPM " ci --ignore-scripts --no-audit --no-fund && cp package-lock.json node_modules/.lock.copy; }; }'";
     const CommandResult run = Shell(install);
     if (run.exit_code != 0) ADD_FAILURE() << "npm ci failed:\n" << run.output;
     return d;
