@@ -23,8 +23,13 @@ add_executable(overwatch_bag_info tools/overwatch_bag_info.cpp)
 overwatch_target_defaults(overwatch_bag_info)
 target_link_libraries(overwatch_bag_info PRIVATE overwatch_bag)
 
+# The bench (not a test): write/read speed vs memcpy, peak memory.
+add_executable(overwatch_bag_bench tools/overwatch_bag_bench.cpp)
+overwatch_target_defaults(overwatch_bag_bench)
+target_link_libraries(overwatch_bag_bench PRIVATE overwatch_bag)
+
 install(TARGETS overwatch_bag EXPORT overwatch_bagTargets ARCHIVE DESTINATION lib)
-install(TARGETS overwatch_bag_info RUNTIME DESTINATION lib/overwatch_bag)
+install(TARGETS overwatch_bag_info overwatch_bag_bench RUNTIME DESTINATION lib/overwatch_bag)
 install(DIRECTORY include/ DESTINATION include)
 install(EXPORT overwatch_bagTargets NAMESPACE overwatch:: DESTINATION share/overwatch_bag/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/overwatch_bagConfig.cmake"

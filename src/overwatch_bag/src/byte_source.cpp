@@ -41,7 +41,7 @@ class FileSource : public ByteSource {
 
   void Read(std::uint64_t offset, std::uint64_t size, Bytes& out) const override {
     CheckRange(offset, size, size_);
-    out.resize(static_cast<std::size_t>(size));
+    out.resize(static_cast<std::size_t>(size));  // no zero-fill when out was this large before
     std::uint64_t done = 0;
     while (done < size) {
       const ssize_t n = ::pread(fd_, out.data() + done, static_cast<std::size_t>(size - done),

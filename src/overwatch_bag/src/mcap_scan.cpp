@@ -157,8 +157,8 @@ void McapReader::Scan() {
   stats_.channel_count = static_cast<std::uint32_t>(channels_.size());
 }
 
-std::vector<Message> McapReader::ReadBlock(const DataBlock& block) const {
-  Bytes bytes;
+std::vector<Message> McapReader::ReadBlock(const DataBlock& block, McapReaderBuffers& buffers) const {
+  Bytes& bytes = buffers.file;
   source_->Read(block.offset, block.length, bytes);
   std::vector<Message> out;
   auto take = [&](const RecordView& r) {
@@ -173,8 +173,7 @@ std::vector<Message> McapReader::ReadBlock(const DataBlock& block) const {
         record.opcode != static_cast<std::uint8_t>(Opcode::kChunk) || records.remaining() != 0) {
       throw McapError(block.offset, "the chunk index points at no Chunk record of its length");
     }
-    Bytes scratch;
-    detail::ForEachChunkRecord(record.content, record.size, record.offset + kRecordPrefix, scratch,
+    detail::ForEachChunkRecord(record.content, record.size, record.offset + kRecordPrefix, buffers.chunk,
                                [&](const RecordView& inner) {
       if (inner.opcode == static_cast<std::uint8_t>(Opcode::kMessage)) take(inner);
     });

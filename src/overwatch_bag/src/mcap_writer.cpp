@@ -131,21 +131,25 @@ void McapWriter::Write(ChannelId channel, std::uint32_t sequence, Timestamp log_
 void McapWriter::FlushChunk() {
   if (closed_ || chunk_index_entries_.empty()) return;
   const std::uint32_t crc = detail::Crc32(0, chunk_.data(), chunk_.size());
-  detail::Compress(options_.compression, options_.zstd_level, chunk_.data(), chunk_.size(),
-                   compressed_);
+  const bool compress = options_.compression != Compression::kNone;
+  if (compress) {
+    detail::Compress(options_.compression, options_.zstd_level, chunk_.data(), chunk_.size(),
+                     compressed_);
+  }
+  const Bytes& records = compress ? compressed_ : chunk_;  // no copy when uncompressed
   ChunkIndex index;
   index.message_start_time = chunk_start_;
   index.message_end_time = chunk_end_;
   index.chunk_start_offset = position_;
   index.compression = std::string(WireName(options_.compression));
-  index.compressed_size = compressed_.size();
+  index.compressed_size = records.size();
   index.uncompressed_size = chunk_.size();
 
   scratch_.clear();
   detail::EncodeChunkPrefix(scratch_, chunk_start_, chunk_end_, chunk_.size(), crc,
-                            index.compression, compressed_.size());
+                            index.compression, records.size());
   Emit(scratch_);
-  Emit(compressed_);
+  Emit(records);
   index.chunk_length = position_ - index.chunk_start_offset;
 
   scratch_.clear();

@@ -22,7 +22,7 @@ bool MessageCursor::Wanted(const DataBlock& block) const {
 }
 
 void MessageCursor::Load(const DataBlock& block) {
-  for (auto& m : reader_.ReadBlock(block)) {
+  for (auto& m : reader_.ReadBlock(block, buffers_)) {
     const std::uint64_t order = order_++;
     if (m.log_time < options_.start_time || m.log_time > options_.end_time) continue;
     if (options_.channels && options_.channels->count(m.channel_id) == 0) continue;

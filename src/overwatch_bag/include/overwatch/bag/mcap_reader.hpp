@@ -58,6 +58,10 @@ struct MessageView {
 };
 
 class McapReader;
+struct McapReaderBuffers {
+  Bytes file;   // the block as read from the source
+  Bytes chunk;  // the decompressed chunk
+};
 
 // Messages in log-time order (ties: file order). Pull with Next(); the reader must outlive it.
 class MessageCursor {
@@ -84,6 +88,7 @@ class MessageCursor {
   std::size_t next_block_ = 0;
   std::uint64_t order_ = 0;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> heap_;
+  McapReaderBuffers buffers_;
 };
 
 class McapReader {
@@ -110,8 +115,9 @@ class McapReader {
   MessageCursor Messages(ReadOptions options = {}) const { return MessageCursor(*this, std::move(options)); }
 
   // Reads the chunk or block and returns its messages in file order (CRC checked). For the
-  // cursor, and for tools that walk blocks themselves.
-  std::vector<Message> ReadBlock(const DataBlock& block) const;
+  // cursor, and for tools that walk blocks themselves. The buffers are scratch space, reused
+  // between calls (large fresh allocations cost page faults).
+  std::vector<Message> ReadBlock(const DataBlock& block, McapReaderBuffers& buffers) const;
   const Channel& ChannelOf(const Message& m, std::uint64_t offset) const;
 
  private:
