@@ -36,6 +36,22 @@ TEST(RawEntities, FastDdsTypedToCycloneRawAndBack) {
   ASSERT_FALSE(back.empty());
   EXPECT_TRUE(back.front() == sample);
 
+  // A 640x480 frame: Fast DDS sends it in fragments, which Cyclone's raw serdata reassembles
+  // from its fragment chain; Cyclone fragments it again on the way back.
+  const QosProfile large = QosProfile::Images().WithReliability(Reliability::kReliable);
+  Writer<msgs::Image> image_writer(fast, "rt/raw_test/image_out", large);
+  RawReader image_raw_reader(cyclone, "rt/raw_test/image_out", kImageType, large);
+  RawWriter image_raw_writer(cyclone, "rt/raw_test/image_back", kImageType, large);
+  Reader<msgs::Image> image_reader(fast, "rt/raw_test/image_back", large);
+  ASSERT_TRUE(image_raw_reader.WaitForWriters(1, kMatchTimeout));
+  ASSERT_TRUE(image_reader.WaitForWriters(1, kMatchTimeout));
+  const msgs::Image frame = MakeImage(rng, 640, 480);
+  const RawSample frame_wire = WriteUntilRawReceived(image_writer, image_raw_reader, frame);
+  ASSERT_GT(frame_wire.data.size(), 640u * 480 * 3);
+  const auto frame_back = RawWriteUntilReceived(image_raw_writer, image_reader, frame_wire.data);
+  ASSERT_FALSE(frame_back.empty());
+  EXPECT_TRUE(frame_back.front() == frame);
+
   // Fast DDS keeps one type per name in a participant: the typed one came first.
   EXPECT_THROW(RawReader(fast, "rt/raw_test/out", kTwistType, qos), EntityError);
   // Not CDR: refused before anything is sent.
