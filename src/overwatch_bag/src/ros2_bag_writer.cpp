@@ -16,7 +16,10 @@ McapWriterOptions WithRos2Profile(McapWriterOptions options) {
 
 Ros2BagWriter::Ros2BagWriter(const std::filesystem::path& file, McapWriterOptions options,
                              std::string ros_distro)
-    : writer_(file, WithRos2Profile(std::move(options))), ros_distro_(std::move(ros_distro)) {}
+    : writer_(file, WithRos2Profile(std::move(options))), ros_distro_(std::move(ros_distro)) {
+  // rosbag2 writes it when it closes; first here, so that a killed recorder's file has it too.
+  writer_.AddMetadata(Metadata{kRosbag2MetadataName, {{kRosDistroKey, ros_distro_}}});
+}
 
 ChannelId Ros2BagWriter::AddTopic(const std::string& ros_topic, const std::string& ros_type,
                                   const std::string& msg_definition,
@@ -46,7 +49,6 @@ void Ros2BagWriter::Write(ChannelId channel, Timestamp log_time, Timestamp publi
 void Ros2BagWriter::Close() {
   if (closed_) return;
   closed_ = true;
-  writer_.AddMetadata(Metadata{kRosbag2MetadataName, {{kRosDistroKey, ros_distro_}}});
   writer_.Close();
 }
 

@@ -150,6 +150,7 @@ TEST(McapRoundTrip, AKilledRecorderLeavesItsCompleteChunksReadable) {
   EXPECT_FALSE(reader.indexed());
   EXPECT_EQ(reader.statistics().message_count, 500u);  // FlushChunk() before the kill
   EXPECT_EQ(ReadAll(reader), InLogTimeOrder(written.messages));
+  ASSERT_EQ(reader.ReadMetadata().size(), 1u);  // "rosbag2" is written first, not at Close()
 
   // Cut it inside its last chunk: the chunks before the cut survive, the reader says where.
   Bytes bytes = ReadFileBytes(file);

@@ -62,7 +62,8 @@ std::vector<RecordedQos> ParseOfferedQosProfiles(const std::string& yaml);
 
 class Ros2BagWriter {
  public:
-  // options.profile is set to "ros2". Throws BagIoError, std::invalid_argument.
+  // options.profile is set to "ros2"; the "rosbag2" metadata record is written at once (so a
+  // file cut short has it too). Throws BagIoError, std::invalid_argument.
   Ros2BagWriter(const std::filesystem::path& file, McapWriterOptions options,
                 std::string ros_distro = "humble");
 
@@ -75,7 +76,7 @@ class Ros2BagWriter {
   // cdr: the serialized sample with its encapsulation header. Sequence numbers are per channel.
   void Write(ChannelId channel, Timestamp log_time, Timestamp publish_time,
              const std::uint8_t* cdr, std::size_t size);
-  // Writes the "rosbag2" metadata record, then closes the MCAP file. Throws BagIoError.
+  // Closes the MCAP file (McapWriter::Close). Throws BagIoError.
   void Close();
 
   McapWriter& mcap() { return writer_; }
