@@ -9,6 +9,7 @@
 // the end, an unknown channel, an unsupported compression...) throws one McapError; the reader
 // never reads outside its source. Memory: the summary, and during Messages() the decoded
 // messages of the chunks that overlap in time (one chunk for a recording in time order).
+// A const McapReader may be shared by threads; each MessageCursor belongs to one thread.
 #include <cstdint>
 #include <filesystem>
 #include <limits>

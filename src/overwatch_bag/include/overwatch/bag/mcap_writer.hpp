@@ -9,7 +9,7 @@
 // channel and metadata records (written outside chunks). A process killed between two chunks
 // leaves a file whose complete chunks McapReader recovers by a linear scan (no summary); it
 // loses the messages of the open chunk, i.e. at most chunk_size bytes, or what arrived since
-// the last FlushChunk().
+// the last FlushChunk(). Not thread-safe: call it from one thread (or under the caller's lock).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
