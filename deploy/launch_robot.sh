@@ -4,16 +4,18 @@
 #
 #   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
-#                          [--max-sim-time S]
+#                          [--max-sim-time S] [--secure KEYSTORE]
 #
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
 # stops both processes by PID and removes the shared-memory files they left.
+# --secure: DDS-Security, the bridge as enclave /ROBOT/bridge and the behavior as
+# /ROBOT/behavior of KEYSTORE (docs/security.md); also on when started by launch_sim --secure.
 # Exit codes: 0 mission done, 1 failed, 2 bad input, 130/143 interrupted.
 set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -23,7 +25,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time=""
+world_socket="" out_dir="" max_sim_time="" secure=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -36,6 +38,7 @@ while [ $# -gt 0 ]; do
     --world-socket) world_socket="$2"; shift 2 ;;
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --secure) secure="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -47,6 +50,8 @@ done
   echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 ow_vendor_env "$vendor" || exit 2
 ow_use_install || exit 2
+if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
+ow_enclave "/$robot/bridge" && ow_enclave "/$robot/behavior" || exit 2
 world_socket="${world_socket:-/tmp/overwatch_world/$robot.sock}"
 out_dir="${out_dir:-$OW_ROOT/out/$robot}"
 mkdir -p "$out_dir"
@@ -62,12 +67,14 @@ trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was started
 
+ow_enclave "/$robot/bridge"
 ow_start bridge "$out_dir/${robot}_bridge.log" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
   --domain "$domain"
 behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl")
 [ -n "$companion" ] && behavior_args+=(--companion "$companion")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
+ow_enclave "/$robot/behavior"
 ow_start behavior "$out_dir/${robot}_behavior.log" overwatch_behavior "${behavior_args[@]}"
 echo "launch_robot: $robot on $vendor (domain $domain): bridge pid $(ow_pid bridge)," \
   "behavior pid $(ow_pid behavior); logs in $out_dir"

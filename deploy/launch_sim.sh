@@ -5,21 +5,23 @@
 #
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
-#                        [--max-sim-time S]
+#                        [--max-sim-time S] [--secure KEYSTORE]
 #
 # Shows progress, ends when the mission ends, writes the JSON report of `overwatch mission`
 # (default <out-dir>/report.json) and leaves the pictures in the out dir (arena.png: tracks by
 # state; map.png: the map server's grid). Ctrl-C stops everything by PID and cleans up.
+# --secure: DDS-Security on every process, each with its enclave of KEYSTORE
+# (deploy/keystore.sh; docs/security.md).
 # Exit codes: 0 mission succeeded, 1 failed, 2 bad input, 130/143 interrupted.
 set -euo pipefail
 OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
-domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900
+domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 secure=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_sim: option '$1' needs a value" >&2; exit 2
@@ -33,6 +35,7 @@ while [ $# -gt 0 ]; do
     --rtf) rtf="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --secure) secure="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -47,6 +50,7 @@ done
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 ow_use_install || exit 2
+if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
 
 # The arena's robots, in file order (the world prints them and exits; it validates the arena).
 robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
@@ -64,6 +68,9 @@ for pair in "${pairs[@]}"; do
   fi
   ( ow_vendor_env "$v" ) || exit 2
   vendor_of[$r]="$v"
+done
+for enclave in /world /map_server $(for r in $robots; do echo "/$r/bridge /$r/behavior"; done); do
+  ow_enclave "$enclave" || exit 2  # every enclave is in the keystore, before anything starts
 done
 
 arena_name=$(basename "$arena" .yaml)
@@ -92,6 +99,7 @@ trap 'finish' EXIT
 ow_vendor_env "${vendor_of[${robots%% *}]}"  # world and map server: the first robot's vendor
 # Sim time starts once every bridge is connected and every bridge and behavior reads rt/clock.
 n_robots=$(echo $robots | wc -w)
+ow_enclave /world
 ow_start world "$out_dir/world.log" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
   --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots))
@@ -100,6 +108,7 @@ for r in $robots; do
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
     tail -n 5 "$out_dir/world.log" >&2; finish; exit 2; }
 done
+ow_enclave /map_server
 ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
   --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png"
 
@@ -116,6 +125,7 @@ for r in $robots; do
   echo "launch_sim: $r on ${vendor_of[$r]}"
 done
 echo "launch_sim: arena $arena_name, seed $seed, rtf $rtf, domain $domain; logs in $out_dir"
+if [ -n "$secure" ]; then echo "launch_sim: DDS-Security on, keystore $ROS_SECURITY_KEYSTORE"; fi
 
 # Progress every few seconds until every robot's launcher has ended.
 progress() {

@@ -122,3 +122,26 @@ ow_shm_cleanup() {
       if ! fuser -s "/dev/shm/$f" 2>/dev/null; then rm -f "/dev/shm/$f"; fi
     done || true  # nothing to remove is fine
 }
+
+# DDS-Security (docs/security.md). ow_secure KEYSTORE turns it on for the processes started
+# afterwards, with ROS 2's variables (ROS_SECURITY_KEYSTORE, ROS_SECURITY_ENABLE=true,
+# ROS_SECURITY_STRATEGY=Enforce); ow_enclave NAME then sets each process's enclave
+# (ROS_SECURITY_ENCLAVE) before its ow_start, and is a no-op while security is off.
+# Both return 2, with one line, for a directory that is not a keystore or lacks the enclave.
+ow_secure() {
+  if [ ! -f "$1/enclaves/governance.p7s" ]; then
+    echo "${OW_SELF:-launch}: --secure '$1': not a keystore (make one: deploy/keystore.sh create DIR)" >&2
+    return 2
+  fi
+  ROS_SECURITY_KEYSTORE="$(cd "$1" && pwd)"
+  export ROS_SECURITY_KEYSTORE ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
+}
+ow_enclave() {
+  [ "${ROS_SECURITY_ENABLE:-}" = true ] || return 0
+  if [ ! -f "$ROS_SECURITY_KEYSTORE/enclaves$1/permissions.p7s" ]; then
+    echo "${OW_SELF:-launch}: keystore $ROS_SECURITY_KEYSTORE has no enclave $1" \
+      "($(cat "$ROS_SECURITY_KEYSTORE/keystore.conf" 2>/dev/null || echo 'unknown team'))" >&2
+    return 2
+  fi
+  export ROS_SECURITY_ENCLAVE="$1"
+}

@@ -25,6 +25,11 @@ get_filename_component(OVERWATCH_CONFIG_SOURCE_DIR "${OVERWATCH_CONFIG_SOURCE_DI
 set(OVERWATCH_CONFIG_INSTALL_DIR "${CMAKE_INSTALL_PREFIX}/share/overwatch_dds/config")
 set(DDS_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
+# Cyclone's DDS-Security plugins (Debian ships them beside libddsc, not on the linker path).
+find_library(CYCLONE_SECURITY_AUTH NAMES dds_security_auth REQUIRED
+  HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian PATH_SUFFIXES libddsc0debian)
+get_filename_component(CYCLONE_SECURITY_DIR "${CYCLONE_SECURITY_AUTH}" DIRECTORY)
+
 foreach(_vendor fastdds cyclone)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor}/*.cpp)
   add_library(overwatch_dds_${_vendor} OBJECT ${_sources})
@@ -33,6 +38,8 @@ foreach(_vendor fastdds cyclone)
   target_link_libraries(overwatch_dds_${_vendor} PRIVATE overwatch_msgs::${_vendor}
                         overwatch_msgs::types spdlog::spdlog)
 endforeach()
+target_compile_definitions(overwatch_dds_cyclone PRIVATE
+  OVERWATCH_CYCLONE_SECURITY_DIR="${CYCLONE_SECURITY_DIR}")
 
 file(GLOB DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(overwatch_dds STATIC ${DDS_SOURCES}
@@ -90,10 +97,12 @@ include(CTest)
 if(BUILD_TESTING)
   file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
+    test/security_test_support.cpp
     LIBS overwatch_dds spdlog::spdlog)
   target_compile_definitions(overwatch_dds_test PRIVATE
     OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
-    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
+    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>"
+    OVERWATCH_DDS_KEYSTORE_SH="${CMAKE_CURRENT_SOURCE_DIR}/../../deploy/keystore.sh")
   add_dependencies(overwatch_dds_test overwatch_dds_peer)
   # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
   # config_files_test.cpp parses the vendor XML (Fast DDS's parser, tinyxml2).

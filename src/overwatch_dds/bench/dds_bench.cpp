@@ -2,13 +2,19 @@
 //  1. Round-trip latency of a RobotMessage to an echo process and back, over overwatch_dds and
 //     over the same vendor's raw API, interleaved in rounds within one run, per vendor; and
 //     over overwatch_dds across vendors.
+//  1b. With --secure KEYSTORE: the same round trip with DDS-Security on (enclaves /bench/ping,
+//     /bench/echo of KEYSTORE; bench/bench_permissions.tsv) against plain, interleaved in
+//     rounds, per vendor, with the CPU time each side spent per round trip.
 //  2. 640x480 RGB images at 30 Hz (best-effort images profile, and reliable) and at a higher
 //     "headroom" rate (best-effort), to a sink process, per vendor pair: frames received, lost
 //     (and the first lost frame numbers), frames per second at the sink.
 // Loopback only (the shipped configs). Domains 200-219. Children are this executable
 // (--role ...), started and stopped by PID.
 #include <signal.h>
+#include <sys/resource.h>
+#include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +55,8 @@ struct Args {
   bool skip_images = false;
   int only_pair = -1;         // images: 0 F->F, 1 C->C, 2 F->C, 3 C->F; -1 all
   double headroom_hz = 90;    // images: the third run's rate
+  std::string secure;         // keystore of the secure latency rows; empty: none
+  std::string enclave;        // internal: the child's enclave; empty: plain
 };
 
 std::string ConfigFile(const Args& a, Vendor v) {
@@ -63,6 +71,7 @@ ParticipantOptions Options(const Args& a, Vendor v, int domain, const char* name
   o.domain_id = domain;
   o.name = name;
   o.config_file = ConfigFile(a, v);
+  if (!a.enclave.empty()) o.security = overwatch::dds::SecurityOptions::ForEnclave(a.secure, a.enclave);
   return o;
 }
 
@@ -76,6 +85,7 @@ std::vector<std::string> ChildArgs(const Args& a, const std::string& role, Vendo
   std::vector<std::string> args{"--role", role, "--vendor", std::string(to_string(v)),
                                 "--domain", std::to_string(domain)};
   if (!a.config_dir.empty()) args.insert(args.end(), {"--config-dir", a.config_dir});
+  if (!a.secure.empty()) args.insert(args.end(), {"--secure", a.secure});
   args.insert(args.end(), more.begin(), more.end());
   return args;
 }
@@ -136,6 +146,67 @@ void LatencyCross(const Args& a, Vendor ping, Vendor echo_vendor, int domain) {
       bench::Summarize(out), a.samples * a.rounds);
 }
 
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The echo child's last line: "cpu_s <user + system seconds of its whole life>".
+double ChildCpuSeconds(bench::Child& child) {
+  child.Stop();
+  double cpu = 0;
+  while (auto line = child.ReadLine(2s)) {
+    if (line->rfind("cpu_s ", 0) == 0) cpu = std::stod(line->substr(6));
+  }
+  return cpu;
+}
+
+// Plain and secure overwatch_dds round trips of one vendor, interleaved in rounds, with the
+// CPU time per round trip of the pinger (its timed loop) and of the echo (its whole life, so
+// the secure handshake is in it, spread over the round trips).
+void LatencySecure(const Args& a, Vendor v, int domain) {
+  struct Side { std::vector<bench::Duration> rtt; double ping_cpu_s = 0, echo_cpu_s = 0; };
+  Side plain, secure;
+  for (int round = 0; round < a.rounds; ++round) {
+    for (const bool on : {false, true}) {
+      Args child = a;
+      if (!on) child.secure.clear();
+      const int d = domain + (on ? 1 : 0);
+      bench::Child echo(ChildArgs(child, "echo", v, d,
+                                  on ? std::vector<std::string>{"--enclave", "/bench/echo"}
+                                     : std::vector<std::string>{}));
+      if (echo.ReadLine(30s) != std::optional<std::string>("ready")) continue;
+      Args ping = child;
+      if (on) ping.enclave = "/bench/ping";
+      auto pinger = bench::MakeDdsPinger(Options(ping, v, d, "bench_ping"));
+      Side& side = on ? secure : plain;
+      const std::size_t before = side.rtt.size();
+      const double cpu0 = ProcessCpuSeconds();
+      Measure(*pinger, a, side.rtt);
+      side.ping_cpu_s += ProcessCpuSeconds() - cpu0;
+      side.echo_cpu_s += ChildCpuSeconds(echo);
+      if (side.rtt.size() == before) std::fprintf(stderr, "secure bench: no round trip\n");
+    }
+  }
+  const std::string name(to_string(v));
+  for (const auto* side : {&plain, &secure}) {
+    const auto s = bench::Summarize(side->rtt);
+    const double n = std::max<double>(1.0, static_cast<double>(s.count));
+    std::printf("| %s %s | %zu/%d | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f |\n", name.c_str(),
+                side == &plain ? "plain" : "secure", s.count, a.samples * a.rounds, s.median_us,
+                s.p90_us, s.p99_us, s.mean_us, 1e6 * side->ping_cpu_s / n,
+                1e6 * side->echo_cpu_s / n);
+  }
+  const auto sp = bench::Summarize(plain.rtt);
+  const auto ss = bench::Summarize(secure.rtt);
+  if (sp.median_us > 0 && ss.median_us > 0) {
+    std::printf("| %s secure / plain (median) | | x%.2f | | | | | |\n", name.c_str(),
+                ss.median_us / sp.median_us);
+  }
+  std::fflush(stdout);
+}
+
 void Images(const Args& a, Vendor from, Vendor to, int domain, bool reliable, double rate_hz) {
   const QosProfile qos =
       QosProfile::Images().WithReliability(reliable ? Reliability::kReliable : Reliability::kBestEffort);
@@ -174,6 +245,11 @@ int RunChild(const Args& a, const std::atomic<bool>& stop) {
     if (v == Vendor::kCycloneDds) bench::RunRawCycloneEcho(a.domain, config, stop);
   } else if (a.role == "echo") {
     bench::RunDdsEcho(Options(a, v, a.domain, "bench_echo"), stop);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("cpu_s %.6f\n", static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                                    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec));
+    std::fflush(stdout);
   } else {
     const QosProfile qos = QosProfile::Images().WithReliability(
         a.reliable ? Reliability::kReliable : Reliability::kBestEffort);
@@ -192,6 +268,13 @@ void RunBench(const Args& a) {
     LatencyVendor(a, c, 202);
     LatencyCross(a, f, c, 204);
     LatencyCross(a, c, f, 205);
+  }
+  if (!a.secure.empty()) {
+    std::printf("\n| round trip, RobotMessage, DDS-Security | samples | median us | p90 us |"
+                " p99 us | mean us | ping CPU us/rt | echo CPU us/rt |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    LatencySecure(a, f, 218);  // 218 plain, 219 secure
+    LatencySecure(a, c, 218);
   }
   if (!a.skip_images) {
     std::printf("\n| 640x480 rgb8 | QoS | rate | sent | received | lost | sent/s | received/s |"
@@ -224,6 +307,10 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-images", a.skip_images);
   app.add_option("--only-pair", a.only_pair, "images: 0 F->F, 1 C->C, 2 F->C, 3 C->F");
   app.add_option("--headroom-hz", a.headroom_hz, "images: rate of the best-effort headroom run");
+  app.add_option("--secure", a.secure,
+                 "keystore with enclaves /bench/ping, /bench/echo: adds plain vs secure rows")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", a.enclave, "internal: the child's enclave");
   app.add_option("--role", a.role, "internal: echo | image-sink")
       ->check(CLI::IsMember({"echo", "image-sink"}));
   app.add_option("--vendor", a.vendor, "internal: the child's vendor");

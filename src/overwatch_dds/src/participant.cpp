@@ -55,6 +55,7 @@ ParticipantOptions ParticipantOptions::FromEnvironment(int domain_id, std::strin
   if (const char* config = std::getenv(kConfigEnvVar); config != nullptr && *config != '\0') {
     options.config_file = config;
   }
+  options.security = SecurityOptions::FromEnvironment();
   return options;
 }
 
@@ -70,6 +71,7 @@ std::filesystem::path DefaultConfigFile(Vendor vendor) {
 Participant::Participant(const ParticipantOptions& options) : options_(options) {
   options_.Validate();
   options_.config_file = ResolveConfigFile(options_);
+  options_.security.Validate();
   impl_ = CreateImpl(options_);
 }
 

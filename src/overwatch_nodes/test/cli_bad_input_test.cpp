@@ -5,6 +5,7 @@
 // few that could are on domain 228 and must fail before any DDS entity exists).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -77,10 +78,8 @@ void WriteFixtures(const TempDir& dir) {
 
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
-TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
-  const BadInput& c = GetParam();
-  TempDir dir;
-  WriteFixtures(dir);
+// Runs case c with the fixtures in dir: exit code 2, exactly one line, naming what it expects.
+void ExpectOneLineAndExitCode2(const BadInput& c, const TempDir& dir) {
   std::vector<std::string> argv;
   for (const std::string& a : c.argv) argv.push_back(Expand(a, dir));
   const char* path = std::getenv("PATH");
@@ -101,6 +100,12 @@ TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
   for (const std::string& f : c.absent) {
     EXPECT_FALSE(std::filesystem::exists(Expand(f, dir))) << f << " was created";
   }
+}
+
+TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
+  TempDir dir;
+  WriteFixtures(dir);
+  ExpectOneLineAndExitCode2(GetParam(), dir);
 }
 
 // Shorthands for the tables.
@@ -267,6 +272,88 @@ std::vector<BadInput> LaunchArgCases() {
   };
 }
 
+// DDS-Security (docs/security.md). Keystores made by deploy/keystore.sh in the temp dir:
+//   @DIR@/ks          team r4, r5; then r4/behavior's signed permissions tampered with (one
+//                     topic of the signed text changed) and r4/bridge's re-signed by the
+//                     permissions CA with a validity that ended in 2020
+//   @DIR@/ks_expired  team r4 only, everything (certificates too) valid on 2020-01-01 only
+void Shell(const std::string& command) {
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+void WriteSecurityFixtures(const TempDir& dir) {
+  const std::string keystore = std::string(OVERWATCH_SOURCE_ROOT) + "/deploy/keystore.sh";
+  Shell(keystore + " create " + (dir / "ks") + " --team r4,r5 >/dev/null");
+  Shell(keystore + " create " + (dir / "ks_expired") +
+        " --team r4 --valid-from 2020-01-01 --days 1 >/dev/null");
+  const std::string tampered = dir / "ks/enclaves/r4/behavior/permissions.p7s";
+  std::string text = ReadAll(tampered);
+  text.replace(text.find("rt/r4/cmd_vel"), 13, "rt/r5/cmd_vel");
+  Write(tampered, text);
+  const std::string bridge = dir / "ks/enclaves/r4/bridge";
+  Shell("sed -i -e 's#<not_before>.*<#<not_before>2020-01-01T00:00:00<#' -e "
+        "'s#<not_after>.*<#<not_after>2020-01-02T00:00:00<#' " + bridge + "/permissions.xml");
+  Shell("openssl smime -sign -text -in " + bridge + "/permissions.xml -out " + bridge +
+        "/permissions.p7s -signer " + (dir / "ks/public/permissions_ca.cert.pem") + " -inkey " +
+        (dir / "ks/private/permissions_ca.key.pem"));
+}
+
+class CliBadSecurity : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadSecurity, OneLineNamingTheFileAndExitCode2) {
+  TempDir dir;
+  WriteFixtures(dir);
+  WriteSecurityFixtures(dir);
+  ExpectOneLineAndExitCode2(GetParam(), dir);
+}
+
+std::map<std::string, std::string> Secure(const std::string& vendor, const std::string& keystore,
+                                          const std::string& enclave) {
+  return {{"OVERWATCH_DDS", vendor}, {"ROS_SECURITY_ENABLE", "true"},
+          {"ROS_SECURITY_STRATEGY", "Enforce"}, {"ROS_SECURITY_KEYSTORE", "@DIR@/" + keystore},
+          {"ROS_SECURITY_ENCLAVE", enclave}};
+}
+
+std::vector<BadInput> SecurityCases() {
+  const std::vector<std::string> behavior{kBehavior, "--robot", "r4", "--companion", "r5",
+                                          "--domain", "228", "--log", "@DIR@/b.jsonl"};
+  const std::vector<std::string> bridge{kBridge, "--robot", "r4", "--world-socket",
+                                        "@DIR@/none.sock", "--domain", "228"};
+  const std::vector<std::string> world{kWorld, "--arena", Lab(), "--domain", "228",
+                                       "--socket-dir", "@DIR@/sock"};
+  const std::string tampered = "@DIR@/ks/enclaves/r4/behavior/permissions.p7s";
+  const std::string expired = "@DIR@/ks/enclaves/r4/bridge/permissions.p7s";
+  std::vector<BadInput> cases;
+  for (const std::string vendor : {"fastdds", "cyclonedds"}) {
+    cases.push_back({"behavior_tampered_permissions_" + vendor, behavior, {tampered},
+                     Secure(vendor, "ks", "/r4/behavior"), {"@DIR@/b.jsonl"}});
+    cases.push_back({"bridge_expired_permissions_" + vendor, bridge, {expired},
+                     Secure(vendor, "ks", "/r4/bridge")});
+    cases.push_back({"world_expired_keystore_" + vendor, world, {"@DIR@/ks_expired/enclaves/world/"},
+                     Secure(vendor, "ks_expired", "/world"), {"@DIR@/sock/r4.sock"}});
+  }
+  auto no_keystore = Secure("fastdds", "ks", "/r4/behavior");
+  no_keystore.erase("ROS_SECURITY_KEYSTORE");
+  auto bogus_enable = Secure("fastdds", "ks", "/r4/behavior");
+  bogus_enable["ROS_SECURITY_ENABLE"] = "yes";
+  const std::vector<BadInput> more{
+      {"behavior_enclave_not_in_keystore", behavior, {"@DIR@/ks/enclaves/r9/behavior", "no such enclave"},
+       Secure("fastdds", "ks", "/r9/behavior")},
+      {"behavior_keystore_not_set", behavior, {"ROS_SECURITY_KEYSTORE is not set"}, no_keystore},
+      {"behavior_enable_bogus", behavior, {"ROS_SECURITY_ENABLE", "yes"}, bogus_enable},
+      {"launch_sim_secure_not_a_keystore", LaunchSim({"--secure", "@DIR@"}),
+       {"--secure", "not a keystore"}},
+      {"launch_sim_secure_robot_not_in_keystore", LaunchSim({"--secure", "@DIR@/ks_expired"}),
+       {"@DIR@/ks_expired", "no enclave /r5/bridge"}},
+      {"launch_robot_secure_not_a_keystore",
+       {"/bin/bash", kLaunchRobot, "r4", "--secure", "@DIR@/none", "--domain", "228",
+        "--out-dir", "@DIR@/out"},
+       {"--secure", "@DIR@/none"}},
+  };
+  cases.insert(cases.end(), more.begin(), more.end());
+  return cases;
+}
+
 INSTANTIATE_TEST_SUITE_P(World, CliBadInput, ::testing::ValuesIn(WorldCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Bridge, CliBadInput, ::testing::ValuesIn(BridgeCases()),
@@ -278,6 +365,8 @@ INSTANTIATE_TEST_SUITE_P(MapServer, CliBadInput, ::testing::ValuesIn(MapServerCa
 INSTANTIATE_TEST_SUITE_P(DeployReport, CliBadInput, ::testing::ValuesIn(DeployReportCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Launch, CliBadInput, ::testing::ValuesIn(LaunchCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Security, CliBadSecurity, ::testing::ValuesIn(SecurityCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(LaunchArgs, CliBadInput,
                          ::testing::ValuesIn(LaunchArgCases()),

@@ -1,7 +1,11 @@
 #include "cyclone_participant.hpp"
 
+#include <optional>
+
 #include "cyclone_errors.hpp"
 #include "cyclone_log.hpp"
+#include "cyclone_security.hpp"
+#include "../security_refusal.hpp"
 
 namespace overwatch::dds::cyclone {
 
@@ -20,11 +24,13 @@ std::mutex& DomainLock() {
 
 // Creates the domain from the config file unless it exists already in this process (then the
 // first participant's configuration applies). Cyclone's complaint becomes the error line.
-void CreateDomain(int domain_id, const std::filesystem::path& file) {
+// Returns the new domain's handle, 0 when it existed already.
+dds_entity_t CreateDomain(int domain_id, const std::filesystem::path& file) {
   const std::string uri = "file://" + std::filesystem::absolute(file).string();
   LogCapture capture;
   const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), uri.c_str());
-  if (domain >= 0 || domain == DDS_RETCODE_PRECONDITION_NOT_MET) return;
+  if (domain >= 0) return domain;
+  if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) return 0;
   const auto errors = capture.Errors();
   const std::string why = errors.empty() ? dds_strretcode(domain) : errors.front();
   detail::ThrowVendorError(Operation::kConfig, file.string() + ": " + why);
@@ -41,12 +47,21 @@ std::string RosTypeName(const std::string& idl_name) {
 CycloneParticipant::CycloneParticipant(const ParticipantOptions& options) {
   RouteLogToSpdlog();
   std::lock_guard<std::mutex> lock(DomainLock());
-  CreateDomain(options.domain_id, options.config_file);
+  const dds_entity_t domain = CreateDomain(options.domain_id, options.config_file);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.name.c_str());
+  ApplySecurity(options.security, qos);
+  std::optional<LogCapture> capture;  // with security on, Cyclone logs why it refused
+  if (options.security.enabled) capture.emplace();
   const dds_entity_t participant =
       dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos, nullptr);
   dds_delete_qos(qos);
+  if (participant < 0 && capture) {
+    const auto errors = capture->Errors();
+    capture.reset();
+    if (domain > 0) dds_delete(domain);  // made here for this participant: nobody else in it
+    throw detail::SecurityRefusal(options.security, "Cyclone DDS", errors);
+  }
   participant_ = Check(participant, Operation::kCreate,
                        "Cyclone DDS participant \"" + options.name + "\" on domain " +
                            std::to_string(options.domain_id));

@@ -6,6 +6,8 @@
 
 #include "fastdds_errors.hpp"
 #include "fastdds_log.hpp"
+#include "fastdds_security.hpp"
+#include "../security_refusal.hpp"
 
 namespace overwatch::dds::fastdds {
 
@@ -31,18 +33,31 @@ fdds::DomainParticipantQos LoadParticipantQos(const std::string& file) {
   return qos;
 }
 
+// Creates the participant; with security on, a refusal becomes the SecurityError naming the
+// file Fast DDS's log points at (it reports the reason only there).
+fdds::DomainParticipant* CreateParticipant(int domain_id, const fdds::DomainParticipantQos& qos,
+                                           const ParticipantOptions& options) {
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!options.security.enabled) {
+    return factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
+  }
+  LogCapture capture;
+  auto* participant = factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
+  if (participant == nullptr) throw detail::SecurityRefusal(options.security, "Fast DDS", capture.Errors());
+  return participant;
+}
+
 }  // namespace
 
 FastDdsParticipant::FastDdsParticipant(const ParticipantOptions& options) {
   RouteLogToSpdlog();
   fdds::DomainParticipantQos qos = LoadParticipantQos(options.config_file.string());
   qos.name(options.name);
+  ApplySecurity(options.security, qos);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string what = "Fast DDS participant \"" + options.name + "\" on domain " +
                            std::to_string(options.domain_id);
-  participant_ = CheckCreated(
-      factory->create_participant(options.domain_id, qos, nullptr, fdds::StatusMask::none()),
-      what);
+  participant_ = CheckCreated(CreateParticipant(options.domain_id, qos, options), what);
   try {
     publisher_ = CheckCreated(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), what);
     subscriber_ =

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "overwatch/dds/security.hpp"
 #include "overwatch/dds/vendor.hpp"
 
 namespace overwatch::dds {
@@ -25,12 +26,15 @@ struct ParticipantOptions {
   // participant profile "overwatch_participant", or a Cyclone DDS XML file. Empty means the
   // shipped loopback-only file, DefaultConfigFile(vendor): nothing leaves the machine.
   std::filesystem::path config_file;
+  // DDS-Security (default: off, a plain participant). Checked when the participant is made.
+  SecurityOptions security;
 
   // Throws std::invalid_argument naming the field and the allowed range.
   void Validate() const;
 
-  // vendor from OVERWATCH_DDS (VendorFromEnvironment) and config_file from
-  // OVERWATCH_DDS_CONFIG when set. Throws UnknownVendorError.
+  // vendor from OVERWATCH_DDS (VendorFromEnvironment), config_file from
+  // OVERWATCH_DDS_CONFIG when set, security from ROS_SECURITY_* (SecurityOptions::
+  // FromEnvironment). Throws UnknownVendorError, SecurityError.
   static ParticipantOptions FromEnvironment(int domain_id, std::string name);
 };
 
@@ -40,7 +44,8 @@ std::filesystem::path DefaultConfigFile(Vendor vendor);
 
 class Participant {
  public:
-  // Throws ConfigError (bad config file) or EntityError; std::invalid_argument for bad options.
+  // Throws ConfigError (bad config file), SecurityError (a ConfigError: security files missing
+  // or refused by the vendor) or EntityError; std::invalid_argument for bad options.
   explicit Participant(const ParticipantOptions& options);
   ~Participant();
   Participant(Participant&&) noexcept;
