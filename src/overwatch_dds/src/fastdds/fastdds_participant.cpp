@@ -35,7 +35,7 @@ fdds::DomainParticipantQos LoadParticipantQos(const std::string& file) {
 
 // Creates the participant; with security on, a refusal becomes the SecurityError naming the
 // file Fast DDS's log points at (it reports the reason only there).
-fdds::DomainParticipant* CreateParticipant(int domain_id, const fdds::DomainParticipantQos& qos,
+fdds::DomainParticipant* CreateDomainParticipant(int domain_id, const fdds::DomainParticipantQos& qos,
                                            const ParticipantOptions& options) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!options.security.enabled) {
@@ -57,7 +57,7 @@ FastDdsParticipant::FastDdsParticipant(const ParticipantOptions& options) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string what = "Fast DDS participant \"" + options.name + "\" on domain " +
                            std::to_string(options.domain_id);
-  participant_ = CheckCreated(CreateParticipant(options.domain_id, qos, options), what);
+  participant_ = CheckCreated(CreateDomainParticipant(options.domain_id, qos, options), what);
   try {
     publisher_ = CheckCreated(participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT), what);
     subscriber_ =
