@@ -17,7 +17,7 @@ PACKAGES=(
   fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
   cyclonedds-dev cyclonedds-tools
   iproute2 procps psmisc
-  openssl
+  openssl libssl-dev
 )
 
 missing=()

@@ -11,7 +11,8 @@
 #   /<robot>/behavior for every robot, /world, /map_server, /tools/cli (read-only).
 #   --days N (default 365) and --valid-from DATE (default now, UTC) bound the enclaves'
 #   certificates and permissions (a past window makes an expired keystore, for tests);
-#   --domains (default 0-232) are the DDS domains the permissions allow.
+#   --domains (default 0-230) are the DDS domains the governance and permissions cover (Cyclone's
+#   parser refuses ids over 230 in them, so secure domains stop there).
 #   An existing keystore made with the same arguments is left as it is (exit 0); one made
 #   with other arguments is refused (exit 1) unless --force, which makes a new one.
 # list: the enclaves of a keystore, one a line.
@@ -19,7 +20,7 @@
 set -euo pipefail
 
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 bad() { echo "keystore: $*" >&2; exit 2; }
 
 # --- arguments ---------------------------------------------------------------------------
@@ -40,7 +41,7 @@ if [ "$cmd" = list ]; then
   exit 0
 fi
 
-team="r4,r5" days=365 valid_from="" domains="0-232" table="$HERE/keystore_permissions.tsv"
+team="r4,r5" days=365 valid_from="" domains="0-230" table="$HERE/keystore_permissions.tsv"
 force=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -70,8 +71,8 @@ if [ -n "$valid_from" ]; then
     bad "--valid-from '$valid_from': expected a date YYYY-MM-DD"
 fi
 [[ "$domains" =~ ^([0-9]{1,3})-([0-9]{1,3})$ ]] &&
-  [ "${BASH_REMATCH[1]}" -le "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -le 232 ] ||
-  bad "--domains '$domains': expected LO-HI with 0 <= LO <= HI <= 232"
+  [ "${BASH_REMATCH[1]}" -le "${BASH_REMATCH[2]}" ] && [ "${BASH_REMATCH[2]}" -le 230 ] ||
+  bad "--domains '$domains': expected LO-HI with 0 <= LO <= HI <= 230"
 domain_lo="${BASH_REMATCH[1]}" domain_hi="${BASH_REMATCH[2]}"
 [ -f "$table" ] && [ -r "$table" ] || bad "--table '$table': no such readable file"
 command -v openssl >/dev/null || { echo "keystore: openssl is not installed" >&2; exit 1; }

@@ -13,6 +13,7 @@ find_package(overwatch_core REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(OpenSSL REQUIRED)  # security_files.cpp: the DDS-Security files checked before use
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 if(NOT TARGET overwatch::core)  # the installed export names it overwatch::overwatch_core
@@ -52,7 +53,7 @@ target_compile_definitions(overwatch_dds PRIVATE
   OVERWATCH_DDS_CONFIG_DIR="${OVERWATCH_CONFIG_INSTALL_DIR}")
 target_link_libraries(overwatch_dds
   PUBLIC overwatch_msgs::types overwatch::core opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog)
+  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog OpenSSL::Crypto)
 
 # A small peer process for the tests (the other side of a cross-process exchange, bad-config
 # exit codes) and the bench.
@@ -82,6 +83,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 find_dependency(overwatch_msgs)
 find_dependency(overwatch_core)
 find_dependency(spdlog)
+find_dependency(OpenSSL)
 find_dependency(OpenCV COMPONENTS core imgproc)
 find_dependency(Eigen3 NO_MODULE)
 if(NOT TARGET overwatch::core)

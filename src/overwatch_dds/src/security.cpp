@@ -7,6 +7,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "security_files.hpp"
+
 namespace overwatch::dds {
 
 namespace {
@@ -74,6 +76,7 @@ void SecurityOptions::Validate() const {
   RequireReadable(permissions_ca, "permissions CA certificate", enclave);
   RequireReadable(governance, "signed governance", enclave);
   RequireReadable(permissions, "signed permissions", enclave);
+  detail::CheckSecurityFileContents(*this);
 }
 
 SecurityOptions SecurityOptions::ForEnclave(const std::filesystem::path& keystore,

@@ -3,6 +3,7 @@
 #include <string>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "fastdds_errors.hpp"
 #include "fastdds_log.hpp"
@@ -41,8 +42,12 @@ fdds::DomainParticipant* CreateDomainParticipant(int domain_id, const fdds::Doma
   if (!options.security.enabled) {
     return factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
   }
+  // The security plugins report why they refuse as warnings, below Fast DDS's default verbosity.
+  const auto verbosity = fdds::Log::GetVerbosity();
+  fdds::Log::SetVerbosity(fdds::Log::Kind::Warning);
   LogCapture capture;
   auto* participant = factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
+  fdds::Log::SetVerbosity(verbosity);
   if (participant == nullptr) throw detail::SecurityRefusal(options.security, "Fast DDS", capture.Errors());
   return participant;
 }

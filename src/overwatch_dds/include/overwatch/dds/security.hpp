@@ -44,8 +44,11 @@ struct SecurityOptions {
   std::filesystem::path governance;
   std::filesystem::path permissions;
 
-  // When enabled: throws SecurityError naming the first file that is missing or unreadable.
-  // What is inside the files is checked by the vendor when the participant is created.
+  // When enabled: throws SecurityError naming the first file that is missing, unreadable or
+  // wrong: certificate not issued by identity_ca or not valid now, key not the certificate's,
+  // governance or permissions not signed by permissions_ca, permissions' validity not
+  // containing now. The vendor checks the rest (subject granted, domain, topics) when the
+  // participant is created.
   void Validate() const;
 
   // The files of `enclave` (absolute, "/r4/bridge") in an SROS2-layout keystore:
