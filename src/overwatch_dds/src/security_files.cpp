@@ -28,6 +28,8 @@ using Key = std::unique_ptr<EVP_PKEY, Deleter<EVP_PKEY, EVP_PKEY_free>>;
 using Store = std::unique_ptr<X509_STORE, Deleter<X509_STORE, X509_STORE_free>>;
 using StoreCtx = std::unique_ptr<X509_STORE_CTX, Deleter<X509_STORE_CTX, X509_STORE_CTX_free>>;
 using Pkcs7 = std::unique_ptr<PKCS7, Deleter<PKCS7, PKCS7_free>>;
+void FreeCerts(STACK_OF(X509)* certs) { sk_X509_free(certs); }  // sk_X509_free is a macro
+using Certs = std::unique_ptr<STACK_OF(X509), Deleter<STACK_OF(X509), FreeCerts>>;
 
 [[noreturn]] void Fail(const std::filesystem::path& file, const std::string& what) {
   ERR_clear_error();
@@ -90,7 +92,6 @@ std::string VerifiedText(const std::filesystem::path& file, const X509* ca) {
   if (!p7) Fail(file, "not an S/MIME document" + OpenSslReason());
   // The signer must be the permissions CA itself (NOINTERN: no certificate carried in the
   // document counts); its key usage is not checked (NOVERIFY), as the vendors do not either.
-  using Certs = std::unique_ptr<STACK_OF(X509), Deleter<STACK_OF(X509), sk_X509_free>>;
   const Certs signers(sk_X509_new_null());
   sk_X509_push(signers.get(), const_cast<X509*>(ca));
   const Store store(X509_STORE_new());

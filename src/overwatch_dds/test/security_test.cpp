@@ -5,6 +5,7 @@
 // Domains 215 (Fast DDS), 216 (Cyclone DDS), 217 (the two vendors together).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -16,6 +17,7 @@
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/security.hpp"
 #include "overwatch/dds/topics.hpp"
+#include "peer_process.hpp"
 #include "security_test_support.hpp"
 #include "test_support.hpp"
 
@@ -26,97 +28,159 @@ constexpr int kSecureFastDds = 215;
 constexpr int kSecureCyclone = 216;
 constexpr int kSecureMixed = 217;
 
-// Writes a message every 20 ms for `duration`; returns how many the reader took.
-int CountDelivered(Writer<msgs::RobotMessage>& writer, Reader<msgs::RobotMessage>& reader,
-                   std::chrono::milliseconds duration) {
-  int taken = 0;
-  const auto end = std::chrono::steady_clock::now() + duration;
-  std::uint32_t number = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    writer.Write(msgs::RobotMessage{"r4", "MOVING", 0, ++number});
-    std::this_thread::sleep_for(milliseconds(20));  // pacing of the writer
-    taken += static_cast<int>(reader.Take().size());
-  }
-  return taken;
+// A participant without certificates in this process. Cyclone's domain in a process takes its
+// security from its first participant, so a plain Cyclone participant cannot sit beside secure
+// ones: next to Cyclone the in-process outsider is Fast DDS (a plain Cyclone outsider runs as
+// a process, OutsiderProcess).
+Vendor InProcessOutsider(Vendor secure) {
+  return secure == Vendor::kCycloneDds ? Vendor::kFastDds : secure;
 }
 
-// The bridge's camera stream reaches the behavior, never an outsider.
-void ExpectImagesOnlyToTheGranted(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+// A plain overwatch_dds_peer of `vendor` subscribed to `topic` for timeout_s.
+std::unique_ptr<PeerProcess> OutsiderProcess(Vendor vendor, int domain, const std::string& topic,
+                                             int timeout_s) {
+  return std::make_unique<PeerProcess>(
+      std::vector<std::string>{"subscribe", "--domain", std::to_string(domain), "--topic", topic,
+                               "--count", "1", "--timeout", std::to_string(timeout_s)},
+      std::map<std::string, std::string>{{kVendorEnvVar, std::string(to_string(vendor))},
+                                         {kConfigEnvVar, ConfigFile(vendor)}});
+}
+
+// The outsider process got nothing: it timed out (exit 1) with no "received" line.
+void ExpectNothingReceived(PeerProcess& peer) {
+  bool received = false;
+  while (auto line = peer.ReadLine(milliseconds(100))) received = received || line->rfind("received", 0) == 0;
+  const PeerResult r = peer.Wait(seconds(20));
+  EXPECT_FALSE(received);
+  EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
+}
+
+// A secure overwatch_dds_peer of `vendor` as `enclave`, subscribed to `topic` until `count`
+// distinct messages arrived (exit 0) or timeout_s passed (exit 1).
+std::unique_ptr<PeerProcess> TeammateProcess(Vendor vendor, int domain, const std::string& enclave,
+                                             const std::string& topic, int count) {
+  return std::make_unique<PeerProcess>(
+      std::vector<std::string>{"subscribe", "--domain", std::to_string(domain), "--topic", topic,
+                               "--count", std::to_string(count), "--timeout", "30"},
+      std::map<std::string, std::string>{
+          {kVendorEnvVar, std::string(to_string(vendor))}, {kConfigEnvVar, ConfigFile(vendor)},
+          {kSecurityEnableEnvVar, "true"}, {kSecurityStrategyEnvVar, "Enforce"},
+          {kSecurityKeystoreEnvVar, TestKeystore::Shared().dir().string()},
+          {kSecurityEnclaveEnvVar, enclave}});
+}
+
+// r4's behavior writes its message line: r5's behavior (another process) gets it; outsiders,
+// one in this process and one a process of the reader's vendor, get nothing.
+void ExpectMessagesOnlyToTheTeammate(Vendor writer_vendor, Vendor reader_vendor, int domain) {
   const TestKeystore& keystore = TestKeystore::Shared();
-  const Participant bridge(keystore.Options(writer_vendor, domain, "/r4/bridge"));
-  const Participant behavior(keystore.Options(reader_vendor, domain, "/r4/behavior"));
-  const Participant outsider(Options(reader_vendor, domain, "outsider"));
+  const Participant r4_behavior(keystore.Options(writer_vendor, domain, "/r4/behavior"));
+  const Participant outsider(Options(InProcessOutsider(writer_vendor), domain, "outsider"));
+  const std::string line = topics::Message("r4");
+  const QosProfile qos = QosProfile::Messages().WithReliability(Reliability::kReliable);
+  Writer<msgs::RobotMessage> writer(r4_behavior, line, qos);
+  Reader<msgs::RobotMessage> eavesdropper(outsider, line, qos);
+  const auto outsider_process = OutsiderProcess(reader_vendor, domain, line, 10);
+  const auto teammate = TeammateProcess(reader_vendor, domain, "/r5/behavior", line, 20);
+  ASSERT_TRUE(writer.WaitForReaders(1, seconds(20))) << "the secure pair never matched";
+  std::uint32_t number = 0;
+  int received = 0;     // the teammate's "received <number> <text>" lines
+  int most_matched = 0;  // readers matched to the writer, at most, while it wrote
+  const auto until = std::chrono::steady_clock::now() + seconds(15);
+  while (received < 20 && std::chrono::steady_clock::now() < until) {
+    writer.Write(msgs::RobotMessage{"r4", "MOVING", 0, ++number});
+    most_matched = std::max(most_matched, writer.events().counts().matched);
+    while (auto l = teammate->ReadLine(milliseconds(20))) received += l->rfind("received", 0) == 0;
+  }
+  ASSERT_GE(received, 20) << "the teammate got " << received << " of " << number;
+  const PeerResult done = teammate->Wait(seconds(10));
+  EXPECT_EQ(done.exit_code, 0) << done.stderr_text;
+  EXPECT_EQ(eavesdropper.Take().size(), 0u);
+  EXPECT_EQ(eavesdropper.events().counts().matched, 0);
+  EXPECT_EQ(most_matched, 1) << "only the teammate matched";
+  ExpectNothingReceived(*outsider_process);
+  std::printf("[ figures  ] %s -> %s: 20 delivered to the teammate after %u written, 0 to the "
+              "outsiders\n", std::string(to_string(writer_vendor)).c_str(),
+              std::string(to_string(reader_vendor)).c_str(), number);
+}
+
+// r4's bridge writes camera frames: an outsider gets none. Fast DDS can hold several enclaves
+// in one process, so there r4's behavior reads them too (the control); for Cyclone the e2e
+// mission is the control (the behaviors see the beacon).
+void ExpectImagesOnlyToTheGranted(Vendor vendor, int domain) {
+  const TestKeystore& keystore = TestKeystore::Shared();
+  const Participant bridge(keystore.Options(vendor, domain, "/r4/bridge"));
+  const Participant outsider(Options(InProcessOutsider(vendor), domain, "outsider"));
   const std::string topic = topics::CameraImage("r4", topics::CameraSide::kLeft);
   Writer<msgs::Image> camera(bridge, topic, QosProfile::Images());
-  Reader<msgs::Image> eyes(behavior, topic, QosProfile::Images());
   Reader<msgs::Image> eavesdropper(outsider, topic, QosProfile::Images());
+  std::optional<Participant> behavior;
+  std::optional<Reader<msgs::Image>> eyes;
+  if (vendor == Vendor::kFastDds) {
+    behavior.emplace(keystore.Options(vendor, domain, "/r4/behavior"));
+    eyes.emplace(*behavior, topic, QosProfile::Images());
+    ASSERT_TRUE(camera.WaitForReaders(1, kMatchTimeout));
+  }
   std::mt19937 rng(7);
   const msgs::Image frame = MakeImage(rng, 160, 120);
-  ASSERT_TRUE(camera.WaitForReaders(1, kMatchTimeout));
   int seen = 0, stolen = 0;
   const auto until = std::chrono::steady_clock::now() + seconds(3);
   while (std::chrono::steady_clock::now() < until) {
     camera.Write(frame);
     std::this_thread::sleep_for(milliseconds(50));  // 20 Hz, the camera's pace
-    seen += static_cast<int>(eyes.Take().size());
+    if (eyes) seen += static_cast<int>(eyes->Take().size());
     stolen += static_cast<int>(eavesdropper.Take().size());
   }
-  EXPECT_GT(seen, 20) << "of ~60 frames";
+  if (eyes) {
+    EXPECT_GT(seen, 20) << "of ~60 frames";
+  }
   EXPECT_EQ(stolen, 0);
   EXPECT_EQ(eavesdropper.events().counts().matched, 0);
 }
 
-void ExpectEnforced(Vendor writer_vendor, Vendor reader_vendor, int domain) {
+// Each refusal with the enclave alone in its domain (Cyclone applies the first participant's
+// permissions to the domain of a process).
+void ExpectRefusals(Vendor vendor, int domain) {
   const TestKeystore& keystore = TestKeystore::Shared();
-  const Participant r4_behavior(keystore.Options(writer_vendor, domain, "/r4/behavior"));
-  const Participant r5_behavior(keystore.Options(reader_vendor, domain, "/r5/behavior"));
-  const Participant outsider(Options(reader_vendor, domain, "outsider"));  // no certificates
-
-  // Granted: r4's behavior publishes rt/r4/message, r5's subscribes to it.
-  const std::string line = topics::Message("r4");
-  const QosProfile qos = QosProfile::Messages().WithReliability(Reliability::kReliable);
-  Writer<msgs::RobotMessage> writer(r4_behavior, line, qos);
-  Reader<msgs::RobotMessage> teammate(r5_behavior, line, qos);
-  Reader<msgs::RobotMessage> eavesdropper(outsider, line, qos);
-  ASSERT_TRUE(writer.WaitForReaders(1, kMatchTimeout)) << "the secure pair never matched";
-  ASSERT_TRUE(teammate.WaitForWriters(1, kMatchTimeout));
-  const int delivered = CountDelivered(writer, teammate, milliseconds(3000));
-  EXPECT_GT(delivered, 50) << "the granted reader should get most of ~150 messages";
-  // The outsider was there the whole time and got nothing, not even a match.
-  EXPECT_EQ(eavesdropper.Take().size(), 0u);
-  EXPECT_EQ(eavesdropper.events().counts().matched, 0);
-  EXPECT_EQ(writer.events().counts().matched, 1) << "only the teammate matched";
-
-  // Not granted: r5 may not publish r4's commands, the tools may not publish at all.
-  EXPECT_THROW(Writer<msgs::Twist>(r5_behavior, topics::CmdVel("r4"), QosProfile::Commands()),
-               EntityError);
-  const Participant tools(keystore.Options(reader_vendor, domain, "/tools/cli"));
-  EXPECT_THROW(Writer<msgs::Twist>(tools, topics::CmdVel("r4"), QosProfile::Commands()),
-               EntityError);
-  // ... and an outsider's commands never reach r4's bridge.
-  const Participant r4_bridge(keystore.Options(writer_vendor, domain, "/r4/bridge"));
-  Reader<msgs::Twist> base(r4_bridge, topics::CmdVel("r4"), QosProfile::Commands());
-  Writer<msgs::Twist> intruder(outsider, topics::CmdVel("r4"), QosProfile::Commands());
-  const auto until = std::chrono::steady_clock::now() + seconds(2);
-  int commands = 0;
-  while (std::chrono::steady_clock::now() < until) {
-    intruder.Write(msgs::Twist{msgs::Vector3{1.0, 0, 0}, msgs::Vector3{}});
-    if (base.WaitForData(milliseconds(20))) commands += static_cast<int>(base.Take().size());
+  {
+    const Participant r5_behavior(keystore.Options(vendor, domain, "/r5/behavior"));
+    EXPECT_THROW(Writer<msgs::Twist>(r5_behavior, topics::CmdVel("r4"), QosProfile::Commands()),
+                 EntityError) << "r5 may not command r4";
+    EXPECT_NO_THROW(Writer<msgs::Twist>(r5_behavior, topics::CmdVel("r5"), QosProfile::Commands()));
   }
-  EXPECT_EQ(commands, 0);
-  EXPECT_EQ(base.events().counts().matched, 0);
-  ExpectImagesOnlyToTheGranted(writer_vendor, reader_vendor, domain);
-  std::printf("[ figures  ] %s -> %s: %d delivered to the granted reader, 0 to the outsider\n",
-              std::string(to_string(writer_vendor)).c_str(),
-              std::string(to_string(reader_vendor)).c_str(), delivered);
+  {
+    const Participant tools(keystore.Options(vendor, domain, "/tools/cli"));
+    EXPECT_THROW(Writer<msgs::Twist>(tools, topics::CmdVel("r4"), QosProfile::Commands()),
+                 EntityError) << "the tools are read-only";
+    EXPECT_NO_THROW(Reader<msgs::Twist>(tools, topics::CmdVel("r4"), QosProfile::Commands()));
+  }
+  {  // An outsider's commands never reach r4's bridge.
+    const Participant r4_bridge(keystore.Options(vendor, domain, "/r4/bridge"));
+    const Participant outsider(Options(InProcessOutsider(vendor), domain, "outsider"));
+    Reader<msgs::Twist> base(r4_bridge, topics::CmdVel("r4"), QosProfile::Commands());
+    Writer<msgs::Twist> intruder(outsider, topics::CmdVel("r4"), QosProfile::Commands());
+    const auto until = std::chrono::steady_clock::now() + seconds(2);
+    int commands = 0;
+    while (std::chrono::steady_clock::now() < until) {
+      intruder.Write(msgs::Twist{msgs::Vector3{1.0, 0, 0}, msgs::Vector3{}});
+      if (base.WaitForData(milliseconds(20))) commands += static_cast<int>(base.Take().size());
+    }
+    EXPECT_EQ(commands, 0);
+    EXPECT_EQ(base.events().counts().matched, 0);
+  }
+}
+
+void ExpectEnforced(Vendor vendor, int domain) {
+  ExpectRefusals(vendor, domain);
+  ExpectImagesOnlyToTheGranted(vendor, domain);
+  ExpectMessagesOnlyToTheTeammate(vendor, vendor, domain);
 }
 
 TEST(Security, FastDdsEnforcesTheKeystore) {
-  ExpectEnforced(Vendor::kFastDds, Vendor::kFastDds, kSecureFastDds);
+  ExpectEnforced(Vendor::kFastDds, kSecureFastDds);
 }
 
 TEST(Security, CycloneEnforcesTheKeystore) {
-  ExpectEnforced(Vendor::kCycloneDds, Vendor::kCycloneDds, kSecureCyclone);
+  ExpectEnforced(Vendor::kCycloneDds, kSecureCyclone);
 }
 
 // A keystore file that is missing is named before any vendor is asked.
