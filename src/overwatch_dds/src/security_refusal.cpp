@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <regex>
 #include <utility>
 
 namespace overwatch::dds::detail {
@@ -30,11 +31,14 @@ std::filesystem::path Culprit(const SecurityOptions& s, const std::string& messa
   return s.certificate.parent_path();
 }
 
-// Vendor log lines can span lines; the error is one line.
+// Vendor log lines can span lines; the error is one line. Cyclone's security messages reach
+// the log sink with the end of their first words cut off with the header ("l permissions: ");
+// that stump goes.
 std::string OneLine(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
   std::replace(text.begin(), text.end(), '\r', ' ');
-  return text;
+  static const std::regex kStump("^[a-z]+ [a-z]+: ");
+  return std::regex_replace(text, kStump, "", std::regex_constants::format_first_only);
 }
 
 }  // namespace
@@ -49,8 +53,13 @@ SecurityError SecurityRefusal(const SecurityOptions& security, std::string_view 
       break;
     }
   }
-  return SecurityError(Culprit(security, why).string() + ": refused by " + std::string(vendor) +
-                       " (enclave " + security.enclave + "): " + why);
+  const std::filesystem::path culprit = Culprit(security, why);
+  if (culprit == security.certificate.parent_path()) {
+    why += " (its certificate, key and signatures are sound: most likely the permissions do not "
+           "grant this subject or domain)";
+  }
+  return SecurityError(culprit.string() + ": refused by " + std::string(vendor) + " (enclave " +
+                       security.enclave + "): " + why);
 }
 
 }  // namespace overwatch::dds::detail

@@ -281,11 +281,24 @@ void Shell(const std::string& command) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 }
 
-void WriteSecurityFixtures(const TempDir& dir) {
+//                     and r5/behavior given r4/bridge's permissions (signed, another subject)
+// Each case makes only the keystores it names.
+void WriteSecurityFixtures(const TempDir& dir, const BadInput& c) {
+  std::string names;
+  for (const auto& a : c.argv) names += a + " ";
+  for (const auto& [k, v] : c.env) names += v + " ";
+  for (const auto& e : c.expect) names += e + " ";
   const std::string keystore = std::string(OVERWATCH_SOURCE_ROOT) + "/deploy/keystore.sh";
+  if (names.find("ks_expired") != std::string::npos) {
+    Shell(keystore + " create " + (dir / "ks_expired") +
+          " --team r4 --valid-from 2020-01-01 --days 1 >/dev/null");
+  }
+  if (names.find("@DIR@/ks ") == std::string::npos && names.find("@DIR@/ks/") == std::string::npos) {
+    return;
+  }
   Shell(keystore + " create " + (dir / "ks") + " --team r4,r5 >/dev/null");
-  Shell(keystore + " create " + (dir / "ks_expired") +
-        " --team r4 --valid-from 2020-01-01 --days 1 >/dev/null");
+  Shell("cp " + (dir / "ks/enclaves/r4/bridge/permissions.p7s") + " " +
+        (dir / "ks/enclaves/r5/behavior/permissions.p7s"));
   const std::string tampered = dir / "ks/enclaves/r4/behavior/permissions.p7s";
   std::string text = ReadAll(tampered);
   text.replace(text.find("rt/r4/cmd_vel"), 13, "rt/r5/cmd_vel");
@@ -303,7 +316,7 @@ class CliBadSecurity : public ::testing::TestWithParam<BadInput> {};
 TEST_P(CliBadSecurity, OneLineNamingTheFileAndExitCode2) {
   TempDir dir;
   WriteFixtures(dir);
-  WriteSecurityFixtures(dir);
+  WriteSecurityFixtures(dir, GetParam());
   ExpectOneLineAndExitCode2(GetParam(), dir);
 }
 
@@ -325,19 +338,27 @@ std::vector<BadInput> SecurityCases() {
   const std::string expired = "@DIR@/ks/enclaves/r4/bridge/permissions.p7s";
   std::vector<BadInput> cases;
   for (const std::string vendor : {"fastdds", "cyclonedds"}) {
-    cases.push_back({"behavior_tampered_permissions_" + vendor, behavior, {tampered},
+    cases.push_back({"behavior_tampered_permissions_" + vendor, behavior,
+                     {tampered, "signature does not verify"},
                      Secure(vendor, "ks", "/r4/behavior"), {"@DIR@/b.jsonl"}});
-    cases.push_back({"bridge_expired_permissions_" + vendor, bridge, {expired},
+    cases.push_back({"bridge_expired_permissions_" + vendor, bridge, {expired, "expired"},
                      Secure(vendor, "ks", "/r4/bridge")});
-    cases.push_back({"world_expired_keystore_" + vendor, world, {"@DIR@/ks_expired/enclaves/world/"},
+    cases.push_back({"world_expired_keystore_" + vendor, world,
+                     {"@DIR@/ks_expired/enclaves/world/cert.pem", "expired"},
                      Secure(vendor, "ks_expired", "/world"), {"@DIR@/sock/r4.sock"}});
+    cases.push_back({"behavior_permissions_of_another_subject_" + vendor,
+                     {kBehavior, "--robot", "r5", "--companion", "r4", "--domain", "228"},
+                     {"@DIR@/ks/enclaves/r5/behavior", "refused by"},
+                     Secure(vendor, "ks", "/r5/behavior")});
   }
   auto no_keystore = Secure("fastdds", "ks", "/r4/behavior");
   no_keystore.erase("ROS_SECURITY_KEYSTORE");
   auto bogus_enable = Secure("fastdds", "ks", "/r4/behavior");
   bogus_enable["ROS_SECURITY_ENABLE"] = "yes";
+  bogus_enable["ROS_SECURITY_KEYSTORE"] = "@DIR@/none";  // never read: the variable is wrong first
   const std::vector<BadInput> more{
-      {"behavior_enclave_not_in_keystore", behavior, {"@DIR@/ks/enclaves/r9/behavior", "no such enclave"},
+      {"behavior_enclave_not_in_keystore", behavior,
+       {"@DIR@/ks/enclaves/r9/behavior", "no such enclave"},
        Secure("fastdds", "ks", "/r9/behavior")},
       {"behavior_keystore_not_set", behavior, {"ROS_SECURITY_KEYSTORE is not set"}, no_keystore},
       {"behavior_enable_bogus", behavior, {"ROS_SECURITY_ENABLE", "yes"}, bogus_enable},
