@@ -131,12 +131,16 @@ TEST_P(E2eSecure, AnOutsidersCommandsLeaveTheBaseAtRest) {
                                  dir / (robot + ".sock"), "--domain", d},
         SecureEnv(c, keystore, "/" + robot + "/bridge"), dir / (robot + "_bridge.log"));
   }
-  // The read-only tools enclave watches r4's odometry: the rig works and the base is at rest.
-  const dds::Participant tools = SecureParticipant(c, keystore, "/tools/cli");
-  dds::Reader<msgs::Odometry> odom(tools, topics::Odometry("r4"), dds::QosProfile::SensorData());
+  // r4's behavior enclave watches r4's odometry (the rig works, the base is at rest) and, last,
+  // drives it (the control). One secure identity in this process: Cyclone gives a process's
+  // domain the permissions of its first participant.
+  const dds::Participant behavior = SecureParticipant(c, keystore, "/r4/behavior");
+  dds::Reader<msgs::Odometry> odom(behavior, topics::Odometry("r4"), dds::QosProfile::SensorData());
   ASSERT_TRUE(odom.WaitForWriters(1, std::chrono::seconds(30))) << bridges["r4"]->Log();
 
-  const dds::Participant outsider = TestParticipant(c.domain, VendorOf(c));
+  // The outsider: plain. Beside a secure Cyclone participant a plain Cyclone one cannot be made
+  // in the same process, so next to Cyclone it is a plain Fast DDS participant.
+  const dds::Participant outsider = TestParticipant(c.domain, dds::Vendor::kFastDds);
   dds::Writer<msgs::Twist> intruder(outsider, topics::CmdVel("r4"), dds::QosProfile::Commands());
   Drive(intruder, 0.4, milliseconds(5000));
   double outsider_speed = 0;
@@ -146,7 +150,6 @@ TEST_P(E2eSecure, AnOutsidersCommandsLeaveTheBaseAtRest) {
   const auto intruder_matched = intruder.events().counts().matched;
 
   // Control: the same commands from r4's behavior enclave move it.
-  const dds::Participant behavior = SecureParticipant(c, keystore, "/r4/behavior");
   dds::Writer<msgs::Twist> cmd(behavior, topics::CmdVel("r4"), dds::QosProfile::Commands());
   double speed = 0;
   EXPECT_TRUE(WaitUntil([&] {
