@@ -4,7 +4,8 @@
 //    while a participant without certificates, there from the start, gets none of r4's
 //    messages or images;
 //  - a participant without certificates cannot drive r4: its commands leave the base at rest
-//    (the world's ground truth), where the same commands from r4's behavior enclave move it.
+//    (the world's ground truth), where the same commands from r4's behavior enclave move it;
+//  - mixed vendors succeed with r4 on Cyclone and r5 on Fast DDS (who starts each handshake).
 // Domains 218 (Fast DDS) and 219 (Cyclone); the e2e tests run one at a time.
 #include <cmath>
 #include <cstdlib>
@@ -67,10 +68,10 @@ dds::Participant SecureParticipant(const Case& c, const std::string& keystore,
 
 class E2eSecure : public ::testing::TestWithParam<Case> {};
 
-TEST_P(E2eSecure, LabMissionSucceedsAndAnOutsiderReadsNothing) {
+// launch_sim --secure with these vendors ("r4=...,r5=..."); c.vendor is the outsider's, r4's.
+void ExpectSecureMission(const Case& c, const std::string& vendors) {
   TempDir dir;
   ShmJanitor janitor;
-  const Case& c = GetParam();
   const std::string keystore = MakeKeystore(dir);
   const dds::Participant outsider = TestParticipant(c.domain, VendorOf(c));
   dds::Reader<msgs::RobotMessage> messages(outsider, topics::Message("r4"),
@@ -79,7 +80,7 @@ TEST_P(E2eSecure, LabMissionSucceedsAndAnOutsiderReadsNothing) {
                                   dds::QosProfile::Images());
   const char* path = std::getenv("PATH");
   Child launch({"/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed",
-                "1", "--vendor", "r4=" + c.vendor + ",r5=" + c.vendor, "--domain",
+                "1", "--vendor", vendors, "--domain",
                 std::to_string(c.domain), "--out-dir", dir / "out", "--rtf", Rtf(), "--secure",
                 keystore},
                {{"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/bin")}},
@@ -102,7 +103,19 @@ TEST_P(E2eSecure, LabMissionSucceedsAndAnOutsiderReadsNothing) {
   EXPECT_EQ(stolen, 0u);
   EXPECT_NE(launch.Log().find("DDS-Security on"), std::string::npos) << launch.Log();
   std::printf("[ figures  ] secure lab mission on %s: sim %.1f s, wall %.1f s\n",
-              c.vendor.c_str(), r.at("sim_time_s").get<double>(), r.at("wall_time_s").get<double>());
+              vendors.c_str(), r.at("sim_time_s").get<double>(), r.at("wall_time_s").get<double>());
+}
+
+TEST_P(E2eSecure, LabMissionSucceedsAndAnOutsiderReadsNothing) {
+  const Case& c = GetParam();
+  ExpectSecureMission(c, "r4=" + c.vendor + ",r5=" + c.vendor);
+}
+
+// Mixed vendors work when, in every pair of nodes that must talk, the Cyclone side starts the
+// handshake (docs/security.md, "Mixed vendors"): with r4 (and so the world and the map server)
+// on Cyclone and r5 on Fast DDS, that holds for the lab team's enclave names.
+TEST(E2eSecureMixed, LabMissionSucceedsWithCycloneStartingEveryNeededHandshake) {
+  ExpectSecureMission(Case{219, "cyclonedds"}, "r4=cyclonedds,r5=fastdds");
 }
 
 // Sends `speed` on rt/r4/cmd_vel every 50 ms for `duration`.
