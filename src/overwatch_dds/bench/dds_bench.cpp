@@ -71,7 +71,9 @@ ParticipantOptions Options(const Args& a, Vendor v, int domain, const char* name
   o.domain_id = domain;
   o.name = name;
   o.config_file = ConfigFile(a, v);
-  if (!a.enclave.empty()) o.security = overwatch::dds::SecurityOptions::ForEnclave(a.secure, a.enclave);
+  if (!a.enclave.empty()) {
+    o.security = overwatch::dds::SecurityOptions::ForEnclave(a.secure, a.enclave);
+  }
   return o;
 }
 
@@ -247,8 +249,9 @@ int RunChild(const Args& a, const std::atomic<bool>& stop) {
     bench::RunDdsEcho(Options(a, v, a.domain, "bench_echo"), stop);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("cpu_s %.6f\n", static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                                    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec));
+    const auto s = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec;
+    const auto us = usage.ru_utime.tv_usec + usage.ru_stime.tv_usec;
+    std::printf("cpu_s %.6f\n", static_cast<double>(s) + 1e-6 * static_cast<double>(us));
     std::fflush(stdout);
   } else {
     const QosProfile qos = QosProfile::Images().WithReliability(

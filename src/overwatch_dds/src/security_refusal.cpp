@@ -46,7 +46,8 @@ std::string OneLine(std::string text) {
 SecurityError SecurityRefusal(const SecurityOptions& security, std::string_view vendor,
                               const std::vector<std::string>& vendor_log) {
   // The vendor's line that names a document, else its first line.
-  std::string why = vendor_log.empty() ? "participant creation failed" : OneLine(vendor_log.front());
+  std::string why =
+      vendor_log.empty() ? "participant creation failed" : OneLine(vendor_log.front());
   for (const auto& line : vendor_log) {
     if (Culprit(security, line) != security.certificate.parent_path()) {
       why = OneLine(line);

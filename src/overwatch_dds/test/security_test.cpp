@@ -49,7 +49,9 @@ std::unique_ptr<PeerProcess> OutsiderProcess(Vendor vendor, int domain, const st
 // The outsider process got nothing: it timed out (exit 1) with no "received" line.
 void ExpectNothingReceived(PeerProcess& peer) {
   bool received = false;
-  while (auto line = peer.ReadLine(milliseconds(100))) received = received || line->rfind("received", 0) == 0;
+  while (auto line = peer.ReadLine(milliseconds(100))) {
+    received = received || line->rfind("received", 0) == 0;
+  }
   const PeerResult r = peer.Wait(seconds(20));
   EXPECT_FALSE(received);
   EXPECT_EQ(r.exit_code, 1) << r.stderr_text;

@@ -23,7 +23,8 @@ int TestKeystore::Create(const std::filesystem::path& dir, const std::vector<std
 }
 
 TestKeystore::TestKeystore() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "overwatch_dds_ks.XXXXXX").string();
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "overwatch_dds_ks.XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
   root_ = pattern;
   dir_ = root_ / "keystore";

@@ -293,9 +293,9 @@ void WriteSecurityFixtures(const TempDir& dir, const BadInput& c) {
     Shell(keystore + " create " + (dir / "ks_expired") +
           " --team r4 --valid-from 2020-01-01 --days 1 >/dev/null");
   }
-  if (names.find("@DIR@/ks ") == std::string::npos && names.find("@DIR@/ks/") == std::string::npos) {
-    return;
-  }
+  const bool needs_ks = names.find("@DIR@/ks ") != std::string::npos ||
+                        names.find("@DIR@/ks/") != std::string::npos;
+  if (!needs_ks) return;
   Shell(keystore + " create " + (dir / "ks") + " --team r4,r5 >/dev/null");
   Shell("cp " + (dir / "ks/enclaves/r4/bridge/permissions.p7s") + " " +
         (dir / "ks/enclaves/r5/behavior/permissions.p7s"));

@@ -28,7 +28,8 @@ std::mutex& DomainLock() {
 dds_entity_t CreateDomain(int domain_id, const std::filesystem::path& file) {
   const std::string uri = "file://" + std::filesystem::absolute(file).string();
   LogCapture capture;
-  const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), uri.c_str());
+  const dds_entity_t domain =
+      dds_create_domain(static_cast<dds_domainid_t>(domain_id), uri.c_str());
   if (domain >= 0) return domain;
   if (domain == DDS_RETCODE_PRECONDITION_NOT_MET) return 0;
   const auto errors = capture.Errors();

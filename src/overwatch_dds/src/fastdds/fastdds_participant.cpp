@@ -36,8 +36,9 @@ fdds::DomainParticipantQos LoadParticipantQos(const std::string& file) {
 
 // Creates the participant; with security on, a refusal becomes the SecurityError naming the
 // file Fast DDS's log points at (it reports the reason only there).
-fdds::DomainParticipant* CreateDomainParticipant(int domain_id, const fdds::DomainParticipantQos& qos,
-                                           const ParticipantOptions& options) {
+fdds::DomainParticipant* CreateDomainParticipant(int domain_id,
+                                                 const fdds::DomainParticipantQos& qos,
+                                                 const ParticipantOptions& options) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!options.security.enabled) {
     return factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
@@ -46,9 +47,12 @@ fdds::DomainParticipant* CreateDomainParticipant(int domain_id, const fdds::Doma
   const auto verbosity = fdds::Log::GetVerbosity();
   fdds::Log::SetVerbosity(fdds::Log::Kind::Warning);
   LogCapture capture;
-  auto* participant = factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
+  auto* participant =
+      factory->create_participant(domain_id, qos, nullptr, fdds::StatusMask::none());
   fdds::Log::SetVerbosity(verbosity);
-  if (participant == nullptr) throw detail::SecurityRefusal(options.security, "Fast DDS", capture.Errors());
+  if (participant == nullptr) {
+    throw detail::SecurityRefusal(options.security, "Fast DDS", capture.Errors());
+  }
   return participant;
 }
 

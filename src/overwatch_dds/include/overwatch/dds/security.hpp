@@ -14,7 +14,7 @@ namespace overwatch::dds {
 
 // ROS 2's variables, with ROS 2's meaning (differences in docs/security.md).
 inline constexpr const char* kSecurityEnableEnvVar = "ROS_SECURITY_ENABLE";      // true|false
-inline constexpr const char* kSecurityStrategyEnvVar = "ROS_SECURITY_STRATEGY";  // Enforce|Permissive
+inline constexpr const char* kSecurityStrategyEnvVar = "ROS_SECURITY_STRATEGY";  // Enforce|...
 inline constexpr const char* kSecurityKeystoreEnvVar = "ROS_SECURITY_KEYSTORE";  // directory
 inline constexpr const char* kSecurityEnclaveEnvVar = "ROS_SECURITY_ENCLAVE";    // e.g. /r4/bridge
 
