@@ -32,6 +32,8 @@ struct Case {
   std::string vendor;  // fastdds | cyclonedds
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.vendor << " on domain " << c.domain; }
+
 dds::Vendor VendorOf(const Case& c) {
   return c.vendor == "fastdds" ? dds::Vendor::kFastDds : dds::Vendor::kCycloneDds;
 }
