@@ -13,6 +13,7 @@ find_package(overwatch_core REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(OpenSSL REQUIRED)  # security_files.cpp: the DDS-Security files checked before use
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 if(NOT TARGET overwatch::core)  # the installed export names it overwatch::overwatch_core
@@ -25,6 +26,11 @@ get_filename_component(OVERWATCH_CONFIG_SOURCE_DIR "${OVERWATCH_CONFIG_SOURCE_DI
 set(OVERWATCH_CONFIG_INSTALL_DIR "${CMAKE_INSTALL_PREFIX}/share/overwatch_dds/config")
 set(DDS_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
+# Cyclone's DDS-Security plugins (Debian ships them beside libddsc, not on the linker path).
+find_library(CYCLONE_SECURITY_AUTH NAMES dds_security_auth REQUIRED
+  HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian PATH_SUFFIXES libddsc0debian)
+get_filename_component(CYCLONE_SECURITY_DIR "${CYCLONE_SECURITY_AUTH}" DIRECTORY)
+
 foreach(_vendor fastdds cyclone)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor}/*.cpp)
   add_library(overwatch_dds_${_vendor} OBJECT ${_sources})
@@ -33,6 +39,8 @@ foreach(_vendor fastdds cyclone)
   target_link_libraries(overwatch_dds_${_vendor} PRIVATE overwatch_msgs::${_vendor}
                         overwatch_msgs::types spdlog::spdlog)
 endforeach()
+target_compile_definitions(overwatch_dds_cyclone PRIVATE
+  OVERWATCH_CYCLONE_SECURITY_DIR="${CYCLONE_SECURITY_DIR}")
 
 file(GLOB DDS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(overwatch_dds STATIC ${DDS_SOURCES}
@@ -45,7 +53,7 @@ target_compile_definitions(overwatch_dds PRIVATE
   OVERWATCH_DDS_CONFIG_DIR="${OVERWATCH_CONFIG_INSTALL_DIR}")
 target_link_libraries(overwatch_dds
   PUBLIC overwatch_msgs::types overwatch::core opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog)
+  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog OpenSSL::Crypto)
 
 # A small peer process for the tests (the other side of a cross-process exchange, bad-config
 # exit codes) and the bench.
@@ -75,6 +83,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 find_dependency(overwatch_msgs)
 find_dependency(overwatch_core)
 find_dependency(spdlog)
+find_dependency(OpenSSL)
 find_dependency(OpenCV COMPONENTS core imgproc)
 find_dependency(Eigen3 NO_MODULE)
 if(NOT TARGET overwatch::core)
@@ -90,11 +99,13 @@ include(CTest)
 if(BUILD_TESTING)
   file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
+    test/security_test_support.cpp
     LIBS overwatch_dds spdlog::spdlog)
   overwatch_add_gtest(overwatch_dds_unit_test LABEL unit SOURCES test/endpoint_qos_unit.cpp LIBS overwatch_dds)
   target_compile_definitions(overwatch_dds_test PRIVATE
     OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
-    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
+    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>"
+    OVERWATCH_DDS_KEYSTORE_SH="${CMAKE_CURRENT_SOURCE_DIR}/../../deploy/keystore.sh")
   add_dependencies(overwatch_dds_test overwatch_dds_peer)
   # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
   # config_files_test.cpp parses the vendor XML (Fast DDS's parser, tinyxml2).
