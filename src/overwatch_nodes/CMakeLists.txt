@@ -102,7 +102,7 @@ if(BUILD_TESTING)
 
   # Bad command lines, environments and files for every executable and launch script: each case
   # runs the real program and expects exit 2 with one line; none starts a DDS participant.
-  # Label cli (not e2e): the cases run in parallel, in well under 10 s in all.
+  # Label integration (not e2e): the cases run in parallel; select them with `ctest -R CliBad`.
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(overwatch_nodes_cli_test test/cli_bad_input_test.cpp)
@@ -114,7 +114,7 @@ if(BUILD_TESTING)
   add_dependencies(overwatch_nodes_cli_test overwatch_world overwatch_bridge overwatch_behavior
                    overwatch_map_server overwatch_deploy_report)
   gtest_discover_tests(overwatch_nodes_cli_test DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 120 LABELS "integration;cli")
+                       PROPERTIES TIMEOUT 120 LABELS integration)
 
   # DDS end to end: real processes on loopback, each test on its own domain id (220-229).
   # Longer than overwatch_add_gtest's 300 s limit: a whole mission runs in each mission test.

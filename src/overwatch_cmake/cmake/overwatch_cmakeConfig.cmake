@@ -34,11 +34,13 @@ function(overwatch_test_timeout label out)
   set(${out} ${OVERWATCH_TEST_TIMEOUT_${label}} PARENT_SCOPE)
 endfunction()
 
-# overwatch_add_gtest(<name> LABEL <label> SOURCES ... LIBS ... [EXTRA_LABELS ...] [RUN_SERIAL])
+# overwatch_add_gtest(<name> LABEL <label> SOURCES ... LIBS ... [RUN_SERIAL])
 #   One gtest executable, each TEST registered with CTest via gtest_discover_tests, with the
-#   label's timeout. EXTRA_LABELS adds finer labels (e.g. cli) beside the one main label.
+#   label's timeout. One label per test: gtest_discover_tests (CMake 3.25) flattens list-valued
+#   properties, so a second label would be read as a property name; select finer groups by
+#   name (ctest -R) instead.
 function(overwatch_add_gtest name)
-  cmake_parse_arguments(ARG "RUN_SERIAL" "LABEL" "SOURCES;LIBS;EXTRA_LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_LABEL)
     message(FATAL_ERROR "overwatch_add_gtest(${name}): LABEL is required")
   endif()
@@ -48,7 +50,7 @@ function(overwatch_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   overwatch_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  set(_props TIMEOUT ${_timeout} LABELS "${ARG_LABEL};${ARG_EXTRA_LABELS}")
+  set(_props TIMEOUT ${_timeout} LABELS ${ARG_LABEL})
   if(ARG_RUN_SERIAL)
     list(APPEND _props RUN_SERIAL TRUE)
   endif()
