@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # One robot of the DDS deployment: its bridge (RobotBackend -> rt/<robot>/... topics) and its
-# behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md).
+# behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md);
+# with --netns LAB, inside the robot's namespace of network lab LAB (made by launch_sim.sh
+# --netns or deploy/netns.sh up) with that lab's config (docs/network.md).
 #
 #   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
-#                          [--max-sim-time S]
+#                          [--max-sim-time S] [--netns LAB]
 #
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
 # stops both processes by PID and removes the shared-memory files they left.
@@ -13,7 +15,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -23,7 +25,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time=""
+world_socket="" out_dir="" max_sim_time="" netns=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -36,6 +38,7 @@ while [ $# -gt 0 ]; do
     --world-socket) world_socket="$2"; shift 2 ;;
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --netns) netns="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -47,6 +50,17 @@ done
   echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 ow_vendor_env "$vendor" || exit 2
 ow_use_install || exit 2
+# --netns LAB: both nodes in this robot's namespace of the lab, on the lab's config.
+in_ns=()
+if [ -n "$netns" ]; then
+  source "$(dirname "${BASH_SOURCE[0]}")/lib_netns.sh"
+  ow_netns_check || exit 2
+  ns=$(ow_netns_ns "$netns" "$robot")
+  [ -n "$ns" ] || {
+    echo "launch_robot: --netns '$netns': no such lab, or it has no namespace for $robot" >&2; exit 2; }
+  OVERWATCH_DDS_CONFIG=$(ow_netns_config "$netns" "$robot" "$vendor"); export OVERWATCH_DDS_CONFIG
+  in_ns=(ip netns exec "$ns")
+fi
 world_socket="${world_socket:-/tmp/overwatch_world/$robot.sock}"
 out_dir="${out_dir:-$OW_ROOT/out/$robot}"
 mkdir -p "$out_dir"
@@ -62,14 +76,15 @@ trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was started
 
-ow_start bridge "$out_dir/${robot}_bridge.log" \
+ow_start bridge "$out_dir/${robot}_bridge.log" "${in_ns[@]+"${in_ns[@]}"}" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
   --domain "$domain"
 behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl")
 [ -n "$companion" ] && behavior_args+=(--companion "$companion")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
-ow_start behavior "$out_dir/${robot}_behavior.log" overwatch_behavior "${behavior_args[@]}"
-echo "launch_robot: $robot on $vendor (domain $domain): bridge pid $(ow_pid bridge)," \
+ow_start behavior "$out_dir/${robot}_behavior.log" "${in_ns[@]+"${in_ns[@]}"}" overwatch_behavior \
+  "${behavior_args[@]}"
+echo "launch_robot: $robot on $vendor (domain $domain${netns:+, lab $netns namespace $ns}): bridge pid $(ow_pid bridge)," \
   "behavior pid $(ow_pid behavior); logs in $out_dir"
 
 # The behavior decides when this robot is done; a bridge that dies first ends the robot too.

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # The simulated deployment on this machine (docs/deployment.md): the world process, the map
 # server and every robot of the arena (deploy/launch_robot.sh: bridge + behavior), as separate
-# processes over DDS confined to loopback.
+# processes over DDS confined to loopback, or with --netns each robot in its own network
+# namespace behind an impaired link (docs/network.md).
 #
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
 #                        [--max-sim-time S]
+#                        [--netns [--link-delay-ms D] [--link-jitter-ms J] [--link-loss P]
+#                         [--link-rate-kbit R] [--link ROBOT[.up|.down]:KEY=VALUE,...]...]
 #
 # Shows progress, ends when the mission ends, writes the JSON report of `overwatch mission`
 # (default <out-dir>/report.json) and leaves the pictures in the out dir (arena.png: tracks by
@@ -16,11 +19,12 @@ OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
-domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900
+domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 netns=0 link_args=()
 while [ $# -gt 0 ]; do
+  if [ "$1" = --netns ]; then netns=1; shift; continue; fi
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_sim: option '$1' needs a value" >&2; exit 2
   fi
@@ -33,6 +37,8 @@ while [ $# -gt 0 ]; do
     --rtf) rtf="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
+      link_args+=("$1" "$2"); shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -46,6 +52,9 @@ done
   echo "launch_sim: --max-sim-time '$max_sim_time' must be a non-negative number" >&2; exit 2; }
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
+if [ "$netns" -eq 0 ] && [ ${#link_args[@]} -gt 0 ]; then
+  echo "launch_sim: ${link_args[0]} needs --netns (links exist only between namespaces)" >&2; exit 2
+fi
 ow_use_install || exit 2
 
 # The arena's robots, in file order (the world prints them and exits; it validates the arena).
@@ -66,6 +75,17 @@ for pair in "${pairs[@]}"; do
   vendor_of[$r]="$v"
 done
 
+robots_csv=$(echo $robots | tr ' ' ',')
+plan_args=(--robots "$robots_csv" --rtf "$rtf" --seed "$seed" "${link_args[@]+"${link_args[@]}"}")
+if [ "$netns" -eq 1 ]; then
+  source "$HERE/lib_netns.sh"
+  # The link options first (bad input: one line, exit 2, whoever runs it), then root and tools.
+  if ! err=$(overwatch_netlab_plan "${plan_args[@]}" 2>&1 >/dev/null); then
+    echo "launch_sim: ${err#overwatch_netlab_plan: }" >&2; exit 2
+  fi
+  ow_netns_check || exit 2
+fi
+
 arena_name=$(basename "$arena" .yaml)
 out_dir="${out_dir:-$OW_ROOT/out/$arena_name}"
 report="${report:-$out_dir/report.json}"
@@ -77,22 +97,36 @@ ow_shm_snapshot
 # Stops everything still running (idempotent); also on any unexpected exit of this script.
 # Robots first (each launcher stops its behavior and bridge, 5 s deadline), so that bridges
 # still reach the world to stop their bases; then the map server and the world.
+# Then the lab, if any: its delayers, namespaces, veths, bridge, rules and queues.
 robot_pids=()
 finish() {
   trap - INT TERM
   if [ ${#robot_pids[@]} -gt 0 ]; then ow_stop_pids 8 "${robot_pids[@]}"; fi
   ow_stop_all 5
   ow_shm_cleanup
+  if [ -n "${OW_NETNS_TAG:-}" ]; then ow_netns_down "$OW_NETNS_TAG"; OW_NETNS_TAG=""; fi
   rm -rf "$run_dir"
 }
 trap 'finish; exit 130' INT
 trap 'finish; exit 143' TERM
 trap 'finish' EXIT
 
+# --netns: the lab (docs/network.md); the world and the map server run in its base namespace.
+in_base=()
+if [ "$netns" -eq 1 ]; then
+  ow_netns_up "$$" "$out_dir/netlab" "${plan_args[@]}" || { finish; exit 1; }
+  echo "launch_sim: lab $OW_NETNS_TAG ($(awk '$1 == "lab" { print $3 }' "$OW_NETNS_DIR/plan")):" \
+    "${link_args[*]:-no impairment}; namespaces $(awk '$1 == "node" { printf "%s ", $3 }' "$OW_NETNS_DIR/plan")"
+  in_base=(ip netns exec "$(ow_netns_ns "$OW_NETNS_TAG" base)")
+fi
+
 ow_vendor_env "${vendor_of[${robots%% *}]}"  # world and map server: the first robot's vendor
+if [ "$netns" -eq 1 ]; then
+  OVERWATCH_DDS_CONFIG=$(ow_netns_config "$OW_NETNS_TAG" base "$OVERWATCH_DDS"); export OVERWATCH_DDS_CONFIG
+fi
 # Sim time starts once every bridge is connected and every bridge and behavior reads rt/clock.
 n_robots=$(echo $robots | wc -w)
-ow_start world "$out_dir/world.log" overwatch_world --arena "$arena" --seed "$seed" \
+ow_start world "$out_dir/world.log" "${in_base[@]+"${in_base[@]}"}" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
   --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots))
 for r in $robots; do
@@ -100,8 +134,8 @@ for r in $robots; do
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
     tail -n 5 "$out_dir/world.log" >&2; finish; exit 2; }
 done
-ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
-  --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png"
+ow_start map_server "$out_dir/map_server.log" "${in_base[@]+"${in_base[@]}"}" overwatch_map_server \
+  --domain "$domain" --robots "$robots_csv" --extent "$extent" --png "$out_dir/map.png"
 
 for r in $robots; do
   companion=""
@@ -109,9 +143,12 @@ for r in $robots; do
     if [ "$o" != "$r" ]; then companion="$o"; break; fi
   done
   ow_vendor_env "${vendor_of[$r]}"
+  robot_netns=()
+  [ "$netns" -eq 1 ] && robot_netns=(--netns "$OW_NETNS_TAG")
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
     --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
-    --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time"
+    --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
+    "${robot_netns[@]+"${robot_netns[@]}"}"
   robot_pids+=("$(ow_pid "robot_$r")")
   echo "launch_sim: $r on ${vendor_of[$r]}"
 done
@@ -128,21 +165,36 @@ progress() {
   echo "${line:-world: starting}${states}"
 }
 remaining=("${robot_pids[@]}")
-ticks=0
+ticks=0 lab_failed=0
 while [ ${#remaining[@]} -gt 0 ]; do
   still=()
   for pid in "${remaining[@]}"; do ow_alive "$pid" && still+=("$pid"); done
   remaining=("${still[@]+"${still[@]}"}")
   if ! ow_alive "$(ow_pid world)"; then echo "launch_sim: the world exited early" >&2; break; fi
+  if [ "$netns" -eq 1 ] && ! dead=$(ow_netns_delayers_alive "$OW_NETNS_TAG"); then
+    echo "launch_sim: the delayer of $dead died (its link now drops everything); stopping" >&2
+    lab_failed=1
+    break
+  fi
   if [ $((ticks % 25)) -eq 0 ]; then progress; fi
   ticks=$((ticks + 1))
   if [ ${#remaining[@]} -gt 0 ]; then sleep 0.2; fi  # polling PIDs for the progress loop
 done
 progress
 
-# Stop the map server and the world (they write map.png, truth.csv, world_summary.json), then
-# the report from the logs.
+# Stop the map server and the world (they write map.png, truth.csv, world_summary.json), the
+# lab's counters and network block, then the report from the logs.
 trap - INT TERM
+network_json="$out_dir/network.json"
+if [ "$netns" -eq 1 ]; then
+  if [ ${#robot_pids[@]} -gt 0 ]; then ow_stop_pids 8 "${robot_pids[@]}"; fi
+  ow_stop_all 5
+  ow_netns_counters "$OW_NETNS_TAG" "$out_dir/netlab/counters.txt"
+  overwatch_netlab_plan "${plan_args[@]}" --index "${OW_NETNS_TAG#owlab}" --json "$network_json" \
+    --counters "$out_dir/netlab/counters.txt" >/dev/null
+else
+  awk -v x="$rtf" 'BEGIN { printf "{\"mode\": \"loopback\", \"rtf\": %.17g}\n", x }' >"$network_json"
+fi
 finish
 behavior_logs=() vendor_list=""
 for r in $robots; do
@@ -152,6 +204,7 @@ done
 rc=0
 overwatch_deploy_report --arena "$arena" --seed "$seed" --truth-log "$out_dir/truth.csv" \
   --world-summary "$out_dir/world_summary.json" "${behavior_logs[@]}" --vendors "$vendor_list" \
-  --report "$report" --out-dir "$out_dir" || rc=$?
+  --network "$network_json" --report "$report" --out-dir "$out_dir" || rc=$?
 echo "launch_sim: report $report; pictures $out_dir/arena.png, $out_dir/map.png"
+[ "$lab_failed" -eq 1 ] && rc=1
 exit "$rc"

@@ -2,7 +2,7 @@
 // the world's truth log and summary and each behavior node's log (deploy/launch_sim.sh runs it).
 //   overwatch_deploy_report --arena FILE --seed N --truth-log FILE [--world-summary FILE]
 //       --behavior-log ROBOT=FILE... [--vendors r4=fastdds,r5=cyclonedds]
-//       --report FILE [--out-dir DIR]
+//       [--network FILE.json] --report FILE [--out-dir DIR]
 // Exit codes: 0 mission succeeded, 1 mission failed, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -22,7 +22,7 @@ namespace {
 namespace nr = overwatch::nodes::report;
 
 struct Args {
-  std::string arena, truth_log, world_summary, report, out_dir, vendors;
+  std::string arena, truth_log, world_summary, report, out_dir, vendors, network;
   std::uint64_t seed = 1;
   std::vector<std::string> behavior_logs;
   double endpoint_radius_m = 1.5;
@@ -56,6 +56,12 @@ nlohmann::json ReadJson(const std::string& path) {
   }
 }
 
+// The run's network (docs/network.md): loopback, or the lab's links as asked and as applied,
+// written by launch_sim.sh; kept in the report as `network`, as is.
+void AddNetworkBlock(nlohmann::json& report, const std::string& network_file) {
+  if (!network_file.empty()) report["network"] = ReadJson(network_file);
+}
+
 int Run(const Args& args) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
   nr::DeployRun run;
@@ -79,8 +85,9 @@ int Run(const Args& args) {
   const auto vendors = Pairs(args.vendors.empty() ? std::vector<std::string>{}
                                                   : std::vector<std::string>{args.vendors},
                              "--vendors");
-  overwatch::mission::WriteReport(args.report,
-                                  nr::DeployReportJson(run, outcome, vendors, {{"world", world}}));
+  nlohmann::json report = nr::DeployReportJson(run, outcome, vendors, {{"world", world}});
+  AddNetworkBlock(report, args.network);
+  overwatch::mission::WriteReport(args.report, report);
   const auto& r = outcome.result;
   std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
             << r.arena << " seed " << r.seed << ": sim " << r.sim_time_s << " s, wall "
@@ -101,6 +108,7 @@ int main(int argc, char** argv) {
   app.add_option("--world-summary", args.world_summary, "the world's JSON summary");
   app.add_option("--behavior-log", args.behavior_logs, "ROBOT=FILE, one per robot")->required();
   app.add_option("--vendors", args.vendors, "ROBOT=VENDOR,... (shown in the report)");
+  app.add_option("--network", args.network, "the run's network block (JSON, from launch_sim)");
   app.add_option("--report", args.report, "JSON report to write")->required();
   app.add_option("--out-dir", args.out_dir, "where arena.png goes");
   app.add_option("--endpoint-radius", args.endpoint_radius_m, "metres")

@@ -1,0 +1,304 @@
+# Sourced by deploy/launch_sim.sh, deploy/launch_robot.sh and deploy/netns.sh: the network lab
+# (docs/network.md). Needs root, iproute2, iptables and the overwatch_netlab tools on PATH.
+#
+# A lab is one base namespace (world, map server; holds the bridge ow0) and one namespace per
+# robot (its bridge and behavior; its end of a veth pair, also named ow0, the other end a port
+# of the bridge). Addresses 10.231.N.0/24 exist only inside them; no namespace has a route out.
+# Every impairment lives inside the lab's namespaces, so deleting them removes it all.
+#
+# Contract:
+#   ow_netns_up OWNER_PID LOG_DIR PLAN_ARGS...  builds a lab (PLAN_ARGS: overwatch_netlab_plan's
+#       options without --index); sets OW_NETNS_TAG and OW_NETNS_DIR; on failure removes what it
+#       made and returns 1 (2 for bad options), one line on stderr.
+#   ow_netns_down TAG            removes lab TAG: its delayers and any process left in its
+#                                namespaces (by PID), the namespaces (and with them the veths,
+#                                bridge, firewall rules and queues), its state. Idempotent.
+#   ow_netns_gc                  ow_netns_down for every lab whose owner process is gone.
+#   ow_netns_counters TAG FILE   stops the delayers and writes the measured counters.
+#   ow_netns_delayers_alive TAG  whether every delayer still runs (a dead one fails closed).
+#   ow_netns_ns TAG NODE, ow_netns_config TAG NODE VENDOR: a node's namespace, its DDS config.
+# State: $OW_NETNS_RUN/TAG/{owner,plan,delayers,dds/NODE/VENDOR.xml}. Lab names carry the index
+# N claimed (mkdir, atomic) in $OW_NETNS_RUN, so parallel runs never share a name or subnet.
+
+OW_NETNS_RUN="${OW_NETNS_RUN:-/run/overwatch_netlab}"
+OW_NETNS_CONFIGS="${OW_NETNS_CONFIGS:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../config/dds" && pwd)}"
+OW_NETNS_TAG="" OW_NETNS_DIR=""
+
+ow_netns_say() { echo "${OW_SELF:-netns}: $*" >&2; }
+
+# ow_netns_check: root and the tools; one line and 2 when something is missing.
+ow_netns_check() {
+  if [ "$(id -u)" -ne 0 ]; then ow_netns_say "--netns needs root (network namespaces)"; return 2; fi
+  local t
+  for t in ip iptables iptables-save tc overwatch_netlab_plan overwatch_netlab_delayer; do
+    command -v "$t" >/dev/null 2>&1 || {
+      ow_netns_say "--netns needs '$t' (deploy/install_deps.sh; colcon build overwatch_netlab)"
+      return 2; }
+  done
+}
+
+# Start time of PID (field 22 of /proc/PID/stat), to tell a live owner from a reused PID.
+ow_netns_starttime() { sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f20; }
+
+ow_netns_owner_alive() {
+  local pid start
+  read -r pid start <"$1/owner" 2>/dev/null || return 1
+  [ "$pid" = "none" ] && return 0  # a lab made by hand lives until `netns.sh down`
+  [ -n "$pid" ] && [ "$(ow_netns_starttime "$pid")" = "$start" ]
+}
+
+# Claims the first free lab index: its state dir (mkdir is atomic) and no namespace by its name.
+ow_netns_claim() {
+  local owner="$1" i
+  mkdir -p "$OW_NETNS_RUN"
+  for i in $(seq 0 255); do
+    ip netns list 2>/dev/null | grep -q "^owlab$i-" && continue
+    if mkdir "$OW_NETNS_RUN/owlab$i" 2>/dev/null; then
+      if [ "$owner" = "none" ]; then echo "none" >"$OW_NETNS_RUN/owlab$i/owner"
+      else echo "$owner $(ow_netns_starttime "$owner")" >"$OW_NETNS_RUN/owlab$i/owner"; fi
+      echo "$i"
+      return 0
+    fi
+  done
+  ow_netns_say "no free lab index (256 labs live?)"
+  return 1
+}
+
+ow_netns_ns() { awk -v n="$2" '$1 == "node" && $2 == n { print $3 }' "$OW_NETNS_RUN/$1/plan" 2>/dev/null; }
+ow_netns_config() {
+  local file="$OW_NETNS_RUN/$1/dds/$2/$3.xml"
+  [ -f "$file" ] && echo "$file"
+}
+
+# ow_netns_render TEMPLATE SELF "PEER..." OUT: @SELF@ -> SELF; a line with @PEER@ once per peer.
+ow_netns_render() {
+  awk -v self="$2" -v peers="$3" '
+    index($0, "@PEER@") { n = split(peers, p, " ")
+                          for (i = 1; i <= n; i++) { l = $0; gsub(/@PEER@/, p[i], l); print l }
+                          next }
+    { gsub(/@SELF@/, self); print }' "$1" >"$4"
+}
+
+ow_netns_run() {  # a setup command; on failure one line naming it
+  "$@" 2>/tmp/ow_netns_err.$$ || {
+    ow_netns_say "lab setup failed: $*: $(head -n 1 /tmp/ow_netns_err.$$)"
+    rm -f /tmp/ow_netns_err.$$
+    return 1; }
+  rm -f /tmp/ow_netns_err.$$
+}
+
+# The base namespace's bridge and every robot's veth, addresses, no route out, no IPv6.
+ow_netns_wire() {
+  local dir="$1" base_ns base_addr kind name ns addr i=0
+  read -r _ _ base_ns base_addr < <(grep '^node base ' "$dir/plan")
+  while read -r kind name ns addr; do
+    [ "$kind" = node ] || continue
+    ow_netns_run ip netns add "$ns" || return 1
+    ow_netns_run ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 \
+      net.ipv6.conf.default.disable_ipv6=1 || return 1
+    ow_netns_run ip -n "$ns" link set lo up || return 1
+    if [ "$name" = base ]; then
+      ow_netns_run ip -n "$ns" link add ow0 type bridge mcast_snooping 0 stp_state 0 || return 1
+      # Bridged frames skip the base's iptables (the impairment is in the robots' namespaces).
+      ow_netns_run ip netns exec "$ns" sysctl -qw net.bridge.bridge-nf-call-iptables=0 || return 1
+    else
+      ow_netns_run ip -n "$ns" link add ow0 type veth peer name "vr$i" netns "$base_ns" || return 1
+      ow_netns_run ip -n "$base_ns" link set "vr$i" master ow0 up || return 1
+      echo "$name vr$i" >>"$dir/ports"
+      i=$((i + 1))
+    fi
+    ow_netns_run ip -n "$ns" addr add "$addr/24" dev ow0 || return 1
+    ow_netns_run ip -n "$ns" link set ow0 up || return 1
+  done <"$dir/plan"
+}
+
+# Each node's DDS configs: the vendor templates with its own address and every lab address.
+ow_netns_configs() {
+  local dir="$1" peers kind name ns addr v
+  peers=$(awk '$1 == "node" { printf "%s ", $4 }' "$dir/plan")
+  while read -r kind name ns addr; do
+    [ "$kind" = node ] || continue
+    mkdir -p "$dir/dds/$name"
+    for v in fastdds cyclonedds; do
+      ow_netns_render "$OW_NETNS_CONFIGS/${v}_netns.xml" "$addr" "$peers" "$dir/dds/$name/$v.xml"
+    done
+  done <"$dir/plan"
+}
+
+# tbf for RATE_KBIT (wall) on DEV in NS: bursts of 10 ms (at least 2 full frames), a queue of
+# 200 ms at the rate (at least 64 KiB); beyond it, tail drop.
+ow_netns_rate() {
+  local ns="$1" dev="$2" kbit="$3" burst limit
+  burst=$((kbit * 1000 / 8 / 100)); [ "$burst" -lt 3028 ] && burst=3028
+  limit=$((kbit * 1000 / 8 / 5)); [ "$limit" -lt 65536 ] && limit=65536
+  ow_netns_run tc -n "$ns" qdisc add dev "$dev" root tbf rate "${kbit}kbit" burst "$burst" \
+    limit "$limit"
+}
+
+# One direction of one robot's link: delayer (queue 1 up, 2 down), counting and loss rules, rate.
+ow_netns_impair() {
+  local dir="$1" log_dir="$2" robot="$3" way="$4" delay_us="$5" jitter_us="$6" loss="$7"
+  local kbit="$8" order="$9" seed="${10}" delayer="${11}" ns base_ns port chain iface queue pid
+  ns=$(ow_netns_ns "$OW_NETNS_TAG" "$robot")
+  if [ "$way" = up ]; then chain=OUTPUT iface="-o" queue=1; else chain=INPUT iface="-i" queue=2; fi
+  if [ "$delayer" = 1 ]; then
+    local log="$log_dir/delayer_${robot}_${way}.log"
+    ip netns exec "$ns" overwatch_netlab_delayer --queue "$queue" --delay-us "$delay_us" \
+      --jitter-us "$jitter_us" --order "$order" --seed "$seed" >"$log" 2>&1 &
+    pid=$!
+    echo "$pid $robot $way $log" >>"$dir/delayers"
+    local waited=0
+    until grep -q ready "$log" 2>/dev/null; do
+      if ! kill -0 "$pid" 2>/dev/null || [ "$waited" -ge 50 ]; then
+        ow_netns_say "delayer for $robot $way did not start: $(head -n 1 "$log")"; return 1
+      fi
+      sleep 0.1; waited=$((waited + 1))  # polling the delayer's log against a deadline
+    done
+    # No --queue-bypass: without its delayer the link drops everything (fails closed).
+    ow_netns_run ip netns exec "$ns" iptables -w -t mangle -A "$chain" "$iface" ow0 \
+      -j NFQUEUE --queue-num "$queue" || return 1
+  fi
+  # Counting rule, then loss, in the filter table: after the queue, so a dropped packet is
+  # dropped when the delayer lets it go, never inside the sender's send() (docs/network.md).
+  ow_netns_run ip netns exec "$ns" iptables -w -A "$chain" "$iface" ow0 || return 1
+  if [ "$loss" != 0 ]; then
+    ow_netns_run ip netns exec "$ns" iptables -w -A "$chain" "$iface" ow0 -m statistic \
+      --mode random --probability "$loss" -j DROP || return 1
+  fi
+  if [ "$kbit" != 0 ]; then
+    if [ "$way" = up ]; then ow_netns_rate "$ns" ow0 "$kbit" || return 1
+    else
+      base_ns=$(ow_netns_ns "$OW_NETNS_TAG" base)
+      port=$(awk -v r="$robot" '$1 == r { print $2 }' "$dir/ports")
+      ow_netns_rate "$base_ns" "$port" "$kbit" || return 1
+    fi
+  fi
+}
+
+ow_netns_impair_all() {
+  local kind robot way rest
+  while read -r kind robot way rest; do
+    [ "$kind" = link ] || continue
+    # shellcheck disable=SC2086
+    ow_netns_impair "$1" "$2" "$robot" "$way" $rest || return 1
+  done <"$1/plan"
+}
+
+ow_netns_up() {
+  local owner="$1" log_dir="$2" index dir rc=0
+  shift 2
+  OW_NETNS_TAG="" OW_NETNS_DIR=""
+  ow_netns_check || return $?
+  ow_netns_gc
+  index=$(ow_netns_claim "$owner") || return 1
+  OW_NETNS_TAG="owlab$index" OW_NETNS_DIR="$OW_NETNS_RUN/owlab$index"
+  dir="$OW_NETNS_DIR"
+  log_dir="${log_dir:-$dir}"
+  mkdir -p "$log_dir"
+  overwatch_netlab_plan --index "$index" "$@" >"$dir/plan" 2>"$dir/plan.err" || rc=$?
+  if [ "$rc" -ne 0 ]; then
+    ow_netns_say "$(sed 's/^overwatch_netlab_plan: //' "$dir/plan.err" | head -n 1)"
+    ow_netns_down "$OW_NETNS_TAG"
+    return 2
+  fi
+  if ! ow_netns_wire "$dir" || ! ow_netns_configs "$dir" || ! ow_netns_impair_all "$dir" "$log_dir"
+  then
+    ow_netns_down "$OW_NETNS_TAG"
+    return 1
+  fi
+}
+
+# Stops the lab's delayers (SIGTERM, they print their counters; 3 s, then SIGKILL).
+ow_netns_stop_delayers() {
+  local dir="$OW_NETNS_RUN/$1" pid rest waited=0 any
+  [ -f "$dir/delayers" ] || return 0
+  while read -r pid rest; do kill -TERM "$pid" 2>/dev/null || true; done <"$dir/delayers"
+  while [ "$waited" -lt 30 ]; do
+    any=0
+    while read -r pid rest; do kill -0 "$pid" 2>/dev/null && any=1; done <"$dir/delayers"
+    [ "$any" -eq 0 ] && break
+    sleep 0.1; waited=$((waited + 1))  # polling PIDs against a deadline
+  done
+  while read -r pid rest; do
+    kill -KILL "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+  done <"$dir/delayers"
+}
+
+# ow_netns_delayers_alive TAG: 0 when every delayer of the lab runs; else 1, printing
+# "ROBOT DIRECTION (log: FILE)" of the first dead one.
+ow_netns_delayers_alive() {
+  local pid robot way log
+  [ -f "$OW_NETNS_RUN/$1/delayers" ] || return 0
+  while read -r pid robot way log; do
+    kill -0 "$pid" 2>/dev/null || { echo "$robot $way (log: $log)"; return 1; }
+  done <"$OW_NETNS_RUN/$1/delayers"
+}
+
+# ow_netns_counters TAG FILE: "ROBOT up|down packets=N dropped=N [delayed=N max_held=N
+# queue_dropped=N]" per link direction (docs/network.md). Stops the delayers first.
+ow_netns_counters() {
+  local tag="$1" out="$2" dir="$OW_NETNS_RUN/$1" kind robot way rest ns chain rules pkts drop
+  ow_netns_stop_delayers "$tag"
+  : >"$out"
+  while read -r kind robot way rest; do
+    [ "$kind" = link ] || continue
+    ns=$(ow_netns_ns "$tag" "$robot")
+    if [ "$way" = up ]; then chain="-A OUTPUT -o ow0"; else chain="-A INPUT -i ow0"; fi
+    rules=$(ip netns exec "$ns" iptables-save -c -t filter 2>/dev/null)
+    pkts=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && $0 !~ / -j / { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
+    drop=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && / -j DROP/ { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
+    local line="$robot $way packets=${pkts:-0} dropped=${drop:-0}" log
+    log=$(awk -v r="$robot" -v w="$way" '$2 == r && $3 == w { print $4 }' "$dir/delayers" 2>/dev/null)
+    if [ -n "$log" ] && grep -q stopped "$log" 2>/dev/null; then
+      local stats q u
+      stats=$(grep stopped "$log" | tail -n 1)
+      q=$(echo "$stats" | grep -o 'queue_dropped=-\?[0-9]*' | cut -d= -f2)
+      u=$(echo "$stats" | grep -o 'user_dropped=-\?[0-9]*' | cut -d= -f2)
+      line+=" $(echo "$stats" | grep -o 'delayed=[0-9]* max_held=[0-9]*')"
+      [ "${q:--1}" -ge 0 ] && [ "${u:--1}" -ge 0 ] && line+=" queue_dropped=$((q + u))"
+    fi
+    echo "$line" >>"$out"
+  done <"$dir/plan"
+}
+
+ow_netns_down() {
+  local tag="$1" dir="$OW_NETNS_RUN/$1" ns pids
+  [ -n "$tag" ] || return 0
+  ow_netns_stop_delayers "$tag"
+  for ns in $(ip netns list 2>/dev/null | awk -v p="$tag-" 'index($1, p) == 1 { print $1 }'); do
+    # Anything still inside was started into the lab by this run: stop it by PID.
+    pids=$(ip netns pids "$ns" 2>/dev/null | tr '\n' ' ')
+    if [ -n "$pids" ]; then
+      ow_netns_say "lab $tag: stopping processes left in $ns: $pids"
+      # shellcheck disable=SC2086
+      kill -TERM $pids 2>/dev/null || true
+      sleep 1  # their grace period before SIGKILL
+      # shellcheck disable=SC2086
+      kill -KILL $pids 2>/dev/null || true
+    fi
+    ip netns del "$ns" 2>/dev/null || true
+  done
+  rm -rf "$dir"
+}
+
+ow_netns_gc() {
+  local d
+  for d in "$OW_NETNS_RUN"/owlab*; do
+    [ -d "$d" ] || continue
+    if [ -f "$d/owner" ]; then
+      ow_netns_owner_alive "$d" && continue
+    elif [ -z "$(find "$d" -maxdepth 0 -mmin +1 2>/dev/null)" ]; then
+      continue  # being claimed right now
+    fi
+    ow_netns_say "removing lab $(basename "$d") (its owner is gone)"
+    ow_netns_down "$(basename "$d")"
+  done
+  # Namespaces of a lab whose state is gone (state is made before, removed after them).
+  local tag
+  for tag in $(ip netns list 2>/dev/null | grep -oE '^owlab[0-9]+-' | sort -u | tr -d -); do
+    [ -d "$OW_NETNS_RUN/$tag" ] && continue
+    ow_netns_say "removing the namespaces of lab $tag (no state left)"
+    ow_netns_down "$tag"
+  done
+}

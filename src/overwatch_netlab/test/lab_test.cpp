@@ -1,0 +1,167 @@
+// The lab itself (deploy/netns.sh, deploy/lib_netns.sh): it comes up isolated from the host and
+// the outside, parallel labs never collide, and going down leaves nothing behind (namespaces,
+// veths, bridge, rules, queues, delayer processes, state), also when its owner died.
+#include <sys/stat.h>
+
+#include "lab_support.hpp"
+
+namespace overwatch::netlab::testing {
+namespace {
+
+bool Contains(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+// What the host itself has: links, addresses, routes, firewall rules, queues, namespaces.
+struct HostState {
+  std::string links, addresses, routes, rules, qdiscs;
+  static HostState Now() {
+    return {Run({"ip", "-o", "link", "show"}).output, Run({"ip", "-o", "addr", "show"}).output,
+            Run({"ip", "route", "show", "table", "all"}).output, Run({"iptables-save"}).output,
+            Run({"tc", "qdisc", "show"}).output};
+  }
+};
+
+std::string Netns() { return Run({"ip", "netns", "list"}).output; }
+
+std::vector<pid_t> DelayerPids(const Lab& lab) {
+  std::vector<pid_t> pids;
+  std::istringstream in(Slurp(lab.dir() + "/delayers"));
+  for (std::string line; std::getline(in, line);) pids.push_back(std::stoi(line));
+  return pids;
+}
+
+bool Alive(pid_t pid) { return kill(pid, 0) == 0; }
+
+// The host's first IPv4 address that is not loopback (an address outside the lab).
+std::string HostAddress() {
+  std::istringstream in(Run({"ip", "-o", "-4", "addr", "show"}).output);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream w(line);
+    std::string idx, dev, family, cidr;
+    w >> idx >> dev >> family >> cidr;
+    if (dev != "lo") return cidr.substr(0, cidr.find('/'));
+  }
+  return "";
+}
+
+const std::vector<std::string> kImpaired{
+    "--robots", "r4,r5", "--link-delay-ms", "5", "--link-loss", "0.1", "--link-rate-kbit", "2000"};
+
+TEST(Lab, ComesUpIsolatedAndGoesDownLeavingNothing) {
+  SKIP_UNLESS_ROOT();
+  const HostState before = HostState::Now();
+  std::vector<pid_t> delayers;
+  std::string tag;
+  {
+    Lab lab(kImpaired);
+    ASSERT_TRUE(lab.ok()) << lab.error();
+    tag = lab.tag();
+    delayers = DelayerPids(lab);
+    EXPECT_EQ(delayers.size(), 4u) << "one per robot link direction";
+    for (const pid_t p : delayers) EXPECT_TRUE(Alive(p));
+    for (const char* n : {"base", "r4", "r5"}) EXPECT_TRUE(Contains(Netns(), lab.node(n).netns)) << n;
+    // Nothing of the lab on the host: no interface, address, route, rule or queue (checked by
+    // content: other work on the host may change its tables meanwhile).
+    const HostState during = HostState::Now();
+    const std::string prefix = lab.subnet().substr(0, lab.subnet().size() - 4);  // "10.231.N."
+    for (const std::string& text : {during.links, during.qdiscs}) {
+      EXPECT_FALSE(Contains(text, " ow0") || Contains(text, " vr0") || Contains(text, " vr1")) << text;
+    }
+    EXPECT_FALSE(Contains(during.addresses, prefix)) << during.addresses;
+    EXPECT_FALSE(Contains(during.routes, prefix)) << during.routes;
+    EXPECT_FALSE(Contains(during.rules, "NFQUEUE") || Contains(during.rules, "ow0")) << during.rules;
+    EXPECT_FALSE(Contains(during.qdiscs, "tbf")) << during.qdiscs;
+    for (const char* n : {"base", "r4"}) {
+      const Result routes = Run(Cat(lab.In(n), {"ip", "-4", "route", "show", "table", "all"}));
+      EXPECT_FALSE(Contains(routes.output, "default")) << n << ": " << routes.output;
+      // An outside address fails at once (no route), a documentation address and the host's own.
+      for (const std::string& outside : {std::string("198.51.100.7"), HostAddress()}) {
+        const auto start = SteadyClock::now();
+        const Result r = Run(Cat(lab.In(n), {Tool("overwatch_netlab_probe"), "source", "--to",
+                                             outside + ":9", "--count", "1"}));
+        EXPECT_EQ(r.code, 1) << n << " -> " << outside << ": " << r.output;
+        EXPECT_TRUE(Contains(r.output, "Network is unreachable")) << r.output;
+        EXPECT_LT(SteadyClock::now() - start, std::chrono::seconds(3));
+      }
+    }
+    // Inside the lab, the nodes reach each other.
+    const nlohmann::json j = Probe(lab, "r4", "r5", 50, 1000);
+    ASSERT_FALSE(j.empty());
+    EXPECT_GT(j.at("received").get<int>(), 25);
+    EXPECT_TRUE(lab.Down().output.empty());
+  }
+  EXPECT_FALSE(Contains(Netns(), tag + "-"));
+  for (const pid_t p : delayers) EXPECT_FALSE(Alive(p)) << p;
+  struct stat st{};
+  EXPECT_NE(stat(("/run/overwatch_netlab/" + tag).c_str(), &st), 0);
+  const HostState after = HostState::Now();
+  EXPECT_FALSE(Contains(after.links, " ow0") || Contains(after.links, " vr0")) << after.links;
+  EXPECT_EQ(after.rules, before.rules);
+}
+
+TEST(Lab, ParallelLabsHaveTheirOwnNamesAndSubnetsAndCannotReachEachOther) {
+  SKIP_UNLESS_ROOT();
+  Lab a({"--robots", "r4,r5"});
+  Lab b({"--robots", "r4,r5"});
+  ASSERT_TRUE(a.ok()) << a.error();
+  ASSERT_TRUE(b.ok()) << b.error();
+  EXPECT_NE(a.tag(), b.tag());
+  EXPECT_NE(a.subnet(), b.subnet());
+  EXPECT_NE(a.node("r4").netns, b.node("r4").netns);
+  const Result r = Run(Cat(a.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
+                                        b.node("base").address + ":9", "--count", "1"}));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_TRUE(Contains(r.output, "Network is unreachable")) << r.output;
+}
+
+TEST(Lab, ALabWhoseOwnerDiedIsRemovedByTheNextOne) {
+  SKIP_UNLESS_ROOT();
+  Process owner({"sleep", "60"});
+  const Result up = Run({"/bin/bash", NetnsSh(), "up", "--owner", std::to_string(owner.pid()),
+                         "--robots", "r4", "--link-delay-ms", "5"});
+  ASSERT_EQ(up.code, 0) << up.output;
+  const std::string tag = up.output.substr(4, up.output.find(' ', 4) - 4);
+  ASSERT_TRUE(Contains(Netns(), tag + "-r4"));
+  const Result gc_alive = Run({"/bin/bash", NetnsSh(), "gc"});
+  EXPECT_TRUE(Contains(Netns(), tag + "-r4")) << "removed while its owner lives: " << gc_alive.output;
+  owner.Stop();
+  const Result gc = Run({"/bin/bash", NetnsSh(), "gc"});
+  EXPECT_EQ(gc.code, 0);
+  EXPECT_TRUE(Contains(gc.output, "removing lab " + tag)) << gc.output;
+  EXPECT_FALSE(Contains(Netns(), tag + "-"));
+}
+
+TEST(Lab, ADeadDelayerFailsClosedAndTheRestOfTheLabStillWorks) {
+  SKIP_UNLESS_ROOT();
+  Lab lab({"--robots", "r4,r5", "--link", "r4.up:delay_ms=5"});
+  ASSERT_TRUE(lab.ok()) << lab.error();
+  const std::vector<pid_t> delayers = DelayerPids(lab);
+  ASSERT_EQ(delayers.size(), 1u);
+  kill(delayers[0], SIGKILL);
+  Process sink(Cat(lab.In("base"), {Tool("overwatch_netlab_probe"), "sink", "--port", "9501",
+                                    "--count", "20", "--timeout-s", "2"}));
+  ASSERT_TRUE(sink.WaitFor("ready", milliseconds(10000))) << sink.Output();
+  Run(Cat(lab.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
+                         lab.node("base").address + ":9501", "--count", "20"}));
+  EXPECT_EQ(sink.Wait(milliseconds(10000)), 1) << "r4's uplink without its delayer must drop all: "
+                                                << sink.Output();
+  EXPECT_GT(Probe(lab, "r5", "base", 20, 1000).value("received", 0), 15);
+}
+
+TEST(Lab, BadOptionsExit2WithOneLineAndLeaveNoLab) {
+  SKIP_UNLESS_ROOT();
+  const std::string before = Run({"/bin/bash", NetnsSh(), "list"}).output;
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--robots", "r4", "--link", "r9:delay_ms=5"},
+        {"--robots", "r4", "--link-loss", "2"},
+        {"--robots", "r4", "--link-jitter-ms", "9", "--link-delay-ms", "3"}}) {
+    const Result r = Run(Cat({"/bin/bash", NetnsSh(), "up"}, bad));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_EQ(Run({"/bin/bash", NetnsSh(), "list"}).output, before);
+}
+
+}  // namespace
+}  // namespace overwatch::netlab::testing
