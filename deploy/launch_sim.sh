@@ -38,7 +38,8 @@ while [ $# -gt 0 ]; do
     --domain) domain="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
     --link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
-      link_args+=("$1" "$2"); shift 2 ;;
+      link_args+=("$1=$2"); shift 2 ;;  # one word: a value may start with '-'
+
     -h|--help) usage; exit 0 ;;
     *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -53,7 +54,7 @@ done
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 if [ "$netns" -eq 0 ] && [ ${#link_args[@]} -gt 0 ]; then
-  echo "launch_sim: ${link_args[0]} needs --netns (links exist only between namespaces)" >&2; exit 2
+  echo "launch_sim: ${link_args[0]%%=*} needs --netns (links exist only between namespaces)" >&2; exit 2
 fi
 ow_use_install || exit 2
 
@@ -80,6 +81,7 @@ plan_args=(--robots "$robots_csv" --rtf "$rtf" --seed "$seed" "${link_args[@]+"$
 if [ "$netns" -eq 1 ]; then
   source "$HERE/lib_netns.sh"
   # The link options first (bad input: one line, exit 2, whoever runs it), then root and tools.
+  ow_netns_tools || exit 2
   if ! err=$(overwatch_netlab_plan "${plan_args[@]}" 2>&1 >/dev/null); then
     echo "launch_sim: ${err#overwatch_netlab_plan: }" >&2; exit 2
   fi

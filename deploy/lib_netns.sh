@@ -20,15 +20,27 @@
 # State: $OW_NETNS_RUN/TAG/{owner,plan,delayers,dds/NODE/VENDOR.xml}. Lab names carry the index
 # N claimed (mkdir, atomic) in $OW_NETNS_RUN, so parallel runs never share a name or subnet.
 
+OW_ROOT="${OW_ROOT:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
 OW_NETNS_RUN="${OW_NETNS_RUN:-/run/overwatch_netlab}"
 OW_NETNS_CONFIGS="${OW_NETNS_CONFIGS:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../config/dds" && pwd)}"
 OW_NETNS_TAG="" OW_NETNS_DIR=""
 
 ow_netns_say() { echo "${OW_SELF:-netns}: $*" >&2; }
 
+# ow_netns_tools: the overwatch_netlab tools on PATH (else from the colcon install at
+# $OW_INSTALL, default install/); one line and 2 when they are not built.
+ow_netns_tools() {
+  command -v overwatch_netlab_plan >/dev/null 2>&1 && return 0
+  local bin="${OW_INSTALL:-$OW_ROOT/install}/overwatch_netlab/bin"
+  if [ -x "$bin/overwatch_netlab_plan" ]; then export PATH="$PATH:$bin"; return 0; fi
+  ow_netns_say "--netns needs the overwatch_netlab tools (colcon build --packages-up-to overwatch_netlab)"
+  return 2
+}
+
 # ow_netns_check: root and the tools; one line and 2 when something is missing.
 ow_netns_check() {
   if [ "$(id -u)" -ne 0 ]; then ow_netns_say "--netns needs root (network namespaces)"; return 2; fi
+  ow_netns_tools || return 2
   local t
   for t in ip iptables iptables-save tc overwatch_netlab_plan overwatch_netlab_delayer; do
     command -v "$t" >/dev/null 2>&1 || {

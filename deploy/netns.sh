@@ -36,7 +36,8 @@ case "$cmd" in
         --owner) owner="$2" ;;
         --log-dir) log_dir="$2" ;;
         --robots|--rtf|--seed|--link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
-          plan_args+=("$1" "$2") ;;
+          plan_args+=("$1=$2") ;;  # one word: a value may start with '-'
+
         *) echo "netns.sh: unknown option '$1'" >&2; exit 2 ;;
       esac
       shift 2

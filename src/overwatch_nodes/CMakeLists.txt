@@ -123,7 +123,8 @@ if(BUILD_TESTING)
   add_executable(overwatch_nodes_e2e_test test/e2e_bridge_test.cpp test/e2e_companion_test.cpp
                                           test/e2e_mission_test.cpp
                                           test/e2e_launch_test.cpp
-                                          test/e2e_map_server_test.cpp)
+                                          test/e2e_map_server_test.cpp
+                                          test/e2e_netns_test.cpp)
   overwatch_target_defaults(overwatch_nodes_e2e_test)
   target_link_libraries(overwatch_nodes_e2e_test PRIVATE overwatch_nodes_dds GTest::gtest
                                                          GTest::gtest_main)

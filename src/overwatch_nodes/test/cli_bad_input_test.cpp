@@ -267,6 +267,45 @@ std::vector<BadInput> LaunchArgCases() {
   };
 }
 
+// The network lab's options (docs/network.md): checked before anything starts, root or not.
+std::vector<BadInput> NetnsCases() {
+  return {
+      {"launch_sim_link_without_netns", LaunchSim({"--link-delay-ms", "5"}),
+       {"--link-delay-ms", "needs --netns"}},
+      {"launch_sim_link_loss_above_1", LaunchSim({"--netns", "--link-loss", "1.5"}),
+       {"--link-loss", "1.5"}},
+      {"launch_sim_link_delay_text", LaunchSim({"--netns", "--link-delay-ms", "abc"}),
+       {"--link-delay-ms", "'abc'"}},
+      {"launch_sim_link_delay_negative", LaunchSim({"--netns", "--link-delay-ms", "-5"}),
+       {"--link-delay-ms", "-5"}},
+      {"launch_sim_link_rate_negative", LaunchSim({"--netns", "--link-rate-kbit", "-3"}),
+       {"--link-rate-kbit", "-3"}},
+      {"launch_sim_link_jitter_above_delay",
+       LaunchSim({"--netns", "--link-delay-ms", "5", "--link-jitter-ms", "10"}),
+       {"--link-jitter-ms", "10", "5"}},
+      {"launch_sim_link_robot_not_in_arena", LaunchSim({"--netns", "--link", "r9:delay_ms=5"}),
+       {"--link 'r9:delay_ms=5'", "r9"}},
+      {"launch_sim_link_unknown_key", LaunchSim({"--netns", "--link", "r5:dealy_ms=5"}),
+       {"--link", "dealy_ms"}},
+      {"launch_sim_link_no_values", LaunchSim({"--netns", "--link", "r5"}),
+       {"--link 'r5'", "KEY=VALUE"}},
+      {"launch_sim_link_bad_direction", LaunchSim({"--netns", "--link", "r5.left:loss=0.1"}),
+       {"--link", "left"}},
+      {"launch_sim_link_bad_order", LaunchSim({"--netns", "--link", "r5:order=shuffle"}),
+       {"--link", "shuffle"}},
+      {"launch_sim_link_option_without_value", LaunchSim({"--netns", "--link-delay-ms"}),
+       {"--link-delay-ms"}},
+      {"launch_robot_netns_no_such_lab",
+       {"/bin/bash", kLaunchRobot, "r4", "--netns", "nolab", "--domain", "228", "--out-dir",
+        "@DIR@/out"},
+       {"--netns"}},
+      {"report_network_missing",
+       {kReport, "--arena", Lab(), "--truth-log", "@DIR@/truth.csv", "--behavior-log",
+        "r4=@DIR@/behavior.jsonl", "--network", "@DIR@/none.json", "--report", "@DIR@/report.json"},
+       {"@DIR@/none.json"}, {}, {"@DIR@/report.json"}},
+  };
+}
+
 INSTANTIATE_TEST_SUITE_P(World, CliBadInput, ::testing::ValuesIn(WorldCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Bridge, CliBadInput, ::testing::ValuesIn(BridgeCases()),
@@ -278,6 +317,8 @@ INSTANTIATE_TEST_SUITE_P(MapServer, CliBadInput, ::testing::ValuesIn(MapServerCa
 INSTANTIATE_TEST_SUITE_P(DeployReport, CliBadInput, ::testing::ValuesIn(DeployReportCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Launch, CliBadInput, ::testing::ValuesIn(LaunchCases()),
+                         [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Netns, CliBadInput, ::testing::ValuesIn(NetnsCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(LaunchArgs, CliBadInput,
                          ::testing::ValuesIn(LaunchArgCases()),

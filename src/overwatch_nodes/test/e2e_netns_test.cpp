@@ -1,0 +1,168 @@
+// DDS end to end in the network lab (docs/network.md): deploy/launch_sim.sh --netns puts each
+// robot's bridge and behavior in its own network namespace behind an impaired link. The lab
+// mission with 200 ms and 20 % loss on every robot link; and the lab (namespaces, delayers,
+// state) gone after Ctrl-C, SIGTERM and a node that dies. Root only (skipped otherwise); domains
+// 207-209 (the netlab's band), the lab's namespaces isolate them anyway.
+#include <unistd.h>
+
+#include <csignal>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "e2e_common.hpp"
+
+namespace overwatch::nodes::testing {
+namespace {
+
+using std::chrono::milliseconds;
+
+#define SKIP_UNLESS_ROOT() \
+  if (geteuid() != 0) GTEST_SKIP() << "needs root (network namespaces, iptables, tc)"
+
+std::unique_ptr<Child> LaunchSimNetns(const TempDir& dir, int domain, const std::string& vendors,
+                                      std::vector<std::string> link_options) {
+  const char* path = std::getenv("PATH");
+  const std::map<std::string, std::string> env{
+      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")}};
+  std::vector<std::string> argv{
+      "/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed", "1",
+      "--vendor", vendors, "--domain", std::to_string(domain), "--out-dir", dir / "out",
+      "--rtf", Rtf(), "--netns"};
+  argv.insert(argv.end(), link_options.begin(), link_options.end());
+  return std::make_unique<Child>(argv, env, dir / "launch_sim.log", /*own_group=*/true);
+}
+
+// The lab tag launch_sim printed ("launch_sim: lab owlabN (...").
+std::string LabTag(const std::string& log) {
+  const auto at = log.find("launch_sim: lab owlab");
+  if (at == std::string::npos) return "";
+  const auto start = at + std::string("launch_sim: lab ").size();
+  return log.substr(start, log.find(' ', start) - start);
+}
+
+std::string Netns() {
+  std::string out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/run/netns", ec)) out += e.path().filename().string() + "\n";
+  return out;
+}
+
+std::vector<pid_t> Delayers(const std::string& tag) {
+  std::vector<pid_t> pids;
+  std::ifstream in("/run/overwatch_netlab/" + tag + "/delayers");
+  for (std::string line; std::getline(in, line);) pids.push_back(std::stoi(line));
+  return pids;
+}
+
+// Nothing of lab `tag` is left: no namespace, no state, no delayer, no node of the domain.
+void ExpectLabGone(const std::string& tag, const std::vector<pid_t>& delayers, int domain) {
+  ASSERT_FALSE(tag.empty());
+  EXPECT_EQ(Netns().find(tag + "-"), std::string::npos) << Netns();
+  EXPECT_FALSE(std::filesystem::exists("/run/overwatch_netlab/" + tag));
+  for (const pid_t p : delayers) EXPECT_NE(kill(p, 0), 0) << "delayer " << p << " still runs";
+  EXPECT_TRUE(NodesOnDomain(domain).empty());
+}
+
+// Until the lab is up and all six nodes run (or the launcher ended).
+std::string AwaitRunningLab(Child& launch, int domain) {
+  WaitUntil([&] { return NodesOnDomain(domain).size() == 6u || launch.Poll(); }, milliseconds(120000));
+  EXPECT_FALSE(launch.Poll().has_value()) << launch.Log();
+  EXPECT_EQ(NodesOnDomain(domain).size(), 6u) << launch.Log();
+  return LabTag(launch.Log());
+}
+
+TEST(E2eNetns, LabMissionWith200MsAnd20PercentLossOnEveryRobotLink) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 207;
+  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=cyclonedds",
+                               {"--link-delay-ms", "200", "--link-loss", "0.2"});
+  const std::optional<int> code = launch->WaitExit(milliseconds(1500 * 1000));
+  ASSERT_TRUE(code.has_value()) << launch->Log();
+  const std::string tag = LabTag(launch->Log());
+  ExpectLabGone(tag, {}, kDomain);
+  std::ifstream in(dir / "out/report.json");
+  ASSERT_TRUE(in) << launch->Log();
+  const nlohmann::json r = nlohmann::json::parse(in);
+  const nlohmann::json& net = r.at("network");
+  EXPECT_EQ(net.at("mode"), "netns");
+  EXPECT_EQ(net.at("lab"), tag);
+  for (const char* robot : {"r4", "r5"}) {
+    for (const char* way : {"up", "down"}) {
+      const nlohmann::json& link = net.at("links").at(robot).at(way);
+      EXPECT_EQ(link.at("sim").at("delay_ms"), 200);
+      EXPECT_DOUBLE_EQ(link.at("wall").at("delay_ms").get<double>(), 200 / std::stod(Rtf()));
+      // Every link carried thousands of packets: the applied loss is near the request.
+      EXPECT_GT(link.at("measured").at("packets").get<int>(), 1000) << robot << " " << way;
+      EXPECT_NEAR(link.at("measured").at("loss").get<double>(), 0.2, 0.03) << robot << " " << way;
+      ::testing::Test::RecordProperty(std::string(robot) + "_" + way + "_loss",
+                                      std::to_string(link.at("measured").at("loss").get<double>()));
+    }
+  }
+  ::testing::Test::RecordProperty("sim_time_s", std::to_string(r.at("sim_time_s").get<double>()));
+  EXPECT_EQ(*code, 0) << launch->Log() << "\nfailures: " << r.at("failures").dump()
+                      << "\nend: " << r.at("deployment").at("behavior_end").dump();
+  EXPECT_TRUE(r.at("success").get<bool>()) << r.at("failures").dump();
+  for (const char* robot : {"r4", "r5"}) {
+    EXPECT_EQ(r.at("deployment").at("behavior_end").at(robot), "MISSION_DONE") << robot;
+  }
+  EXPECT_EQ(r.at("both_moving_s").get<double>(), 0.0);
+}
+
+TEST(E2eNetns, CtrlCRemovesTheLab) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 208;
+  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=cyclonedds", {"--link-delay-ms", "50"});
+  const std::string tag = AwaitRunningLab(*launch, kDomain);
+  const std::vector<pid_t> delayers = Delayers(tag);
+  EXPECT_EQ(delayers.size(), 4u);
+  launch->SignalGroup(SIGINT);
+  EXPECT_EQ(launch->WaitExit(milliseconds(60000)), 130) << launch->Log();
+  ExpectLabGone(tag, delayers, kDomain);
+  EXPECT_TRUE(janitor.Leftovers().empty());
+}
+
+TEST(E2eNetns, SigtermRemovesTheLab) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 209;
+  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=fastdds", {"--link-loss", "0.1"});
+  const std::string tag = AwaitRunningLab(*launch, kDomain);
+  const std::vector<pid_t> delayers = Delayers(tag);
+  EXPECT_EQ(delayers.size(), 2u) << "loss going up needs a delayer, going down not";
+  launch->Signal(SIGTERM);  // the launcher alone, as a service manager would
+  EXPECT_EQ(launch->WaitExit(milliseconds(60000)), 143) << launch->Log();
+  ExpectLabGone(tag, delayers, kDomain);
+}
+
+TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 209;
+  auto launch = LaunchSimNetns(dir, kDomain, "r4=cyclonedds,r5=cyclonedds", {"--link-delay-ms", "20"});
+  const std::string tag = AwaitRunningLab(*launch, kDomain);
+  const std::vector<pid_t> delayers = Delayers(tag);
+  pid_t world = -1;
+  for (const pid_t p : NodesOnDomain(kDomain)) {
+    std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
+    std::string name;
+    std::getline(comm, name);
+    if (name == "overwatch_world") world = p;
+  }
+  ASSERT_GT(world, 0);
+  kill(world, SIGKILL);
+  const std::optional<int> code = launch->WaitExit(milliseconds(60000));
+  ASSERT_TRUE(code.has_value()) << launch->Log();
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(launch->Log().find("the world exited early"), std::string::npos) << launch->Log();
+  ExpectLabGone(tag, delayers, kDomain);
+}
+
+}  // namespace
+}  // namespace overwatch::nodes::testing
