@@ -17,6 +17,7 @@ PACKAGES=(
   fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
   cyclonedds-dev cyclonedds-tools
   iproute2 procps psmisc
+  iptables libnetfilter-queue-dev
 )
 
 missing=()
