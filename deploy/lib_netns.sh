@@ -91,37 +91,38 @@ ow_netns_render() {
     { gsub(/@SELF@/, self); print }' "$1" >"$4"
 }
 
-ow_netns_run() {  # a setup command; on failure one line naming it
-  "$@" 2>/tmp/ow_netns_err.$$ || {
-    ow_netns_say "lab setup failed: $*: $(head -n 1 /tmp/ow_netns_err.$$)"
-    rm -f /tmp/ow_netns_err.$$
+ow_netns_run() {  # a setup command (stdin passed on); on failure one line naming it
+  local err
+  err=$("$@" 2>&1 >/dev/null) || {
+    ow_netns_say "lab setup failed: $*: $(echo "$err" | head -n 1)"
     return 1; }
-  rm -f /tmp/ow_netns_err.$$
 }
 
-# The base namespace's bridge and every robot's veth, addresses, no route out, no IPv6.
+# The base namespace's bridge and every robot's veth and address; no route out, no IPv6. One
+# `ip -batch` per namespace (a busy host makes every command cost tens of milliseconds).
 ow_netns_wire() {
-  local dir="$1" base_ns base_addr kind name ns addr i=0
+  local dir="$1" base_ns base_addr kind name ns addr i=0 ports="" nss=()
   read -r _ _ base_ns base_addr < <(grep '^node base ' "$dir/plan")
-  while read -r kind name ns addr; do
-    [ "$kind" = node ] || continue
-    ow_netns_run ip netns add "$ns" || return 1
+  while read -r kind name ns addr; do [ "$kind" = node ] && nss+=("$ns"); done <"$dir/plan"
+  printf 'netns add %s\n' "${nss[@]}" | ow_netns_run ip -batch - || return 1
+  for ns in "${nss[@]}"; do
     ow_netns_run ip netns exec "$ns" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 \
-      net.ipv6.conf.default.disable_ipv6=1 || return 1
-    ow_netns_run ip -n "$ns" link set lo up || return 1
-    if [ "$name" = base ]; then
-      ow_netns_run ip -n "$ns" link add ow0 type bridge mcast_snooping 0 stp_state 0 || return 1
-      # Bridged frames skip the base's iptables (the impairment is in the robots' namespaces).
-      ow_netns_run ip netns exec "$ns" sysctl -qw net.bridge.bridge-nf-call-iptables=0 || return 1
-    else
-      ow_netns_run ip -n "$ns" link add ow0 type veth peer name "vr$i" netns "$base_ns" || return 1
-      ow_netns_run ip -n "$base_ns" link set "vr$i" master ow0 up || return 1
-      echo "$name vr$i" >>"$dir/ports"
-      i=$((i + 1))
-    fi
-    ow_netns_run ip -n "$ns" addr add "$addr/24" dev ow0 || return 1
-    ow_netns_run ip -n "$ns" link set ow0 up || return 1
+      net.ipv6.conf.default.disable_ipv6=1 net.bridge.bridge-nf-call-iptables=0 || return 1
+  done
+  # Bridged frames skip the base's iptables (bridge-nf-call-iptables=0 above): the impairment
+  # is in the robots' namespaces.
+  printf '%s\n' "link set lo up" "link add ow0 type bridge mcast_snooping 0 stp_state 0" \
+    "addr add $base_addr/24 dev ow0" "link set ow0 up" | ow_netns_run ip -n "$base_ns" -batch - ||
+    return 1
+  while read -r kind name ns addr; do
+    [ "$kind" = node ] && [ "$name" != base ] || continue
+    printf '%s\n' "link set lo up" "link add ow0 type veth peer name vr$i netns $base_ns" \
+      "addr add $addr/24 dev ow0" "link set ow0 up" | ow_netns_run ip -n "$ns" -batch - || return 1
+    echo "$name vr$i" >>"$dir/ports"
+    ports+="link set vr$i master ow0 up"$'\n'
+    i=$((i + 1))
   done <"$dir/plan"
+  printf '%s' "$ports" | ow_netns_run ip -n "$base_ns" -batch -
 }
 
 # Each node's DDS configs: the vendor templates with its own address and every lab address.
@@ -147,53 +148,83 @@ ow_netns_rate() {
     limit "$limit"
 }
 
-# One direction of one robot's link: delayer (queue 1 up, 2 down), counting and loss rules, rate.
-ow_netns_impair() {
-  local dir="$1" log_dir="$2" robot="$3" way="$4" delay_us="$5" jitter_us="$6" loss="$7"
-  local kbit="$8" order="$9" seed="${10}" delayer="${11}" ns base_ns port chain iface queue pid
-  ns=$(ow_netns_ns "$OW_NETNS_TAG" "$robot")
-  if [ "$way" = up ]; then chain=OUTPUT iface="-o" queue=1; else chain=INPUT iface="-i" queue=2; fi
-  if [ "$delayer" = 1 ]; then
-    local log="$log_dir/delayer_${robot}_${way}.log"
-    ip netns exec "$ns" overwatch_netlab_delayer --queue "$queue" --delay-us "$delay_us" \
-      --jitter-us "$jitter_us" --order "$order" --seed "$seed" >"$log" 2>&1 &
-    pid=$!
-    echo "$pid $robot $way $log" >>"$dir/delayers"
-    local waited=0
-    until grep -q ready "$log" 2>/dev/null; do
+# Starts the delayer of one link direction (queue 1 up, 2 down) in ROBOT's namespace.
+ow_netns_start_delayer() {
+  local dir="$1" log_dir="$2" robot="$3" way="$4" delay_us="$5" jitter_us="$6" order="$7"
+  local seed="$8" queue=1 log="$log_dir/delayer_${robot}_${way}.log"
+  [ "$way" = down ] && queue=2
+  ip netns exec "$(ow_netns_ns "$OW_NETNS_TAG" "$robot")" overwatch_netlab_delayer \
+    --queue "$queue" --delay-us "$delay_us" --jitter-us "$jitter_us" --order "$order" \
+    --seed "$seed" >"$log" 2>&1 &
+  echo "$! $robot $way $log" >>"$dir/delayers"
+}
+
+# Until every delayer printed "ready" (5 s); 1 and one line when one did not.
+ow_netns_await_delayers() {
+  local dir="$1" pid robot way log waited=0 pending
+  [ -f "$dir/delayers" ] || return 0
+  while :; do
+    pending=0
+    while read -r pid robot way log; do
+      grep -q ready "$log" 2>/dev/null && continue
       if ! kill -0 "$pid" 2>/dev/null || [ "$waited" -ge 50 ]; then
         ow_netns_say "delayer for $robot $way did not start: $(head -n 1 "$log")"; return 1
       fi
-      sleep 0.1; waited=$((waited + 1))  # polling the delayer's log against a deadline
+      pending=1
+    done <"$dir/delayers"
+    [ "$pending" -eq 0 ] && return 0
+    sleep 0.1; waited=$((waited + 1))  # polling the delayers' logs against a deadline
+  done
+}
+
+# The rules of one link direction, for iptables-restore. Queue in mangle (no --queue-bypass:
+# without its delayer the link drops everything, it fails closed), then in filter a counting
+# rule and the loss: after the queue, so a lost packet is dropped when the delayer lets it go,
+# never inside the sender's send() (docs/network.md, "Loss after the queue").
+ow_netns_rules() {
+  local table="$1" way="$2" loss="$3" delayer="$4" chain=INPUT iface=-i queue=2
+  [ "$way" = up ] && chain=OUTPUT iface=-o queue=1
+  if [ "$table" = mangle ]; then
+    [ "$delayer" = 1 ] && echo "-A $chain $iface ow0 -j NFQUEUE --queue-num $queue"
+    return 0
+  fi
+  echo "-A $chain $iface ow0"
+  [ "$loss" != 0 ] && echo "-A $chain $iface ow0 -m statistic --mode random --probability $loss -j DROP"
+  return 0
+}
+
+# Every link: delayers first (all at once), then per robot one iptables-restore, then rates.
+ow_netns_impair_all() {
+  local dir="$1" log_dir="$2" kind robot way delay_us jitter_us loss kbit order seed delayer
+  local ns t rules base_ns port
+  while read -r kind robot way delay_us jitter_us loss kbit order seed delayer; do
+    [ "$kind" = link ] && [ "$delayer" = 1 ] || continue
+    ow_netns_start_delayer "$dir" "$log_dir" "$robot" "$way" "$delay_us" "$jitter_us" "$order" "$seed"
+  done <"$dir/plan"
+  ow_netns_await_delayers "$dir" || return 1
+  for robot in $(awk '$1 == "node" && $2 != "base" { print $2 }' "$dir/plan"); do
+    rules=""
+    for t in mangle filter; do
+      rules+="*$t"$'\n'
+      while read -r kind r way delay_us jitter_us loss kbit order seed delayer; do
+        [ "$kind" = link ] && [ "$r" = "$robot" ] || continue
+        rules+="$(ow_netns_rules "$t" "$way" "$loss" "$delayer")"$'\n'
+      done <"$dir/plan"
+      rules+="COMMIT"$'\n'
     done
-    # No --queue-bypass: without its delayer the link drops everything (fails closed).
-    ow_netns_run ip netns exec "$ns" iptables -w -t mangle -A "$chain" "$iface" ow0 \
-      -j NFQUEUE --queue-num "$queue" || return 1
-  fi
-  # Counting rule, then loss, in the filter table: after the queue, so a dropped packet is
-  # dropped when the delayer lets it go, never inside the sender's send() (docs/network.md).
-  ow_netns_run ip netns exec "$ns" iptables -w -A "$chain" "$iface" ow0 || return 1
-  if [ "$loss" != 0 ]; then
-    ow_netns_run ip netns exec "$ns" iptables -w -A "$chain" "$iface" ow0 -m statistic \
-      --mode random --probability "$loss" -j DROP || return 1
-  fi
-  if [ "$kbit" != 0 ]; then
-    if [ "$way" = up ]; then ow_netns_rate "$ns" ow0 "$kbit" || return 1
+    ns=$(ow_netns_ns "$OW_NETNS_TAG" "$robot")
+    printf '%s' "$rules" | grep -v '^$' | ow_netns_run ip netns exec "$ns" iptables-restore -w || return 1
+  done
+  base_ns=$(ow_netns_ns "$OW_NETNS_TAG" base)
+  while read -r kind robot way delay_us jitter_us loss kbit order seed delayer; do
+    [ "$kind" = link ] && [ "$kbit" != 0 ] || continue
+    if [ "$way" = up ]; then
+      ow_netns_rate "$(ow_netns_ns "$OW_NETNS_TAG" "$robot")" ow0 "$kbit" || return 1
     else
-      base_ns=$(ow_netns_ns "$OW_NETNS_TAG" base)
       port=$(awk -v r="$robot" '$1 == r { print $2 }' "$dir/ports")
       ow_netns_rate "$base_ns" "$port" "$kbit" || return 1
     fi
-  fi
-}
-
-ow_netns_impair_all() {
-  local kind robot way rest
-  while read -r kind robot way rest; do
-    [ "$kind" = link ] || continue
-    # shellcheck disable=SC2086
-    ow_netns_impair "$1" "$2" "$robot" "$way" $rest || return 1
-  done <"$1/plan"
+  done <"$dir/plan"
 }
 
 ow_netns_up() {

@@ -4,15 +4,18 @@
 //   overwatch_netlab_probe sink --port P --count N [--timeout-s T] [--idle-ms I]
 //   overwatch_netlab_probe source --to ADDR:PORT --count N [--interval-us I] [--size B]
 //
-// The source stamps each packet with CLOCK_REALTIME just before sending it and the sink takes
-// the kernel's receive time stamp (SO_TIMESTAMPNS, the same clock; every network namespace of a
-// host shares it), so the sink measures one-way delay without its own scheduling latency. The sink prints "ready" once bound, then one JSON
+// The source stamps each packet with CLOCK_MONOTONIC just before sending it, the sink when
+// recv() returns it: every network namespace of a host shares that clock, so the sink measures
+// one-way delay up to the receiving socket. (Not the kernel's SO_TIMESTAMPNS: it is taken when
+// the frame reaches the interface, before the INPUT hook where a down link's delay is applied.)
+// Both run at real-time priority when allowed, so that a busy host adds little to the figures. The sink prints "ready" once bound, then one JSON
 // line (ProbeSummary) when N distinct packets arrived, or nothing arrived for --idle-ms after
 // the first one, or --timeout-s passed. Exit codes: 0 done (sink: at least one packet), 1 network
 // error or nothing received, 2 bad arguments.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -47,33 +50,17 @@ struct Args {
   int size = 64;
 };
 
-std::int64_t Ns(const timespec& t) { return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec; }
-
-std::int64_t NowNs(clockid_t clock = CLOCK_MONOTONIC) {
+std::int64_t NowNs() {
   timespec t{};
-  clock_gettime(clock, &t);
-  return Ns(t);
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
 }
 
-// Receives one datagram into `buffer`; its kernel receive time (CLOCK_REALTIME) in *stamp_ns.
-ssize_t Receive(int fd, std::vector<char>& buffer, std::int64_t* stamp_ns) {
-  iovec iov{buffer.data(), buffer.size()};
-  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
-  msghdr msg{};
-  msg.msg_iov = &iov;
-  msg.msg_iovlen = 1;
-  msg.msg_control = control;
-  msg.msg_controllen = sizeof control;
-  const ssize_t n = recvmsg(fd, &msg, 0);
-  *stamp_ns = NowNs(CLOCK_REALTIME);
-  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
-      timespec t{};
-      std::memcpy(&t, CMSG_DATA(c), sizeof t);
-      *stamp_ns = Ns(t);
-    }
-  }
-  return n;
+// SCHED_FIFO when allowed (root); the probes only sleep between packets.
+void RealTime() {
+  sched_param rt{};
+  rt.sched_priority = 5;
+  sched_setscheduler(0, SCHED_FIFO, &rt);
 }
 
 int Fail(const std::string& what) {
@@ -85,8 +72,7 @@ int Sink(const Args& a) {
   const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   const int rcvbuf = 4 << 20;
   setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
-  const int on = 1;
-  setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on);
+
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<std::uint16_t>(a.port));
@@ -104,14 +90,14 @@ int Sink(const Args& a) {
     if (now >= until) break;
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, static_cast<int>((until - now) / 1000000) + 1) <= 0) continue;
-    std::int64_t arrival = 0;
-    const ssize_t n = Receive(fd, buffer, &arrival);
+    const ssize_t n = recv(fd, buffer.data(), buffer.size(), 0);
+    const std::int64_t arrival = NowNs();
     Header h{};
     if (n < static_cast<ssize_t>(sizeof h)) continue;
     std::memcpy(&h, buffer.data(), sizeof h);
     if (h.magic != kMagic || h.seq >= static_cast<std::uint32_t>(a.count)) continue;
     stats.Add(h.seq, arrival - h.send_ns, static_cast<std::size_t>(n), arrival);
-    last = NowNs();
+    last = arrival;
   }
   close(fd);
   std::cout << stats.Summarize(a.count).ToJson().dump() << std::endl;
@@ -139,7 +125,7 @@ int Source(const Args& a) {
   clock_gettime(CLOCK_MONOTONIC, &next);
   int errors = 0;
   for (int i = 0; i < a.count; ++i) {
-    const Header h{kMagic, static_cast<std::uint32_t>(i), NowNs(CLOCK_REALTIME)};
+    const Header h{kMagic, static_cast<std::uint32_t>(i), NowNs()};
     std::memcpy(packet.data(), &h, sizeof h);
     if (sendto(fd, packet.data(), packet.size(), 0, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
       if (errno == ENETUNREACH || errno == EHOSTUNREACH) return Fail("send to " + a.to);
@@ -181,5 +167,6 @@ int main(int argc, char** argv) {
     std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
     return 2;
   }
+  RealTime();
   return sink->parsed() ? Sink(a) : Source(a);
 }
