@@ -55,7 +55,8 @@ in_ns=()
 if [ -n "$netns" ]; then
   source "$(dirname "${BASH_SOURCE[0]}")/lib_netns.sh"
   ow_netns_check || exit 2
-  ns=$(ow_netns_ns "$netns" "$robot")
+  ns=""
+  [[ "$netns" =~ ^owlab[0-9]+$ ]] && ns=$(ow_netns_ns "$netns" "$robot")
   [ -n "$ns" ] || {
     echo "launch_robot: --netns '$netns': no such lab, or it has no namespace for $robot" >&2; exit 2; }
   OVERWATCH_DDS_CONFIG=$(ow_netns_config "$netns" "$robot" "$vendor"); export OVERWATCH_DDS_CONFIG

@@ -104,6 +104,7 @@ robot_pids=()
 finish() {
   trap - INT TERM
   if [ ${#robot_pids[@]} -gt 0 ]; then ow_stop_pids 8 "${robot_pids[@]}"; fi
+  robot_pids=()  # reaped: never signal these PIDs again (finish runs again on EXIT)
   ow_stop_all 5
   ow_shm_cleanup
   if [ -n "${OW_NETNS_TAG:-}" ]; then ow_netns_down "$OW_NETNS_TAG"; OW_NETNS_TAG=""; fi
@@ -190,6 +191,7 @@ trap - INT TERM
 network_json="$out_dir/network.json"
 if [ "$netns" -eq 1 ]; then
   if [ ${#robot_pids[@]} -gt 0 ]; then ow_stop_pids 8 "${robot_pids[@]}"; fi
+  robot_pids=()
   ow_stop_all 5
   ow_netns_counters "$OW_NETNS_TAG" "$out_dir/netlab/counters.txt"
   overwatch_netlab_plan "${plan_args[@]}" --index "${OW_NETNS_TAG#owlab}" --json "$network_json" \

@@ -17,7 +17,7 @@
 #   ow_netns_counters TAG FILE   stops the delayers and writes the measured counters.
 #   ow_netns_delayers_alive TAG  whether every delayer still runs (a dead one fails closed).
 #   ow_netns_ns TAG NODE, ow_netns_config TAG NODE VENDOR: a node's namespace, its DDS config.
-# State: $OW_NETNS_RUN/TAG/{owner,plan,delayers,dds/NODE/VENDOR.xml}. Lab names carry the index
+# State: $OW_NETNS_RUN/TAG/{owner,plan,ports,delayers,dds/NODE/VENDOR.xml}. Lab names carry the index
 # N claimed (mkdir, atomic) in $OW_NETNS_RUN, so parallel runs never share a name or subnet.
 
 OW_ROOT="${OW_ROOT:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
@@ -251,21 +251,31 @@ ow_netns_up() {
   fi
 }
 
-# Stops the lab's delayers (SIGTERM, they print their counters; 3 s, then SIGKILL).
+# Whether PID is (still) a delayer: never signal a PID that was reused since.
+ow_netns_is_delayer() {
+  [ "$(cat "/proc/$1/comm" 2>/dev/null)" = "overwatch_netla" ] &&
+    [ "$(sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -d' ' -f1)" != Z ]
+}
+
+# Stops the lab's delayers (SIGTERM, they print their counters; 3 s, then SIGKILL) and moves
+# their list to delayers.stopped (logs are found there), so that no PID is signalled twice.
 ow_netns_stop_delayers() {
   local dir="$OW_NETNS_RUN/$1" pid rest waited=0 any
   [ -f "$dir/delayers" ] || return 0
-  while read -r pid rest; do kill -TERM "$pid" 2>/dev/null || true; done <"$dir/delayers"
+  while read -r pid rest; do
+    if ow_netns_is_delayer "$pid"; then kill -TERM "$pid" 2>/dev/null || true; fi
+  done <"$dir/delayers"
   while [ "$waited" -lt 30 ]; do
     any=0
-    while read -r pid rest; do kill -0 "$pid" 2>/dev/null && any=1; done <"$dir/delayers"
+    while read -r pid rest; do ow_netns_is_delayer "$pid" && any=1; done <"$dir/delayers"
     [ "$any" -eq 0 ] && break
     sleep 0.1; waited=$((waited + 1))  # polling PIDs against a deadline
   done
   while read -r pid rest; do
-    kill -KILL "$pid" 2>/dev/null || true
-    wait "$pid" 2>/dev/null || true
+    if ow_netns_is_delayer "$pid"; then kill -KILL "$pid" 2>/dev/null || true; fi
+    wait "$pid" 2>/dev/null || true  # reaps it when it is this shell's child
   done <"$dir/delayers"
+  mv "$dir/delayers" "$dir/delayers.stopped"
 }
 
 # ow_netns_delayers_alive TAG: 0 when every delayer of the lab runs; else 1, printing
@@ -274,7 +284,7 @@ ow_netns_delayers_alive() {
   local pid robot way log
   [ -f "$OW_NETNS_RUN/$1/delayers" ] || return 0
   while read -r pid robot way log; do
-    kill -0 "$pid" 2>/dev/null || { echo "$robot $way (log: $log)"; return 1; }
+    ow_netns_is_delayer "$pid" || { echo "$robot $way (log: $log)"; return 1; }
   done <"$OW_NETNS_RUN/$1/delayers"
 }
 
@@ -292,7 +302,7 @@ ow_netns_counters() {
     pkts=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && $0 !~ / -j / { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
     drop=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && / -j DROP/ { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
     local line="$robot $way packets=${pkts:-0} dropped=${drop:-0}" log
-    log=$(awk -v r="$robot" -v w="$way" '$2 == r && $3 == w { print $4 }' "$dir/delayers" 2>/dev/null)
+    log=$(awk -v r="$robot" -v w="$way" '$2 == r && $3 == w { print $4 }' "$dir/delayers.stopped" 2>/dev/null)
     if [ -n "$log" ] && grep -q stopped "$log" 2>/dev/null; then
       local stats q u
       stats=$(grep stopped "$log" | tail -n 1)

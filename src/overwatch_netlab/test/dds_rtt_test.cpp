@@ -25,7 +25,7 @@ std::optional<double> RoundTripMs(const Lab& lab, const VendorCase& v, const std
     ADD_FAILURE() << "echo did not start: " << echo.Output();
     return std::nullopt;
   }
-  const Result ping = Run(Cat(lab.In(from, v.vendor),
+  const Result ping = RunCommand(Cat(lab.In(from, v.vendor),
                               {Tool("overwatch_netlab_ddsping"), "--domain", std::to_string(v.domain),
                                "--count", "15", "--interval-ms", "20", "--timeout-s", "60",
                                "--topic", topic + "/ping", "--reply", topic + "/pong"}),
@@ -50,7 +50,7 @@ class ShmLeftovers {
       const bool fast_dds = f.rfind("fastrtps_", 0) == 0 || f.rfind("sem.fastrtps_", 0) == 0 ||
                             f.rfind("fast_datasharing_", 0) == 0;
       if (before_.count(f) || !fast_dds) continue;
-      if (Run({"fuser", "-s", "/dev/shm/" + f}).code != 0) std::filesystem::remove("/dev/shm/" + f);
+      if (RunCommand({"fuser", "-s", "/dev/shm/" + f}).code != 0) std::filesystem::remove("/dev/shm/" + f);
     }
   }
 

@@ -61,7 +61,7 @@ TEST(LinkMeasured, LossEachWayWithinThreePointsAtAThousandPackets) {
   ::testing::Test::RecordProperty("down_loss", std::to_string(down.at("loss").get<double>()));
   // The counters the run's report gets agree with what the probes saw.
   const std::string counters = ::testing::TempDir() + "/netlab_counters.txt";
-  ASSERT_EQ(Run({"/bin/bash", NetnsSh(), "counters", lab.tag(), counters}).code, 0);
+  ASSERT_EQ(RunCommand({"/bin/bash", NetnsSh(), "counters", lab.tag(), counters}).code, 0);
   const std::string text = Slurp(counters);
   EXPECT_NE(text.find("r4 up packets="), std::string::npos) << text;
   EXPECT_NE(text.find("delayed="), std::string::npos) << "loss up goes through a delayer: " << text;

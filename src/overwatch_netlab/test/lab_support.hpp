@@ -130,7 +130,7 @@ struct Result {
 };
 
 // Runs argv to completion (at most `deadline`, then it is killed: code -1).
-inline Result Run(std::vector<std::string> argv, milliseconds deadline = milliseconds(60000)) {
+inline Result RunCommand(std::vector<std::string> argv, milliseconds deadline = milliseconds(60000)) {
   Process p(std::move(argv));
   const std::optional<int> code = p.Wait(deadline);
   return {code.value_or(-1), p.Output()};
@@ -148,7 +148,7 @@ class Lab {
   explicit Lab(std::vector<std::string> options) {
     std::vector<std::string> argv{"/bin/bash", NetnsSh(), "up", "--owner", std::to_string(getpid())};
     argv.insert(argv.end(), options.begin(), options.end());
-    const Result r = Run(argv);
+    const Result r = RunCommand(argv);
     output_ = r.output;
     if (r.code != 0) return;
     std::istringstream lines(r.output);
@@ -177,7 +177,7 @@ class Lab {
   }
   Result Down() {
     if (tag_.empty()) return {};
-    const Result r = Run({"/bin/bash", NetnsSh(), "down", tag_});
+    const Result r = RunCommand({"/bin/bash", NetnsSh(), "down", tag_});
     tag_.clear();
     return r;
   }
@@ -203,7 +203,7 @@ inline nlohmann::json Probe(const Lab& lab, const std::string& from, const std::
     ADD_FAILURE() << "sink did not start: " << sink.Output();
     return {};
   }
-  const Result source = Run(Cat(lab.In(from), {Tool("overwatch_netlab_probe"), "source", "--to",
+  const Result source = RunCommand(Cat(lab.In(from), {Tool("overwatch_netlab_probe"), "source", "--to",
                                                lab.node(to).address + ":" + std::to_string(port),
                                                "--count", std::to_string(count), "--interval-us",
                                                std::to_string(interval_us), "--size",

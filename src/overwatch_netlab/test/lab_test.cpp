@@ -16,13 +16,13 @@ bool Contains(const std::string& text, const std::string& what) {
 struct HostState {
   std::string links, addresses, routes, rules, qdiscs;
   static HostState Now() {
-    return {Run({"ip", "-o", "link", "show"}).output, Run({"ip", "-o", "addr", "show"}).output,
-            Run({"ip", "route", "show", "table", "all"}).output, Run({"iptables-save"}).output,
-            Run({"tc", "qdisc", "show"}).output};
+    return {RunCommand({"ip", "-o", "link", "show"}).output, RunCommand({"ip", "-o", "addr", "show"}).output,
+            RunCommand({"ip", "route", "show", "table", "all"}).output, RunCommand({"iptables-save"}).output,
+            RunCommand({"tc", "qdisc", "show"}).output};
   }
 };
 
-std::string Netns() { return Run({"ip", "netns", "list"}).output; }
+std::string Netns() { return RunCommand({"ip", "netns", "list"}).output; }
 
 std::vector<pid_t> DelayerPids(const Lab& lab) {
   std::vector<pid_t> pids;
@@ -35,7 +35,7 @@ bool Alive(pid_t pid) { return kill(pid, 0) == 0; }
 
 // The host's first IPv4 address that is not loopback (an address outside the lab).
 std::string HostAddress() {
-  std::istringstream in(Run({"ip", "-o", "-4", "addr", "show"}).output);
+  std::istringstream in(RunCommand({"ip", "-o", "-4", "addr", "show"}).output);
   for (std::string line; std::getline(in, line);) {
     std::istringstream w(line);
     std::string idx, dev, family, cidr;
@@ -73,12 +73,12 @@ TEST(Lab, ComesUpIsolatedAndGoesDownLeavingNothing) {
     EXPECT_FALSE(Contains(during.rules, "NFQUEUE") || Contains(during.rules, "ow0")) << during.rules;
     EXPECT_FALSE(Contains(during.qdiscs, "tbf")) << during.qdiscs;
     for (const char* n : {"base", "r4"}) {
-      const Result routes = Run(Cat(lab.In(n), {"ip", "-4", "route", "show", "table", "all"}));
+      const Result routes = RunCommand(Cat(lab.In(n), {"ip", "-4", "route", "show", "table", "all"}));
       EXPECT_FALSE(Contains(routes.output, "default")) << n << ": " << routes.output;
       // An outside address fails at once (no route), a documentation address and the host's own.
       for (const std::string& outside : {std::string("198.51.100.7"), HostAddress()}) {
         const auto start = SteadyClock::now();
-        const Result r = Run(Cat(lab.In(n), {Tool("overwatch_netlab_probe"), "source", "--to",
+        const Result r = RunCommand(Cat(lab.In(n), {Tool("overwatch_netlab_probe"), "source", "--to",
                                              outside + ":9", "--count", "1"}));
         EXPECT_EQ(r.code, 1) << n << " -> " << outside << ": " << r.output;
         EXPECT_TRUE(Contains(r.output, "Network is unreachable")) << r.output;
@@ -109,7 +109,7 @@ TEST(Lab, ParallelLabsHaveTheirOwnNamesAndSubnetsAndCannotReachEachOther) {
   EXPECT_NE(a.tag(), b.tag());
   EXPECT_NE(a.subnet(), b.subnet());
   EXPECT_NE(a.node("r4").netns, b.node("r4").netns);
-  const Result r = Run(Cat(a.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
+  const Result r = RunCommand(Cat(a.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
                                         b.node("base").address + ":9", "--count", "1"}));
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(Contains(r.output, "Network is unreachable")) << r.output;
@@ -118,15 +118,15 @@ TEST(Lab, ParallelLabsHaveTheirOwnNamesAndSubnetsAndCannotReachEachOther) {
 TEST(Lab, ALabWhoseOwnerDiedIsRemovedByTheNextOne) {
   SKIP_UNLESS_ROOT();
   Process owner({"sleep", "60"});
-  const Result up = Run({"/bin/bash", NetnsSh(), "up", "--owner", std::to_string(owner.pid()),
+  const Result up = RunCommand({"/bin/bash", NetnsSh(), "up", "--owner", std::to_string(owner.pid()),
                          "--robots", "r4", "--link-delay-ms", "5"});
   ASSERT_EQ(up.code, 0) << up.output;
   const std::string tag = up.output.substr(4, up.output.find(' ', 4) - 4);
   ASSERT_TRUE(Contains(Netns(), tag + "-r4"));
-  const Result gc_alive = Run({"/bin/bash", NetnsSh(), "gc"});
+  const Result gc_alive = RunCommand({"/bin/bash", NetnsSh(), "gc"});
   EXPECT_TRUE(Contains(Netns(), tag + "-r4")) << "removed while its owner lives: " << gc_alive.output;
   owner.Stop();
-  const Result gc = Run({"/bin/bash", NetnsSh(), "gc"});
+  const Result gc = RunCommand({"/bin/bash", NetnsSh(), "gc"});
   EXPECT_EQ(gc.code, 0);
   EXPECT_TRUE(Contains(gc.output, "removing lab " + tag)) << gc.output;
   EXPECT_FALSE(Contains(Netns(), tag + "-"));
@@ -142,7 +142,7 @@ TEST(Lab, ADeadDelayerFailsClosedAndTheRestOfTheLabStillWorks) {
   Process sink(Cat(lab.In("base"), {Tool("overwatch_netlab_probe"), "sink", "--port", "9501",
                                     "--count", "20", "--timeout-s", "2"}));
   ASSERT_TRUE(sink.WaitFor("ready", milliseconds(10000))) << sink.Output();
-  Run(Cat(lab.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
+  RunCommand(Cat(lab.In("r4"), {Tool("overwatch_netlab_probe"), "source", "--to",
                          lab.node("base").address + ":9501", "--count", "20"}));
   EXPECT_EQ(sink.Wait(milliseconds(10000)), 1) << "r4's uplink without its delayer must drop all: "
                                                 << sink.Output();
@@ -151,16 +151,16 @@ TEST(Lab, ADeadDelayerFailsClosedAndTheRestOfTheLabStillWorks) {
 
 TEST(Lab, BadOptionsExit2WithOneLineAndLeaveNoLab) {
   SKIP_UNLESS_ROOT();
-  const std::string before = Run({"/bin/bash", NetnsSh(), "list"}).output;
+  const std::string before = RunCommand({"/bin/bash", NetnsSh(), "list"}).output;
   for (const std::vector<std::string>& bad :
        {std::vector<std::string>{"--robots", "r4", "--link", "r9:delay_ms=5"},
         {"--robots", "r4", "--link-loss", "2"},
         {"--robots", "r4", "--link-jitter-ms", "9", "--link-delay-ms", "3"}}) {
-    const Result r = Run(Cat({"/bin/bash", NetnsSh(), "up"}, bad));
+    const Result r = RunCommand(Cat({"/bin/bash", NetnsSh(), "up"}, bad));
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
-  EXPECT_EQ(Run({"/bin/bash", NetnsSh(), "list"}).output, before);
+  EXPECT_EQ(RunCommand({"/bin/bash", NetnsSh(), "list"}).output, before);
 }
 
 }  // namespace
