@@ -15,8 +15,12 @@ struct VendorCase {
   int domain;
 };
 
-// Median DDS round trip from `from` to an echo in `to` (nullopt and a failure on error).
-std::optional<double> RoundTripMs(const Lab& lab, const VendorCase& v, const std::string& from,
+struct RoundTrip {
+  double min_ms, median_ms;
+};
+
+// DDS round trips from `from` to an echo in `to` (nullopt and a failure on error).
+std::optional<RoundTrip> RoundTripMs(const Lab& lab, const VendorCase& v, const std::string& from,
                                   const std::string& to, const std::string& topic) {
   Process echo(Cat(lab.In(to, v.vendor), {OVERWATCH_DDS_PEER, "echo", "--domain",
                                           std::to_string(v.domain), "--topic", topic + "/ping",
@@ -38,7 +42,7 @@ std::optional<double> RoundTripMs(const Lab& lab, const VendorCase& v, const std
   }
   const nlohmann::json j = nlohmann::json::parse(ping.output.substr(brace));
   EXPECT_EQ(j.at("vendor"), v.vendor);
-  return j.at("rtt_ms").at("median").get<double>();
+  return RoundTrip{j.at("rtt_ms").at("min").get<double>(), j.at("rtt_ms").at("median").get<double>()};
 }
 
 // Fast DDS files in /dev/shm that appeared during the test and no process holds are removed.
@@ -69,7 +73,7 @@ TEST_P(DdsAcrossTheLab, RoundTripRisesByTwiceTheDelayOnTheLinkAndNotOnTheRobot) 
   SKIP_UNLESS_ROOT();
   const VendorCase& v = GetParam();
   ShmLeftovers shm;
-  double plain = 0;
+  RoundTrip plain{};
   {
     Lab lab({"--robots", "r4,r5"});
     ASSERT_TRUE(lab.ok()) << lab.error();
@@ -83,11 +87,17 @@ TEST_P(DdsAcrossTheLab, RoundTripRisesByTwiceTheDelayOnTheLinkAndNotOnTheRobot) 
   const auto across = RoundTripMs(lab, v, "r4", "r5", "rt/netlab");
   const auto on_robot = RoundTripMs(lab, v, "r5", "r5", "rt/netlab_local");
   ASSERT_TRUE(across && on_robot);
-  EXPECT_NEAR(*across - plain, 2 * kDelayMs, 10.0) << "plain " << plain << " ms, delayed " << *across;
-  EXPECT_LT(*on_robot, plain + 5.0) << "on-robot round trip " << *on_robot << " ms";
-  ::testing::Test::RecordProperty("rtt_plain_ms", std::to_string(plain));
-  ::testing::Test::RecordProperty("rtt_delayed_ms", std::to_string(*across));
-  ::testing::Test::RecordProperty("rtt_on_robot_ms", std::to_string(*on_robot));
+  // The path's latency is the fastest round trip; the others add the DDS processes' scheduling
+  // on a busy host (measured up to +40 ms at load 18 on 2 cores), which is not the link's.
+  EXPECT_NEAR(across->min_ms - plain.min_ms, 2 * kDelayMs, 5.0)
+      << "fastest round trip: plain " << plain.min_ms << " ms, delayed " << across->min_ms;
+  EXPECT_GE(across->median_ms, 2 * kDelayMs);
+  EXPECT_LT(on_robot->min_ms, plain.min_ms + 5.0) << "on-robot round trip " << on_robot->min_ms;
+  EXPECT_LT(on_robot->median_ms, 2 * kDelayMs) << "on-robot round trips must not cross the link";
+  for (const auto& [name, rt] : {std::pair{"plain", plain}, {"delayed", *across}, {"on_robot", *on_robot}}) {
+    ::testing::Test::RecordProperty(std::string("rtt_") + name + "_min_ms", std::to_string(rt.min_ms));
+    ::testing::Test::RecordProperty(std::string("rtt_") + name + "_median_ms", std::to_string(rt.median_ms));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, DdsAcrossTheLab,
