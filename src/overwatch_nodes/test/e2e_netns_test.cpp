@@ -33,6 +33,18 @@ std::unique_ptr<Child> LaunchSimNetns(const TempDir& dir, int domain, const std:
   return std::make_unique<Child>(argv, env, dir / "launch_sim.log", /*own_group=*/true);
 }
 
+// NodesOnDomain, retried: reading /proc/PID/cmdline of a process that exits meanwhile throws
+// (libstdc++'s filebuf reports the read error ESRCH), and a lab run starts and ends many.
+std::vector<pid_t> Nodes(int domain) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return NodesOnDomain(domain);
+    } catch (const std::ios_base::failure&) {
+      if (attempt == 20) throw;
+    }
+  }
+}
+
 // The lab tag launch_sim printed ("launch_sim: lab owlabN (...").
 std::string LabTag(const std::string& log) {
   const auto at = log.find("launch_sim: lab owlab");
@@ -61,22 +73,20 @@ void ExpectLabGone(const std::string& tag, const std::vector<pid_t>& delayers, i
   EXPECT_EQ(Netns().find(tag + "-"), std::string::npos) << Netns();
   EXPECT_FALSE(std::filesystem::exists("/run/overwatch_netlab/" + tag));
   for (const pid_t p : delayers) EXPECT_NE(kill(p, 0), 0) << "delayer " << p << " still runs";
-  EXPECT_TRUE(NodesOnDomain(domain).empty());
+  EXPECT_TRUE(Nodes(domain).empty());
 }
 
 // Until the lab is up and all six nodes run (or the launcher ended).
 std::string AwaitRunningLab(Child& launch, int domain) {
-  WaitUntil([&] { return NodesOnDomain(domain).size() == 6u || launch.Poll(); }, milliseconds(120000));
+  WaitUntil([&] { return Nodes(domain).size() == 6u || launch.Poll(); }, milliseconds(120000));
   EXPECT_FALSE(launch.Poll().has_value()) << launch.Log();
-  EXPECT_EQ(NodesOnDomain(domain).size(), 6u) << launch.Log();
+  EXPECT_EQ(Nodes(domain).size(), 6u) << launch.Log();
   return LabTag(launch.Log());
 }
 
 // The lab mission with 200 ms and 20 % loss on every robot link (so 400 ms and 36 % robot to
-// robot), r4 on Fast DDS and r5 on Cyclone DDS. Runs the whole mission and checks the lab: it
-// applied what was asked (loss measured on every link direction), the report records it, and
-// nothing is left. The mission's own outcome is RecordProperty'd here and asserted by the
-// disabled test below, which fails today (docs/network.md, "The lab mission at 200 ms / 20 %").
+// robot). Checks the lab: it applied what was asked (loss measured on every link direction), the
+// report records it, nothing is left. Returns the report (empty if none).
 nlohmann::json LossyLabMission(const TempDir& dir, int domain, const std::string& vendors) {
   auto launch = LaunchSimNetns(dir, domain, vendors, {"--link-delay-ms", "200", "--link-loss", "0.2"});
   const std::optional<int> code = launch->WaitExit(milliseconds(1500 * 1000));
@@ -102,28 +112,13 @@ nlohmann::json LossyLabMission(const TempDir& dir, int domain, const std::string
       EXPECT_EQ(link.at("measured").at("queue_dropped"), 0) << robot << " " << way;
     }
   }
-  ::testing::Test::RecordProperty("success", r.at("success").get<bool>() ? "true" : "false");
   ::testing::Test::RecordProperty("sim_time_s", std::to_string(r.at("sim_time_s").get<double>()));
   ::testing::Test::RecordProperty("behavior_end", r.at("deployment").at("behavior_end").dump());
   ::testing::Test::RecordProperty("messages", r.at("messages").dump());
   return r;
 }
 
-TEST(E2eNetns, LabMissionWith200MsAnd20PercentLossRunsOnTheImpairedLinks) {
-  SKIP_UNLESS_ROOT();
-  TempDir dir;
-  ShmJanitor janitor;
-  LossyLabMission(dir, 207, "r4=fastdds,r5=cyclonedds");
-}
-
-// Fails today: both behaviors end COMPANION_LOST mid-mission (the 1 s liveliness lease lapses
-// under 36 % robot-to-robot loss). Enable with --gtest_also_run_disabled_tests; the QoS-file
-// work that follows is to make it pass.
-TEST(E2eNetns, DISABLED_LabMissionWith200MsAnd20PercentLossSucceeds) {
-  SKIP_UNLESS_ROOT();
-  TempDir dir;
-  ShmJanitor janitor;
-  const nlohmann::json r = LossyLabMission(dir, 207, "r4=fastdds,r5=cyclonedds");
+void ExpectMissionDone(const nlohmann::json& r) {
   ASSERT_FALSE(r.empty());
   EXPECT_TRUE(r.at("success").get<bool>()) << r.at("failures").dump();
   for (const char* robot : {"r4", "r5"}) {
@@ -132,18 +127,46 @@ TEST(E2eNetns, DISABLED_LabMissionWith200MsAnd20PercentLossSucceeds) {
   EXPECT_EQ(r.at("both_moving_s").get<double>(), 0.0);
 }
 
+TEST(E2eNetns, LabMissionWith200MsAnd20PercentLossSucceedsOnCyclone) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  ExpectMissionDone(LossyLabMission(dir, 207, "r4=cyclonedds,r5=cyclonedds"));
+}
+
+// Fails today with a robot on Fast DDS: a Fast DDS reader of the companion's line loses the
+// writer's liveliness (1 s lease) and its behavior ends COMPANION_LOST: both on Fast DDS within
+// 2 s of the start, r4 Fast DDS / r5 Cyclone after about a minute of sim time (measured in
+// docs/network.md). Run with --gtest_also_run_disabled_tests; the QoS-file work is to fix it.
+TEST(E2eNetns, DISABLED_LabMissionWith200MsAnd20PercentLossSucceedsWithFastDds) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  ExpectMissionDone(LossyLabMission(dir, 207, "r4=fastdds,r5=cyclonedds"));
+}
+
+// Signals a running lab run (SIGINT to its process group, as Ctrl-C; or to the launcher alone)
+// and expects exit code `code` and nothing of the lab left.
+void SignalAndExpectLabGone(Child& launch, int domain, int sig, bool group, int code,
+                            std::size_t delayers_expected) {
+  const std::string tag = AwaitRunningLab(launch, domain);
+  const std::vector<pid_t> delayers = Delayers(tag);
+  EXPECT_EQ(delayers.size(), delayers_expected);
+  if (group) {
+    launch.SignalGroup(sig);
+  } else {
+    launch.Signal(sig);
+  }
+  EXPECT_EQ(launch.WaitExit(milliseconds(60000)), code) << launch.Log();
+  ExpectLabGone(tag, delayers, domain);
+}
+
 TEST(E2eNetns, CtrlCRemovesTheLab) {
   SKIP_UNLESS_ROOT();
   TempDir dir;
   ShmJanitor janitor;
-  constexpr int kDomain = 208;
-  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=cyclonedds", {"--link-delay-ms", "50"});
-  const std::string tag = AwaitRunningLab(*launch, kDomain);
-  const std::vector<pid_t> delayers = Delayers(tag);
-  EXPECT_EQ(delayers.size(), 4u);
-  launch->SignalGroup(SIGINT);
-  EXPECT_EQ(launch->WaitExit(milliseconds(60000)), 130) << launch->Log();
-  ExpectLabGone(tag, delayers, kDomain);
+  auto launch = LaunchSimNetns(dir, 208, "r4=fastdds,r5=cyclonedds", {"--link-delay-ms", "50"});
+  SignalAndExpectLabGone(*launch, 208, SIGINT, /*group=*/true, 130, 4);
   EXPECT_TRUE(janitor.Leftovers().empty());
 }
 
@@ -151,14 +174,10 @@ TEST(E2eNetns, SigtermRemovesTheLab) {
   SKIP_UNLESS_ROOT();
   TempDir dir;
   ShmJanitor janitor;
-  constexpr int kDomain = 209;
-  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=fastdds", {"--link-loss", "0.1"});
-  const std::string tag = AwaitRunningLab(*launch, kDomain);
-  const std::vector<pid_t> delayers = Delayers(tag);
-  EXPECT_EQ(delayers.size(), 2u) << "loss going up needs a delayer, going down not";
-  launch->Signal(SIGTERM);  // the launcher alone, as a service manager would
-  EXPECT_EQ(launch->WaitExit(milliseconds(60000)), 143) << launch->Log();
-  ExpectLabGone(tag, delayers, kDomain);
+  // Loss going up needs a delayer (2), going down not. SIGTERM to the launcher alone, as a
+  // service manager would send it.
+  auto launch = LaunchSimNetns(dir, 209, "r4=fastdds,r5=fastdds", {"--link-loss", "0.1"});
+  SignalAndExpectLabGone(*launch, 209, SIGTERM, /*group=*/false, 143, 2);
 }
 
 TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
@@ -170,10 +189,14 @@ TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
   const std::string tag = AwaitRunningLab(*launch, kDomain);
   const std::vector<pid_t> delayers = Delayers(tag);
   pid_t world = -1;
-  for (const pid_t p : NodesOnDomain(kDomain)) {
-    std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
+  for (const pid_t p : Nodes(kDomain)) {
     std::string name;
-    std::getline(comm, name);
+    try {
+      std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
+      std::getline(comm, name);
+    } catch (const std::ios_base::failure&) {
+      continue;  // exited meanwhile
+    }
     if (name == "overwatch_world") world = p;
   }
   ASSERT_GT(world, 0);
