@@ -3,6 +3,8 @@
 // veths, bridge, rules, queues, delayer processes, state), also when its owner died.
 #include <sys/stat.h>
 
+#include <regex>
+
 #include "lab_support.hpp"
 
 namespace overwatch::netlab::testing {
@@ -85,6 +87,24 @@ TEST(Lab, ComesUpIsolatedAndGoesDownLeavingNothing) {
         EXPECT_LT(SteadyClock::now() - start, std::chrono::seconds(3));
       }
     }
+    // The rendered DDS configs name only the lab's own addresses; Fast DDS has no shared memory.
+    const std::string prefix_re = "10\\.231\\." + std::to_string(std::stoi(lab.tag().substr(5))) + "\\.";
+    for (const char* vendor : {"fastdds", "cyclonedds"}) {
+      const std::string xml = Slurp(lab.dir() + "/dds/r4/" + vendor + ".xml");
+      const std::string body = std::regex_replace(xml, std::regex("<!--[\\s\\S]*?-->"), "");
+      int addresses = 0;
+      const std::regex address(R"(\d+\.\d+\.\d+\.\d+)");
+      for (auto it = std::sregex_iterator(body.begin(), body.end(), address); it != std::sregex_iterator(); ++it) {
+        EXPECT_TRUE(std::regex_search(it->str(), std::regex("^" + prefix_re))) << vendor << ": " << it->str();
+        ++addresses;
+      }
+      EXPECT_GE(addresses, 3) << vendor << ": every lab address is a discovery peer";
+      EXPECT_FALSE(Contains(body, "@SELF@") || Contains(body, "@PEER@")) << vendor;
+    }
+    const std::string fastdds = Slurp(lab.dir() + "/dds/r4/fastdds.xml");
+    EXPECT_FALSE(Contains(fastdds, "<type>SHM</type>"));
+    EXPECT_TRUE(Contains(fastdds, "<useBuiltinTransports>false</useBuiltinTransports>"));
+    EXPECT_TRUE(Contains(Slurp(lab.dir() + "/dds/r4/cyclonedds.xml"), "name=\"ow0\""));
     // Inside the lab, the nodes reach each other.
     const nlohmann::json j = Probe(lab, "r4", "r5", 50, 1000);
     ASSERT_FALSE(j.empty());

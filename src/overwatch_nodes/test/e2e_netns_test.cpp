@@ -180,6 +180,25 @@ TEST(E2eNetns, SigtermRemovesTheLab) {
   SignalAndExpectLabGone(*launch, 209, SIGTERM, /*group=*/false, 143, 2);
 }
 
+// A link whose delayer dies drops everything (fail closed); the launcher notices and stops the
+// run with exit 1 instead of running on with a black link.
+TEST(E2eNetns, ADelayerThatDiesStopsTheRunAndRemovesTheLab) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  constexpr int kDomain = 208;
+  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=fastdds", {"--link", "r5.up:delay_ms=20"});
+  const std::string tag = AwaitRunningLab(*launch, kDomain);
+  const std::vector<pid_t> delayers = Delayers(tag);
+  ASSERT_EQ(delayers.size(), 1u);
+  kill(delayers[0], SIGKILL);
+  const std::optional<int> code = launch->WaitExit(milliseconds(60000));
+  ASSERT_TRUE(code.has_value()) << launch->Log();
+  EXPECT_EQ(*code, 1) << launch->Log();
+  EXPECT_NE(launch->Log().find("the delayer of r5 up"), std::string::npos) << launch->Log();
+  ExpectLabGone(tag, delayers, kDomain);
+}
+
 TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
   SKIP_UNLESS_ROOT();
   TempDir dir;
