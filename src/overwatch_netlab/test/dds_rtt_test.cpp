@@ -14,6 +14,7 @@ struct VendorCase {
   std::string vendor;
   int domain;
 };
+void PrintTo(const VendorCase& v, std::ostream* os) { *os << v.vendor << " on domain " << v.domain; }
 
 struct RoundTrip {
   double min_ms, median_ms;

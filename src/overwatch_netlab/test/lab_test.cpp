@@ -33,7 +33,12 @@ std::vector<pid_t> DelayerPids(const Lab& lab) {
   return pids;
 }
 
-bool Alive(pid_t pid) { return kill(pid, 0) == 0; }
+// Running (a zombie waiting for its new parent to reap it has exited: not alive).
+bool Alive(pid_t pid) {
+  const std::string stat = Slurp("/proc/" + std::to_string(pid) + "/stat");
+  const auto paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+}
 
 // The host's first IPv4 address that is not loopback (an address outside the lab).
 std::string HostAddress() {

@@ -67,12 +67,22 @@ std::vector<pid_t> Delayers(const std::string& tag) {
   return pids;
 }
 
+// Running (a zombie waiting for its new parent to reap it has exited: not alive).
+bool Alive(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::stringstream text;
+  text << in.rdbuf();  // a read error (the process went away) sets failbit, never throws
+  const std::string stat = text.str();
+  const auto paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] != 'Z';
+}
+
 // Nothing of lab `tag` is left: no namespace, no state, no delayer, no node of the domain.
 void ExpectLabGone(const std::string& tag, const std::vector<pid_t>& delayers, int domain) {
   ASSERT_FALSE(tag.empty());
   EXPECT_EQ(Netns().find(tag + "-"), std::string::npos) << Netns();
   EXPECT_FALSE(std::filesystem::exists("/run/overwatch_netlab/" + tag));
-  for (const pid_t p : delayers) EXPECT_NE(kill(p, 0), 0) << "delayer " << p << " still runs";
+  for (const pid_t p : delayers) EXPECT_FALSE(Alive(p)) << "delayer " << p << " still runs";
   EXPECT_TRUE(Nodes(domain).empty());
 }
 
