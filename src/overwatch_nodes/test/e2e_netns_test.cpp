@@ -190,35 +190,39 @@ TEST(E2eNetns, SigtermRemovesTheLab) {
   SignalAndExpectLabGone(*launch, 209, SIGTERM, /*group=*/false, 143, 2);
 }
 
+// SIGKILLs `victim` mid-run: the launcher must end (with `code`; nullopt: any failure), say
+// `why`, and leave nothing of the lab.
+void KillAndExpectTheRunToEnd(Child& launch, int domain, const std::string& tag,
+                              const std::vector<pid_t>& delayers, pid_t victim,
+                              const std::string& why, std::optional<int> code) {
+  ASSERT_GT(victim, 0);
+  kill(victim, SIGKILL);
+  const std::optional<int> end = launch.WaitExit(milliseconds(60000));
+  ASSERT_TRUE(end.has_value()) << launch.Log();
+  if (code) {
+    EXPECT_EQ(*end, *code) << launch.Log();
+  }
+  EXPECT_NE(*end, 0) << launch.Log();
+  EXPECT_NE(launch.Log().find(why), std::string::npos) << launch.Log();
+  ExpectLabGone(tag, delayers, domain);
+}
+
 // A link whose delayer dies drops everything (fail closed); the launcher notices and stops the
 // run with exit 1 instead of running on with a black link.
 TEST(E2eNetns, ADelayerThatDiesStopsTheRunAndRemovesTheLab) {
   SKIP_UNLESS_ROOT();
   TempDir dir;
   ShmJanitor janitor;
-  constexpr int kDomain = 208;
-  auto launch = LaunchSimNetns(dir, kDomain, "r4=fastdds,r5=fastdds", {"--link", "r5.up:delay_ms=20"});
-  const std::string tag = AwaitRunningLab(*launch, kDomain);
+  auto launch = LaunchSimNetns(dir, 208, "r4=fastdds,r5=fastdds", {"--link", "r5.up:delay_ms=20"});
+  const std::string tag = AwaitRunningLab(*launch, 208);
   const std::vector<pid_t> delayers = Delayers(tag);
   ASSERT_EQ(delayers.size(), 1u);
-  kill(delayers[0], SIGKILL);
-  const std::optional<int> code = launch->WaitExit(milliseconds(60000));
-  ASSERT_TRUE(code.has_value()) << launch->Log();
-  EXPECT_EQ(*code, 1) << launch->Log();
-  EXPECT_NE(launch->Log().find("the delayer of r5 up"), std::string::npos) << launch->Log();
-  ExpectLabGone(tag, delayers, kDomain);
+  KillAndExpectTheRunToEnd(*launch, 208, tag, delayers, delayers[0], "the delayer of r5 up", 1);
 }
 
-TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
-  SKIP_UNLESS_ROOT();
-  TempDir dir;
-  ShmJanitor janitor;
-  constexpr int kDomain = 209;
-  auto launch = LaunchSimNetns(dir, kDomain, "r4=cyclonedds,r5=cyclonedds", {"--link-delay-ms", "20"});
-  const std::string tag = AwaitRunningLab(*launch, kDomain);
-  const std::vector<pid_t> delayers = Delayers(tag);
-  pid_t world = -1;
-  for (const pid_t p : Nodes(kDomain)) {
+// The world process, by PID among the nodes of `domain` (-1 if none).
+pid_t WorldOf(int domain) {
+  for (const pid_t p : Nodes(domain)) {
     std::string name;
     try {
       std::ifstream comm("/proc/" + std::to_string(p) + "/comm");
@@ -226,15 +230,19 @@ TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
     } catch (const std::ios_base::failure&) {
       continue;  // exited meanwhile
     }
-    if (name == "overwatch_world") world = p;
+    if (name == "overwatch_world") return p;
   }
-  ASSERT_GT(world, 0);
-  kill(world, SIGKILL);
-  const std::optional<int> code = launch->WaitExit(milliseconds(60000));
-  ASSERT_TRUE(code.has_value()) << launch->Log();
-  EXPECT_NE(*code, 0);
-  EXPECT_NE(launch->Log().find("the world exited early"), std::string::npos) << launch->Log();
-  ExpectLabGone(tag, delayers, kDomain);
+  return -1;
+}
+
+TEST(E2eNetns, ANodeThatDiesEndsTheRunAndRemovesTheLab) {
+  SKIP_UNLESS_ROOT();
+  TempDir dir;
+  ShmJanitor janitor;
+  auto launch = LaunchSimNetns(dir, 209, "r4=cyclonedds,r5=cyclonedds", {"--link-delay-ms", "20"});
+  const std::string tag = AwaitRunningLab(*launch, 209);
+  KillAndExpectTheRunToEnd(*launch, 209, tag, Delayers(tag), WorldOf(209),
+                           "the world exited early", std::nullopt);
 }
 
 }  // namespace
