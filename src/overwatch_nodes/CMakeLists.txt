@@ -124,7 +124,8 @@ if(BUILD_TESTING)
                                           test/e2e_mission_test.cpp
                                           test/e2e_launch_test.cpp
                                           test/e2e_map_server_test.cpp
-                                          test/e2e_secure_test.cpp)
+                                          test/e2e_secure_test.cpp
+                                          test/e2e_netns_test.cpp)
   overwatch_target_defaults(overwatch_nodes_e2e_test)
   target_link_libraries(overwatch_nodes_e2e_test PRIVATE overwatch_nodes_dds GTest::gtest
                                                          GTest::gtest_main)
