@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "overwatch/core/behavior/camera_geometry.hpp"
-#include "overwatch/core/vision/color.hpp"
+#include "overwatch/core/vision/blob.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -19,29 +18,9 @@ constexpr double kOccludedAspect = 1.2;
 // blob pixel lies within search_px of it.
 std::optional<cv::Rect> PanelBox(const cv::Mat& rgb, cv::Point seed, int search_px,
                                  const vision::ColorOptions& color) {
-  const vision::ColorMasks masks = vision::ClassifyImage(rgb, color);
-  cv::Mat panel = masks.red | masks.blue;
-  cv::Mat labels;
-  cv::Mat stats;
-  cv::Mat centroids;
-  cv::connectedComponentsWithStats(panel, labels, stats, centroids, 8, CV_32S);
-  const cv::Rect window =
-      cv::Rect(seed.x - search_px, seed.y - search_px, 2 * search_px + 1, 2 * search_px + 1) &
-      cv::Rect(0, 0, rgb.cols, rgb.rows);
-  int best_label = 0;
-  int best_area = 0;
-  for (int y = window.y; y < window.y + window.height; ++y) {
-    for (int x = window.x; x < window.x + window.width; ++x) {
-      const int label = labels.at<int>(y, x);
-      if (label == 0 || stats.at<int>(label, cv::CC_STAT_AREA) <= best_area) continue;
-      best_label = label;
-      best_area = stats.at<int>(label, cv::CC_STAT_AREA);
-    }
-  }
-  if (best_label == 0) return std::nullopt;
-  return cv::Rect(
-      stats.at<int>(best_label, cv::CC_STAT_LEFT), stats.at<int>(best_label, cv::CC_STAT_TOP),
-      stats.at<int>(best_label, cv::CC_STAT_WIDTH), stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
+  const cv::Rect window(seed.x - search_px, seed.y - search_px, 2 * search_px + 1,
+                        2 * search_px + 1);
+  return vision::RedBlueBlobNear(rgb, window, color);
 }
 
 }  // namespace

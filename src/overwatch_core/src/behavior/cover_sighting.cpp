@@ -18,20 +18,22 @@ struct Run {
 
 struct FrameContext {
   const cv::Mat& yellow;  // CV_8UC1
+  const cv::Mat& column_yellow;  // CV_32SC1 1 x cols: 255 x the yellow pixels of each column
+  const vision::WallCells& cells;  // FindNearestWall's cells of the frame
   const CameraPose& camera;
   const CameraCalibration& calibration;
   double focal_px;
   int min_column_px;  // yellow pixels a column needs to count as wall
 };
 
-int YellowCount(const cv::Mat& yellow, int x) { return cv::countNonZero(yellow.col(x)); }
+int YellowCount(const FrameContext& ctx, int x) { return ctx.column_yellow.at<int>(x) / 255; }
 
 // The yellow column nearest x within reach_px (FindNearestWall reports a cell's edge, which
 // need not be yellow itself).
 std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_px) {
   for (int d = 0; d <= reach_px; ++d) {
     for (int c : {x - d, x + d}) {
-      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx.yellow, c) >= ctx.min_column_px)
+      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx, c) >= ctx.min_column_px)
         return c;
     }
   }
@@ -41,9 +43,9 @@ std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_p
 // The contiguous run of wall columns containing x (a wall column).
 Run TraceRun(const FrameContext& ctx, int x) {
   Run run{x, x};
-  while (run.lo_x > 0 && YellowCount(ctx.yellow, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
+  while (run.lo_x > 0 && YellowCount(ctx, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
   while (run.hi_x + 1 < ctx.yellow.cols &&
-         YellowCount(ctx.yellow, run.hi_x + 1) >= ctx.min_column_px)
+         YellowCount(ctx, run.hi_x + 1) >= ctx.min_column_px)
     ++run.hi_x;
   return run;
 }
@@ -113,7 +115,7 @@ void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bo
   const int edge = std::clamp(static_cast<int>(std::lround(beacon_x)), 0, last_col);
   vision::WallSearch search{left_side ? 0 : edge, left_side ? edge : last_col, beacon_x};
   for (int i = 0; i < max_pieces && search.lo_x <= search.hi_x; ++i) {
-    const vision::WallEstimate wall = vision::FindNearestWall(rgb, search, options);
+    const vision::WallEstimate wall = vision::FindNearestWall(ctx.cells, search);
     if (!wall.found() || wall.wall_x < 0) return;
     const int reach = 2 * vision::ScalePx(options.cell_width_px, rgb.size());
     const std::optional<int> column =
@@ -135,7 +137,11 @@ std::vector<CoverPiece> FindCoverPieces(const cv::Mat& rgb, const CameraPose& ca
                                         const CameraCalibration& calibration, double beacon_x_px,
                                         const vision::WallOptions& options, int max_pieces) {
   const vision::ColorMasks masks = vision::ClassifyImage(rgb, options.color);
-  const FrameContext ctx{masks.yellow, camera, calibration, FocalPx(rgb.cols, calibration.hfov_rad),
+  cv::Mat column_yellow;
+  cv::reduce(masks.yellow, column_yellow, 0, cv::REDUCE_SUM, CV_32S);
+  const vision::WallCells cells = vision::CountWallCells(rgb, options);
+  const FrameContext ctx{masks.yellow, column_yellow, cells, camera, calibration,
+                         FocalPx(rgb.cols, calibration.hfov_rad),
                          std::max(2, vision::ScalePx(4, rgb.size()))};
   std::vector<CoverPiece> pieces;
   if (beacon_x_px > 0) SearchSide(ctx, rgb, beacon_x_px, true, options, max_pieces, pieces);

@@ -5,8 +5,6 @@
 #include <cstring>
 #include <vector>
 
-#include <opencv2/imgproc.hpp>
-
 #include "color_rules.hpp"
 
 namespace overwatch::vision::detail {
@@ -43,38 +41,21 @@ void ExpandWholeCells(const std::uint8_t* cell_need, int cells, std::uint8_t* ne
   }
 }
 
-// One output row: out[j] = 255 where sums[min(cols, j + r + 1)] - sums[max(0, j - r)] reaches
-// threshold. The interior (no clipping) is a plain loop the compiler vectorises.
-void ThresholdWindowRow(const int* sums, int cols, int r, int threshold, std::uint8_t* out) {
-  const auto at_least = [threshold](int sum) -> std::uint8_t { return sum >= threshold ? 255 : 0; };
-  const int interior_begin = std::min(r, cols);
-  const int interior_end = std::max(interior_begin, cols - r - 1);
-  for (int j = 0; j < interior_begin; ++j) {
-    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[0]);
+// The cell columns of `row` (length n) with a non-zero count.
+CheckerCells::Span NonZeroSpan(const std::uint8_t* row, int n) {
+  CheckerCells::Span span;
+  int lo = 0;
+  while (lo + 8 <= n) {  // zero rows are the common case: test 8 cells at a time
+    std::uint64_t w;
+    std::memcpy(&w, row + lo, sizeof w);
+    if (w != 0) break;
+    lo += 8;
   }
-  const int* hi = sums + 2 * r + 1;
-  for (int j = interior_begin; j < interior_end; ++j) out[j] = at_least(hi[j - r] - sums[j - r]);
-  for (int j = interior_end; j < cols; ++j) {
-    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[std::max(0, j - r)]);
-  }
-}
-
-// out(i, j) = 255 where the sum of counts over the cells within `radius` of (i, j) (clipped to
-// the grid) reaches `threshold`, else 0. `integral` is cv::integral of the counts (CV_32S).
-void WindowSumAtLeast(const cv::Mat& integral, int radius, int threshold,
-                      std::vector<int>& column_sums, cv::Mat& out) {
-  const int rows = integral.rows - 1;
-  const int cols = integral.cols - 1;
-  out.create(rows, cols, CV_8UC1);
-  column_sums.resize(static_cast<std::size_t>(cols + 1));
-  int* sums = column_sums.data();
-  for (int i = 0; i < rows; ++i) {
-    const int* top = integral.ptr<int>(std::max(0, i - radius));
-    const int* bottom = integral.ptr<int>(std::min(rows, i + radius + 1));
-    // sums[c]: the counts in the window's rows and in cell columns [0, c).
-    for (int c = 0; c <= cols; ++c) sums[c] = bottom[c] - top[c];
-    ThresholdWindowRow(sums, cols, radius, threshold, out.ptr<std::uint8_t>(i));
-  }
+  while (lo < n && row[lo] == 0) ++lo;
+  if (lo == n) return span;
+  int hi = n - 1;
+  while (row[hi] == 0) --hi;
+  return {lo, hi};
 }
 
 std::uint8_t NeedBits(std::uint8_t near_red, std::uint8_t near_blue) {
@@ -95,13 +76,15 @@ void CheckerCells::Reset(cv::Size image, CheckerGeometry geometry) {
   geometry_ = geometry;
   cols_ = (image.width + geometry.cell_px - 1) / geometry.cell_px;
   rows_ = (image.height + geometry.cell_px - 1) / geometry.cell_px;
-  red_count_.create(rows_, cols_, CV_8UC1);
-  blue_count_.create(rows_, cols_, CV_8UC1);
+  red_.count.create(rows_, cols_, CV_8UC1);
+  blue_.count.create(rows_, cols_, CV_8UC1);
+  red_.spans.assign(static_cast<std::size_t>(rows_), Span{});
+  blue_.spans.assign(static_cast<std::size_t>(rows_), Span{});
 }
 
 void CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
-  std::uint8_t* red = red_count_.ptr<std::uint8_t>(cell_row);
-  std::uint8_t* blue = blue_count_.ptr<std::uint8_t>(cell_row);
+  std::uint8_t* red = red_.count.ptr<std::uint8_t>(cell_row);
+  std::uint8_t* blue = blue_.count.ptr<std::uint8_t>(cell_row);
   const int whole = image_.width / geometry_.cell_px;
   switch (geometry_.cell_px) {
     case 1: FoldWholeCells<std::uint8_t>(packed, whole, red, blue); break;
@@ -118,19 +101,97 @@ void CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
     red[whole] = static_cast<std::uint8_t>(r);
     blue[whole] = static_cast<std::uint8_t>(b);
   }
+  red_.spans[static_cast<std::size_t>(cell_row)] = NonZeroSpan(red, cols_);
+  blue_.spans[static_cast<std::size_t>(cell_row)] = NonZeroSpan(blue, cols_);
+}
+
+namespace {
+
+// sums[c] += row[c] (kAdd) or -= row[c] over the cell columns of `span` (nothing to do for an
+// empty row).
+template <bool kAdd>
+void AddRow(const std::uint8_t* __restrict row, const CheckerCells::Span& span,
+            int* __restrict sums) {
+  for (int c = span.lo; c <= span.hi; ++c) sums[c] += kAdd ? row[c] : -row[c];
+}
+
+// near[j] = 255 where hi[j] - lo[j] >= threshold, for j in [begin, end]; returns the OR of near.
+std::uint8_t ThresholdRow(const int* __restrict hi, const int* __restrict lo, int begin, int end,
+                          int threshold, std::uint8_t* __restrict near) {
+  std::uint8_t any = 0;
+  for (int j = begin; j <= end; ++j) {
+    near[j] = hi[j] - lo[j] >= threshold ? 255 : 0;
+    any |= near[j];
+  }
+  return any;
+}
+
+}  // namespace
+
+bool CheckerCells::WindowRow(const Colour& colour, int cell_row, std::uint8_t* near) {
+  const int r = geometry_.radius_cells;
+  const int first = std::max(0, cell_row - r);
+  const int last = std::min(rows_ - 1, cell_row + r);
+  Span span{cols_, -1};  // the columns in which any row of the window has the colour
+  for (int i = first; i <= last; ++i) {
+    const Span& s = colour.spans[static_cast<std::size_t>(i)];
+    if (s.empty()) continue;
+    span.lo = std::min(span.lo, s.lo);
+    span.hi = std::max(span.hi, s.hi);
+  }
+  std::memset(near, 0, static_cast<std::size_t>(cols_));
+  if (span.empty()) return false;
+  // prefix[2r + k]: the window's counts in span columns [0, k), for k in [-2r, n + 2r] (0 left of
+  // the span, the total right of it), so that cell j's window [j - r, j + r] needs no clipping.
+  const int n = span.hi - span.lo + 1;
+  prefix_.resize(static_cast<std::size_t>(n + 4 * r + 1));
+  int* prefix = prefix_.data() + 2 * r;
+  const int* sums = colour.column_sums.data() + span.lo;
+  for (int k = -2 * r; k <= 0; ++k) prefix[k] = 0;
+  for (int k = 0; k < n; ++k) prefix[k + 1] = prefix[k] + sums[k];
+  for (int k = n + 1; k <= n + 2 * r; ++k) prefix[k] = prefix[n];
+  const int lo = std::max(0, span.lo - r);
+  const int hi = std::min(cols_ - 1, span.hi + r);
+  const int* window_hi = prefix + r + 1 - span.lo;  // window_hi[j] - window_lo[j]: cell j's sum
+  const int* window_lo = prefix - r - span.lo;
+  return ThresholdRow(window_hi, window_lo, lo, hi, geometry_.min_support, near) != 0;
 }
 
 void CheckerCells::ComputeSupport() {
-  // Window sums from integral images (cells beyond the image count as empty).
-  cv::integral(red_count_, red_sum_, CV_32S);
-  cv::integral(blue_count_, blue_sum_, CV_32S);
-  WindowSumAtLeast(red_sum_, geometry_.radius_cells, geometry_.min_support, column_sums_,
-                   near_red_);
-  WindowSumAtLeast(blue_sum_, geometry_.radius_cells, geometry_.min_support, column_sums_,
-                   near_blue_);
+  near_red_.create(rows_, cols_, CV_8UC1);
+  near_blue_.create(rows_, cols_, CV_8UC1);
+  any_near_.assign(static_cast<std::size_t>(rows_), 0);
+  const int r = geometry_.radius_cells;
+  for (Colour* colour : {&red_, &blue_}) {
+    // column_sums: the counts of cell rows [i - r, i + r] (clipped), updated row by row.
+    colour->column_sums.assign(static_cast<std::size_t>(cols_), 0);
+    for (int i = 0; i < std::min(r, rows_); ++i) {
+      AddRow<true>(colour->count.ptr<std::uint8_t>(i), colour->spans[static_cast<std::size_t>(i)],
+                   colour->column_sums.data());
+    }
+    cv::Mat& near = colour == &red_ ? near_red_ : near_blue_;
+    for (int i = 0; i < rows_; ++i) {
+      if (i + r < rows_) {
+        AddRow<true>(colour->count.ptr<std::uint8_t>(i + r),
+                     colour->spans[static_cast<std::size_t>(i + r)], colour->column_sums.data());
+      }
+      if (i - r - 1 >= 0) {
+        AddRow<false>(colour->count.ptr<std::uint8_t>(i - r - 1),
+                      colour->spans[static_cast<std::size_t>(i - r - 1)],
+                      colour->column_sums.data());
+      }
+      if (WindowRow(*colour, i, near.ptr<std::uint8_t>(i))) {
+        any_near_[static_cast<std::size_t>(i)] = 1;
+      }
+    }
+  }
 }
 
 bool CheckerCells::NeedRow(int cell_row, std::uint8_t* need) const {
+  if (!any_near_[static_cast<std::size_t>(cell_row)]) {
+    std::memset(need, 0, static_cast<std::size_t>(image_.width));
+    return false;
+  }
   const std::uint8_t* near_red = near_red_.ptr<std::uint8_t>(cell_row);
   const std::uint8_t* near_blue = near_blue_.ptr<std::uint8_t>(cell_row);
   std::uint8_t cell_need[4096];

@@ -8,6 +8,8 @@
 // radius_px and at most radius_cells * cell_px + cell_px - 1 pixels (Chebyshev) from the pixel.
 // A pixel has support when that count reaches min_support: one stray noise pixel of the other
 // colour is not a checkerboard.
+// Each cell row also records the span of cell columns holding its colour, so the window sums
+// are computed only where a colour is within reach (in an arena frame: around the panel).
 #include <cstdint>
 #include <vector>
 
@@ -40,15 +42,31 @@ class CheckerCells {
   // Returns false when every need[x] is 0 (no pixel of these rows can be a candidate).
   bool NeedRow(int cell_row, std::uint8_t* need) const;
 
+  // Cell columns [lo, hi] of one cell row that hold a colour (lo > hi: none).
+  struct Span {
+    int lo = 1;
+    int hi = 0;
+    bool empty() const { return lo > hi; }
+  };
+
  private:
+  struct Colour {
+    cv::Mat count;             // CV_8UC1 rows_ x cols_, pixels per cell (<= 64)
+    std::vector<Span> spans;   // per cell row
+    std::vector<int> column_sums;  // scratch of ComputeSupport: window sums per cell column
+  };
+  // near = 255 where the window sum of the colour reaches min_support (column_sums holds the
+  // window's rows); returns false when no cell of the row does.
+  bool WindowRow(const Colour& colour, int cell_row, std::uint8_t* near);
+
   cv::Size image_;
   CheckerGeometry geometry_;
   int cols_ = 0;
   int rows_ = 0;
-  cv::Mat red_count_, blue_count_;  // CV_8UC1 rows_ x cols_, pixels per cell (<= 64)
-  cv::Mat red_sum_, blue_sum_;      // CV_32SC1 integral images of the counts
+  Colour red_, blue_;
   cv::Mat near_red_, near_blue_;    // CV_8UC1, 255 where the window sum reaches min_support
-  std::vector<int> column_sums_;    // scratch of ComputeSupport
+  std::vector<std::uint8_t> any_near_;  // per cell row: a near_red_ or near_blue_ cell is set
+  std::vector<int> prefix_;             // scratch of WindowRow
 };
 
 }  // namespace overwatch::vision::detail

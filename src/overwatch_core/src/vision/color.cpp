@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -24,11 +25,11 @@ void RequireOrdered(int lo, int hi, const char* lo_field, const char* hi_field) 
   }
 }
 
-// 255 where (labels & bit) != 0, else 0.
-cv::Mat BitMask(const cv::Mat& labels, std::uint8_t bit) {
-  cv::Mat masked;
-  cv::bitwise_and(labels, cv::Scalar(bit), masked);
-  return masked != 0;
+// out[x] = 255 where (labels[x] & bit) != 0, else 0 (a loop the compiler vectorises).
+void SplitBit(const std::uint8_t* labels, int width, int shift, std::uint8_t* out) {
+  for (int x = 0; x < width; ++x) {
+    out[x] = static_cast<std::uint8_t>(0u - ((labels[x] >> shift) & 1u));
+  }
 }
 
 }  // namespace
@@ -105,10 +106,19 @@ bool IsPixelYellow(std::uint8_t r, std::uint8_t g, std::uint8_t b, const ColorOp
 ColorMasks ClassifyImage(const cv::Mat& rgb, const ColorOptions& options) {
   detail::RequireRgbImage(rgb, "ClassifyImage");
   options.Validate();
-  cv::Mat labels;
-  detail::LabelImage(rgb, detail::MakeColorRules(options, options), labels);
-  return {BitMask(labels, detail::kRedBit), BitMask(labels, detail::kBlueBit),
-          BitMask(labels, detail::kYellowBit)};
+  static_assert(detail::kRedBit == 1 && detail::kBlueBit == 2 && detail::kYellowBit == 4);
+  const detail::ColorRules rules = detail::MakeColorRules(options, options);
+  ColorMasks masks{cv::Mat(rgb.size(), CV_8UC1), cv::Mat(rgb.size(), CV_8UC1),
+                   cv::Mat(rgb.size(), CV_8UC1)};
+  thread_local std::vector<std::uint8_t> labels;  // one row, reused from call to call
+  labels.resize(static_cast<std::size_t>(rgb.cols));
+  for (int y = 0; y < rgb.rows; ++y) {
+    detail::LabelRow(rgb.ptr<std::uint8_t>(y), labels.data(), rgb.cols, rules);
+    SplitBit(labels.data(), rgb.cols, 0, masks.red.ptr<std::uint8_t>(y));
+    SplitBit(labels.data(), rgb.cols, 1, masks.blue.ptr<std::uint8_t>(y));
+    SplitBit(labels.data(), rgb.cols, 2, masks.yellow.ptr<std::uint8_t>(y));
+  }
+  return masks;
 }
 
 }  // namespace overwatch::vision

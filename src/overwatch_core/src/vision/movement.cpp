@@ -100,7 +100,7 @@ MovementEstimate LookForMovement(const cv::Mat& previous, const cv::Mat& current
                                  const MovementOptions& options) {
   RequireFramePair(previous, current);
   options.Validate();
-  detail::MovementScratch scratch;
+  thread_local detail::MovementScratch scratch;  // reused from call to call
   return detail::EstimateMovement(previous, current, options, scratch);
 }
 

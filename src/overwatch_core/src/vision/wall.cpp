@@ -123,8 +123,8 @@ WallCells WallCellStream::End(const WallOptions& options) {
 WallCells CountWallCells(const cv::Mat& rgb, const WallOptions& options) {
   detail::RequireRgbImage(rgb, "CountWallCells");
   options.Validate();
-  cv::Mat labels;
-  detail::WallCellStream stream;
+  thread_local cv::Mat labels;  // per-thread buffers, reused from call to call
+  thread_local detail::WallCellStream stream;
   stream.Begin(rgb.size(), options);
   detail::ClassifyFrame(rgb, detail::MakeColorRules(options.color, options.color), labels,
                         nullptr, &stream);

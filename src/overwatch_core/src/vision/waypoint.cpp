@@ -25,16 +25,20 @@ void CountCandidatesIntoBins(const cv::Mat& labels, detail::WayPointScratch& s) 
   bool any_need = false;
   for (int y = 0; y < labels.rows;) {
     const detail::Band band = detail::BandFrom(y, s.bins.bin_size().height, labels.rows);
-    std::fill(s.count.begin(), s.count.end(), std::uint16_t{0});
-    std::fill(s.row_sum.begin(), s.row_sum.end(), std::uint16_t{0});
+    bool counted = false;  // the band's sums are non-zero only when one of its rows is counted
     for (; y < band.end; ++y) {
       if (y / cell != need_row) any_need = cells.NeedRow(need_row = y / cell, s.need.data());
       if (!any_need) continue;
+      if (!counted) {
+        std::fill(s.count.begin(), s.count.end(), std::uint16_t{0});
+        std::fill(s.row_sum.begin(), s.row_sum.end(), std::uint16_t{0});
+        counted = true;
+      }
       detail::CountCandidatesRow(labels.ptr<std::uint8_t>(y), s.need.data(), labels.cols,
                                  static_cast<std::uint16_t>(y - band.begin), s.count.data(),
                                  s.row_sum.data());
     }
-    s.bins.AddCounts(band.begin, s.count.data(), s.row_sum.data());
+    if (counted) s.bins.AddCounts(band.begin, s.count.data(), s.row_sum.data());
   }
 }
 
@@ -129,8 +133,8 @@ WayPointEstimate EstimateWayPoint(const cv::Mat& labels, const WayPointOptions& 
 WayPointEstimate FindWayPoint(const cv::Mat& rgb, const WayPointOptions& options) {
   detail::RequireRgbImage(rgb, "FindWayPoint");
   options.Validate();
-  cv::Mat labels;
-  detail::WayPointScratch scratch;
+  thread_local cv::Mat labels;  // per-thread buffers, reused from call to call
+  thread_local detail::WayPointScratch scratch;
   ClassifyForWayPoint(rgb, options, labels, scratch);
   return detail::EstimateWayPoint(labels, options, scratch);
 }

@@ -1,0 +1,60 @@
+// The camera frames of the shipped arenas, pinned by a digest: a change to the renderer that
+// alters any pixel of these frames (and so, possibly, a mission outcome) fails here. The frames
+// cover walls, cover, the panel, robots and intruders at two image sizes, with noise and gain.
+// Update the digests only for a deliberate change of what the camera shows.
+#include <cstdint>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "overwatch/sim/world.hpp"
+
+namespace overwatch::sim {
+namespace {
+
+// FNV-1a over the pixels of a frame, chained.
+std::uint64_t Digest(const cv::Mat& rgb, std::uint64_t h) {
+  for (int y = 0; y < rgb.rows; ++y) {
+    const std::uint8_t* p = rgb.ptr<std::uint8_t>(y);
+    for (std::size_t i = 0; i < rgb.cols * rgb.elemSize(); ++i) {
+      h = (h ^ p[i]) * 0x100000001b3ull;
+    }
+  }
+  return h;
+}
+
+// Both robots turn in place while panning both cameras across their range; a frame of every
+// camera every 0.5 s for 12 s (the intruders walk meanwhile).
+std::uint64_t ArenaDigest(const std::string& arena, int width, int height) {
+  SimOptions options;
+  options.camera.width_px = width;
+  options.camera.height_px = height;
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/" + arena + ".yaml"), options, 5);
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  behavior::CameraFrame frame;
+  for (int k = 0; k < 24; ++k) {
+    for (const std::string& r : world.robot_names()) {
+      world.SetCommand(r, {0.1, 0.6});
+      for (int c = 0; c < 2; ++c) world.SetPan(r, c, (c == 0 ? 1.0 : -1.0) * (0.15 * (k % 12) - 0.8));
+    }
+    world.Step(0.5);
+    for (const std::string& r : world.robot_names()) {
+      for (int c = 0; c < 2; ++c) {
+        world.RenderCameraInto(r, c, frame);
+        h = Digest(frame.rgb, h);
+      }
+    }
+  }
+  return h;
+}
+
+TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
+  EXPECT_EQ(ArenaDigest("lab", 320, 240), 5212286663305370116u) << "lab 320x240";
+  EXPECT_EQ(ArenaDigest("corridor", 320, 240), 3137900985719380006u) << "corridor 320x240";
+  EXPECT_EQ(ArenaDigest("open", 320, 240), 15314125850175604915u) << "open 320x240";
+  EXPECT_EQ(ArenaDigest("lab", 640, 480), 17228119209459776384u) << "lab 640x480";
+  EXPECT_EQ(ArenaDigest("open", 333, 251), 9663704406306000451u) << "open 333x251";
+}
+
+}  // namespace
+}  // namespace overwatch::sim
