@@ -25,19 +25,27 @@ double Incidence(const Eigen::Vector2d& dir, const Eigen::Vector2d& normal) {
   return 0.75 + 0.25 * std::abs(dir.dot(normal));
 }
 
-// Fills `count` pixels from p with one colour by doubling copies.
+// Fills `count` pixels from p with one colour: 8 pixels (three 8-byte words) per step.
 void FillPixels(std::uint8_t* p, int count, const cv::Vec3b& c) {
   if (count <= 0) return;
-  p[0] = c[0];
-  p[1] = c[1];
-  p[2] = c[2];
-  std::size_t done = 3;
-  const std::size_t total = static_cast<std::size_t>(count) * 3;
-  while (done < total) {
-    const std::size_t n = std::min(done, total - done);
-    std::memcpy(p + done, p, n);
-    done += n;
+  std::uint8_t pattern[24];
+  for (int i = 0; i < 24; i += 3) {
+    pattern[i] = c[0];
+    pattern[i + 1] = c[1];
+    pattern[i + 2] = c[2];
   }
+  std::uint64_t w[3];
+  std::memcpy(w, pattern, sizeof w);
+  const std::size_t total = static_cast<std::size_t>(count) * 3;
+  std::size_t done = 0;
+  for (; done + 24 <= total; done += 24) std::memcpy(p + done, w, 24);
+  for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern[i];
+}
+
+// static_cast<int>(std::ceil(v)) for v well inside the int range, without the libm call.
+int CeilToInt(double v) {
+  const int t = static_cast<int>(v);  // truncates toward zero
+  return static_cast<double>(t) < v ? t + 1 : t;
 }
 
 // Rows y0..y1 of column x; the colour is held in locals so the stores cannot alias it.
@@ -103,25 +111,52 @@ void CameraRenderer::Rows(double z0_m, double z1_m, double depth_m, int* y0, int
                                   -limit, limit);
   const double v_bottom = std::clamp(cy_ - focal_px_ * (z0_m - options_.mount_height_m) / depth_m,
                                      -limit, limit);
-  *y0 = std::max(0, static_cast<int>(std::ceil(v_top - 0.5)));
-  *y1 = std::min(options_.height_px - 1, static_cast<int>(std::ceil(v_bottom - 0.5)) - 1);
+  *y0 = std::max(0, CeilToInt(v_top - 0.5));
+  *y1 = std::min(options_.height_px - 1, CeilToInt(v_bottom - 0.5) - 1);
 }
 
-void CameraRenderer::FillBackground(double gain, cv::Mat& rgb) const {
-  const cv::Vec3b ceiling = Shade(kCeiling, gain);
-  for (int y = 0; y < options_.height_px; ++y) {
-    const double depth = floor_depth_m_[static_cast<std::size_t>(y)];
-    const cv::Vec3b c =
-        depth > 0 ? Shade(kFloor, gain * DistanceShade(depth)) : ceiling;
-    FillPixels(rgb.ptr<std::uint8_t>(y), options_.width_px, c);
+namespace {
+
+// The first column >= from (and < n) whose bit in `words` is `set`, or n.
+int NextColumn(const std::vector<std::uint64_t>& words, int from, int n, bool set) {
+  if (from >= n) return n;
+  std::size_t i = static_cast<std::size_t>(from) >> 6;
+  std::uint64_t word = (set ? words[i] : ~words[i]) & (~0ull << (from & 63));
+  while (word == 0) {
+    if (++i >= words.size()) return n;
+    word = set ? words[i] : ~words[i];
+  }
+  return std::min(n, static_cast<int>(i * 64) + __builtin_ctzll(word));
+}
+
+// Sorts the columns with a non-empty [key_lo, ...] into buckets by row (counting sort):
+// bucket y is order[at[y], at[y + 1]).
+template <typename Key>
+void BucketByRow(int columns, int rows, Key key, std::vector<int>& at, std::vector<int>& order) {
+  at.assign(static_cast<std::size_t>(rows) + 2, 0);
+  for (int x = 0; x < columns; ++x) {
+    const int y = key(x);
+    if (y >= 0 && y < rows) ++at[static_cast<std::size_t>(y) + 2];
+  }
+  for (int y = 0; y < rows; ++y) at[static_cast<std::size_t>(y) + 2] += at[static_cast<std::size_t>(y) + 1];
+  order.resize(static_cast<std::size_t>(at[static_cast<std::size_t>(rows) + 1]));
+  for (int x = 0; x < columns; ++x) {
+    const int y = key(x);
+    if (y >= 0 && y < rows) order[static_cast<std::size_t>(at[static_cast<std::size_t>(y) + 1]++)] = x;
   }
 }
 
+}  // namespace
+
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
   rgb.create(options_.height_px, options_.width_px, CV_8UC3);
-  FillBackground(view.gain, rgb);
+  scratch_.columns.resize(static_cast<std::size_t>(options_.width_px));
+  scratch_.wall_rgb.resize(3 * static_cast<std::size_t>(options_.width_px));
   const Eigen::Vector2d axis(std::cos(view.yaw_rad), std::sin(view.yaw_rad));
-  for (int x = 0; x < options_.width_px; ++x) RenderColumn(scene, view, axis, x, rgb);
+  scene.WallTermsFrom(view.position, scratch_.wall_terms);
+  for (int x = 0; x < options_.width_px; ++x) CastColumn(scene, view, axis, x);
+  FillRows(view.gain, rgb);
+  for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
   if (!noise_bank_.empty()) {
     const cv::Rect window(std::clamp(view.noise_dx, 0, kNoiseMargin - 1),
                           std::clamp(view.noise_dy, 0, kNoiseMargin - 1), options_.width_px,
@@ -130,33 +165,77 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   }
 }
 
-void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view,
-                                  const Eigen::Vector2d& axis, int x, cv::Mat& rgb) const {
+void CameraRenderer::CastColumn(const Scene& scene, const CameraView& view,
+                                const Eigen::Vector2d& axis, int x) const {
   const double c = col_cos_[static_cast<std::size_t>(x)];
   const double s = col_sin_[static_cast<std::size_t>(x)];
-  const Eigen::Vector2d dir(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
-  const auto hit = scene.CastWalls(view.position, dir, kFarM);
-  const double wall_t = hit ? hit->t_m : kFarM;
-  if (hit) {
-    const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
-    const double depth = wall_t * c;
-    const double light =
-        view.gain * Incidence(dir, w.normal) * DistanceShade(depth);
-    int y0 = 0;
-    int y1 = -1;
-    Rows(0.0, wall_height_m_, depth, &y0, &y1);
-    FillColumn(rgb, x, y0, y1, Shade(WallColor(w.material), light));
+  ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
+  column.dir = Eigen::Vector2d(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
+  const auto hit = scene.CastWalls(scratch_.wall_terms, column.dir, kFarM);
+  column.wall_t = hit ? hit->t_m : kFarM;
+  column.y0 = 0;
+  column.y1 = -1;
+  if (!hit) return;
+  const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
+  const double depth = column.wall_t * c;
+  const double light = view.gain * Incidence(column.dir, w.normal) * DistanceShade(depth);
+  Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
+  const cv::Vec3b colour = Shade(WallColor(w.material), light);
+  std::memcpy(&scratch_.wall_rgb[3 * static_cast<std::size_t>(x)], colour.val, 3);
+}
+
+void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
+  const int width = options_.width_px;
+  const int height = options_.height_px;
+  Scratch& s = scratch_;
+  const auto& columns = s.columns;
+  const auto wall = [&](int x) -> const ColumnHit& { return columns[static_cast<std::size_t>(x)]; };
+  // A column's wall covers rows [y0, y1]: it enters the covered set at y0 and leaves at y1 + 1.
+  BucketByRow(width, height, [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y0 : -1; },
+              s.start_at, s.starts);
+  BucketByRow(width, height,
+              [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y1 + 1 : -1; }, s.end_at,
+              s.ends);
+  s.covered.assign((static_cast<std::size_t>(width) + 63) / 64, 0);
+  const cv::Vec3b ceiling = Shade(kCeiling, gain);
+  for (int y = 0; y < height; ++y) {
+    const auto row = static_cast<std::size_t>(y);
+    for (int k = s.start_at[row]; k < s.start_at[row + 1]; ++k) {
+      const int x = s.starts[static_cast<std::size_t>(k)];
+      s.covered[static_cast<std::size_t>(x) >> 6] |= 1ull << (x & 63);
+    }
+    for (int k = s.end_at[row]; k < s.end_at[row + 1]; ++k) {
+      const int x = s.ends[static_cast<std::size_t>(k)];
+      s.covered[static_cast<std::size_t>(x) >> 6] &= ~(1ull << (x & 63));
+    }
+    const double depth = floor_depth_m_[row];
+    const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * DistanceShade(depth)) : ceiling;
+    std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
+    for (int x = 0; x < width;) {
+      const int wall_begin = NextColumn(s.covered, x, width, true);
+      FillPixels(out + 3 * static_cast<std::size_t>(x), wall_begin - x, background);
+      if (wall_begin == width) break;
+      x = NextColumn(s.covered, wall_begin, width, false);
+      std::memcpy(out + 3 * static_cast<std::size_t>(wall_begin),
+                  &s.wall_rgb[3 * static_cast<std::size_t>(wall_begin)],
+                  3 * static_cast<std::size_t>(x - wall_begin));
+    }
   }
+}
+
+void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x,
+                                  cv::Mat& rgb) const {
+  const ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
+  const double c = col_cos_[static_cast<std::size_t>(x)];
   const WallSegment& panel = scene.panel();
   double u = 0;
-  const auto panel_t = geo::RaySegment(view.position, dir, panel.a, panel.b, &u);
-  if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
+  const auto panel_t = geo::RaySegment(view.position, column.dir, panel.a, panel.b, &u);
+  if (panel_t && *panel_t <= column.wall_t + 0.01 && column.dir.dot(panel.normal) < 0) {
     const double depth = *panel_t * c;
-    const double light =
-        view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
+    const double light = view.gain * Incidence(column.dir, panel.normal) * DistanceShade(depth);
     DrawPanel(x, u, depth, light, rgb);
   }
-  DrawCylinders(scene, view, dir, x, wall_t, rgb);
+  DrawCylinders(scene, view, column.dir, x, column.wall_t, rgb);
 }
 
 // Square (i, j) counts from the viewer's top-left; even i + j is red.
@@ -182,7 +261,7 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
 void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
                                    const Eigen::Vector2d& dir, int x, double wall_t,
                                    cv::Mat& rgb) const {
-  std::array<std::pair<double, int>, 16> hits{};
+  std::array<std::pair<double, int>, 16> hits;  // the first `count` are set
   std::size_t count = 0;
   const auto& cylinders = scene.cylinders();
   for (std::size_t k = 0; k < cylinders.size() && count < hits.size(); ++k) {

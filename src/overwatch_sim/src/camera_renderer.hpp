@@ -9,6 +9,7 @@
 // Noise: a seeded bank of Gaussian noise, generated once; each frame adds a window of it at the
 // offset the caller chose, so a frame costs one saturating add instead of per-pixel draws.
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -35,6 +36,7 @@ class CameraRenderer {
   CameraRenderer(const Arena& arena, const CameraOptions& options, std::uint64_t noise_seed);
 
   // (Re)allocates rgb only when its size or type differs. Deterministic in its inputs.
+  // Not thread-safe: one renderer's calls share its scratch buffers.
   void Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const;
 
   // Focal length in pixels and the camera-frame angle of column x's centre (+ = left).
@@ -42,10 +44,21 @@ class CameraRenderer {
   double ColumnAngle(int x) const;
 
  private:
-  void FillBackground(double gain, cv::Mat& rgb) const;
+  // What the wall pass found for one column: its ray, the wall distance along it (kFarM when
+  // none) and the wall's rows and colour (y0 > y1: no wall).
+  struct ColumnHit {
+    Eigen::Vector2d dir;
+    double wall_t;
+    int y0;
+    int y1;
+  };
   // axis: unit optical axis in the world (cos, sin of view.yaw_rad), computed once per frame.
-  void RenderColumn(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis, int x,
-                    cv::Mat& rgb) const;
+  void CastColumn(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis,
+                  int x) const;
+  // Background and walls, row by row: runs of wall columns are copied from wall_rgb_.
+  void FillRows(double gain, cv::Mat& rgb) const;
+  // The panel and the cylinders of column x, over what FillRows drew.
+  void DrawOverlays(const Scene& scene, const CameraView& view, int x, cv::Mat& rgb) const;
   void DrawPanel(int x, double u, double depth_m, double light, cv::Mat& rgb) const;
   void DrawCylinders(const Scene& scene, const CameraView& view, const Eigen::Vector2d& dir,
                      int x, double wall_t, cv::Mat& rgb) const;
@@ -65,6 +78,16 @@ class CameraRenderer {
   std::vector<float> floor_depth_m_;  // per row below the horizon: floor depth; 0 above it
   cv::Mat noise_bank_;           // CV_8UC3, (H + margin) x (W + margin), mean noise_offset_
   int noise_offset_ = 0;
+  // Scratch of Render, reused from frame to frame.
+  struct Scratch {
+    std::vector<ColumnHit> columns;
+    std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
+    std::vector<int> starts, ends;           // columns by first wall row / by row after the wall
+    std::vector<int> start_at, end_at;       // per row + 1: offsets into starts / ends
+    std::vector<std::uint64_t> covered;      // bit x: column x's wall covers the current row
+    std::vector<WallRayTerms> wall_terms;    // the walls as seen from this frame's camera
+  };
+  mutable Scratch scratch_;
 };
 
 }  // namespace overwatch::sim

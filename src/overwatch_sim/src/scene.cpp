@@ -1,5 +1,6 @@
 #include "scene.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "geometry2d.hpp"
@@ -30,17 +31,62 @@ Scene::Scene(const Arena& arena) : panel_(MakePanel(arena.endpoint)) {
   for (const auto& s : arena.cover) walls_.push_back(MakeWall(s, Material::kCover));
 }
 
+namespace {
+
+// One wall against the ray: the same expressions as geo::RaySegment (so the same t and u, bit for
+// bit), but most walls are rejected from the signs of the numerators, before any division: t <= 0
+// when t's numerator is 0 or differs in sign from the denominator, s < 0 when s's numerator (not
+// tiny, so that the quotient cannot underflow to -0) differs in sign, and s > 1 when |s| > 2.
+// Updates best / best_t when the wall is hit nearer than best_t.
+inline void CastOne(const WallRayTerms& w, const Eigen::Vector2d& dir, Material material,
+                    std::optional<RayHit>& best, double& best_t) {
+  const double denom = dir.x() * w.ab.y() - dir.y() * w.ab.x();
+  if (std::abs(denom) < 1e-12) return;  // parallel
+  if (w.t_num == 0 || (w.t_num < 0) != (denom < 0)) return;
+  const double s_num = w.ao.x() * dir.y() - w.ao.y() * dir.x();
+  if (std::abs(s_num) > 1e-300 && (s_num < 0) != (denom < 0)) return;
+  if (std::abs(s_num) > 2 * std::abs(denom)) return;
+  const double t = w.t_num / denom;
+  if (t <= 1e-9 || !(t < best_t)) return;
+  const double s = s_num / denom;
+  if (s < 0.0 || s > 1.0) return;
+  best_t = t;
+  best = RayHit{t, material, w.index, s};
+}
+
+WallRayTerms TermsOf(const WallSegment& wall, const Eigen::Vector2d& origin, int index) {
+  const Eigen::Vector2d ab = wall.b - wall.a;
+  const Eigen::Vector2d ao = wall.a - origin;
+  return {ab, ao, ao.x() * ab.y() - ao.y() * ab.x(), index};
+}
+
+}  // namespace
+
 std::optional<RayHit> Scene::CastWalls(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                        double max_t_m) const {
   std::optional<RayHit> best;
   double best_t = max_t_m;
   for (std::size_t i = 0; i < walls_.size(); ++i) {
-    double u = 0;
-    const auto t = geo::RaySegment(origin, dir, walls_[i].a, walls_[i].b, &u);
-    if (t && *t < best_t) {
-      best_t = *t;
-      best = RayHit{*t, walls_[i].material, static_cast<int>(i), u};
-    }
+    CastOne(TermsOf(walls_[i], origin, static_cast<int>(i)), dir, walls_[i].material, best,
+            best_t);
+  }
+  return best;
+}
+
+void Scene::WallTermsFrom(const Eigen::Vector2d& origin, std::vector<WallRayTerms>& out) const {
+  out.clear();
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    const WallRayTerms terms = TermsOf(walls_[i], origin, static_cast<int>(i));
+    if (terms.t_num != 0) out.push_back(terms);
+  }
+}
+
+std::optional<RayHit> Scene::CastWalls(const std::vector<WallRayTerms>& terms,
+                                       const Eigen::Vector2d& dir, double max_t_m) const {
+  std::optional<RayHit> best;
+  double best_t = max_t_m;
+  for (const WallRayTerms& w : terms) {
+    CastOne(w, dir, walls_[static_cast<std::size_t>(w.index)].material, best, best_t);
   }
   return best;
 }

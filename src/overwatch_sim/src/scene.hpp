@@ -38,6 +38,15 @@ struct RayHit {
   double u = 0;      // along the segment, 0 at a, 1 at b (segments only)
 };
 
+// The terms of a ray-wall intersection that depend on the ray's origin but not its direction
+// (see Scene::WallTermsFrom).
+struct WallRayTerms {
+  Eigen::Vector2d ab;  // b - a
+  Eigen::Vector2d ao;  // a - origin
+  double t_num;        // cross(ao, ab): the distance along the ray times cross(dir, ab)
+  int index;           // into walls()
+};
+
 class Scene {
  public:
   explicit Scene(const Arena& arena);
@@ -48,9 +57,16 @@ class Scene {
   std::vector<Cylinder>& cylinders() { return cylinders_; }
   const std::vector<Cylinder>& cylinders() const { return cylinders_; }
 
-  // Nearest full-height wall segment hit within max_t_m.
+  // Nearest full-height wall segment hit within max_t_m (the hits of geo::RaySegment, bit for
+  // bit; ties go to the first wall).
   std::optional<RayHit> CastWalls(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                   double max_t_m) const;
+  // The same for many rays from one origin: WallTermsFrom computes once what CastWalls would per
+  // ray (walls through the origin's line, never hit, are left out); the cast then gives the same
+  // hits as CastWalls(origin, dir, max_t_m).
+  void WallTermsFrom(const Eigen::Vector2d& origin, std::vector<WallRayTerms>& out) const;
+  std::optional<RayHit> CastWalls(const std::vector<WallRayTerms>& terms,
+                                  const Eigen::Vector2d& dir, double max_t_m) const;
   // Nearest wall or cylinder hit, ignoring the cylinder of robot `exclude_robot`.
   std::optional<RayHit> CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                 double max_t_m, int exclude_robot) const;
