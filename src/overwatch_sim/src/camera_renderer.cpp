@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <opencv2/core/hal/intrin.hpp>
+
 #include "geometry2d.hpp"
 
 namespace overwatch::sim {
@@ -25,20 +27,27 @@ double Incidence(const Eigen::Vector2d& dir, const Eigen::Vector2d& normal) {
   return 0.75 + 0.25 * std::abs(dir.dot(normal));
 }
 
-// Fills `count` pixels from p with one colour: 8 pixels (three 8-byte words) per step.
+// Fills `count` pixels from p with one colour: 16 pixels (three 16-byte vectors) per step.
 void FillPixels(std::uint8_t* p, int count, const cv::Vec3b& c) {
   if (count <= 0) return;
-  std::uint8_t pattern[24];
-  for (int i = 0; i < 24; i += 3) {
+  alignas(16) std::uint8_t pattern[48];
+  for (int i = 0; i < 48; i += 3) {
     pattern[i] = c[0];
     pattern[i + 1] = c[1];
     pattern[i + 2] = c[2];
   }
-  std::uint64_t w[3];
-  std::memcpy(w, pattern, sizeof w);
   const std::size_t total = static_cast<std::size_t>(count) * 3;
   std::size_t done = 0;
-  for (; done + 24 <= total; done += 24) std::memcpy(p + done, w, 24);
+#if CV_SIMD128
+  const cv::v_uint8x16 a = cv::v_load_aligned(pattern);
+  const cv::v_uint8x16 b = cv::v_load_aligned(pattern + 16);
+  const cv::v_uint8x16 d = cv::v_load_aligned(pattern + 32);
+  for (; done + 48 <= total; done += 48) {
+    cv::v_store(p + done, a);
+    cv::v_store(p + done + 16, b);
+    cv::v_store(p + done + 32, d);
+  }
+#endif
   for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern[i];
 }
 
@@ -82,6 +91,7 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
     floor_depth_m_.push_back(
         below > 0 ? static_cast<float>(focal_px_ * options_.mount_height_m / below) : 0.0f);
   }
+  for (const float depth : floor_depth_m_) floor_shade_.push_back(depth > 0 ? DistanceShade(depth) : 0);
   noise_offset_ = static_cast<int>(std::ceil(3.0 * options_.noise_sigma));
   if (noise_offset_ > 0) {
     cv::Mat noise(options_.height_px + kNoiseMargin, options_.width_px + kNoiseMargin, CV_32FC3);
@@ -154,6 +164,7 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   scratch_.wall_rgb.resize(3 * static_cast<std::size_t>(options_.width_px));
   const Eigen::Vector2d axis(std::cos(view.yaw_rad), std::sin(view.yaw_rad));
   scene.WallTermsFrom(view.position, scratch_.wall_terms);
+  FindCylinderColumns(scene, view, axis);
   for (int x = 0; x < options_.width_px; ++x) CastColumn(scene, view, axis, x);
   FillRows(view.gain, rgb);
   for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
@@ -162,6 +173,36 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                           std::clamp(view.noise_dy, 0, kNoiseMargin - 1), options_.width_px,
                           options_.height_px);
     cv::add(rgb, noise_bank_(window), rgb);
+  }
+}
+
+void CameraRenderer::FindCylinderColumns(const Scene& scene, const CameraView& view,
+                                         const Eigen::Vector2d& axis) const {
+  constexpr double kMarginRad = 1e-3;  // far more than the rounding of the rays' directions
+  constexpr double kHalfPi = 0.5 * geo::kPi;
+  const auto& cylinders = scene.cylinders();
+  scratch_.cylinder_columns.assign(cylinders.size(), ColumnRange{0, options_.width_px - 1});
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    const Eigen::Vector2d oc = cylinders[k].center - view.position;
+    const double d = oc.norm();
+    ColumnRange& reach = scratch_.cylinder_columns[k];
+    if (!(d > cylinders[k].radius_m)) continue;  // inside (never hit) or degenerate: test all
+    // A ray hits the circle only within asin(r / d) of the direction to its centre.
+    const double centre = std::atan2(axis.x() * oc.y() - axis.y() * oc.x(), axis.dot(oc));
+    const double half = std::asin(cylinders[k].radius_m / d) + kMarginRad;
+    if (std::abs(centre) - half >= kHalfPi) {  // behind: every ray is within +-hfov / 2 < 90 deg
+      reach = {1, 0};
+      continue;
+    }
+    // Column x looks at angle atan2(cx - (x + 0.5), f), decreasing in x.
+    const auto column_at = [&](double angle) { return cx_ - 0.5 - focal_px_ * std::tan(angle); };
+    if (centre + half < kHalfPi) {
+      reach.lo = std::max(0, static_cast<int>(std::floor(column_at(centre + half))) - 1);
+    }
+    if (centre - half > -kHalfPi) {
+      reach.hi = std::min(options_.width_px - 1,
+                          static_cast<int>(std::ceil(column_at(centre - half))) + 1);
+    }
   }
 }
 
@@ -209,7 +250,7 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
       s.covered[static_cast<std::size_t>(x) >> 6] &= ~(1ull << (x & 63));
     }
     const double depth = floor_depth_m_[row];
-    const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * DistanceShade(depth)) : ceiling;
+    const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
     std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
     for (int x = 0; x < width;) {
       const int wall_begin = NextColumn(s.covered, x, width, true);
@@ -261,15 +302,22 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
 void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
                                    const Eigen::Vector2d& dir, int x, double wall_t,
                                    cv::Mat& rgb) const {
-  std::array<std::pair<double, int>, 16> hits;  // the first `count` are set
+  struct Hit {
+    double first;  // distance along the ray
+    int second;    // cylinder index
+  };
+  constexpr std::size_t kMaxHits = 16;
+  Hit hits[kMaxHits];  // the first `count` are set (trivial: no zeroing per column)
   std::size_t count = 0;
   const auto& cylinders = scene.cylinders();
-  for (std::size_t k = 0; k < cylinders.size() && count < hits.size(); ++k) {
+  for (std::size_t k = 0; k < cylinders.size() && count < kMaxHits; ++k) {
     if (cylinders[k].robot >= 0 && cylinders[k].robot == view.robot) continue;
+    const ColumnRange& reach = scratch_.cylinder_columns[k];
+    if (x < reach.lo || x > reach.hi) continue;  // this column's ray cannot hit it
     const auto t = geo::RayCircle(view.position, dir, cylinders[k].center, cylinders[k].radius_m);
-    if (t && *t < wall_t) hits[count++] = {*t, static_cast<int>(k)};
+    if (t && *t < wall_t) hits[count++] = Hit{*t, static_cast<int>(k)};
   }
-  std::sort(hits.begin(), hits.begin() + count, [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(hits, hits + count, [](const Hit& a, const Hit& b) { return a.first > b.first; });
   const double c = col_cos_[static_cast<std::size_t>(x)];
   for (std::size_t k = 0; k < count; ++k) {
     const Cylinder& cyl = cylinders[static_cast<std::size_t>(hits[k].second)];

@@ -52,6 +52,14 @@ class CameraRenderer {
     int y0;
     int y1;
   };
+  // Columns [lo, hi] (lo > hi: none).
+  struct ColumnRange {
+    int lo;
+    int hi;
+  };
+  // Per cylinder, the columns whose rays can hit it (a superset: the others are skipped).
+  void FindCylinderColumns(const Scene& scene, const CameraView& view,
+                           const Eigen::Vector2d& axis) const;
   // axis: unit optical axis in the world (cos, sin of view.yaw_rad), computed once per frame.
   void CastColumn(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis,
                   int x) const;
@@ -76,6 +84,7 @@ class CameraRenderer {
   std::vector<double> col_cos_;  // per column: cos / sin of the camera-frame ray angle
   std::vector<double> col_sin_;
   std::vector<float> floor_depth_m_;  // per row below the horizon: floor depth; 0 above it
+  std::vector<double> floor_shade_;   // per row: DistanceShade(floor depth), 0 above the horizon
   cv::Mat noise_bank_;           // CV_8UC3, (H + margin) x (W + margin), mean noise_offset_
   int noise_offset_ = 0;
   // Scratch of Render, reused from frame to frame.
@@ -86,6 +95,7 @@ class CameraRenderer {
     std::vector<int> start_at, end_at;       // per row + 1: offsets into starts / ends
     std::vector<std::uint64_t> covered;      // bit x: column x's wall covers the current row
     std::vector<WallRayTerms> wall_terms;    // the walls as seen from this frame's camera
+    std::vector<ColumnRange> cylinder_columns;  // per cylinder: FindCylinderColumns
   };
   mutable Scratch scratch_;
 };
