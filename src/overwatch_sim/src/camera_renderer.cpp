@@ -27,29 +27,37 @@ double Incidence(const Eigen::Vector2d& dir, const Eigen::Vector2d& normal) {
   return 0.75 + 0.25 * std::abs(dir.dot(normal));
 }
 
-// Fills `count` pixels from p with one colour: 16 pixels (three 16-byte vectors) per step.
-void FillPixels(std::uint8_t* p, int count, const cv::Vec3b& c) {
-  if (count <= 0) return;
-  alignas(16) std::uint8_t pattern[48];
-  for (int i = 0; i < 48; i += 3) {
-    pattern[i] = c[0];
-    pattern[i + 1] = c[1];
-    pattern[i + 2] = c[2];
+// Fills runs of pixels with one colour, 16 pixels (three 16-byte vectors) per step. The
+// pattern is built once per colour: a row's background has many gaps between walls.
+class PixelFiller {
+ public:
+  explicit PixelFiller(const cv::Vec3b& c) {
+    for (int i = 0; i < 48; i += 3) {
+      pattern_[i] = c[0];
+      pattern_[i + 1] = c[1];
+      pattern_[i + 2] = c[2];
+    }
   }
-  const std::size_t total = static_cast<std::size_t>(count) * 3;
-  std::size_t done = 0;
+  void Fill(std::uint8_t* p, int count) const {
+    if (count <= 0) return;
+    const std::size_t total = static_cast<std::size_t>(count) * 3;
+    std::size_t done = 0;
 #if CV_SIMD128
-  const cv::v_uint8x16 a = cv::v_load_aligned(pattern);
-  const cv::v_uint8x16 b = cv::v_load_aligned(pattern + 16);
-  const cv::v_uint8x16 d = cv::v_load_aligned(pattern + 32);
-  for (; done + 48 <= total; done += 48) {
-    cv::v_store(p + done, a);
-    cv::v_store(p + done + 16, b);
-    cv::v_store(p + done + 32, d);
-  }
+    const cv::v_uint8x16 a = cv::v_load_aligned(pattern_);
+    const cv::v_uint8x16 b = cv::v_load_aligned(pattern_ + 16);
+    const cv::v_uint8x16 d = cv::v_load_aligned(pattern_ + 32);
+    for (; done + 48 <= total; done += 48) {
+      cv::v_store(p + done, a);
+      cv::v_store(p + done + 16, b);
+      cv::v_store(p + done + 32, d);
+    }
 #endif
-  for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern[i];
-}
+    for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern_[i];
+  }
+
+ private:
+  alignas(16) std::uint8_t pattern_[48];
+};
 
 // static_cast<int>(std::ceil(v)) for v well inside the int range, without the libm call.
 int CeilToInt(double v) {
@@ -252,9 +260,10 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
     std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
+    const PixelFiller filler(background);
     for (int x = 0; x < width;) {
       const int wall_begin = NextColumn(s.covered, x, width, true);
-      FillPixels(out + 3 * static_cast<std::size_t>(x), wall_begin - x, background);
+      filler.Fill(out + 3 * static_cast<std::size_t>(x), wall_begin - x);
       if (wall_begin == width) break;
       x = NextColumn(s.covered, wall_begin, width, false);
       std::memcpy(out + 3 * static_cast<std::size_t>(wall_begin),
