@@ -13,11 +13,18 @@ namespace {
 constexpr std::uint8_t kVisited = 0x80;  // a label bit LabelOf never sets
 constexpr std::uint8_t kRedOrBlue = detail::kRedBit | detail::kBlueBit;
 
+// A run of pixels [x0, x1] of row y.
+struct Span {
+  int y;
+  int x0;
+  int x1;
+};
+
 // Labels computed row by row on first use; per thread, reused from call to call.
 struct LazyLabels {
   cv::Mat labels;                   // CV_8UC1
   std::vector<std::uint8_t> ready;  // per row: labelled in this call
-  std::vector<int> stack;           // flood-fill work list (pixel indices)
+  std::vector<Span> stack;          // flood-fill work list
 
   void Begin(cv::Size size) {
     labels.create(size, CV_8UC1);
@@ -33,35 +40,50 @@ struct LazyLabels {
   }
 };
 
+bool Unvisited(std::uint8_t label) {
+  return (label & kRedOrBlue) != 0 && (label & kVisited) == 0;
+}
+
 struct Region {
   int area = 0;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive bounds
 };
 
-// Flood-fills (8-connected) the red-or-blue region containing (x, y), marking it visited.
+// Marks the unvisited run through x of `row` (x itself unvisited) and returns it.
+Span TakeRun(std::uint8_t* row, int width, int y, int x) {
+  int x0 = x;
+  int x1 = x;
+  while (x0 > 0 && Unvisited(row[x0 - 1])) --x0;
+  while (x1 + 1 < width && Unvisited(row[x1 + 1])) ++x1;
+  for (int i = x0; i <= x1; ++i) row[i] |= kVisited;
+  return {y, x0, x1};
+}
+
+// Flood-fills (8-connected) the red-or-blue region containing (x, y), run by run, marking it
+// visited: the 8-neighbours of run [x0, x1] in the rows above and below are columns
+// [x0 - 1, x1 + 1] there.
 Region Fill(const cv::Mat& rgb, const detail::ColorRules& rules, LazyLabels& lazy, int x, int y) {
   Region r{0, x, y, x, y};
   const int w = rgb.cols;
-  const int h = rgb.rows;
   lazy.stack.clear();
-  lazy.Row(rgb, rules, y)[x] |= kVisited;
-  lazy.stack.push_back(y * w + x);
+  lazy.stack.push_back(TakeRun(lazy.Row(rgb, rules, y), w, y, x));
   while (!lazy.stack.empty()) {
-    const int i = lazy.stack.back();
+    const Span run = lazy.stack.back();
     lazy.stack.pop_back();
-    const int py = i / w;
-    const int px = i % w;
-    ++r.area;
-    r.x0 = std::min(r.x0, px);
-    r.x1 = std::max(r.x1, px);
-    r.y0 = std::min(r.y0, py);
-    r.y1 = std::max(r.y1, py);
-    for (int ny = std::max(0, py - 1); ny <= std::min(h - 1, py + 1); ++ny) {
+    r.area += run.x1 - run.x0 + 1;
+    r.x0 = std::min(r.x0, run.x0);
+    r.x1 = std::max(r.x1, run.x1);
+    r.y0 = std::min(r.y0, run.y);
+    r.y1 = std::max(r.y1, run.y);
+    for (const int ny : {run.y - 1, run.y + 1}) {
+      if (ny < 0 || ny >= rgb.rows) continue;
       std::uint8_t* row = lazy.Row(rgb, rules, ny);
-      for (int nx = std::max(0, px - 1); nx <= std::min(w - 1, px + 1); ++nx) {
-        if ((row[nx] & kRedOrBlue) == 0 || (row[nx] & kVisited) != 0) continue;
-        row[nx] |= kVisited;
-        lazy.stack.push_back(ny * w + nx);
+      const int end = std::min(w - 1, run.x1 + 1);
+      for (int nx = std::max(0, run.x0 - 1); nx <= end; ++nx) {
+        if (!Unvisited(row[nx])) continue;
+        const Span next = TakeRun(row, w, ny, nx);
+        lazy.stack.push_back(next);
+        nx = next.x1;
       }
     }
   }
@@ -81,9 +103,9 @@ std::optional<cv::Rect> RedBlueBlobNear(const cv::Mat& rgb, const cv::Rect& wind
   lazy.Begin(rgb.size());
   Region best;
   for (int y = clipped.y; y < clipped.y + clipped.height; ++y) {
+    const std::uint8_t* row = lazy.Row(rgb, rules, y);
     for (int x = clipped.x; x < clipped.x + clipped.width; ++x) {
-      const std::uint8_t label = lazy.Row(rgb, rules, y)[x];
-      if ((label & kRedOrBlue) == 0 || (label & kVisited) != 0) continue;
+      if (!Unvisited(row[x])) continue;
       const Region r = Fill(rgb, rules, lazy, x, y);
       if (r.area > best.area) best = r;
     }

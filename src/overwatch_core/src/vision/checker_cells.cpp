@@ -82,9 +82,16 @@ void CheckerCells::Reset(cv::Size image, CheckerGeometry geometry) {
   blue_.spans.assign(static_cast<std::size_t>(rows_), Span{});
 }
 
-void CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
+bool CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
   std::uint8_t* red = red_.count.ptr<std::uint8_t>(cell_row);
   std::uint8_t* blue = blue_.count.ptr<std::uint8_t>(cell_row);
+  if (NonZeroSpan(packed, image_.width).empty()) {
+    std::memset(red, 0, static_cast<std::size_t>(cols_));
+    std::memset(blue, 0, static_cast<std::size_t>(cols_));
+    red_.spans[static_cast<std::size_t>(cell_row)] = Span{};
+    blue_.spans[static_cast<std::size_t>(cell_row)] = Span{};
+    return false;
+  }
   const int whole = image_.width / geometry_.cell_px;
   switch (geometry_.cell_px) {
     case 1: FoldWholeCells<std::uint8_t>(packed, whole, red, blue); break;
@@ -103,6 +110,7 @@ void CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
   }
   red_.spans[static_cast<std::size_t>(cell_row)] = NonZeroSpan(red, cols_);
   blue_.spans[static_cast<std::size_t>(cell_row)] = NonZeroSpan(blue, cols_);
+  return true;
 }
 
 namespace {

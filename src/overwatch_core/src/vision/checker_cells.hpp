@@ -33,8 +33,10 @@ class CheckerCells {
   int rows() const { return rows_; }
 
   // Records cell row `cell_row`; packed[x] holds the red (low nibble) and blue (high nibble)
-  // counts of column x over that cell row's image rows (see LabelSinks::red_blue).
-  void AddCellRow(int cell_row, const std::uint8_t* packed);
+  // counts of column x over that cell row's image rows (see LabelSinks::red_blue). Returns
+  // false when every count is 0 (most rows of an arena frame), so the caller need not clear
+  // `packed` for the next cell row.
+  bool AddCellRow(int cell_row, const std::uint8_t* packed);
   // Call once after every cell row was added.
   void ComputeSupport();
   // need[x] (length = image width) for the image rows of cell row `cell_row`: kRedBit where blue

@@ -102,8 +102,9 @@ std::uint8_t* CheckerCellStream::SinkForRow(int y) {
   // A cell row is at most 8 image rows, so the packed nibble counts cannot overflow.
   const int cell_row = y / cells_.geometry().cell_px;
   if (cell_row != cell_row_) {
-    if (cell_row_ >= 0) cells_.AddCellRow(cell_row_, counts_.data());
-    std::fill(counts_.begin(), counts_.end(), std::uint8_t{0});
+    if (cell_row_ >= 0 && cells_.AddCellRow(cell_row_, counts_.data())) {
+      std::fill(counts_.begin(), counts_.end(), std::uint8_t{0});
+    }
     cell_row_ = cell_row;
   }
   return counts_.data();
