@@ -166,7 +166,17 @@ void BucketByRow(int columns, int rows, Key key, std::vector<int>& at, std::vect
 
 }  // namespace
 
+cv::Mat CameraRenderer::RecycledFrame() const {
+  for (const cv::Mat& frame : pool_) {
+    if (frame.u != nullptr && frame.u->refcount == 1) return frame;
+  }
+  cv::Mat frame(options_.height_px, options_.width_px, CV_8UC3);
+  if (pool_.size() < kPoolFrames) pool_.push_back(frame);
+  return frame;
+}
+
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
+  if (rgb.empty()) rgb = RecycledFrame();
   rgb.create(options_.height_px, options_.width_px, CV_8UC3);
   scratch_.columns.resize(static_cast<std::size_t>(options_.width_px));
   scratch_.wall_rgb.resize(3 * static_cast<std::size_t>(options_.width_px));

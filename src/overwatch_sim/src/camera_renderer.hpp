@@ -32,10 +32,14 @@ struct CameraView {
 class CameraRenderer {
  public:
   static constexpr int kNoiseMargin = 64;
+  static constexpr std::size_t kPoolFrames = 8;
 
   CameraRenderer(const Arena& arena, const CameraOptions& options, std::uint64_t noise_seed);
 
-  // (Re)allocates rgb only when its size or type differs. Deterministic in its inputs.
+  // (Re)allocates rgb only when its size or type differs. Deterministic in its inputs; every
+  // pixel is written. An empty rgb gets a recycled buffer: one of the last kPoolFrames this
+  // renderer handed out that nobody holds any more (so a caller that renders into a fresh Mat
+  // per frame does not page-fault a new allocation every frame).
   // Not thread-safe: one renderer's calls share its scratch buffers.
   void Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const;
 
@@ -98,6 +102,10 @@ class CameraRenderer {
     std::vector<ColumnRange> cylinder_columns;  // per cylinder: FindCylinderColumns
   };
   mutable Scratch scratch_;
+  // Frames handed out for an empty rgb; one whose refcount is back to 1 (only this pool holds
+  // it) is reused.
+  cv::Mat RecycledFrame() const;
+  mutable std::vector<cv::Mat> pool_;
 };
 
 }  // namespace overwatch::sim

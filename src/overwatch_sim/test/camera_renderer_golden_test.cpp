@@ -4,6 +4,7 @@
 // Update the digests only for a deliberate change of what the camera shows.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -54,6 +55,32 @@ TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
   EXPECT_EQ(ArenaDigest("open", 320, 240), 15314125850175604915u) << "open 320x240";
   EXPECT_EQ(ArenaDigest("lab", 640, 480), 17228119209459776384u) << "lab 640x480";
   EXPECT_EQ(ArenaDigest("open", 333, 251), 9663704406306000451u) << "open 333x251";
+}
+
+// RenderCamera hands out recycled buffers: a frame still held must never be drawn over, and one
+// released is reused instead of a new allocation.
+TEST(CameraRendererGolden, HeldFramesAreNeverReused) {
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), SimOptions{}, 3);
+  std::vector<cv::Mat> held;
+  std::vector<cv::Mat> copies;
+  for (int k = 0; k < 12; ++k) {  // more than the pool holds
+    world.SetCommand("r4", {0.2, 0.5});
+    world.Step(0.2);
+    held.push_back(world.RenderCamera("r4", k % 2).rgb);
+    copies.push_back(held.back().clone());
+  }
+  for (int k = 0; k < 20; ++k) {  // renders while all of them are held
+    world.Step(0.2);
+    world.RenderCamera("r4", 0);
+  }
+  for (std::size_t i = 0; i < held.size(); ++i) {
+    EXPECT_EQ(cv::norm(held[i], copies[i], cv::NORM_INF), 0.0) << "frame " << i;
+  }
+  const std::uint8_t* released = held.front().data;
+  held.clear();
+  bool reused = false;
+  for (int k = 0; k < 20 && !reused; ++k) reused = world.RenderCamera("r4", 0).rgb.data == released;
+  EXPECT_TRUE(reused);
 }
 
 }  // namespace
