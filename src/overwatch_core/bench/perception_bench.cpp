@@ -1,13 +1,15 @@
 // Per-frame perception (FindWayPoint + FindNearestWall + LookForMovement) against a memcpy of
 // the same frame, at 320x240 and 640x480, on one core.
 //
-//   <build>/overwatch_core/perception_bench --benchmark_repetitions=5
+//   <build>/overwatch_core/perception_bench [--simd=all] --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true     (one command line)
 //
 // Counters: memcpy_us is the CPU time of copying one frame, measured in the same process right
 // before the perception loop; x_memcpy is perception CPU time / memcpy CPU time. Both use the
 // thread CPU clock, so time the OS gives to other processes does not count.
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <ctime>
 #include <vector>
 
@@ -19,6 +21,9 @@
 #include "overwatch/core/vision/perception.hpp"
 #include "overwatch/core/vision/wall.hpp"
 #include "overwatch/core/vision/waypoint.hpp"
+// Internal: the kernel level, to compare levels in one run (the benchmark is part of the
+// package, so it may reach into its sources).
+#include "../src/vision/row_kernels.hpp"
 
 namespace {
 
@@ -149,11 +154,57 @@ void Sizes(benchmark::internal::Benchmark* b) {
   b->Args({320, 240})->Args({640, 480})->ArgNames({"w", "h"})->Unit(benchmark::kMicrosecond);
 }
 
-BENCHMARK(BM_Memcpy)->Apply(Sizes);
-BENCHMARK(BM_Perception)->Apply(Sizes)->MeasureProcessCPUTime();
-BENCHMARK(BM_PerceptionSeparateCalls)->Apply(Sizes)->MeasureProcessCPUTime();
-BENCHMARK(BM_PerceptionUniformNoise)->Apply(Sizes)->MeasureProcessCPUTime();
+using overwatch::vision::detail::SimdLevel;
+
+// The perception benchmarks at one kernel level (capped for the whole process while they run).
+template <void (*kBench)(benchmark::State&)>
+void AtLevel(benchmark::State& state, SimdLevel level) {
+  overwatch::vision::detail::LimitSimdLevel(level);
+  kBench(state);
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// --simd=LEVEL (scalar, baseline, avx2, avx512 or all; default: the CPU's best) chooses the
+// kernels; "all" runs every level this CPU has, so that they compare in one run.
+int main(int argc, char** argv) {
+  const SimdLevel best = overwatch::vision::detail::BestSimdLevel();
+  std::vector<SimdLevel> levels{best};
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--simd=", 0) != 0) {
+      rest.push_back(argv[i]);
+      continue;
+    }
+    const std::string want = arg.substr(7);
+    levels.clear();
+    for (int l = static_cast<int>(best); l >= 0; --l) {
+      const auto level = static_cast<SimdLevel>(l);
+      if (want == "all" || want == overwatch::vision::detail::to_string(level)) levels.push_back(level);
+    }
+    if (levels.empty()) {
+      std::fprintf(stderr, "perception_bench: --simd: '%s' is not all or a level <= %s\n",
+                   want.c_str(), std::string(overwatch::vision::detail::to_string(best)).c_str());
+      return 2;
+    }
+  }
+  benchmark::RegisterBenchmark("BM_Memcpy", BM_Memcpy)->Apply(Sizes);
+  for (const SimdLevel level : levels) {
+    const std::string suffix = "/" + std::string(overwatch::vision::detail::to_string(level));
+    benchmark::RegisterBenchmark(("BM_Perception" + suffix).c_str(), AtLevel<BM_Perception>, level)
+        ->Apply(Sizes)->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark(("BM_PerceptionSeparateCalls" + suffix).c_str(),
+                                 AtLevel<BM_PerceptionSeparateCalls>, level)
+        ->Apply(Sizes)->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark(("BM_PerceptionUniformNoise" + suffix).c_str(),
+                                 AtLevel<BM_PerceptionUniformNoise>, level)
+        ->Apply(Sizes)->MeasureProcessCPUTime();
+  }
+  int rest_argc = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_argc, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

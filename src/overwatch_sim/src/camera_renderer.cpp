@@ -54,10 +54,55 @@ class PixelFiller {
 #endif
     for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern_[i];
   }
+  // The same with noise[i] added to every byte, saturating (noise: as many bytes as p).
+  void FillNoisy(std::uint8_t* p, const std::uint8_t* noise, int count) const {
+    if (count <= 0) return;
+    const std::size_t total = static_cast<std::size_t>(count) * 3;
+    std::size_t done = 0;
+#if CV_SIMD128
+    const cv::v_uint8x16 a = cv::v_load_aligned(pattern_);
+    const cv::v_uint8x16 b = cv::v_load_aligned(pattern_ + 16);
+    const cv::v_uint8x16 d = cv::v_load_aligned(pattern_ + 32);
+    for (; done + 48 <= total; done += 48) {  // v_uint8x16 + saturates
+      cv::v_store(p + done, a + cv::v_load(noise + done));
+      cv::v_store(p + done + 16, b + cv::v_load(noise + done + 16));
+      cv::v_store(p + done + 32, d + cv::v_load(noise + done + 32));
+    }
+#endif
+    for (std::size_t i = 0; done < total; ++done, ++i) p[done] = AddSat(pattern_[i], noise[done]);
+  }
+
+  static std::uint8_t AddSat(std::uint8_t a, std::uint8_t b) {
+    const int sum = a + b;
+    return static_cast<std::uint8_t>(sum > 255 ? 255 : sum);
+  }
 
  private:
   alignas(16) std::uint8_t pattern_[48];
 };
+
+// out[i] = src[i] + noise[i], saturating, for `bytes` bytes.
+void AddNoisy(std::uint8_t* out, const std::uint8_t* src, const std::uint8_t* noise,
+              std::size_t bytes) {
+  std::size_t i = 0;
+#if CV_SIMD128
+  for (; i + 16 <= bytes; i += 16) cv::v_store(out + i, cv::v_load(src + i) + cv::v_load(noise + i));
+#endif
+  for (; i < bytes; ++i) out[i] = PixelFiller::AddSat(src[i], noise[i]);
+}
+
+// Writes colour c (plus the noise at the same place, when there is noise) to one pixel.
+void PutPixel(std::uint8_t* p, const std::uint8_t* noise, const cv::Vec3b& c) {
+  if (noise == nullptr) {
+    p[0] = c[0];
+    p[1] = c[1];
+    p[2] = c[2];
+  } else {
+    p[0] = PixelFiller::AddSat(c[0], noise[0]);
+    p[1] = PixelFiller::AddSat(c[1], noise[1]);
+    p[2] = PixelFiller::AddSat(c[2], noise[2]);
+  }
+}
 
 // static_cast<int>(std::ceil(v)) for v well inside the int range, without the libm call.
 int CeilToInt(double v) {
@@ -65,18 +110,17 @@ int CeilToInt(double v) {
   return static_cast<double>(t) < v ? t + 1 : t;
 }
 
-// Rows y0..y1 of column x; the colour is held in locals so the stores cannot alias it.
-void FillColumn(cv::Mat& rgb, int x, int y0, int y1, const cv::Vec3b& c) {
+// Rows y0..y1 of column x in colour c, plus the noise (null: none) at the same place.
+void FillColumn(cv::Mat& rgb, const std::uint8_t* noise, std::size_t noise_step, int x, int y0,
+                int y1, const cv::Vec3b& c) {
   if (y1 < y0) return;
   const std::size_t step = rgb.step[0];
   std::uint8_t* p = rgb.ptr<std::uint8_t>(y0) + 3 * static_cast<std::size_t>(x);
-  const std::uint8_t r = c[0];
-  const std::uint8_t g = c[1];
-  const std::uint8_t b = c[2];
+  const std::uint8_t* n =
+      noise == nullptr ? nullptr : noise + y0 * noise_step + 3 * static_cast<std::size_t>(x);
   for (int y = y0; y <= y1; ++y, p += step) {
-    p[0] = r;
-    p[1] = g;
-    p[2] = b;
+    PutPixel(p, n, c);
+    if (n != nullptr) n += noise_step;
   }
 }
 
@@ -182,16 +226,48 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   scratch_.wall_rgb.resize(3 * static_cast<std::size_t>(options_.width_px));
   const Eigen::Vector2d axis(std::cos(view.yaw_rad), std::sin(view.yaw_rad));
   scene.WallTermsFrom(view.position, scratch_.wall_terms);
+  CullWalls(axis);
   FindCylinderColumns(scene, view, axis);
   for (int x = 0; x < options_.width_px; ++x) CastColumn(scene, view, axis, x);
+  // Every pixel is written once with its colour plus the noise bank's window at (dx, dy),
+  // saturating (what a final cv::add of the window would give), and overlays redo that for the
+  // pixels they cover.
+  scratch_.noise = nullptr;
+  scratch_.noise_step = noise_bank_.step[0];
+  if (!noise_bank_.empty()) {
+    scratch_.noise = noise_bank_.ptr<std::uint8_t>(std::clamp(view.noise_dy, 0, kNoiseMargin - 1)) +
+                     3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
+  }
   FillRows(view.gain, rgb);
   for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
-  if (!noise_bank_.empty()) {
-    const cv::Rect window(std::clamp(view.noise_dx, 0, kNoiseMargin - 1),
-                          std::clamp(view.noise_dy, 0, kNoiseMargin - 1), options_.width_px,
-                          options_.height_px);
-    cv::add(rgb, noise_bank_(window), rgb);
-  }
+}
+
+void CameraRenderer::CullWalls(const Eigen::Vector2d& axis) const {
+  // Every column's ray is within hfov / 2 (< 90 deg) of the axis, so the rays cover a convex
+  // wedge; a wall with both ends beyond one of its edges, or both behind the camera, is never
+  // hit. The margin is far above the rounding of the rays and of the ends.
+  constexpr double kMargin = 1e-6;
+  const double h = 0.5 * options_.hfov_rad;
+  const auto rotate = [&](double a) {
+    return Eigen::Vector2d(axis.x() * std::cos(a) - axis.y() * std::sin(a),
+                           axis.y() * std::cos(a) + axis.x() * std::sin(a));
+  };
+  const Eigen::Vector2d outward[3] = {rotate(h + 0.5 * geo::kPi), rotate(-h - 0.5 * geo::kPi),
+                                      -axis};
+  const auto beyond = [&](const Eigen::Vector2d& n, const Eigen::Vector2d& p) {
+    return n.dot(p) > kMargin * p.norm();
+  };
+  auto& terms = scratch_.wall_terms;
+  terms.erase(std::remove_if(terms.begin(), terms.end(),
+                             [&](const WallRayTerms& w) {
+                               const Eigen::Vector2d a = w.ao;  // ends relative to the camera
+                               const Eigen::Vector2d b = w.ao + w.ab;
+                               for (const Eigen::Vector2d& n : outward) {
+                                 if (beyond(n, a) && beyond(n, b)) return true;
+                               }
+                               return false;
+                             }),
+              terms.end());
 }
 
 void CameraRenderer::FindCylinderColumns(const Scene& scene, const CameraView& view,
@@ -270,15 +346,25 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
     std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
+    const std::uint8_t* noise = s.noise == nullptr ? nullptr : s.noise + row * s.noise_step;
     const PixelFiller filler(background);
     for (int x = 0; x < width;) {
       const int wall_begin = NextColumn(s.covered, x, width, true);
-      filler.Fill(out + 3 * static_cast<std::size_t>(x), wall_begin - x);
+      const std::size_t at = 3 * static_cast<std::size_t>(x);
+      if (noise == nullptr) {
+        filler.Fill(out + at, wall_begin - x);
+      } else {
+        filler.FillNoisy(out + at, noise + at, wall_begin - x);
+      }
       if (wall_begin == width) break;
       x = NextColumn(s.covered, wall_begin, width, false);
-      std::memcpy(out + 3 * static_cast<std::size_t>(wall_begin),
-                  &s.wall_rgb[3 * static_cast<std::size_t>(wall_begin)],
-                  3 * static_cast<std::size_t>(x - wall_begin));
+      const std::size_t from = 3 * static_cast<std::size_t>(wall_begin);
+      const std::size_t bytes = 3 * static_cast<std::size_t>(x - wall_begin);
+      if (noise == nullptr) {
+        std::memcpy(out + from, &s.wall_rgb[from], bytes);
+      } else {
+        AddNoisy(out + from, &s.wall_rgb[from], noise + from, bytes);
+      }
     }
   }
 }
@@ -313,7 +399,12 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
   for (int y = y0; y <= y1; ++y) {
     const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
     const int j = std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
-    rgb.ptr<cv::Vec3b>(y)[x] = ((i + j) % 2 == 0) ? red : blue;
+    const std::uint8_t* noise =
+        scratch_.noise == nullptr
+            ? nullptr
+            : scratch_.noise + y * scratch_.noise_step + 3 * static_cast<std::size_t>(x);
+    PutPixel(rgb.ptr<std::uint8_t>(y) + 3 * static_cast<std::size_t>(x), noise,
+             ((i + j) % 2 == 0) ? red : blue);
   }
 }
 
@@ -350,7 +441,7 @@ void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
     int y0 = 0;
     int y1 = -1;
     Rows(0.0, cyl.height_m, depth, &y0, &y1);
-    FillColumn(rgb, x, y0, y1, Shade(base, light));
+    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y0, y1, Shade(base, light));
   }
 }
 

@@ -7,7 +7,7 @@
 // Lighting: colour * gain * max(distance_shading_floor, 1 / (1 + distance_shading_per_m * depth))
 //           * (0.75 + 0.25 |cos incidence|).
 // Noise: a seeded bank of Gaussian noise, generated once; each frame adds a window of it at the
-// offset the caller chose, so a frame costs one saturating add instead of per-pixel draws.
+// offset the caller chose (saturating, as each pixel is written), instead of per-pixel draws.
 #include <cstdint>
 #include <vector>
 
@@ -61,6 +61,8 @@ class CameraRenderer {
     int lo;
     int hi;
   };
+  // Drops from scratch_.wall_terms the walls no column's ray can hit (outside the field of view).
+  void CullWalls(const Eigen::Vector2d& axis) const;
   // Per cylinder, the columns whose rays can hit it (a superset: the others are skipped).
   void FindCylinderColumns(const Scene& scene, const CameraView& view,
                            const Eigen::Vector2d& axis) const;
@@ -100,6 +102,8 @@ class CameraRenderer {
     std::vector<std::uint64_t> covered;      // bit x: column x's wall covers the current row
     std::vector<WallRayTerms> wall_terms;    // the walls as seen from this frame's camera
     std::vector<ColumnRange> cylinder_columns;  // per cylinder: FindCylinderColumns
+    const std::uint8_t* noise = nullptr;     // this frame's noise at pixel (0, 0); null: none
+    std::size_t noise_step = 0;              // bytes per noise row
   };
   mutable Scratch scratch_;
   // Frames handed out for an empty rgb; one whose refcount is back to 1 (only this pool holds

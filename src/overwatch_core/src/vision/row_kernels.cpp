@@ -1,6 +1,7 @@
 #include "row_kernels.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace overwatch::vision::detail {
@@ -32,6 +33,7 @@ namespace {
 
 SimdLevel DetectCpuLevel() {
 #if OVERWATCH_HAVE_AVX2_VARIANT
+  __builtin_cpu_init();  // may run before libgcc's own constructor has
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") &&
                       __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512cd") &&
@@ -101,9 +103,24 @@ std::string_view to_string(SimdLevel level) {
   return "invalid";
 }
 
-SimdLevel BestSimdLevel() {
-  // The CPU does not change while the process runs; detect once.
+namespace {
+// The CPU does not change while the process runs; detect once (function-local statics: safe
+// from other translation units' static initializers).
+SimdLevel DetectedLevel() {
   static const SimdLevel level = DetectSimdLevel();
+  return level;
+}
+std::atomic<SimdLevel>& CurrentLevel() {
+  static std::atomic<SimdLevel> level{DetectedLevel()};
+  return level;
+}
+}  // namespace
+
+SimdLevel BestSimdLevel() { return CurrentLevel().load(std::memory_order_relaxed); }
+
+SimdLevel LimitSimdLevel(SimdLevel cap) {
+  const SimdLevel level = std::min(cap, DetectedLevel());
+  CurrentLevel().store(level, std::memory_order_relaxed);
   return level;
 }
 

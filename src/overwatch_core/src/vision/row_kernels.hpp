@@ -16,8 +16,11 @@ namespace overwatch::vision::detail {
 enum class SimdLevel : std::uint8_t { kScalar, kBaseline, kAvx2, kAvx512 };
 std::string_view to_string(SimdLevel level);
 // The fastest level this CPU runs (kAvx2: AVX2 + FMA; kAvx512: also AVX-512 F/BW/CD/DQ/VL),
-// detected once.
+// detected once, or lower after LimitSimdLevel.
 SimdLevel BestSimdLevel();
+// For benchmarks and tests that compare levels in one process: from now on BestSimdLevel() is
+// min(cap, the CPU's level). Returns the level now in force.
+SimdLevel LimitSimdLevel(SimdLevel cap);
 
 // Per-column counts a LabelRow call adds to (arrays of length >= width; null: not wanted).
 struct LabelSinks {
