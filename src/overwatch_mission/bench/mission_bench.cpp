@@ -4,8 +4,10 @@
 // sim_time_s / wall_time_s, sim time per CPU second of this process (which a busy shared
 // machine does not distort), frames rendered, the share of the run spent in the behaviors'
 // Step (the rest is the World and the runner), then the peak RSS (VmHWM of /proc/self/status).
-// Exit code 0 when the overall wall ratio is >= 50 and peak RSS < 200 MiB (issue 3 section 5),
-// 1 otherwise, 2 on bad input.
+// Exit code 0 when the overall wall ratio reaches --min-ratio (default: issue 14's targets,
+// 200 up to 320x240 and 50 above) and the peak RSS stays under --max-rss-mib (default 100),
+// 1 otherwise, 2 on bad input. sim/cpu is the figure to read on a loaded machine: sim/wall
+// there measures how much of a core the run got.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -107,19 +109,29 @@ int main(int argc, char** argv) {
   app.add_option("--width", options.sim.camera.width_px)->check(CLI::Range(16, 4096));
   app.add_option("--height", options.sim.camera.height_px)->check(CLI::Range(16, 4096));
   app.add_option("--camera-hz", options.rates.camera_hz)->check(CLI::Range(0.1, 1000.0));
+  double min_ratio = 0;  // 0: the default for the image size
+  double max_rss_mib = 100;
+  app.add_option("--min-ratio", min_ratio, "sim/wall needed for exit code 0 (0: by image size)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--max-rss-mib", max_rss_mib, "peak RSS allowed for exit code 0")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e6));
   CLI11_PARSE(app, argc, argv);
+  if (min_ratio == 0) {
+    min_ratio = options.sim.camera.width_px * options.sim.camera.height_px <= 320 * 240 ? 200 : 50;
+  }
   try {
     const auto arena = overwatch::sim::LoadArena(arena_file);
     Totals totals;
     for (int seed = 1; seed <= seeds; ++seed) RunOnce(arena, options, seed, totals);
     const double ratio = totals.sim_s / totals.wall_s;
     const double rss = PeakRssMiB();
-    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, sim/cpu %.1f, behavior Step %.0f%% of "
-                "wall, peak RSS %.1f MiB\n",
+    std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f (target %.0f), sim/cpu %.1f, behavior "
+                "Step %.0f%% of wall, peak RSS %.1f MiB (limit %.0f)\n",
                 arena.name.c_str(), options.sim.camera.width_px, options.sim.camera.height_px,
-                totals.succeeded, seeds, ratio, totals.sim_s / totals.cpu_s,
-                100.0 * totals.behavior_s / totals.wall_s, rss);
-    return ratio >= 50 && rss < 200 ? 0 : 1;
+                totals.succeeded, seeds, ratio, min_ratio, totals.sim_s / totals.cpu_s,
+                100.0 * totals.behavior_s / totals.wall_s, rss, max_rss_mib);
+    return ratio >= min_ratio && rss >= 0 && rss < max_rss_mib ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "mission_bench: error: " << e.what() << '\n';
     return 2;

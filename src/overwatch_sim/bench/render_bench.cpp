@@ -1,9 +1,11 @@
 // Cost of the simulator's sensors on the lab arena, next to a memcpy of one frame.
 //   render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // BM_Render*/W/H: one camera frame at W x H (RenderCameraInto reuses the buffer, RenderCamera
-// allocates a fresh one as the mission runner does); BM_MemcpyFrame/W/H: memcpy of the same bytes;
+// asks for a fresh one as the mission runner does), with x_memcpy = CPU time per frame / CPU
+// time of a memcpy of the frame measured in the same run; BM_MemcpyFrame/W/H: memcpy of the same bytes;
 // BM_SimSecondLab: one simulated second of every sensor at the runner's rates.
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -40,22 +42,54 @@ World MakeLab(int width, int height) {
   return world;
 }
 
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU time of one memcpy of a W x H RGB frame, measured in this process.
+double FrameMemcpySeconds(std::size_t bytes) {
+  std::vector<unsigned char> src(bytes, 7), dst(bytes);
+  constexpr int kCopies = 2000;
+  const double start = ThreadCpuSeconds();
+  for (int i = 0; i < kCopies; ++i) {
+    std::memcpy(dst.data(), src.data(), bytes);
+    benchmark::DoNotOptimize(dst.data());
+    benchmark::ClobberMemory();
+  }
+  return (ThreadCpuSeconds() - start) / kCopies;
+}
+
+// Runs `render` once per iteration; counters memcpy_us (a frame's memcpy, measured just before)
+// and x_memcpy (render CPU time / memcpy CPU time), both on the thread CPU clock.
+template <typename Render>
+void RunAgainstMemcpy(benchmark::State& state, Render&& render) {
+  const auto bytes = static_cast<std::size_t>(state.range(0) * state.range(1) * 3);
+  const double memcpy_s = FrameMemcpySeconds(bytes);
+  const double start = ThreadCpuSeconds();
+  for (auto _ : state) render();
+  const double per_frame_s = (ThreadCpuSeconds() - start) / static_cast<double>(state.iterations());
+  state.counters["memcpy_us"] = 1e6 * memcpy_s;
+  state.counters["x_memcpy"] = per_frame_s / memcpy_s;
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes));
+}
+
 void BM_RenderCameraInto(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   overwatch::behavior::CameraFrame frame;
-  for (auto _ : state) {
+  RunAgainstMemcpy(state, [&] {
     world.RenderCameraInto("r4", 0, frame);
     benchmark::DoNotOptimize(frame.rgb.data);
-  }
-  state.SetBytesProcessed(state.iterations() * state.range(0) * state.range(1) * 3);
+  });
 }
 
 void BM_RenderCamera(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  for (auto _ : state) {
+  RunAgainstMemcpy(state, [&] {
     overwatch::behavior::CameraFrame frame = world.RenderCamera("r4", 0);
     benchmark::DoNotOptimize(frame.rgb.data);
-  }
+  });
 }
 
 void BM_MemcpyFrame(benchmark::State& state) {
