@@ -13,25 +13,34 @@ namespace {
 
 // The whole-frame reference: connected components of the red|blue mask, then the first label
 // of strictly larger area met in a raster scan of the window.
-std::optional<cv::Rect> Reference(const cv::Mat& rgb, const cv::Rect& window,
-                                  const ColorOptions& options) {
-  const ColorMasks masks = ClassifyImage(rgb, options);
-  cv::Mat labels, stats, centroids;
-  cv::connectedComponentsWithStats(masks.red | masks.blue, labels, stats, centroids, 8, CV_32S);
-  const cv::Rect w = window & cv::Rect(0, 0, rgb.cols, rgb.rows);
-  int best = 0, best_area = 0;
-  for (int y = w.y; y < w.y + w.height; ++y) {
-    for (int x = w.x; x < w.x + w.width; ++x) {
-      const int label = labels.at<int>(y, x);
-      if (label == 0 || stats.at<int>(label, cv::CC_STAT_AREA) <= best_area) continue;
-      best = label;
-      best_area = stats.at<int>(label, cv::CC_STAT_AREA);
-    }
+class Reference {
+ public:
+  Reference(const cv::Mat& rgb, const ColorOptions& options) : size_(rgb.size()) {
+    const ColorMasks masks = ClassifyImage(rgb, options);
+    cv::connectedComponentsWithStats(masks.red | masks.blue, labels_, stats_, centroids_, 8,
+                                     CV_32S);
   }
-  if (best == 0) return std::nullopt;
-  return cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
-                  stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
-}
+  std::optional<cv::Rect> Blob(const cv::Rect& window) const {
+    const cv::Rect w = window & cv::Rect(cv::Point(0, 0), size_);
+    int best = 0, best_area = 0;
+    for (int y = w.y; y < w.y + w.height; ++y) {
+      for (int x = w.x; x < w.x + w.width; ++x) {
+        const int label = labels_.at<int>(y, x);
+        if (label == 0 || Stat(label, cv::CC_STAT_AREA) <= best_area) continue;
+        best = label;
+        best_area = Stat(label, cv::CC_STAT_AREA);
+      }
+    }
+    if (best == 0) return std::nullopt;
+    return cv::Rect(Stat(best, cv::CC_STAT_LEFT), Stat(best, cv::CC_STAT_TOP),
+                    Stat(best, cv::CC_STAT_WIDTH), Stat(best, cv::CC_STAT_HEIGHT));
+  }
+
+ private:
+  int Stat(int label, int which) const { return stats_.at<int>(label, which); }
+  cv::Size size_;
+  cv::Mat labels_, stats_, centroids_;
+};
 
 // Pixels drawn at random from red, blue, grey and yellow, `coloured` of them red or blue: many
 // small regions of every shape, with ties in area.
@@ -55,11 +64,12 @@ TEST(BlobTest, MatchesConnectedComponentsOnRandomRegions) {
   int found = 0;
   for (const double coloured : {0.2, 0.45, 0.6}) {
     const cv::Mat rgb = Speckle({97, 61}, coloured, 7);
+    const Reference reference(rgb, options);
     for (int y = -6; y < rgb.rows + 6; y += 5) {
       for (int x = -6; x < rgb.cols + 6; x += 7) {
         for (const int half : {0, 1, 4, 12}) {
           const cv::Rect window(x - half, y - half, 2 * half + 1, 2 * half + 1);
-          const auto expected = Reference(rgb, window, options);
+          const auto expected = reference.Blob(window);
           ASSERT_EQ(RedBlueBlobNear(rgb, window, options), expected)
               << "window " << window << " coloured " << coloured;
           found += expected.has_value();
@@ -78,7 +88,7 @@ TEST(BlobTest, FindsThePanelThroughNoise) {
   testing::AddNoise(rgb, 10.0, 3);
   const ColorOptions options;
   const cv::Rect window(150, 70, 41, 41);
-  ASSERT_EQ(RedBlueBlobNear(rgb, window, options), Reference(rgb, window, options));
+  ASSERT_EQ(RedBlueBlobNear(rgb, window, options), Reference(rgb, options).Blob(window));
   const auto box = RedBlueBlobNear(rgb, window, options);
   ASSERT_TRUE(box.has_value());
   EXPECT_NEAR(box->x, panel.x, 1);
