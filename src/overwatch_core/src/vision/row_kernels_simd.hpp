@@ -172,7 +172,11 @@ inline void AccumulateLanes(const v_int16& dr, const v_int16& dg, const v_int16&
   v_store(out.distance + x + kHalf,
           vx_load(out.distance + x + kHalf) + v_sqrt(v_cvt_f32(q1)));
   // All-ones (-1) lanes where moving: subtracting counts them, AND-ing keeps the row offset.
-  const v_int16 moving = v_pack(q0 > threshold_sq, q1 > threshold_sq);
+  // Most vectors of a frame have no moving pixel and leave the counts as they are.
+  const v_int32 moving0 = q0 > threshold_sq;
+  const v_int32 moving1 = q1 > threshold_sq;
+  if (!v_check_any(moving0 | moving1)) return;
+  const v_int16 moving = v_pack(moving0, moving1);
   const v_int16 count = v_reinterpret_as_s16(vx_load(out.moving + x)) - moving;
   const v_int16 rows = v_reinterpret_as_s16(vx_load(out.moving_row_sum + x)) + (moving & row);
   v_store(out.moving + x, v_reinterpret_as_u16(count));
