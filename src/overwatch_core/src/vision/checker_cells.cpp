@@ -5,6 +5,8 @@
 #include <cstring>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "color_rules.hpp"
 
 namespace overwatch::vision::detail {
@@ -115,6 +117,41 @@ bool CheckerCells::AddCellRow(int cell_row, const std::uint8_t* packed) {
 
 namespace {
 
+// One output row: out[j] = 255 where sums[min(cols, j + r + 1)] - sums[max(0, j - r)] reaches
+// threshold. The interior (no clipping) is a plain loop the compiler vectorises.
+void ThresholdWindowRow(const int* sums, int cols, int r, int threshold, std::uint8_t* out) {
+  const auto at_least = [threshold](int sum) -> std::uint8_t { return sum >= threshold ? 255 : 0; };
+  const int interior_begin = std::min(r, cols);
+  const int interior_end = std::max(interior_begin, cols - r - 1);
+  for (int j = 0; j < interior_begin; ++j) {
+    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[0]);
+  }
+  const int* hi = sums + 2 * r + 1;
+  for (int j = interior_begin; j < interior_end; ++j) out[j] = at_least(hi[j - r] - sums[j - r]);
+  for (int j = interior_end; j < cols; ++j) {
+    out[j] = at_least(sums[std::min(cols, j + r + 1)] - sums[std::max(0, j - r)]);
+  }
+}
+
+// The dense path: out(i, j) = 255 where the sum of counts over the cells within `radius` of
+// (i, j) (clipped to the grid) reaches `threshold`, else 0. `integral` is cv::integral of the
+// counts (CV_32S). Cheaper than the span sweep when a colour is in most cell rows.
+void WindowSumAtLeast(const cv::Mat& integral, int radius, int threshold,
+                      std::vector<int>& column_sums, cv::Mat& out) {
+  const int rows = integral.rows - 1;
+  const int cols = integral.cols - 1;
+  out.create(rows, cols, CV_8UC1);
+  column_sums.resize(static_cast<std::size_t>(cols + 1));
+  int* sums = column_sums.data();
+  for (int i = 0; i < rows; ++i) {
+    const int* top = integral.ptr<int>(std::max(0, i - radius));
+    const int* bottom = integral.ptr<int>(std::min(rows, i + radius + 1));
+    // sums[c]: the counts in the window's rows and in cell columns [0, c).
+    for (int c = 0; c <= cols; ++c) sums[c] = bottom[c] - top[c];
+    ThresholdWindowRow(sums, cols, radius, threshold, out.ptr<std::uint8_t>(i));
+  }
+}
+
 // sums[c] += row[c] (kAdd) or -= row[c] over the cell columns of `span` (nothing to do for an
 // empty row).
 template <bool kAdd>
@@ -171,13 +208,26 @@ void CheckerCells::ComputeSupport() {
   any_near_.assign(static_cast<std::size_t>(rows_), 0);
   const int r = geometry_.radius_cells;
   for (Colour* colour : {&red_, &blue_}) {
+    cv::Mat& near = colour == &red_ ? near_red_ : near_blue_;
+    const auto rows_with_colour = std::count_if(colour->spans.begin(), colour->spans.end(),
+                                                [](const Span& span) { return !span.empty(); });
+    if (2 * rows_with_colour > rows_) {  // dense (e.g. noise): the whole grid, same sums
+      cv::integral(colour->count, integral_, CV_32S);
+      WindowSumAtLeast(integral_, r, geometry_.min_support, colour->column_sums, near);
+      for (int i = 0; i < rows_; ++i) {
+        const std::uint8_t* row = near.ptr<std::uint8_t>(i);
+        if (std::any_of(row, row + cols_, [](std::uint8_t v) { return v != 0; })) {
+          any_near_[static_cast<std::size_t>(i)] = 1;
+        }
+      }
+      continue;
+    }
     // column_sums: the counts of cell rows [i - r, i + r] (clipped), updated row by row.
     colour->column_sums.assign(static_cast<std::size_t>(cols_), 0);
     for (int i = 0; i < std::min(r, rows_); ++i) {
       AddRow<true>(colour->count.ptr<std::uint8_t>(i), colour->spans[static_cast<std::size_t>(i)],
                    colour->column_sums.data());
     }
-    cv::Mat& near = colour == &red_ ? near_red_ : near_blue_;
     for (int i = 0; i < rows_; ++i) {
       if (i + r < rows_) {
         AddRow<true>(colour->count.ptr<std::uint8_t>(i + r),

@@ -9,7 +9,8 @@
 // A pixel has support when that count reaches min_support: one stray noise pixel of the other
 // colour is not a checkerboard.
 // Each cell row also records the span of cell columns holding its colour, so the window sums
-// are computed only where a colour is within reach (in an arena frame: around the panel).
+// are computed only where a colour is within reach (in an arena frame: around the panel); a
+// colour present in most cell rows (noise) takes integral images over the whole grid instead.
 #include <cstdint>
 #include <vector>
 
@@ -69,6 +70,7 @@ class CheckerCells {
   cv::Mat near_red_, near_blue_;    // CV_8UC1, 255 where the window sum reaches min_support
   std::vector<std::uint8_t> any_near_;  // per cell row: a near_red_ or near_blue_ cell is set
   std::vector<int> prefix_;             // scratch of WindowRow
+  cv::Mat integral_;                    // scratch of the dense path (CV_32S)
 };
 
 }  // namespace overwatch::vision::detail
