@@ -396,15 +396,26 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
   const int i = std::min(n - 1, static_cast<int>(u * n));
   const cv::Vec3b red = Shade(kPanelRed, light);
   const cv::Vec3b blue = Shade(kPanelBlue, light);
-  for (int y = y0; y <= y1; ++y) {
+  // The square row of image row y. It never decreases with y (every operation is monotonic for
+  // depth_m, focal_px_ > 0), so each square's rows are found by bisection and filled as a run.
+  const auto square_row = [&](int y) {
     const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
-    const int j = std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
-    const std::uint8_t* noise =
-        scratch_.noise == nullptr
-            ? nullptr
-            : scratch_.noise + y * scratch_.noise_step + 3 * static_cast<std::size_t>(x);
-    PutPixel(rgb.ptr<std::uint8_t>(y) + 3 * static_cast<std::size_t>(x), noise,
-             ((i + j) % 2 == 0) ? red : blue);
+    return std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
+  };
+  for (int y = y0; y <= y1;) {
+    const int j = square_row(y);
+    int last = y;  // square_row(last) == j
+    for (int hi = y1; last < hi;) {
+      const int mid = last + (hi - last + 1) / 2;
+      if (square_row(mid) == j) {
+        last = mid;
+      } else {
+        hi = mid - 1;
+      }
+    }
+    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y, last,
+               ((i + j) % 2 == 0) ? red : blue);
+    y = last + 1;
   }
 }
 
