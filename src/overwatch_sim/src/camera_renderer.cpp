@@ -4,10 +4,19 @@
 #include <cmath>
 #include <cstring>
 
+#include "camera_renderer_pixels.hpp"
 #include "geometry2d.hpp"
 
 namespace overwatch::sim {
 namespace {
+
+using render_pixels::BucketByRow;
+using render_pixels::CeilToInt;
+using render_pixels::FillColumn;
+using render_pixels::NextColumn;
+using render_pixels::PixelFiller;
+using render_pixels::AddNoisy;
+using render_pixels::PutPixel;
 
 // Base colours (RGB, 0-255 before lighting). Neutral tones have low saturation by design.
 const cv::Vec3f kWallGrey(150, 150, 150);
@@ -23,36 +32,6 @@ cv::Vec3f WallColor(Material m) { return m == Material::kCover ? kCoverYellow : 
 
 double Incidence(const Eigen::Vector2d& dir, const Eigen::Vector2d& normal) {
   return 0.75 + 0.25 * std::abs(dir.dot(normal));
-}
-
-// Fills `count` pixels from p with one colour by doubling copies.
-void FillPixels(std::uint8_t* p, int count, const cv::Vec3b& c) {
-  if (count <= 0) return;
-  p[0] = c[0];
-  p[1] = c[1];
-  p[2] = c[2];
-  std::size_t done = 3;
-  const std::size_t total = static_cast<std::size_t>(count) * 3;
-  while (done < total) {
-    const std::size_t n = std::min(done, total - done);
-    std::memcpy(p + done, p, n);
-    done += n;
-  }
-}
-
-// Rows y0..y1 of column x; the colour is held in locals so the stores cannot alias it.
-void FillColumn(cv::Mat& rgb, int x, int y0, int y1, const cv::Vec3b& c) {
-  if (y1 < y0) return;
-  const std::size_t step = rgb.step[0];
-  std::uint8_t* p = rgb.ptr<std::uint8_t>(y0) + 3 * static_cast<std::size_t>(x);
-  const std::uint8_t r = c[0];
-  const std::uint8_t g = c[1];
-  const std::uint8_t b = c[2];
-  for (int y = y0; y <= y1; ++y, p += step) {
-    p[0] = r;
-    p[1] = g;
-    p[2] = b;
-  }
 }
 
 }  // namespace
@@ -74,6 +53,7 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
     floor_depth_m_.push_back(
         below > 0 ? static_cast<float>(focal_px_ * options_.mount_height_m / below) : 0.0f);
   }
+  for (const float depth : floor_depth_m_) floor_shade_.push_back(depth > 0 ? DistanceShade(depth) : 0);
   noise_offset_ = static_cast<int>(std::ceil(3.0 * options_.noise_sigma));
   if (noise_offset_ > 0) {
     cv::Mat noise(options_.height_px + kNoiseMargin, options_.width_px + kNoiseMargin, CV_32FC3);
@@ -103,60 +83,182 @@ void CameraRenderer::Rows(double z0_m, double z1_m, double depth_m, int* y0, int
                                   -limit, limit);
   const double v_bottom = std::clamp(cy_ - focal_px_ * (z0_m - options_.mount_height_m) / depth_m,
                                      -limit, limit);
-  *y0 = std::max(0, static_cast<int>(std::ceil(v_top - 0.5)));
-  *y1 = std::min(options_.height_px - 1, static_cast<int>(std::ceil(v_bottom - 0.5)) - 1);
+  *y0 = std::max(0, CeilToInt(v_top - 0.5));
+  *y1 = std::min(options_.height_px - 1, CeilToInt(v_bottom - 0.5) - 1);
 }
 
-void CameraRenderer::FillBackground(double gain, cv::Mat& rgb) const {
-  const cv::Vec3b ceiling = Shade(kCeiling, gain);
-  for (int y = 0; y < options_.height_px; ++y) {
-    const double depth = floor_depth_m_[static_cast<std::size_t>(y)];
-    const cv::Vec3b c =
-        depth > 0 ? Shade(kFloor, gain * DistanceShade(depth)) : ceiling;
-    FillPixels(rgb.ptr<std::uint8_t>(y), options_.width_px, c);
+cv::Mat CameraRenderer::RecycledFrame() const {
+  for (const cv::Mat& frame : pool_) {
+    if (frame.u != nullptr && frame.u->refcount == 1) return frame;
   }
+  cv::Mat frame(options_.height_px, options_.width_px, CV_8UC3);
+  if (pool_.size() < kPoolFrames) pool_.push_back(frame);
+  return frame;
 }
 
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
+  if (rgb.empty()) rgb = RecycledFrame();
   rgb.create(options_.height_px, options_.width_px, CV_8UC3);
-  FillBackground(view.gain, rgb);
+  scratch_.columns.resize(static_cast<std::size_t>(options_.width_px));
+  scratch_.wall_rgb.resize(3 * static_cast<std::size_t>(options_.width_px));
   const Eigen::Vector2d axis(std::cos(view.yaw_rad), std::sin(view.yaw_rad));
-  for (int x = 0; x < options_.width_px; ++x) RenderColumn(scene, view, axis, x, rgb);
+  scene.WallTermsFrom(view.position, scratch_.wall_terms);
+  CullWalls(axis);
+  FindCylinderColumns(scene, view, axis);
+  for (int x = 0; x < options_.width_px; ++x) CastColumn(scene, view, axis, x);
+  // Every pixel is written once with its colour plus the noise bank's window at (dx, dy),
+  // saturating (what a final cv::add of the window would give), and overlays redo that for the
+  // pixels they cover.
+  scratch_.noise = nullptr;
+  scratch_.noise_step = noise_bank_.step[0];
   if (!noise_bank_.empty()) {
-    const cv::Rect window(std::clamp(view.noise_dx, 0, kNoiseMargin - 1),
-                          std::clamp(view.noise_dy, 0, kNoiseMargin - 1), options_.width_px,
-                          options_.height_px);
-    cv::add(rgb, noise_bank_(window), rgb);
+    scratch_.noise = noise_bank_.ptr<std::uint8_t>(std::clamp(view.noise_dy, 0, kNoiseMargin - 1)) +
+                     3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
+  }
+  FillRows(view.gain, rgb);
+  for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
+}
+
+void CameraRenderer::CullWalls(const Eigen::Vector2d& axis) const {
+  // Every column's ray is within hfov / 2 (< 90 deg) of the axis, so the rays cover a convex
+  // wedge; a wall with both ends beyond one of its edges, or both behind the camera, is never
+  // hit. The margin is far above the rounding of the rays and of the ends.
+  constexpr double kMargin = 1e-6;
+  const double h = 0.5 * options_.hfov_rad;
+  const auto rotate = [&](double a) {
+    return Eigen::Vector2d(axis.x() * std::cos(a) - axis.y() * std::sin(a),
+                           axis.y() * std::cos(a) + axis.x() * std::sin(a));
+  };
+  const Eigen::Vector2d outward[3] = {rotate(h + 0.5 * geo::kPi), rotate(-h - 0.5 * geo::kPi),
+                                      -axis};
+  const auto beyond = [&](const Eigen::Vector2d& n, const Eigen::Vector2d& p) {
+    return n.dot(p) > kMargin * p.norm();
+  };
+  auto& terms = scratch_.wall_terms;
+  terms.erase(std::remove_if(terms.begin(), terms.end(),
+                             [&](const WallRayTerms& w) {
+                               const Eigen::Vector2d a = w.ao;  // ends relative to the camera
+                               const Eigen::Vector2d b = w.ao + w.ab;
+                               for (const Eigen::Vector2d& n : outward) {
+                                 if (beyond(n, a) && beyond(n, b)) return true;
+                               }
+                               return false;
+                             }),
+              terms.end());
+}
+
+void CameraRenderer::FindCylinderColumns(const Scene& scene, const CameraView& view,
+                                         const Eigen::Vector2d& axis) const {
+  constexpr double kMarginRad = 1e-3;  // far more than the rounding of the rays' directions
+  constexpr double kHalfPi = 0.5 * geo::kPi;
+  const auto& cylinders = scene.cylinders();
+  scratch_.cylinder_columns.assign(cylinders.size(), ColumnRange{0, options_.width_px - 1});
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    const Eigen::Vector2d oc = cylinders[k].center - view.position;
+    const double d = oc.norm();
+    ColumnRange& reach = scratch_.cylinder_columns[k];
+    if (!(d > cylinders[k].radius_m)) continue;  // inside (never hit) or degenerate: test all
+    // A ray hits the circle only within asin(r / d) of the direction to its centre.
+    const double centre = std::atan2(axis.x() * oc.y() - axis.y() * oc.x(), axis.dot(oc));
+    const double half = std::asin(cylinders[k].radius_m / d) + kMarginRad;
+    if (std::abs(centre) - half >= kHalfPi) {  // behind: every ray is within +-hfov / 2 < 90 deg
+      reach = {1, 0};
+      continue;
+    }
+    // Column x looks at angle atan2(cx - (x + 0.5), f), decreasing in x.
+    const auto column_at = [&](double angle) { return cx_ - 0.5 - focal_px_ * std::tan(angle); };
+    if (centre + half < kHalfPi) {
+      reach.lo = std::max(0, static_cast<int>(std::floor(column_at(centre + half))) - 1);
+    }
+    if (centre - half > -kHalfPi) {
+      reach.hi = std::min(options_.width_px - 1,
+                          static_cast<int>(std::ceil(column_at(centre - half))) + 1);
+    }
   }
 }
 
-void CameraRenderer::RenderColumn(const Scene& scene, const CameraView& view,
-                                  const Eigen::Vector2d& axis, int x, cv::Mat& rgb) const {
+void CameraRenderer::CastColumn(const Scene& scene, const CameraView& view,
+                                const Eigen::Vector2d& axis, int x) const {
   const double c = col_cos_[static_cast<std::size_t>(x)];
   const double s = col_sin_[static_cast<std::size_t>(x)];
-  const Eigen::Vector2d dir(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
-  const auto hit = scene.CastWalls(view.position, dir, kFarM);
-  const double wall_t = hit ? hit->t_m : kFarM;
-  if (hit) {
-    const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
-    const double depth = wall_t * c;
-    const double light =
-        view.gain * Incidence(dir, w.normal) * DistanceShade(depth);
-    int y0 = 0;
-    int y1 = -1;
-    Rows(0.0, wall_height_m_, depth, &y0, &y1);
-    FillColumn(rgb, x, y0, y1, Shade(WallColor(w.material), light));
+  ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
+  column.dir = Eigen::Vector2d(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
+  const auto hit = scene.CastWalls(scratch_.wall_terms, column.dir, kFarM);
+  column.wall_t = hit ? hit->t_m : kFarM;
+  column.y0 = 0;
+  column.y1 = -1;
+  if (!hit) return;
+  const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
+  const double depth = column.wall_t * c;
+  const double light = view.gain * Incidence(column.dir, w.normal) * DistanceShade(depth);
+  Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
+  const cv::Vec3b colour = Shade(WallColor(w.material), light);
+  std::memcpy(&scratch_.wall_rgb[3 * static_cast<std::size_t>(x)], colour.val, 3);
+}
+
+void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
+  const int width = options_.width_px;
+  const int height = options_.height_px;
+  Scratch& s = scratch_;
+  const auto& columns = s.columns;
+  const auto wall = [&](int x) -> const ColumnHit& { return columns[static_cast<std::size_t>(x)]; };
+  // A column's wall covers rows [y0, y1]: it enters the covered set at y0 and leaves at y1 + 1.
+  BucketByRow(width, height, [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y0 : -1; },
+              s.start_at, s.starts);
+  BucketByRow(width, height,
+              [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y1 + 1 : -1; }, s.end_at,
+              s.ends);
+  s.covered.assign((static_cast<std::size_t>(width) + 63) / 64, 0);
+  const cv::Vec3b ceiling = Shade(kCeiling, gain);
+  for (int y = 0; y < height; ++y) {
+    const auto row = static_cast<std::size_t>(y);
+    for (int k = s.start_at[row]; k < s.start_at[row + 1]; ++k) {
+      const int x = s.starts[static_cast<std::size_t>(k)];
+      s.covered[static_cast<std::size_t>(x) >> 6] |= 1ull << (x & 63);
+    }
+    for (int k = s.end_at[row]; k < s.end_at[row + 1]; ++k) {
+      const int x = s.ends[static_cast<std::size_t>(k)];
+      s.covered[static_cast<std::size_t>(x) >> 6] &= ~(1ull << (x & 63));
+    }
+    const double depth = floor_depth_m_[row];
+    const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
+    std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
+    const std::uint8_t* noise = s.noise == nullptr ? nullptr : s.noise + row * s.noise_step;
+    const PixelFiller filler(background);
+    for (int x = 0; x < width;) {
+      const int wall_begin = NextColumn(s.covered, x, width, true);
+      const std::size_t at = 3 * static_cast<std::size_t>(x);
+      if (noise == nullptr) {
+        filler.Fill(out + at, wall_begin - x);
+      } else {
+        filler.FillNoisy(out + at, noise + at, wall_begin - x);
+      }
+      if (wall_begin == width) break;
+      x = NextColumn(s.covered, wall_begin, width, false);
+      const std::size_t from = 3 * static_cast<std::size_t>(wall_begin);
+      const std::size_t bytes = 3 * static_cast<std::size_t>(x - wall_begin);
+      if (noise == nullptr) {
+        std::memcpy(out + from, &s.wall_rgb[from], bytes);
+      } else {
+        AddNoisy(out + from, &s.wall_rgb[from], noise + from, bytes);
+      }
+    }
   }
+}
+
+void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x,
+                                  cv::Mat& rgb) const {
+  const ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
+  const double c = col_cos_[static_cast<std::size_t>(x)];
   const WallSegment& panel = scene.panel();
   double u = 0;
-  const auto panel_t = geo::RaySegment(view.position, dir, panel.a, panel.b, &u);
-  if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
+  const auto panel_t = geo::RaySegment(view.position, column.dir, panel.a, panel.b, &u);
+  if (panel_t && *panel_t <= column.wall_t + 0.01 && column.dir.dot(panel.normal) < 0) {
     const double depth = *panel_t * c;
-    const double light =
-        view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
+    const double light = view.gain * Incidence(column.dir, panel.normal) * DistanceShade(depth);
     DrawPanel(x, u, depth, light, rgb);
   }
-  DrawCylinders(scene, view, dir, x, wall_t, rgb);
+  DrawCylinders(scene, view, column.dir, x, column.wall_t, rgb);
 }
 
 // Square (i, j) counts from the viewer's top-left; even i + j is red.
@@ -171,10 +273,26 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
   const int i = std::min(n - 1, static_cast<int>(u * n));
   const cv::Vec3b red = Shade(kPanelRed, light);
   const cv::Vec3b blue = Shade(kPanelBlue, light);
-  for (int y = y0; y <= y1; ++y) {
+  // The square row of image row y. It never decreases with y (every operation is monotonic for
+  // depth_m, focal_px_ > 0), so each square's rows are found by bisection and filled as a run.
+  const auto square_row = [&](int y) {
     const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
-    const int j = std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
-    rgb.ptr<cv::Vec3b>(y)[x] = ((i + j) % 2 == 0) ? red : blue;
+    return std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
+  };
+  for (int y = y0; y <= y1;) {
+    const int j = square_row(y);
+    int last = y;  // square_row(last) == j
+    for (int hi = y1; last < hi;) {
+      const int mid = last + (hi - last + 1) / 2;
+      if (square_row(mid) == j) {
+        last = mid;
+      } else {
+        hi = mid - 1;
+      }
+    }
+    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y, last,
+               ((i + j) % 2 == 0) ? red : blue);
+    y = last + 1;
   }
 }
 
@@ -182,15 +300,22 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
 void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
                                    const Eigen::Vector2d& dir, int x, double wall_t,
                                    cv::Mat& rgb) const {
-  std::array<std::pair<double, int>, 16> hits{};
+  struct Hit {
+    double first;  // distance along the ray
+    int second;    // cylinder index
+  };
+  constexpr std::size_t kMaxHits = 16;
+  Hit hits[kMaxHits];  // the first `count` are set (trivial: no zeroing per column)
   std::size_t count = 0;
   const auto& cylinders = scene.cylinders();
-  for (std::size_t k = 0; k < cylinders.size() && count < hits.size(); ++k) {
+  for (std::size_t k = 0; k < cylinders.size() && count < kMaxHits; ++k) {
     if (cylinders[k].robot >= 0 && cylinders[k].robot == view.robot) continue;
+    const ColumnRange& reach = scratch_.cylinder_columns[k];
+    if (x < reach.lo || x > reach.hi) continue;  // this column's ray cannot hit it
     const auto t = geo::RayCircle(view.position, dir, cylinders[k].center, cylinders[k].radius_m);
-    if (t && *t < wall_t) hits[count++] = {*t, static_cast<int>(k)};
+    if (t && *t < wall_t) hits[count++] = Hit{*t, static_cast<int>(k)};
   }
-  std::sort(hits.begin(), hits.begin() + count, [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(hits, hits + count, [](const Hit& a, const Hit& b) { return a.first > b.first; });
   const double c = col_cos_[static_cast<std::size_t>(x)];
   for (std::size_t k = 0; k < count; ++k) {
     const Cylinder& cyl = cylinders[static_cast<std::size_t>(hits[k].second)];
@@ -204,7 +329,7 @@ void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
     int y0 = 0;
     int y1 = -1;
     Rows(0.0, cyl.height_m, depth, &y0, &y1);
-    FillColumn(rgb, x, y0, y1, Shade(base, light));
+    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y0, y1, Shade(base, light));
   }
 }
 
