@@ -8,6 +8,7 @@ project(overwatch_dds CXX)
 #   src/cyclone/*.cpp  the Cyclone backend: sees only the idlc tree
 # The two generated trees share header names, so each backend is its own object library.
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_idlgen REQUIRED)
 find_package(overwatch_msgs REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(fastrtps REQUIRED)
@@ -25,11 +26,19 @@ get_filename_component(OVERWATCH_CONFIG_SOURCE_DIR "${OVERWATCH_CONFIG_SOURCE_DI
 set(OVERWATCH_CONFIG_INSTALL_DIR "${CMAKE_INSTALL_PREFIX}/share/overwatch_dds/config")
 set(DDS_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 
+# The per-type glue of each backend (conversions, Binding<T>), generated from the IDL the
+# overwatch_msgs types come from (docs/codegen.md); the samples part serves the tests.
+overwatch_idl_generate(overwatch_dds_glue IDL_ROOT "${overwatch_msgs_IDL_DIR}"
+  OUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/glue" NAMESPACE overwatch::msgs
+  PARTS fastdds cyclone samples)
+
 foreach(_vendor fastdds cyclone)
+  string(TOUPPER ${_vendor} _VENDOR)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor}/*.cpp)
-  add_library(overwatch_dds_${_vendor} OBJECT ${_sources})
+  add_library(overwatch_dds_${_vendor} OBJECT ${_sources} ${overwatch_dds_glue_${_VENDOR}_SOURCES})
   overwatch_target_defaults(overwatch_dds_${_vendor})
-  target_include_directories(overwatch_dds_${_vendor} PRIVATE ${DDS_INCLUDE})
+  target_include_directories(overwatch_dds_${_vendor} PRIVATE ${DDS_INCLUDE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor} ${overwatch_dds_glue_${_VENDOR}_DIR})
   target_link_libraries(overwatch_dds_${_vendor} PRIVATE overwatch_msgs::${_vendor}
                         overwatch_msgs::types spdlog::spdlog)
 endforeach()
@@ -88,20 +97,5 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 
 include(CTest)
 if(BUILD_TESTING)
-  file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
-  overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
-    LIBS overwatch_dds spdlog::spdlog)
-  target_compile_definitions(overwatch_dds_test PRIVATE
-    OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
-    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>")
-  add_dependencies(overwatch_dds_test overwatch_dds_peer)
-  # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
-  # config_files_test.cpp parses the vendor XML (Fast DDS's parser, tinyxml2).
-  find_package(tinyxml2 REQUIRED)
-  target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc tinyxml2::tinyxml2)
-  # Each DDS test uses its own domain id (test_support.hpp), so ctest may run them in parallel.
-  # The vendor-neutral core of overwatch_dds must not include vendor headers.
-  overwatch_add_check(overwatch_dds_neutral_sources_have_no_vendor_includes LABEL unit
-    COMMAND sh -c "! grep -En '#include *[<\"](fastdds|fastrtps|fastcdr|dds/)' src/*.cpp src/*.hpp include -r"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  include(test/tests.cmake)
 endif()

@@ -11,7 +11,7 @@ constexpr const char* kMapFrame = "map";
 void SetPose(const std::optional<Pose2D>& pose, map::PositionSource source,
              msgs::ObstacleReport& out) {
   out.has_pose = pose.has_value();
-  out.source = ToMsg(source);
+  out.source = ToReportSource(source);
   if (pose) {
     out.x = pose->x_m;
     out.y = pose->y_m;
@@ -26,34 +26,36 @@ std::optional<Pose2D> PoseOf(const msgs::ObstacleReport& report) {
 
 }  // namespace
 
-msgs::ReportSource ToMsg(map::PositionSource source) {
+std::uint16_t ToReportSource(map::PositionSource source) {
+  namespace wire = msgs::ReportSource_Constants;
   switch (source) {
-    case map::PositionSource::kOdometry: return msgs::ReportSource::kOdometry;
-    case map::PositionSource::kGps: return msgs::ReportSource::kGps;
-    case map::PositionSource::kInu: return msgs::ReportSource::kInu;
-    case map::PositionSource::kCompass: return msgs::ReportSource::kCompass;
+    case map::PositionSource::kOdometry: return wire::ODOMETRY;
+    case map::PositionSource::kGps: return wire::GPS;
+    case map::PositionSource::kInu: return wire::INU;
+    case map::PositionSource::kCompass: return wire::COMPASS;
   }
-  return msgs::ReportSource::kOdometry;  // unreachable: the switch is exhaustive
+  return wire::ODOMETRY;  // unreachable: the switch is exhaustive
 }
 
-std::optional<map::PositionSource> ToCore(msgs::ReportSource source) {
+std::optional<map::PositionSource> ToPositionSource(std::uint16_t source) {
+  namespace wire = msgs::ReportSource_Constants;
   switch (source) {
-    case msgs::ReportSource::kOdometry: return map::PositionSource::kOdometry;
-    case msgs::ReportSource::kGps: return map::PositionSource::kGps;
-    case msgs::ReportSource::kInu: return map::PositionSource::kInu;
-    case msgs::ReportSource::kCompass: return map::PositionSource::kCompass;
+    case wire::ODOMETRY: return map::PositionSource::kOdometry;
+    case wire::GPS: return map::PositionSource::kGps;
+    case wire::INU: return map::PositionSource::kInu;
+    case wire::COMPASS: return map::PositionSource::kCompass;
+    default: return std::nullopt;  // a number from the wire that Table A-1 does not define
   }
-  return std::nullopt;  // a number from the wire that Table A-1 does not define
 }
 
 msgs::PositionReport ToMsg(const map::PositionReport& report) {
   return msgs::PositionReport{MakeHeader(report.stamp_ns, kMapFrame), report.robot,
-                              ToMsg(report.source),                   report.pose.x_m,
+                              ToReportSource(report.source),          report.pose.x_m,
                               report.pose.y_m,                        report.pose.yaw_rad};
 }
 
 std::optional<map::PositionReport> ToCore(const msgs::PositionReport& report) {
-  const auto source = ToCore(report.source);
+  const auto source = ToPositionSource(report.source);
   if (!source) return std::nullopt;
   return map::PositionReport{report.robot, *source, ToNanoseconds(report.header.stamp),
                              Pose2D{report.x, report.y, report.yaw}};
@@ -64,7 +66,7 @@ msgs::ObstacleReport ToMsg(const map::SonarReport& report, map::PositionSource p
   out.header = MakeHeader(report.stamp_ns, kMapFrame);
   out.robot = report.robot;
   SetPose(report.pose, pose_source, out);
-  out.sensor = msgs::ObstacleSensor::kSonar;
+  out.sensor = msgs::ObstacleReport_Constants::SENSOR_SONAR;
   for (std::size_t i = 0; i < out.sonar_ranges.size(); ++i) {
     out.sonar_ranges[i] = static_cast<float>(report.ranges_m[i]);
   }
@@ -76,7 +78,7 @@ msgs::ObstacleReport ToMsg(const map::LadarReport& report, map::PositionSource p
   out.header = MakeHeader(report.stamp_ns, kMapFrame);
   out.robot = report.robot;
   SetPose(report.pose, pose_source, out);
-  out.sensor = msgs::ObstacleSensor::kLadar;
+  out.sensor = msgs::ObstacleReport_Constants::SENSOR_LADAR;
   out.scan = ToMsg(report.scan, MakeHeader(report.stamp_ns, report.robot + "/ladar"));
   return out;
 }
@@ -84,17 +86,17 @@ msgs::ObstacleReport ToMsg(const map::LadarReport& report, map::PositionSource p
 std::optional<ObstacleReportVariant> ToCore(const msgs::ObstacleReport& report) {
   const std::int64_t stamp_ns = ToNanoseconds(report.header.stamp);
   switch (report.sensor) {
-    case msgs::ObstacleSensor::kSonar: {
+    case msgs::ObstacleReport_Constants::SENSOR_SONAR: {
       map::SonarReport sonar{report.robot, stamp_ns, PoseOf(report), {}};
       for (std::size_t i = 0; i < sonar.ranges_m.size(); ++i) {
         sonar.ranges_m[i] = report.sonar_ranges[i];
       }
       return sonar;
     }
-    case msgs::ObstacleSensor::kLadar:
+    case msgs::ObstacleReport_Constants::SENSOR_LADAR:
       return map::LadarReport{report.robot, stamp_ns, PoseOf(report), ToCore(report.scan)};
+    default: return std::nullopt;  // a sensor number from the wire that the IDL does not define
   }
-  return std::nullopt;  // a sensor number from the wire that the IDL does not define
 }
 
 }  // namespace overwatch::dds

@@ -103,7 +103,8 @@ behavior::LadarScan ToCore(const msgs::LaserScan& scan) {
 }
 
 msgs::RobotMessage ToMsg(const protocol::RobotMessage& message) {
-  if (message.sender.size() > msgs::kMaxNameLength || message.text.size() > msgs::kMaxTextLength) {
+  if (message.sender.size() > msgs::RobotMessage::kSenderMaxLength ||
+      message.text.size() > msgs::RobotMessage::kTextMaxLength) {
     throw std::invalid_argument("RobotMessage from \"" + message.sender +
                                 "\": sender must be at most 32 and text at most 80 characters");
   }

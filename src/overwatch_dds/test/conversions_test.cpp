@@ -190,15 +190,15 @@ namespace overwatch::dds {
 namespace {
 
 TEST(MapConversions, PositionSourcesMapOneToOneOntoTableA1Numbers) {
-  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kOdometry)), 167);
-  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kGps)), 267);
-  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kInu)), 367);
-  EXPECT_EQ(static_cast<int>(ToMsg(map::PositionSource::kCompass)), 467);
+  EXPECT_EQ(ToReportSource(map::PositionSource::kOdometry), 167);
+  EXPECT_EQ(ToReportSource(map::PositionSource::kGps), 267);
+  EXPECT_EQ(ToReportSource(map::PositionSource::kInu), 367);
+  EXPECT_EQ(ToReportSource(map::PositionSource::kCompass), 467);
   for (auto s : {map::PositionSource::kOdometry, map::PositionSource::kGps,
                  map::PositionSource::kInu, map::PositionSource::kCompass}) {
-    EXPECT_EQ(ToCore(ToMsg(s)), s);
+    EXPECT_EQ(ToPositionSource(ToReportSource(s)), s);
   }
-  EXPECT_FALSE(ToCore(static_cast<msgs::ReportSource>(168)).has_value());
+  EXPECT_FALSE(ToPositionSource(168).has_value());
 }
 
 TEST(MapConversions, PositionReportRoundTrips) {
@@ -213,7 +213,7 @@ TEST(MapConversions, PositionReportRoundTrips) {
   EXPECT_EQ(back->stamp_ns, 7'000'000'123);
   EXPECT_EQ(back->pose.y_m, 2);
   msgs::PositionReport unknown = msg;
-  unknown.source = static_cast<msgs::ReportSource>(1);
+  unknown.source = 1;
   EXPECT_FALSE(ToCore(unknown).has_value());
 }
 
@@ -221,7 +221,7 @@ TEST(MapConversions, SonarObstacleReportRoundTripsWithAndWithoutPose) {
   map::SonarReport sonar{"r4", 42, Pose2D{3, -1, 1.0}, {}};
   for (std::size_t i = 0; i < sonar.ranges_m.size(); ++i) sonar.ranges_m[i] = 0.5 + 0.25 * i;
   const msgs::ObstacleReport msg = ToMsg(sonar, map::PositionSource::kInu);
-  EXPECT_EQ(msg.source, msgs::ReportSource::kInu);
+  EXPECT_EQ(msg.source, msgs::ReportSource_Constants::INU);
   EXPECT_TRUE(msg.has_pose);
   const auto back = ToCore(msg);
   ASSERT_TRUE(back.has_value());
@@ -237,11 +237,11 @@ TEST(MapConversions, SonarObstacleReportRoundTripsWithAndWithoutPose) {
 TEST(MapConversions, LadarObstacleReportRoundTripsAndUnknownSensorIsNullopt) {
   const map::LadarReport ladar{"r4", 9, std::nullopt, behavior::LadarScan{-1, 0.5, 8, {1, 2, 3, 4, 5}}};
   msgs::ObstacleReport msg = ToMsg(ladar, map::PositionSource::kOdometry);
-  EXPECT_EQ(msg.sensor, msgs::ObstacleSensor::kLadar);
+  EXPECT_EQ(msg.sensor, msgs::ObstacleReport_Constants::SENSOR_LADAR);
   const auto back = ToCore(msg);
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(std::get<map::LadarReport>(*back).scan.ranges_m, ladar.scan.ranges_m);
-  msg.sensor = static_cast<msgs::ObstacleSensor>(9);
+  msg.sensor = 9;
   EXPECT_FALSE(ToCore(msg).has_value());
 }
 

@@ -1,11 +1,12 @@
 #pragma once
 // Shared by the overwatch_dds integration tests: participants on the shipped loopback configs,
-// the domain-id plan, seeded samples of every topic type, and exchanges that wait on
-// conditions with deadlines (never bare sleeps).
+// the domain-id plan, seeded samples of every type (generated from the IDL), and exchanges that
+// wait on conditions with deadlines (never bare sleeps).
 //
-// Domain ids: the tests own the block 100-199 (docs/dds.md).
-//   100-151  type matrix: 100 + 4 * type index + vendor pair (TypeMatrix)
+// Domain ids: the tests own the block 100-199 and 200-204 (docs/dds.md).
+//   100-159  type matrix: 100 + 4 * type index + vendor pair (TypeMatrix; 15 topic types at most)
 //   160-199  one per named test (TestDomain below)
+//   200-204  the test IDL's types (test_idl_exchange_test.cpp)
 // Each gtest TEST runs in its own process under ctest and may run in parallel with others.
 #include <chrono>
 #include <cstdint>
@@ -13,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "overwatch/dds/detail/topic_types.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/msgs/all.hpp"
+#include "overwatch/msgs/samples.hpp"
 
 namespace overwatch::dds::test {
 
@@ -52,6 +53,11 @@ enum TestDomain : int {
   kEntityInvalidSample = 186,
   kEntityTypeClash = 188,
   kEntityInvalidQos = 190,
+  // The test IDL's types (test/idl).
+  kTestIdlFastToCyclone = 200,
+  kTestIdlCycloneToFast = 201,
+  kTestIdlBoundsFast = 202,
+  kTestIdlBoundsCyclone = 203,
 };
 
 using std::chrono::milliseconds;
@@ -64,15 +70,14 @@ inline constexpr Duration kDataTimeout = seconds(10);
 std::string ConfigFile(Vendor vendor);  // the shipped loopback file in the source tree
 ParticipantOptions Options(Vendor vendor, int domain_id, const std::string& name);
 
-// Seeded, non-trivial samples (every field set) of each topic type.
+// A seeded sample of any generated struct with every member set to a non-default value
+// (FillSample, generated from the IDL: samples.hpp).
 template <class T>
-T MakeSample(std::mt19937& rng);
-
-#define OVERWATCH_DDS_TEST_DECLARE_SAMPLE(T) \
-  template <>                                \
-  T MakeSample<T>(std::mt19937 & rng);
-OVERWATCH_DDS_FOR_EACH_TOPIC_TYPE(OVERWATCH_DDS_TEST_DECLARE_SAMPLE)
-#undef OVERWATCH_DDS_TEST_DECLARE_SAMPLE
+T MakeSample(std::mt19937& rng) {
+  T sample;
+  FillSample(rng, sample);
+  return sample;
+}
 
 // An rgb8 image of the given size with seeded content.
 msgs::Image MakeImage(std::mt19937& rng, std::uint32_t width, std::uint32_t height);

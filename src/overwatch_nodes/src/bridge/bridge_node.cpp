@@ -150,13 +150,13 @@ void BridgeNode::PublishOdometry() {
   msgs::PositionReport report;
   report.header = dds::MakeHeader(odo.stamp_ns, "map");
   report.robot = robot_;
-  report.source = msgs::ReportSource::kOdometry;
+  report.source = msgs::ReportSource_Constants::ODOMETRY;
   report.x = odo.value.pose.x_m;
   report.y = odo.value.pose.y_m;
   report.yaw = odo.value.pose.yaw_rad;
   position_.Write(report);
   report.header = dds::MakeHeader(yaw.stamp_ns, "map");
-  report.source = msgs::ReportSource::kCompass;
+  report.source = msgs::ReportSource_Constants::COMPASS;
   report.x = report.y = 0;
   report.yaw = yaw.value;
   position_.Write(report);

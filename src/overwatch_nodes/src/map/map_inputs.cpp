@@ -4,14 +4,8 @@
 
 namespace overwatch::nodes {
 
-std::optional<map::PositionSource> ToPositionSource(msgs::ReportSource source) {
-  switch (source) {
-    case msgs::ReportSource::kOdometry: return map::PositionSource::kOdometry;
-    case msgs::ReportSource::kGps: return map::PositionSource::kGps;
-    case msgs::ReportSource::kInu: return map::PositionSource::kInu;
-    case msgs::ReportSource::kCompass: return map::PositionSource::kCompass;
-  }
-  return std::nullopt;
+std::optional<map::PositionSource> ToPositionSource(std::uint16_t source) {
+  return dds::ToPositionSource(source);
 }
 
 std::optional<map::PositionReport> ToMapReport(const msgs::PositionReport& report) {

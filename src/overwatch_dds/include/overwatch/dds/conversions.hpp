@@ -81,11 +81,12 @@ msgs::OccupancyGrid ToOccupancyGridMsg(const cv::Mat& cells, float resolution_m,
                                        const Pose2D& origin, const msgs::Header& header);
 std::optional<cv::Mat> ToGridMat(const msgs::OccupancyGrid& grid);
 
-// Map-server reports (frame "map"). A wire source or sensor value that names none of the
-// enumerators gives nullopt. The core's obstacle reports do not say where their pose came
-// from: ToMsg takes it (pose_source), ToCore drops it.
-msgs::ReportSource ToMsg(map::PositionSource source);
-std::optional<map::PositionSource> ToCore(msgs::ReportSource source);
+// Map-server reports (frame "map"). The wire carries the source as one of
+// msgs::ReportSource_Constants and the sensor as one of msgs::ObstacleReport_Constants::SENSOR_*
+// (the IDL's numbers); a value that names none of them gives nullopt. The core's obstacle
+// reports do not say where their pose came from: ToMsg takes it (pose_source), ToCore drops it.
+std::uint16_t ToReportSource(map::PositionSource source);
+std::optional<map::PositionSource> ToPositionSource(std::uint16_t source);
 msgs::PositionReport ToMsg(const map::PositionReport& report);
 std::optional<map::PositionReport> ToCore(const msgs::PositionReport& report);
 msgs::ObstacleReport ToMsg(const map::SonarReport& report, map::PositionSource pose_source);

@@ -11,7 +11,7 @@
 namespace overwatch::nodes {
 
 // nullopt for a source value outside ReportSource (anything may come from the wire).
-std::optional<map::PositionSource> ToPositionSource(msgs::ReportSource source);
+std::optional<map::PositionSource> ToPositionSource(std::uint16_t source);
 std::optional<map::PositionReport> ToMapReport(const msgs::PositionReport& report);
 // Obstacles from a robot's own sensor topics, placed at the robot's latest position.
 map::SonarReport ToSonarReport(const std::string& robot, const msgs::SonarRing& ring);
