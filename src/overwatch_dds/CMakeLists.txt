@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
-project(overwatch_dds CXX)
+project(overwatch_dds C CXX)
 
 # overwatch_dds: typed writers/readers over overwatch_msgs' plain structs, named QoS profiles,
 # status events and message conversions, on Fast DDS or Cyclone DDS chosen at run time.

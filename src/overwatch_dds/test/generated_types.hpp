@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "overwatch/msgs/samples.hpp"
 #include "overwatch/msgs/topic_types.hpp"
+#include "overwatch/test_msgs/samples.hpp"
 #include "overwatch/test_msgs/topic_types.hpp"
 
 namespace overwatch::dds::test {

@@ -62,9 +62,14 @@ TEST(CycloneGlue, BoundsAreEnforcedNeverTruncated) {
   auto text = good;
   text.bounded_text += "x";
   EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(text, wire, scratch), InvalidSampleError);
-  auto codes = good;
-  codes.codes[0] = "abcde";
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(codes, wire, scratch), InvalidSampleError);
+  auto nested = good;
+  nested.inner_array[1].tag.assign(9, 't');
+  try {
+    Binding<test_msgs::Everything>::ToWire(nested, wire, scratch);
+    ADD_FAILURE() << "no InvalidSampleError";
+  } catch (const InvalidSampleError& e) {
+    EXPECT_EQ(std::string(e.what()), "Inner.tag: 9 characters, at most 8");
+  }
   auto shorts = good;
   shorts.bounded_shorts.assign(6, 1);
   EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(shorts, wire, scratch), InvalidSampleError);

@@ -79,9 +79,14 @@ TEST(FastDdsGlue, BoundsAreEnforcedNeverTruncated) {
   auto text = good;
   text.bounded_text += "x";
   EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(text, wire), InvalidSampleError);
-  auto codes = good;
-  codes.codes[1] = "abcde";
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(codes, wire), InvalidSampleError);
+  auto nested = good;
+  nested.inner_array[1].tag.assign(9, 't');
+  try {
+    Binding<test_msgs::Everything>::ToWire(nested, wire);
+    ADD_FAILURE() << "no InvalidSampleError";
+  } catch (const InvalidSampleError& e) {
+    EXPECT_EQ(std::string(e.what()), "Inner.tag: 9 characters, at most 8");
+  }
   auto shorts = good;
   shorts.bounded_shorts.assign(6, 1);
   try {

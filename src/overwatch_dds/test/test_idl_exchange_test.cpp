@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "overwatch/dds/errors.hpp"
 #include "overwatch/test_msgs/samples.hpp"
 #include "test_support.hpp"
 #include "test_types.hpp"

@@ -1,6 +1,6 @@
 # The IDL build, shared by overwatch_msgs (idl/) and by tests with an IDL of their own:
 #
-# overwatch_idl_vendor_libraries(<prefix> IDL_ROOT <dir> OUT_DIR <dir>)
+# overwatch_idl_vendor_libraries(<prefix> IDL_ROOT <dir> OUT_DIR <dir>)   (the project needs C and CXX)
 #   fastddsgen -typeros2 (one JVM start for all files) and idlc (C, one call per file) over every
 #   .idl below IDL_ROOT, into OUT_DIR/fastdds and OUT_DIR/cyclone (same <pkg>/msg/<File>.h
 #   names in both: a translation unit may see only one). Static libraries <prefix>_fastdds and

@@ -130,6 +130,11 @@ static bool walk_member(const walk_t *w, const idl_member_t *m) {
       continue;
     }
     if (shape == OVW_SEQUENCE) return fail(w, d, "arrays of sequences are not supported");
+    if (type.kind == OVW_STRING) {
+      /* fastddsgen 2.3 serializes them but does not deserialize them (its Cdr code skips them). */
+      return fail(w, d, "arrays of strings are not supported (fastddsgen 2.3 cannot read them): "
+                  "use sequence<string, N>");
+    }
     size_t dimensions = 0;
     const void *e;
     IDL_FOREACH(e, d->const_expr) ++dimensions;

@@ -40,6 +40,7 @@ set(cases
   "Matrix.idl:3:10: overwatch_idlgen: multi-dimensional arrays are not supported"
   "Names.idl:3:5: overwatch_idlgen: sequences of bounded strings are not supported"
   "NotInMsg.idl:2:10: overwatch_idlgen: struct NotInMsg must be declared in module <package>::msg"
+  "StringArray.idl:3:12: overwatch_idlgen: arrays of strings are not supported"
   "Typedef.idl:2:3: overwatch_idlgen: unsupported declaration (typedef)")
 foreach(case IN LISTS cases)
   string(REGEX MATCH "^[A-Za-z]+\\.idl" file "${case}")
