@@ -2,16 +2,20 @@
 // The generated structs of idl/ (overwatch::msgs) and of the test IDL (test/idl,
 // overwatch::test_msgs) as gtest type lists, and readable test names for them. Nothing here
 // names a type: the lists are the generator's.
+#include <random>
 #include <string>
 #include <tuple>
 #include <utility>
 
 #include <gtest/gtest.h>
 
+#include "overwatch/dds/errors.hpp"
+
 #include "overwatch/msgs/samples.hpp"
 #include "overwatch/msgs/topic_types.hpp"
 #include "overwatch/test_msgs/samples.hpp"
 #include "overwatch/test_msgs/topic_types.hpp"
+#include "test_support.hpp"
 
 namespace overwatch::dds::test {
 
@@ -50,6 +54,40 @@ void ForEachMember(F&& f) {
         (f(pointers, idl::Members<T>::kNames[i++]), ...);
       },
       idl::Members<T>::kPointers);
+}
+
+// Over-bound samples, each with the InvalidSampleError its ToWire must throw (one wording for
+// both vendors: wire_bounds.hpp). to_wire(sample) converts sample with one vendor's glue.
+template <class ToWire>
+void ExpectBoundsEnforced(ToWire to_wire) {
+  auto expect = [&to_wire](const auto& sample, const std::string& what) {
+    try {
+      to_wire(sample);
+      ADD_FAILURE() << "no InvalidSampleError; expected " << what;
+    } catch (const InvalidSampleError& e) {
+      EXPECT_EQ(std::string(e.what()), what);
+    }
+  };
+  std::mt19937 rng(24);
+  const auto good = MakeSample<test_msgs::Everything>(rng);
+  auto text = good;
+  text.bounded_text += "x";
+  expect(text, "Everything.bounded_text: 17 characters, at most 16");
+  auto nested = good;
+  nested.inner_array[1].tag.assign(9, 't');
+  expect(nested, "Inner.tag: 9 characters, at most 8");
+  auto shorts = good;
+  shorts.bounded_shorts.assign(6, 1);
+  expect(shorts, "Everything.bounded_shorts: 6 elements, at most 5");
+  auto inners = good;
+  inners.bounded_inners.resize(4);
+  expect(inners, "Everything.bounded_inners: 4 elements, at most 3");
+  msgs::RobotMessage message;
+  message.text.assign(81, 'x');
+  expect(message, "RobotMessage.text: 81 characters, at most 80");
+  msgs::PositionReport report;
+  report.robot.assign(33, 'r');
+  expect(report, "PositionReport.robot: 33 characters, at most 32");
 }
 
 }  // namespace overwatch::dds::test

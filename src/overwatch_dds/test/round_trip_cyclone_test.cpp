@@ -1,12 +1,11 @@
 // The generated Cyclone DDS glue of both IDLs, without a participant: every struct survives
 // ToWire/FromWire; ToWire borrows strings and sequence data from the sample (no copy,
 // _release false) and bounds are enforced.
-#include <string>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
 #include "generated_types.hpp"
-#include "overwatch/dds/errors.hpp"
 #include "overwatch/msgs/cyclone_glue.hpp"
 #include "overwatch/test_msgs/cyclone_glue.hpp"
 #include "overwatch/test_msgs/samples.hpp"
@@ -55,36 +54,12 @@ TEST(CycloneGlue, ToWireBorrowsStringsAndSequenceData) {
 }
 
 TEST(CycloneGlue, BoundsAreEnforcedNeverTruncated) {
-  std::mt19937 rng(33);
-  const auto good = MakeSample<test_msgs::Everything>(rng);
-  cyclone::wire::Scratch scratch;
-  Binding<test_msgs::Everything>::Wire wire{};
-  auto text = good;
-  text.bounded_text += "x";
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(text, wire, scratch), InvalidSampleError);
-  auto nested = good;
-  nested.inner_array[1].tag.assign(9, 't');
-  try {
-    Binding<test_msgs::Everything>::ToWire(nested, wire, scratch);
-    ADD_FAILURE() << "no InvalidSampleError";
-  } catch (const InvalidSampleError& e) {
-    EXPECT_EQ(std::string(e.what()), "Inner.tag: 9 characters, at most 8");
-  }
-  auto shorts = good;
-  shorts.bounded_shorts.assign(6, 1);
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(shorts, wire, scratch), InvalidSampleError);
-  auto inners = good;
-  inners.bounded_inners.resize(4);
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(inners, wire, scratch), InvalidSampleError);
-  msgs::PositionReport report;
-  report.robot.assign(33, 'r');
-  Binding<msgs::PositionReport>::Wire report_wire{};
-  try {
-    Binding<msgs::PositionReport>::ToWire(report, report_wire, scratch);
-    ADD_FAILURE() << "no InvalidSampleError";
-  } catch (const InvalidSampleError& e) {
-    EXPECT_EQ(std::string(e.what()), "PositionReport.robot: 33 characters, at most 32");
-  }
+  ExpectBoundsEnforced([](const auto& sample) {
+    using T = std::decay_t<decltype(sample)>;
+    typename Binding<T>::Wire wire{};
+    cyclone::wire::Scratch scratch;
+    Binding<T>::ToWire(sample, wire, scratch);
+  });
 }
 
 }  // namespace

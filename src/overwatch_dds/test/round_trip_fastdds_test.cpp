@@ -1,14 +1,13 @@
 // The generated Fast DDS glue of both IDLs, without a participant: every struct survives
 // ToWire/FromWire, every topic type also through the fastddsgen CDR serializer, a reused wire
 // object (as a writer keeps one) holds only the last sample, and bounds are enforced.
-#include <string>
+#include <type_traits>
 #include <utility>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
 #include "generated_types.hpp"
-#include "overwatch/dds/errors.hpp"
 #include "overwatch/msgs/fastdds_glue.hpp"
 #include "overwatch/test_msgs/fastdds_glue.hpp"
 #include "overwatch/test_msgs/samples.hpp"
@@ -73,40 +72,11 @@ TYPED_TEST(FastDdsCdr, SerializedAndBackKeepsEveryMember) {
 }
 
 TEST(FastDdsGlue, BoundsAreEnforcedNeverTruncated) {
-  std::mt19937 rng(24);
-  const auto good = MakeSample<test_msgs::Everything>(rng);
-  Binding<test_msgs::Everything>::Wire wire;
-  auto text = good;
-  text.bounded_text += "x";
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(text, wire), InvalidSampleError);
-  auto nested = good;
-  nested.inner_array[1].tag.assign(9, 't');
-  try {
-    Binding<test_msgs::Everything>::ToWire(nested, wire);
-    ADD_FAILURE() << "no InvalidSampleError";
-  } catch (const InvalidSampleError& e) {
-    EXPECT_EQ(std::string(e.what()), "Inner.tag: 9 characters, at most 8");
-  }
-  auto shorts = good;
-  shorts.bounded_shorts.assign(6, 1);
-  try {
-    Binding<test_msgs::Everything>::ToWire(shorts, wire);
-    ADD_FAILURE() << "no InvalidSampleError";
-  } catch (const InvalidSampleError& e) {
-    EXPECT_EQ(std::string(e.what()), "Everything.bounded_shorts: 6 elements, at most 5");
-  }
-  auto inners = good;
-  inners.bounded_inners.resize(4);
-  EXPECT_THROW(Binding<test_msgs::Everything>::ToWire(inners, wire), InvalidSampleError);
-  msgs::RobotMessage message;
-  message.text.assign(81, 'x');
-  Binding<msgs::RobotMessage>::Wire message_wire;
-  try {
-    Binding<msgs::RobotMessage>::ToWire(message, message_wire);
-    ADD_FAILURE() << "no InvalidSampleError";
-  } catch (const InvalidSampleError& e) {
-    EXPECT_EQ(std::string(e.what()), "RobotMessage.text: 81 characters, at most 80");
-  }
+  ExpectBoundsEnforced([](const auto& sample) {
+    using T = std::decay_t<decltype(sample)>;
+    typename Binding<T>::Wire wire;
+    Binding<T>::ToWire(sample, wire);
+  });
 }
 
 }  // namespace
