@@ -14,7 +14,8 @@ std::vector<OutputFile> Emit(const Model& model, const Naming& naming,
   std::vector<OutputFile> out;
   if (wanted("mirrors")) {
     for (const std::string& file : model.Files()) {
-      out.push_back({"include/" + naming.MirrorHeader(file), MirrorHeaderText(model, naming, file)});
+      out.push_back(
+          {"include/" + naming.MirrorHeader(file), MirrorHeaderText(model, naming, file)});
     }
     out.push_back({"include/" + dir + "/all.hpp", AllHeaderText(model, naming)});
     out.push_back({"include/" + dir + "/topic_types.hpp", TopicTypesHeaderText(model, naming)});

@@ -108,7 +108,8 @@ std::string FastDdsGlueHeaderText(const Model& model, const Naming& naming) {
     for (const Struct* s : structs) topic = topic || s->topic;
     out += "#include \"" + FileStem(file) + (topic ? "PubSubTypes.h" : ".h") + "\"\n";
   }
-  out += "#include \"" + naming.IncludeDir() + "/all.hpp\"\n\nnamespace overwatch::dds::fastdds {\n\n";
+  out += "#include \"" + naming.IncludeDir() + "/all.hpp\"\n\n"
+         "namespace overwatch::dds::fastdds {\n\n";
   for (const Struct& s : model.structs) {
     out += ToWireSignature(naming, s) + ";\n" + FromWireSignature(naming, s) + ";\n";
   }

@@ -67,8 +67,8 @@ std::string ConstantsText(const Model& model, const std::string& file) {
 }
 
 std::string MemberLine(const Member& m) {
-  const bool value_init = m.shape == Shape::kArray || (m.shape == Shape::kSingle &&
-                                                       m.type.kind == ElementType::Kind::kPrimitive);
+  const bool primitive = m.type.kind == ElementType::Kind::kPrimitive;
+  const bool value_init = m.shape == Shape::kArray || (m.shape == Shape::kSingle && primitive);
   std::string line = "  " + MirrorMemberType(m) + " " + m.name + (value_init ? "{}" : "") + ";";
   if (m.shape == Shape::kSingle && m.type.IsBoundedString()) {
     line += "  // at most " + BoundConstantName(m) + " characters";

@@ -86,7 +86,8 @@ std::string SamplesHeaderText(const Model& model, const Naming& naming) {
   std::string out = GeneratedBanner("every IDL file") +
                     "// For the tests: FillSample(rng, out) sets every member of out to a seeded\n"
                     "// value that differs from its default, within the IDL's bounds;\n"
-                    "// overwatch::idl::Members<T> lists T's members (pointers, names) in IDL order.\n"
+                    "// overwatch::idl::Members<T> lists T's members (pointers, names) in IDL\n"
+                    "// order.\n"
                     "#pragma once\n#include <array>\n#include <random>\n#include <tuple>\n\n"
                     "#include \"" + naming.IncludeDir() + "/all.hpp\"\n\nnamespace " +
                     naming.Namespace() + " {\n\n";

@@ -118,7 +118,9 @@ static bool walk_member(const walk_t *w, const idl_member_t *m) {
     bound = ((const idl_sequence_t *)ts)->maximum;
     ts = ((const idl_sequence_t *)ts)->type_spec;
     if (idl_is_sequence(ts)) return fail(w, m, "sequences of sequences are not supported");
-    if (idl_is_bounded_string(ts)) return fail(w, m, "sequences of bounded strings are not supported");
+    if (idl_is_bounded_string(ts)) {
+      return fail(w, m, "sequences of bounded strings are not supported");
+    }
   }
   ovw_type_t type;
   char name[NAME_MAX_LENGTH];
@@ -258,7 +260,9 @@ int generate(const idl_pstate_t *pstate, const idlc_generator_config_t *config) 
   }
   walk_t w = {pstate, NULL, {0}};
   snprintf(w.base_dir, sizeof w.base_dir, "%s", config->base_dir);
-  for (size_t n = strlen(w.base_dir); n > 1 && w.base_dir[n - 1] == '/'; --n) w.base_dir[n - 1] = '\0';
+  for (size_t n = strlen(w.base_dir); n > 1 && w.base_dir[n - 1] == '/'; --n) {
+    w.base_dir[n - 1] = '\0';
+  }
   w.sink = ovw_sink_create();
   int rc = -1;
   if (w.sink != NULL && walk_definitions(&w, pstate->root)) {

@@ -2,10 +2,11 @@
 // A hand-built model for the emitter tests: what idl_walk.c would report for
 //   demo_msgs/msg/Stamp.idl:   struct Stamp { int32 sec; };
 //   demo_msgs/msg/Reading.idl: const uint32 LIMIT = 3;
-//                              module Reading_Constants { const uint8 MODE = 1; const string TAG = "t"; };
-//                              @topic struct Reading { Stamp stamp; string<8> name; string note;
-//                                float values[3]; sequence<uint8> data; sequence<Stamp, 2> history;
-//                                sequence<boolean> flags; sequence<string> words; string<4> codes[2]; };
+//     module Reading_Constants { const uint8 MODE = 1; const string TAG = "t"; };
+//     @topic struct Reading { Stamp stamp; string<8> name; string note; float values[3];
+//       sequence<uint8> data; sequence<Stamp, 2> history; sequence<boolean> flags;
+//       sequence<string> words; string<4> codes[2]; };
+// (The walker rejects arrays of strings for fastddsgen's sake; the emitters handle them.)
 #include "model.hpp"
 
 namespace overwatch::idlgen::test {
