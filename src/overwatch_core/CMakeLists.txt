@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(overwatch_core CXX)
 
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_util REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
@@ -13,7 +14,8 @@ overwatch_target_defaults(overwatch_core)
 target_include_directories(overwatch_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(overwatch_core PUBLIC opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen)
+target_link_libraries(overwatch_core PUBLIC overwatch::util opencv_core opencv_imgproc opencv_imgcodecs
+                                            Eigen3::Eigen)
 
 # Contract: overwatch_core never links a DDS implementation. Fail the configure step if a
 # DDS library is ever added to its link interface.
@@ -30,6 +32,7 @@ install(DIRECTORY include/ DESTINATION include)
 install(EXPORT overwatch_coreTargets NAMESPACE overwatch:: DESTINATION share/overwatch_core/cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_coreConfig.cmake
 "include(CMakeFindDependencyMacro)
+find_dependency(overwatch_util)
 find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
 find_dependency(Eigen3 NO_MODULE)
 include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_coreTargets.cmake)

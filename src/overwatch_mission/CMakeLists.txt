@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(overwatch_mission CXX)
 
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_util REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -18,7 +19,7 @@ set_target_properties(overwatch_mission PROPERTIES EXPORT_NAME mission)  # overw
 target_include_directories(overwatch_mission PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(overwatch_mission PUBLIC overwatch::sim overwatch::overwatch_core opencv_core
+target_link_libraries(overwatch_mission PUBLIC overwatch::util overwatch::sim overwatch::overwatch_core opencv_core
   opencv_imgproc opencv_imgcodecs Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The product's command line.
@@ -33,6 +34,7 @@ install(DIRECTORY include/ DESTINATION include)
 install(EXPORT overwatch_missionTargets NAMESPACE overwatch:: DESTINATION share/overwatch_mission/cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
 "include(CMakeFindDependencyMacro)
+find_dependency(overwatch_util)
 find_dependency(overwatch_core)
 find_dependency(overwatch_sim)
 find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)

@@ -8,6 +8,7 @@ project(overwatch_nodes CXX)
 #   overwatch_nodes_logic  DDS-free node logic (watchdog, companion monitor, behavior driver)
 #   overwatch_nodes_dds    the node classes on overwatch_dds
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_util REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(overwatch_mission REQUIRED)
@@ -34,7 +35,7 @@ add_library(overwatch_nodes_ipc
   src/util/cpu_usage.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
-target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core)
+target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core overwatch::util)
 
 add_library(overwatch_nodes_world
   src/world/world_dispatch.cpp

@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(overwatch_sim CXX)
 
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_util REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -18,8 +19,8 @@ target_include_directories(overwatch_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(overwatch_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(overwatch_sim PUBLIC overwatch::overwatch_core opencv_core Eigen3::Eigen
-                                    PRIVATE yaml-cpp)
+target_link_libraries(overwatch_sim PUBLIC overwatch::util overwatch::overwatch_core opencv_core
+                                    Eigen3::Eigen PRIVATE yaml-cpp)
 
 install(TARGETS overwatch_sim EXPORT overwatch_simTargets
   ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
@@ -27,6 +28,7 @@ install(DIRECTORY include/ DESTINATION include)
 install(EXPORT overwatch_simTargets NAMESPACE overwatch:: DESTINATION share/overwatch_sim/cmake)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_simConfig.cmake
 "include(CMakeFindDependencyMacro)
+find_dependency(overwatch_util)
 find_dependency(overwatch_core)
 find_dependency(OpenCV COMPONENTS core imgproc)
 find_dependency(Eigen3 NO_MODULE)

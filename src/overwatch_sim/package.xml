@@ -8,6 +8,7 @@
   <license>Apache-2.0</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
+  <depend>overwatch_util</depend>
   <depend>overwatch_core</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>

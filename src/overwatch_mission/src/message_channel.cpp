@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::mission {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::mission {
 namespace {

@@ -1,16 +1,17 @@
 // YAML -> Arena (format: docs/arenas.md). Shape and type errors are reported here; geometric
 // rules are checked afterwards by ValidateArena.
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "overwatch/sim/arena.hpp"
-#include "yaml_field.hpp"
+#include "overwatch/util/yaml_field.hpp"
 
 namespace overwatch::sim {
 namespace {
+
+using util::YamlField;
+constexpr util::ErrorFn kFail = &util::ThrowConfigError<ArenaError>;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
@@ -120,26 +121,15 @@ Arena ReadArena(const YamlField& root, const std::string& source) {
 
 Arena ParseArenaText(const std::string& yaml_text, const std::string& source,
                      const ArenaRules& rules) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ArenaError(source, "<document>",
-                     "YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                         ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YAML::Node doc = util::ParseYamlDocument(yaml_text, source, kFail);
   if (!doc.IsMap()) throw ArenaError(source, "<document>", "expected a map of arena keys");
-  Arena arena = ReadArena(YamlField(doc, source, ""), source);
+  Arena arena = ReadArena(YamlField(doc, source, "", kFail), source);
   ValidateArena(arena, rules);
   return arena;
 }
 
 Arena LoadArena(const std::string& path, const ArenaRules& rules) {
-  std::ifstream in(path);
-  if (!in) throw ArenaError(path, "<document>", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseArenaText(text.str(), path, rules);
+  return ParseArenaText(util::ReadConfigFile(path, kFail), path, rules);
 }
 
 }  // namespace overwatch::sim

@@ -1,21 +1,20 @@
 #include "overwatch/sim/sim_options.hpp"
 
-#include <stdexcept>
-
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/option_error.hpp"
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Throw "<field> = <value>, must be in (lo, hi]" (Open) or "... [lo, hi]" (Closed); the comma
-// is where the loader (sim_options_loader.cpp) splits key and value from the problem.
+// Throw util::OptionError for <field> (its YAML key) unless value is in (lo, hi] (Open) or
+// [lo, hi] (Closed).
 void Open(const char* field, double value, double lo, double hi) {
-  util::RequireInRange(field, value, util::Range::OpenLow(lo, hi), util::RangeMessage::kComma);
+  util::RequireInRange(field, value, util::Range::OpenLow(lo, hi));
 }
 void Closed(const char* field, double value, double lo, double hi) {
-  util::RequireInRange(field, value, util::Range::Closed(lo, hi), util::RangeMessage::kComma);
+  util::RequireInRange(field, value, util::Range::Closed(lo, hi));
 }
 
 }  // namespace
@@ -70,7 +69,10 @@ void LadarOptions::Validate() const {
   Open("ladar.fov_rad", fov_rad, 0.0, 2 * kPi);
   Open("ladar.range_max_m", range_max_m, 0.0, 100.0);
   Closed("ladar.range_min_m", range_min_m, 0.0, range_max_m);
-  if (range_min_m >= range_max_m) throw std::invalid_argument("ladar.range_min_m must be < range_max_m");
+  if (range_min_m >= range_max_m) {
+    throw util::OptionError("ladar.range_min_m", util::FormatNumber(range_min_m),
+                            "must be < ladar.range_max_m = " + util::FormatNumber(range_max_m));
+  }
   Closed("ladar.noise_sigma_m", noise_sigma_m, 0.0, 1.0);
   Closed("ladar.mount_forward_m", mount_forward_m, -1.0, 1.0);
 }

@@ -1,16 +1,17 @@
 // YAML -> SimOptions, table-driven over the fields of sim_options.hpp.
-#include <fstream>
-#include <sstream>
 #include <variant>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "overwatch/sim/sim_options.hpp"
-#include "yaml_field.hpp"
+#include "overwatch/util/yaml_field.hpp"
 
 namespace overwatch::sim {
 namespace {
+
+using util::YamlField;
+constexpr util::ErrorFn kFail = &util::ThrowConfigError<SimOptionsError>;
 
 struct FieldRef {
   const char* name;
@@ -62,35 +63,14 @@ void ReadField(const YamlField& f, const FieldRef& ref) {
   if (auto* b = std::get_if<bool*>(&ref.target)) **b = f.AsBool();
 }
 
-// Validate()'s message is "<section.field> = <value>, must be in <range>" or
-// "<section.field> must ..."; split it into key and problem.
-[[noreturn]] void Rethrow(const std::string& source, const std::string& message) {
-  std::size_t end = message.find(' ');
-  const std::string key = message.substr(0, end);
-  std::string problem = end == std::string::npos ? "invalid" : message.substr(end + 1);
-  if (problem.rfind("= ", 0) == 0) {
-    const std::size_t comma = problem.find(", ");
-    const std::string value = problem.substr(2, comma - 2);
-    problem = (comma == std::string::npos ? problem : problem.substr(comma + 2)) + ", got " + value;
-  }
-  throw SimOptionsError(source, key, problem);
-}
-
 }  // namespace
 
 SimOptions ParseSimOptionsText(const std::string& yaml_text, const std::string& source,
                                const SimOptions& defaults) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw SimOptionsError(source, "<document>",
-                          "YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                              ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  const YAML::Node doc = util::ParseYamlDocument(yaml_text, source, kFail);
   SimOptions o = defaults;
   if (doc.IsNull()) return o;  // an empty file keeps the defaults
-  const YamlField root(doc, source, "", ConfigKind::kSimOptions);
+  const YamlField root(doc, source, "", kFail);
   root.RejectUnknownKeys({"base", "sonar", "camera", "compass", "odometry", "ladar"});
   for (const Section& section : Sections(o)) {
     const YamlField sf = root.Optional(section.name);
@@ -103,20 +83,12 @@ SimOptions ParseSimOptionsText(const std::string& yaml_text, const std::string& 
       if (f.IsDefined()) ReadField(f, ref);
     }
   }
-  try {
-    o.Validate();
-  } catch (const std::invalid_argument& e) {
-    Rethrow(source, e.what());
-  }
+  util::ValidateLoaded<SimOptionsError>(source, [&o] { o.Validate(); });  // keys = field names
   return o;
 }
 
 SimOptions LoadSimOptions(const std::string& path, const SimOptions& defaults) {
-  std::ifstream in(path);
-  if (!in) throw SimOptionsError(path, "<document>", "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseSimOptionsText(text.str(), path, defaults);
+  return ParseSimOptionsText(util::ReadConfigFile(path, kFail), path, defaults);
 }
 
 }  // namespace overwatch::sim

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "overwatch/util/option_error.hpp"
+
 namespace overwatch::sim {
 namespace {
 
@@ -27,8 +29,9 @@ TEST(SimOptions, ValidateNamesTheFieldAndRange) {
   try {
     o.Validate();
     ADD_FAILURE();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "camera.hfov_rad = 3, must be in (0.1, 2.6]");
+  } catch (const util::OptionError& e) {  // typed: the loader reads field and problem
+    EXPECT_STREQ(e.what(), "camera.hfov_rad = 3: must be in (0.1, 2.6]");
+    EXPECT_EQ(e.field(), "camera.hfov_rad");
   }
 }
 
@@ -57,7 +60,7 @@ TEST(SimOptions, BadFilesNameKeyAndProblem) {
   try {
     LoadSimOptions(kData + "/missing.yaml");
     ADD_FAILURE();
-  } catch (const ConfigError& e) {  // the common base of both loaders' errors
+  } catch (const util::ConfigError& e) {  // the common base of every loader's errors
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
 }

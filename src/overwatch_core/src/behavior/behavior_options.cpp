@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::behavior {
 namespace {

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "color_rules.hpp"
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 #include "row_kernels.hpp"
 
 namespace overwatch::vision {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "color_rules.hpp"
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 #include "perception_steps.hpp"
 
 namespace overwatch::vision {

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "color_rules.hpp"
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 #include "perception_steps.hpp"
 #include "row_kernels.hpp"
 

@@ -26,13 +26,13 @@ void RequireRate(const char* field, double hz) {
   }
 }
 
-std::optional<mission::Periodic> Every(double hz) {
+std::optional<util::Periodic> Every(double hz) {
   if (hz <= 0) return std::nullopt;
-  return mission::Periodic(hz);
+  return util::Periodic(hz);
 }
 
 // True (and marks it done) when the optional schedule has an occurrence due at now_ns.
-bool Due(std::optional<mission::Periodic>& tick, std::int64_t now_ns) {
+bool Due(std::optional<util::Periodic>& tick, std::int64_t now_ns) {
   if (!tick || !tick->Due(now_ns)) return false;
   tick->Done(now_ns);
   return true;

@@ -11,7 +11,7 @@
 namespace overwatch::mission {
 
 // How often each part of the loop runs, in Hz of sim time. Rates need not divide each other:
-// every activity fires at exact multiples of its own period (see tick_schedule.hpp).
+// every activity fires at exact multiples of its own period (see overwatch/util/periodic.hpp).
 struct TickRates {
   double physics_hz = 50.0;   // World::Step; [1, 1000]
   double behavior_hz = 20.0;  // Step of every behavior; [1, 1000]

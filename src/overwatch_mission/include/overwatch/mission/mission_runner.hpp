@@ -19,7 +19,7 @@
 #include "overwatch/mission/mission_metrics.hpp"
 #include "overwatch/mission/mission_options.hpp"
 #include "overwatch/mission/mission_result.hpp"
-#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/util/periodic.hpp"
 #include "overwatch/sim/arena.hpp"
 #include "overwatch/sim/world.hpp"
 
@@ -90,8 +90,8 @@ class MissionRunner {
   MessageChannel channel_;
   MissionMetrics metrics_;
   std::unique_ptr<MissionPictures> pictures_;
-  Periodic physics_, behavior_, sonar_, odometry_, camera_;
-  std::optional<Periodic> ladar_;
+  util::Periodic physics_, behavior_, sonar_, odometry_, camera_;
+  std::optional<util::Periodic> ladar_;
   std::int64_t now_ns_ = 0;
   std::int64_t max_ns_;
   double next_progress_s_ = 0;

@@ -78,7 +78,7 @@ struct ArenaRules {
                                        // two starts must be 2x this apart
   double endpoint_tolerance_m = 0.06;  // endpoint centre to the nearest wall, border or segment
   double geometry_tolerance_m = 1e-6;  // how far a segment or path may stick out of the room
-  void Validate() const;               // throws std::invalid_argument naming the field
+  void Validate() const;               // throws util::OptionError naming the field
 };
 
 // Reads and validates an arena file. Throws ArenaError (never anything else for bad content).

@@ -2,7 +2,8 @@
 // Everything about the simulated robots and sensors that is not the room: the ATRV-Jr-like
 // base, the sonar ring's imperfections, the pan-tilt cameras, compass, odometry and LADAR.
 // Units: metres, seconds, radians; image noise in 8-bit levels. Body frame: x forward, y left.
-// Each struct's Validate() throws std::invalid_argument naming the field and its allowed range.
+// Each struct's Validate() throws util::OptionError naming the field (its YAML key, e.g.
+// `camera.hfov_rad`) and its allowed range.
 #include <cstdint>
 #include <string>
 

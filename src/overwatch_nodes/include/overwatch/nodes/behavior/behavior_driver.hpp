@@ -4,7 +4,7 @@
 // what arrived since the previous tick, and decides when the node ends.
 //
 // Time: sim nanoseconds from rt/clock, passed to Step. Ticks at exact multiples of the
-// behavior period (mission::Periodic), as the in-process runner does.
+// behavior period (util::Periodic), as the in-process runner does.
 // End rules (docs/deployment.md, "Ending"):
 //   kMissionDone   in END and the companion finished (said STOPPED) or is gone, for linger_s
 //   kCompanionLost the companion's behavior lost liveliness before this robot reached END:
@@ -18,7 +18,7 @@
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/mission/controller.hpp"
-#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/behavior/companion_monitor.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
 
@@ -70,7 +70,7 @@ class BehaviorDriver {
 
   BehaviorNodeOptions options_;
   std::unique_ptr<mission::Controller> controller_;
-  mission::Periodic tick_;
+  util::Periodic tick_;
   behavior::Inputs pending_;
   behavior::Outputs last_;
   CompanionMonitor companion_;

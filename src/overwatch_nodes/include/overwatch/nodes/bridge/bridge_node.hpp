@@ -21,7 +21,7 @@
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
-#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/backend/robot_backend.hpp"
 #include "overwatch/nodes/bridge/command_watchdog.hpp"
 
@@ -83,7 +83,7 @@ class BridgeNode {
   dds::Writer<msgs::PositionReport> position_;
   std::array<Camera, behavior::kNumCameras> cameras_;
   CommandWatchdog watchdog_;
-  std::optional<mission::Periodic> sonar_tick_, odometry_tick_, camera_tick_, ladar_tick_;
+  std::optional<util::Periodic> sonar_tick_, odometry_tick_, camera_tick_, ladar_tick_;
   std::optional<std::int64_t> now_ns_;
   std::chrono::steady_clock::time_point wall_start_;
 };

@@ -1,11 +1,11 @@
-#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/util/periodic.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
 
-namespace overwatch::mission {
+namespace overwatch::util {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -38,4 +38,4 @@ TEST(Periodic, TwoRatesInterleaveWithoutDrift) {
 }
 
 }  // namespace
-}  // namespace overwatch::mission
+}  // namespace overwatch::util

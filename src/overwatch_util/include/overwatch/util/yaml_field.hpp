@@ -1,27 +1,28 @@
 #pragma once
 // A YAML node together with its path in the document, so that every conversion failure becomes
-// a ConfigError (ArenaError or SimOptionsError) naming the file, the key (e.g. `robots.r4[1]`)
-// and the problem.
+// the loader's ConfigError (sim::ArenaError, sim::SimOptionsError, robot::RobotConfigError)
+// naming the file, the key (e.g. `robots.r4[1]`) and the problem with the offending value.
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
-namespace overwatch::sim {
+namespace overwatch::util {
 
-enum class ConfigKind { kArena, kSimOptions };
+// Throws the loader's error for (file, key, problem); never returns (ThrowConfigError<E>).
+using ErrorFn = void (*)(const std::string& file, const std::string& key,
+                         const std::string& problem);
 
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::string file, std::string path,
-            ConfigKind kind = ConfigKind::kArena);
+  YamlField(YAML::Node node, std::string file, std::string path, ErrorFn fail);
 
   const std::string& path() const { return path_; }
   bool IsDefined() const { return node_.IsDefined() && !node_.IsNull(); }
   const YAML::Node& node() const { return node_; }
 
-  // Map access. Required throws "missing key"; Optional returns an undefined field.
+  // Map access. Required throws "missing required key"; Optional returns an undefined field.
   YamlField Required(const std::string& key) const;
   YamlField Optional(const std::string& key) const;
   // Rejects keys outside `allowed` ("unknown key ..."); requires this to be a map.
@@ -47,7 +48,14 @@ class YamlField {
   YAML::Node node_;
   std::string file_;
   std::string path_;
-  ConfigKind kind_;
+  ErrorFn fail_;
 };
 
-}  // namespace overwatch::sim
+// The text of a configuration file; fail(path, "<document>", "cannot open the file") when it
+// cannot be read.
+std::string ReadConfigFile(const std::string& path, ErrorFn fail);
+// The parsed document; fail(source, "<document>", "YAML syntax error at line L, column C: ...")
+// on a syntax error. An empty text gives a null node.
+YAML::Node ParseYamlDocument(const std::string& text, const std::string& source, ErrorFn fail);
+
+}  // namespace overwatch::util

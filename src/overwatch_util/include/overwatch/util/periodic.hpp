@@ -1,11 +1,11 @@
 #pragma once
-// Multi-rate scheduling on sim time. Every activity of the runner (physics, behavior, each
-// sensor) is a Periodic due at 0, T, 2T, ... in integer nanoseconds, so rates that do not divide
-// each other (50 Hz physics, 20 Hz behavior) still fire at their exact times and a run is
-// reproducible bit for bit.
+// Multi-rate scheduling on integer nanoseconds of a run's clock. Every activity of a runner
+// (physics, behavior, each sensor; the bridge's sensor publications) is a Periodic due at 0,
+// T, 2T, ..., so rates that do not divide each other (50 Hz physics, 20 Hz behavior) still fire
+// at their exact times and a run is reproducible bit for bit. Reads no clock.
 #include <cstdint>
 
-namespace overwatch::mission {
+namespace overwatch::util {
 
 class Periodic {
  public:
@@ -24,4 +24,4 @@ class Periodic {
   std::int64_t next_ns_ = 0;
 };
 
-}  // namespace overwatch::mission
+}  // namespace overwatch::util

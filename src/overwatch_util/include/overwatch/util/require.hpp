@@ -1,7 +1,6 @@
 #pragma once
 // The range check every options struct's Validate() uses, so that "field out of range" reads
-// the same in every package. Pure C++17.
-#include <cstdint>
+// the same in every package and is always an OptionError. Pure C++17.
 #include <string>
 #include <string_view>
 
@@ -22,16 +21,12 @@ struct Range {
 
 // "[lo, hi]" or "(lo, hi]", each number as %.15g: "0.1", "3", "1073741824".
 std::string to_string(const Range& range);
+// A value as the messages quote it: %.15g ("0.1", "3", "nan").
+std::string FormatNumber(double value);
 
-// How the message joins the value and the range.
-enum class RangeMessage : std::uint8_t {
-  kColon,  // "<name> = <value>: must be in <range>"
-  kComma,  // "<name> = <value>, must be in <range>" (overwatch_sim's loader splits at ", ")
-};
-
-// Throws std::invalid_argument("<name> = <value>: must be in <range>") unless
-// range.Contains(value). `name` is what the user can find: "<Struct>.<field>" or the YAML key.
-void RequireInRange(std::string_view name, double value, const Range& range,
-                    RangeMessage style = RangeMessage::kColon);
+// Throws OptionError(name, <value>, "must be in <range>") unless range.Contains(value), i.e.
+// what() "<name> = <value>: must be in <range>". `name` is what the user can find: the YAML key
+// ("camera.hfov_rad") or "<Struct>.<field>".
+void RequireInRange(std::string_view name, double value, const Range& range);
 
 }  // namespace overwatch::util

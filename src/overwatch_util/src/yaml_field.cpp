@@ -1,10 +1,12 @@
-#include "yaml_field.hpp"
+#include "overwatch/util/yaml_field.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
-#include "overwatch/sim/config_error.hpp"
+#include "overwatch/util/config_error.hpp"
 
-namespace overwatch::sim {
+namespace overwatch::util {
 namespace {
 
 std::string OneLine(std::string text, std::size_t max_len = 40) {
@@ -15,19 +17,22 @@ std::string OneLine(std::string text, std::size_t max_len = 40) {
   return text;
 }
 
+[[noreturn]] void Raise(ErrorFn fail, const std::string& file, const std::string& key,
+                        const std::string& problem) {
+  if (fail != nullptr) fail(file, key, problem);
+  throw ConfigError(file, key, problem);  // an ErrorFn that returned: still never return
+}
+
 }  // namespace
 
-YamlField::YamlField(YAML::Node node, std::string file, std::string path, ConfigKind kind)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), kind_(kind) {}
+YamlField::YamlField(YAML::Node node, std::string file, std::string path, ErrorFn fail)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), fail_(fail) {}
 
 YamlField YamlField::Child(YAML::Node node, std::string path) const {
-  return YamlField(std::move(node), file_, std::move(path), kind_);
+  return YamlField(std::move(node), file_, std::move(path), fail_);
 }
 
-void YamlField::Fail(const std::string& problem) const {
-  if (kind_ == ConfigKind::kSimOptions) throw SimOptionsError(file_, path_, problem);
-  throw ArenaError(file_, path_, problem);
-}
+void YamlField::Fail(const std::string& problem) const { Raise(fail_, file_, path_, problem); }
 
 std::string YamlField::Describe() const {
   if (!IsDefined()) return "nothing";
@@ -112,4 +117,22 @@ std::string YamlField::AsString() const {
   return node_.Scalar();
 }
 
-}  // namespace overwatch::sim
+std::string ReadConfigFile(const std::string& path, ErrorFn fail) {
+  std::ifstream in(path);
+  if (!in) Raise(fail, path, "<document>", "cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node ParseYamlDocument(const std::string& text, const std::string& source, ErrorFn fail) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Raise(fail, source, "<document>",
+          "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+              std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+}  // namespace overwatch::util

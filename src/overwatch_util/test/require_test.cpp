@@ -1,4 +1,4 @@
-#include "overwatch/core/util/require.hpp"
+#include "overwatch/util/require.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,13 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "overwatch/util/option_error.hpp"
+
 namespace overwatch::util {
 namespace {
 
-std::string MessageOf(double value, const Range& range,
-                      RangeMessage style = RangeMessage::kColon) {
+std::string MessageOf(double value, const Range& range) {
   try {
-    RequireInRange("Foo.bar_m", value, range, style);
+    RequireInRange("Foo.bar_m", value, range);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -54,10 +55,28 @@ TEST(RequireInRange, AcceptsValuesInRange) {
 TEST(RequireInRange, NamesFieldValueAndRange) {
   EXPECT_EQ(MessageOf(0, Range::Closed(1, 1000)), "Foo.bar_m = 0: must be in [1, 1000]");
   EXPECT_EQ(MessageOf(0, Range::OpenLow(0, 20)), "Foo.bar_m = 0: must be in (0, 20]");
-  EXPECT_EQ(MessageOf(3, Range::OpenLow(0.1, 2.6), RangeMessage::kComma),
-            "Foo.bar_m = 3, must be in (0.1, 2.6]");
+  EXPECT_EQ(MessageOf(3, Range::OpenLow(0.1, 2.6)), "Foo.bar_m = 3: must be in (0.1, 2.6]");
   EXPECT_EQ(MessageOf(std::numeric_limits<double>::quiet_NaN(), Range::Closed(0, 1)),
             "Foo.bar_m = nan: must be in [0, 1]");
+}
+
+TEST(RequireInRange, ThrowsTheTypedErrorWithFieldValueAndProblem) {
+  try {
+    RequireInRange("camera.hfov_rad", 3, Range::OpenLow(0.1, 2.6));
+    ADD_FAILURE() << "accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "camera.hfov_rad");
+    EXPECT_EQ(e.value(), "3");
+    EXPECT_EQ(e.problem(), "must be in (0.1, 2.6]");
+    EXPECT_EQ(e.Detail(), "must be in (0.1, 2.6], got 3");
+  }
+}
+
+TEST(OptionError, WithoutAValueNamesFieldAndProblem) {
+  const OptionError e("ladar.range_min_m", "must be < ladar.range_max_m");
+  EXPECT_STREQ(e.what(), "ladar.range_min_m: must be < ladar.range_max_m");
+  EXPECT_TRUE(e.value().empty());
+  EXPECT_EQ(e.Detail(), "must be < ladar.range_max_m");
 }
 
 }  // namespace
