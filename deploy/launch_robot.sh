@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# One robot of the DDS deployment: its bridge (RobotBackend -> rt/<robot>/... topics) and its
+# One robot of the DDS deployment: its bridge (its robot::Robot -> rt/<robot>/... topics) and its
 # behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md).
 #
 #   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
-#                          [--max-sim-time S]
+#                          [--max-sim-time S] [--robot-config FILE]
 #
+# --robot-config: the robot's calibration for its bridge and behavior (default: the installed
+# ATRV-Jr).
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
 # stops both processes by PID and removes the shared-memory files they left.
 # Exit codes: 0 mission done, 1 failed, 2 bad input, 130/143 interrupted.
@@ -13,7 +15,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -23,7 +25,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time=""
+world_socket="" out_dir="" max_sim_time="" robot_config=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -36,6 +38,7 @@ while [ $# -gt 0 ]; do
     --world-socket) world_socket="$2"; shift 2 ;;
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --robot-config) robot_config="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -45,6 +48,10 @@ done
   exit 2; }
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
+[ -z "$robot_config" ] || [ -f "$robot_config" ] || {
+  echo "launch_robot: --robot-config '$robot_config': no such file" >&2; exit 2; }
+robot_args=()  # the executables' own default when not given
+[ -n "$robot_config" ] && robot_args=(--robot-config "$robot_config")
 ow_vendor_env "$vendor" || exit 2
 ow_use_install || exit 2
 world_socket="${world_socket:-/tmp/overwatch_world/$robot.sock}"
@@ -64,8 +71,9 @@ trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was st
 
 ow_start bridge "$out_dir/${robot}_bridge.log" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
-  --domain "$domain"
-behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl")
+  --domain "$domain" "${robot_args[@]}"
+behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl"
+               "${robot_args[@]}")
 [ -n "$companion" ] && behavior_args+=(--companion "$companion")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
 ow_start behavior "$out_dir/${robot}_behavior.log" overwatch_behavior "${behavior_args[@]}"

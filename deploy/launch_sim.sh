@@ -5,8 +5,10 @@
 #
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
-#                        [--max-sim-time S]
+#                        [--max-sim-time S] [--robot-config FILE]
 #
+# --robot-config: every robot's calibration (default: the installed ATRV-Jr), given to the world,
+# the map server and each robot's bridge and behavior.
 # Shows progress, ends when the mission ends, writes the JSON report of `overwatch mission`
 # (default <out-dir>/report.json) and leaves the pictures in the out dir (arena.png: tracks by
 # state; map.png: the map server's grid). Ctrl-C stops everything by PID and cleans up.
@@ -16,10 +18,10 @@ OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
-domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900
+domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 robot_config=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_sim: option '$1' needs a value" >&2; exit 2
@@ -33,11 +35,16 @@ while [ $# -gt 0 ]; do
     --rtf) rtf="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --robot-config) robot_config="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
 [ -f "$arena" ] || { echo "launch_sim: --arena '$arena': no such file" >&2; exit 2; }
+[ -z "$robot_config" ] || [ -f "$robot_config" ] || {
+  echo "launch_sim: --robot-config '$robot_config': no such file" >&2; exit 2; }
+robot_args=()  # the executables' own default when not given
+[ -n "$robot_config" ] && robot_args=(--robot-config "$robot_config")
 [[ "$seed" =~ ^[0-9]+$ ]] || {
   echo "launch_sim: --seed '$seed' must be a non-negative integer" >&2; exit 2; }
 [[ "$rtf" =~ ^([0-9]+\.?[0-9]*|\.[0-9]+)$ ]] && awk -v x="$rtf" 'BEGIN { exit !(x > 0 && x <= 1000) }' || {
@@ -48,8 +55,9 @@ done
   echo "launch_sim: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 ow_use_install || exit 2
 
-# The arena's robots, in file order (the world prints them and exits; it validates the arena).
-robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
+# The arena's robots, in file order (the world prints them and exits; it validates the arena
+# and the robot config).
+robots=$(overwatch_world --arena "$arena" "${robot_args[@]}" --list-robots) || exit 2
 extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
 # --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
 declare -A vendor_of=()
@@ -94,14 +102,15 @@ ow_vendor_env "${vendor_of[${robots%% *}]}"  # world and map server: the first r
 n_robots=$(echo $robots | wc -w)
 ow_start world "$out_dir/world.log" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
-  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots))
+  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots)) "${robot_args[@]}"
 for r in $robots; do
   ow_wait_for_file "$run_dir/$r.sock" 20 "$(ow_pid world)" || {
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
     tail -n 5 "$out_dir/world.log" >&2; finish; exit 2; }
 done
 ow_start map_server "$out_dir/map_server.log" overwatch_map_server --domain "$domain" \
-  --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png"
+  --robots "$(echo $robots | tr ' ' ',')" --extent "$extent" --png "$out_dir/map.png" \
+  "${robot_args[@]}"
 
 for r in $robots; do
   companion=""
@@ -111,7 +120,8 @@ for r in $robots; do
   ow_vendor_env "${vendor_of[$r]}"
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
     --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
-    --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time"
+    --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
+    "${robot_args[@]}"
   robot_pids+=("$(ow_pid "robot_$r")")
   echo "launch_sim: $r on ${vendor_of[$r]}"
 done

@@ -15,6 +15,7 @@ if(BUILD_TESTING)
   target_link_libraries(overwatch_tests_support PUBLIC overwatch::mission opencv_core)
   target_compile_definitions(overwatch_tests_support PUBLIC
     OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../config/arenas"
+    OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../config/robots/atrv_jr.yaml"
     OVERWATCH_EXE="$<TARGET_FILE:overwatch::overwatch>")
 
   # Every TEST / TEST_P instance is its own CTest case, so `ctest -j2` spreads the missions

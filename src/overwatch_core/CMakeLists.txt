@@ -3,6 +3,7 @@ project(overwatch_core CXX)
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
+find_package(overwatch_robot REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
@@ -14,7 +15,7 @@ overwatch_target_defaults(overwatch_core)
 target_include_directories(overwatch_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(overwatch_core PUBLIC overwatch::util opencv_core opencv_imgproc opencv_imgcodecs
+target_link_libraries(overwatch_core PUBLIC overwatch::robot overwatch::util opencv_core opencv_imgproc opencv_imgcodecs
                                             Eigen3::Eigen)
 
 # Contract: overwatch_core never links a DDS implementation. Fail the configure step if a
@@ -33,6 +34,7 @@ install(EXPORT overwatch_coreTargets NAMESPACE overwatch:: DESTINATION share/ove
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_coreConfig.cmake
 "include(CMakeFindDependencyMacro)
 find_dependency(overwatch_util)
+find_dependency(overwatch_robot)
 find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
 find_dependency(Eigen3 NO_MODULE)
 include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_coreTargets.cmake)
@@ -43,6 +45,10 @@ include(CTest)
 if(BUILD_TESTING)
   file(GLOB_RECURSE CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
   overwatch_add_gtest(overwatch_core_test LABEL unit SOURCES ${CORE_TESTS} LIBS overwatch_core)
+  # The shipped robot config the tests calibrate their robots with (test/robot_fixture.hpp).
+  target_include_directories(overwatch_core_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_compile_definitions(overwatch_core_test PRIVATE
+    OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
   # The include contract, checked on the sources themselves.
   overwatch_add_check(overwatch_core_has_no_dds_includes LABEL unit
     COMMAND sh -c "! grep -rEn '#include *[<\"](fastdds|fastrtps|fastcdr|dds/|ddsc)' include src"

@@ -3,6 +3,7 @@ project(overwatch_mission CXX)
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
+find_package(overwatch_robot REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -19,7 +20,7 @@ set_target_properties(overwatch_mission PROPERTIES EXPORT_NAME mission)  # overw
 target_include_directories(overwatch_mission PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(overwatch_mission PUBLIC overwatch::util overwatch::sim overwatch::overwatch_core opencv_core
+target_link_libraries(overwatch_mission PUBLIC overwatch::util overwatch::robot overwatch::sim overwatch::overwatch_core opencv_core
   opencv_imgproc opencv_imgcodecs Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The product's command line.
@@ -35,6 +36,7 @@ install(EXPORT overwatch_missionTargets NAMESPACE overwatch:: DESTINATION share/
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
 "include(CMakeFindDependencyMacro)
 find_dependency(overwatch_util)
+find_dependency(overwatch_robot)
 find_dependency(overwatch_core)
 find_dependency(overwatch_sim)
 find_dependency(OpenCV COMPONENTS core imgproc imgcodecs)
@@ -60,7 +62,8 @@ if(BUILD_TESTING)
   foreach(_t overwatch_mission_unit_test overwatch_mission_test)
     target_include_directories(${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_compile_definitions(${_t} PRIVATE
-      OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+      OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas"
+      OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
   endforeach()
 endif()
 

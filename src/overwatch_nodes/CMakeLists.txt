@@ -2,13 +2,14 @@ cmake_minimum_required(VERSION 3.16)
 project(overwatch_nodes CXX)
 
 # The DDS deployment: thin executables over small libraries.
-#   overwatch_nodes_ipc    world IPC (wire, sockets, client), RobotBackend + SimBackend; no DDS
+#   overwatch_nodes_ipc    world IPC (wire, sockets, client), WorldRobot (robot::Robot over it); no DDS
 #   overwatch_nodes_world  the world server over overwatch_sim; no DDS
 #   overwatch_nodes_report the deployment's report (logs replayed into overwatch_mission)
 #   overwatch_nodes_logic  DDS-free node logic (watchdog, companion monitor, behavior driver)
 #   overwatch_nodes_dds    the node classes on overwatch_dds
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
+find_package(overwatch_robot REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(overwatch_mission REQUIRED)
@@ -29,13 +30,13 @@ add_library(overwatch_nodes_ipc
   src/world/protocol.cpp
   src/world/world_client.cpp
   src/world/pacer.cpp
-  src/backend/sim_backend.cpp
+  src/backend/world_robot.cpp
   src/backend/backend_factory.cpp
   src/util/shutdown_signal.cpp
   src/util/cpu_usage.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
-target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::core overwatch::util)
+target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::robot overwatch::core overwatch::util)
 
 add_library(overwatch_nodes_world
   src/world/world_dispatch.cpp
@@ -100,6 +101,10 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_logic_test LABEL unit
     SOURCES test/node_logic_test.cpp
     LIBS overwatch_nodes_logic)
+  foreach(_t overwatch_nodes_world_test overwatch_nodes_logic_test)
+    target_compile_definitions(${_t} PRIVATE
+      OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
+  endforeach()
 
   # Bad command lines, environments and files for every executable and launch script: each case
   # runs the real program and expects exit 2 with one line; none starts a DDS participant.

@@ -3,7 +3,7 @@ project(overwatch_sim CXX)
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
-find_package(overwatch_core REQUIRED)
+find_package(overwatch_robot REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -19,8 +19,8 @@ target_include_directories(overwatch_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(overwatch_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(overwatch_sim PUBLIC overwatch::util overwatch::overwatch_core opencv_core
-                                    Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(overwatch_sim PUBLIC overwatch::robot overwatch::util opencv_core Eigen3::Eigen
+                                    PRIVATE yaml-cpp)
 
 install(TARGETS overwatch_sim EXPORT overwatch_simTargets
   ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
@@ -29,7 +29,7 @@ install(EXPORT overwatch_simTargets NAMESPACE overwatch:: DESTINATION share/over
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_simConfig.cmake
 "include(CMakeFindDependencyMacro)
 find_dependency(overwatch_util)
-find_dependency(overwatch_core)
+find_dependency(overwatch_robot)
 find_dependency(OpenCV COMPONENTS core imgproc)
 find_dependency(Eigen3 NO_MODULE)
 find_dependency(yaml-cpp)
@@ -45,9 +45,14 @@ if(BUILD_TESTING)
   file(GLOB_RECURSE SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*.cpp)
   overwatch_add_gtest(overwatch_sim_test LABEL unit SOURCES ${SIM_TESTS} LIBS overwatch_sim yaml-cpp)
   target_include_directories(overwatch_sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  # The simulator knows robots (overwatch_robot), never the behavior: no overwatch_core header.
+  overwatch_add_check(overwatch_sim_has_no_core_includes LABEL unit
+    COMMAND sh -c "! grep -rEn '#include *[<\"]overwatch/(core|mission|nodes)/' include src bench test"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(overwatch_sim_test PRIVATE
     OVERWATCH_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
-    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+    OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas"
+    OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
 endif()
 
 option(OVERWATCH_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
@@ -60,7 +65,8 @@ if(OVERWATCH_BUILD_BENCHMARKS)
     overwatch_target_defaults(${_bench})
     target_link_libraries(${_bench} PRIVATE overwatch_sim benchmark::benchmark)
     target_compile_definitions(${_bench} PRIVATE
-      OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+      OVERWATCH_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas"
+      OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
     install(TARGETS ${_bench} RUNTIME DESTINATION lib/overwatch_sim)
   endforeach()
 endif()

@@ -55,7 +55,7 @@ class Danger : public ::testing::TestWithParam<int> {};
 TEST_P(Danger, IntruderInViewMakesTheMoverSpeedUpWithinOneSecond) {
   const sim::Arena arena = sim::ParseArenaText(kDangerRoom, "danger_room.yaml");
   const auto seed = static_cast<std::uint64_t>(GetParam());
-  mission::MissionOptions options;
+  mission::MissionOptions options = ProductOptions();
   options.max_sim_time_s = 120;
   mission::MissionRunner with(arena, options, seed);
   const mission::MissionResult r = with.Run();

@@ -23,6 +23,13 @@ std::string ArenaStem(const std::string& path) {
   return stem;
 }
 
+mission::MissionOptions ProductOptions() {
+  static const robot::RobotConfig atrv_jr = robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  mission::MissionOptions options;
+  options.robots = atrv_jr;
+  return options;
+}
+
 mission::MissionResult RunMission(const sim::Arena& arena, std::uint64_t seed,
                                   const std::function<void(mission::MissionRunner&)>& setup,
                                   const mission::MissionOptions& options) {

@@ -16,10 +16,13 @@ std::vector<std::string> ShippedArenaFiles();
 // "lab" for ".../lab.yaml"; gtest-safe (letters, digits, underscores).
 std::string ArenaStem(const std::string& path);
 
+// The product's options: defaults, every robot the shipped ATRV-Jr (config/robots/atrv_jr.yaml).
+mission::MissionOptions ProductOptions();
+
 // setup runs on the runner before Run (e.g. to install a drop hook).
 mission::MissionResult RunMission(const sim::Arena& arena, std::uint64_t seed,
                                   const std::function<void(mission::MissionRunner&)>& setup = {},
-                                  const mission::MissionOptions& options = {});
+                                  const mission::MissionOptions& options = ProductOptions());
 
 // A few lines for an assertion message: failures, each robot's end, transitions, messages.
 std::string Describe(const mission::MissionResult& result);

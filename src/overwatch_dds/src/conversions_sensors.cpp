@@ -4,7 +4,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/dds/conversions.hpp"
 
 namespace overwatch::dds {
@@ -65,18 +64,19 @@ std::optional<cv::Mat> ToRgbMat(const msgs::Image& image) {
   return rgb;
 }
 
-msgs::SonarRing ToMsg(const sonar::SonarRing& ranges_m, const msgs::Header& header) {
+msgs::SonarRing ToMsg(const robot::SonarRing& ranges_m, const robot::SonarLayout& layout,
+                      const msgs::Header& header) {
   msgs::SonarRing ring;
   ring.header = header;
-  ring.field_of_view = static_cast<float>(sonar::kBeamWidthRad);
-  ring.min_range = static_cast<float>(sonar::kMinRangeM);
-  ring.max_range = static_cast<float>(sonar::kMaxRangeM);
+  ring.field_of_view = static_cast<float>(layout.beam_width_rad);
+  ring.min_range = static_cast<float>(layout.min_range_m);
+  ring.max_range = static_cast<float>(layout.max_range_m);
   for (std::size_t i = 0; i < ranges_m.size(); ++i) ring.ranges[i] = static_cast<float>(ranges_m[i]);
   return ring;
 }
 
-sonar::SonarRing ToCore(const msgs::SonarRing& ring) {
-  sonar::SonarRing ranges{};
+robot::SonarRing ToCore(const msgs::SonarRing& ring) {
+  robot::SonarRing ranges{};
   for (std::size_t i = 0; i < ranges.size(); ++i) ranges[i] = ring.ranges[i];
   return ranges;
 }
@@ -85,7 +85,7 @@ msgs::CompassHeading ToCompassMsg(double yaw_rad, const msgs::Header& header, do
   return msgs::CompassHeading{header, yaw_rad, variance};
 }
 
-msgs::LaserScan ToMsg(const behavior::LadarScan& scan, const msgs::Header& header) {
+msgs::LaserScan ToMsg(const robot::LadarScan& scan, const msgs::Header& header) {
   msgs::LaserScan out;
   out.header = header;
   out.angle_min = static_cast<float>(scan.angle_min_rad);
@@ -98,8 +98,8 @@ msgs::LaserScan ToMsg(const behavior::LadarScan& scan, const msgs::Header& heade
   return out;
 }
 
-behavior::LadarScan ToCore(const msgs::LaserScan& scan) {
-  return behavior::LadarScan{scan.angle_min, scan.angle_increment, scan.range_max, scan.ranges};
+robot::LadarScan ToCore(const msgs::LaserScan& scan) {
+  return robot::LadarScan{scan.angle_min, scan.angle_increment, scan.range_max, scan.ranges};
 }
 
 msgs::RobotMessage ToMsg(const protocol::RobotMessage& message) {

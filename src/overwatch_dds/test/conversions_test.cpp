@@ -130,21 +130,26 @@ TEST(Conversions, BadImagesGiveNulloptOrThrow) {
 }
 
 TEST(Conversions, SonarRingRoundTripsWithLayoutLimits) {
-  sonar::SonarRing ranges{};
+  robot::SonarRing ranges{};
   for (std::size_t i = 0; i < ranges.size(); ++i) ranges[i] = 0.25 * static_cast<double>(i);
   ranges[3] = std::numeric_limits<double>::infinity();
-  const msgs::SonarRing msg = ToMsg(ranges, MakeHeader(0, "r4/base_link"));
-  EXPECT_FLOAT_EQ(msg.max_range, static_cast<float>(sonar::kMaxRangeM));
-  EXPECT_FLOAT_EQ(msg.field_of_view, static_cast<float>(sonar::kBeamWidthRad));
-  const sonar::SonarRing back = ToCore(msg);
+  robot::SonarLayout layout;  // only the cone and the echo interval reach the message
+  layout.beam_width_rad = 0.4363;
+  layout.min_range_m = 0.15;
+  layout.max_range_m = 5.0;
+  const msgs::SonarRing msg = ToMsg(ranges, layout, MakeHeader(0, "r4/base_link"));
+  EXPECT_FLOAT_EQ(msg.max_range, 5.0f);
+  EXPECT_FLOAT_EQ(msg.min_range, 0.15f);
+  EXPECT_FLOAT_EQ(msg.field_of_view, 0.4363f);
+  const robot::SonarRing back = ToCore(msg);
   for (std::size_t i = 0; i < ranges.size(); ++i) EXPECT_EQ(back[i], ranges[i]) << i;
 }
 
 TEST(Conversions, LadarScanRoundTrips) {
-  const behavior::LadarScan scan{-1.5, 0.01, 8.0, {1.0f, 2.5f, INFINITY, 0.5f}};
+  const robot::LadarScan scan{-1.5, 0.01, 8.0, {1.0f, 2.5f, INFINITY, 0.5f}};
   const msgs::LaserScan msg = ToMsg(scan, {});
   EXPECT_NEAR(msg.angle_max, -1.5 + 3 * 0.01, 1e-6);
-  const behavior::LadarScan back = ToCore(msg);
+  const robot::LadarScan back = ToCore(msg);
   EXPECT_NEAR(back.angle_min_rad, -1.5, 1e-6);
   EXPECT_NEAR(back.angle_increment_rad, 0.01, 1e-6);
   EXPECT_EQ(back.range_max_m, 8.0);
@@ -235,7 +240,7 @@ TEST(MapConversions, SonarObstacleReportRoundTripsWithAndWithoutPose) {
 }
 
 TEST(MapConversions, LadarObstacleReportRoundTripsAndUnknownSensorIsNullopt) {
-  const map::LadarReport ladar{"r4", 9, std::nullopt, behavior::LadarScan{-1, 0.5, 8, {1, 2, 3, 4, 5}}};
+  const map::LadarReport ladar{"r4", 9, std::nullopt, robot::LadarScan{-1, 0.5, 8, {1, 2, 3, 4, 5}}};
   msgs::ObstacleReport msg = ToMsg(ladar, map::PositionSource::kOdometry);
   EXPECT_EQ(msg.sensor, msgs::ObstacleSensor::kLadar);
   const auto back = ToCore(msg);

@@ -1,5 +1,6 @@
 // mission_bench: how fast `overwatch mission` runs and how much memory it needs.
-//   mission_bench [--arena FILE] [--seeds N] [--width W --height H] [--camera-hz HZ]
+//   mission_bench [--arena FILE] [--seeds N] [--robot-config FILE] [--width W --height H]
+//                 [--camera-hz HZ]
 // Runs the mission for seeds 1..N (no pictures, no progress) and prints, per run and overall,
 // sim_time_s / wall_time_s, sim time per CPU second of this process (which a busy shared
 // machine does not distort), frames rendered, the share of the run spent in the behaviors'
@@ -100,15 +101,23 @@ void RunOnce(const overwatch::sim::Arena& arena, const overwatch::mission::Missi
 int main(int argc, char** argv) {
   std::string arena_file = std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml";
   int seeds = 3;
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
+  int width = 0;   // 0: the robot config's
+  int height = 0;
   overwatch::mission::MissionOptions options;
   CLI::App app{"mission_bench: sim/wall speed and peak RSS of the mission runner"};
   app.add_option("--arena", arena_file)->capture_default_str();
   app.add_option("--seeds", seeds, "runs with seeds 1..N")->check(CLI::Range(1, 1000));
-  app.add_option("--width", options.sim.camera.width_px)->check(CLI::Range(16, 4096));
-  app.add_option("--height", options.sim.camera.height_px)->check(CLI::Range(16, 4096));
+  app.add_option("--robot-config", robot_config)->capture_default_str();
+  app.add_option("--width", width)->check(CLI::Range(16, 4096));
+  app.add_option("--height", height)->check(CLI::Range(16, 4096));
   app.add_option("--camera-hz", options.rates.camera_hz)->check(CLI::Range(0.1, 1000.0));
   CLI11_PARSE(app, argc, argv);
   try {
+    overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(robot_config);
+    if (width > 0) robot.camera.width_px = width;
+    if (height > 0) robot.camera.height_px = height;
+    options.robots = robot;
     const auto arena = overwatch::sim::LoadArena(arena_file);
     Totals totals;
     for (int seed = 1; seed <= seeds; ++seed) RunOnce(arena, options, seed, totals);
@@ -116,7 +125,7 @@ int main(int argc, char** argv) {
     const double rss = PeakRssMiB();
     std::printf("%s %dx%d: %d/%d succeeded, sim/wall %.1f, sim/cpu %.1f, behavior Step %.0f%% of "
                 "wall, peak RSS %.1f MiB\n",
-                arena.name.c_str(), options.sim.camera.width_px, options.sim.camera.height_px,
+                arena.name.c_str(), robot.camera.width_px, robot.camera.height_px,
                 totals.succeeded, seeds, ratio, totals.sim_s / totals.cpu_s,
                 100.0 * totals.behavior_s / totals.wall_s, rss);
     return ratio >= 50 && rss < 200 ? 0 : 1;

@@ -6,21 +6,16 @@
 namespace overwatch::mission {
 namespace {
 
-// The briefing a robot gets: its name, its companion, the endpoint radius and its own camera
-// calibration. Nothing else about the arena (the beacon and cover it must find itself).
+// The briefing a robot gets: its name, its companion, the endpoint radius and its own
+// calibration (its robot config). Nothing else about the arena (the beacon and cover it must
+// find itself).
 behavior::BehaviorOptions Briefing(const RobotSetup& setup) {
   behavior::BehaviorOptions options;
   options.robot_name = setup.name;
   options.companion_name = setup.companions.empty() ? std::string() : setup.companions.front();
   if (setup.mission) {
-    const sim::CameraOptions& camera = setup.mission->sim.camera;
     options.endpoint_radius_m = setup.mission->endpoint_radius_m;
-    options.camera.hfov_rad = camera.hfov_rad;
-    options.camera.height_m = camera.mount_height_m;
-    options.camera.mount_forward_m = camera.mount_forward_m;
-    options.camera.lateral_offset_m = camera.lateral_offset_m;
-    options.camera.pan_min_rad = camera.pan_min_rad;
-    options.camera.pan_max_rad = camera.pan_max_rad;
+    options.robot = setup.mission->robots.For(setup.name);
   }
   return options;
 }

@@ -48,8 +48,9 @@ void AddChannelOptions(CLI::App& cmd, MissionCliArgs& args) {
       ->check(CLI::PositiveNumber);
 }
 
-// "WxH" -> camera size; throws std::invalid_argument naming the option.
-void ApplyCameraSize(const std::string& text, sim::CameraOptions& camera) {
+// "WxH" -> camera size; throws std::invalid_argument naming the option. Empty: unchanged.
+void ApplyCameraSize(const std::string& text, robot::CameraConfig& camera) {
+  if (text.empty()) return;
   int w = 0;
   int h = 0;
   char x = 0;
@@ -104,11 +105,20 @@ void PrintSummary(const MissionResult& r, const std::string& report, std::ostrea
   }
 }
 
+// Every robot's calibration: the --robot-config file (loaded and validated once), with
+// --camera-size applied. Throws robot::RobotConfigError naming file, key and value.
+robot::RobotConfig RobotConfigOf(const MissionCliArgs& args) {
+  robot::RobotConfig config = robot::LoadRobotConfig(
+      args.robot_config.empty() ? robot::DefaultRobotConfigPath() : args.robot_config);
+  ApplyCameraSize(args.camera_size, config.camera);
+  return config;
+}
+
 // The MissionOptions the command line describes; throws std::invalid_argument naming the option
-// or field that is out of range.
+// or field that is out of range, robot::RobotConfigError for a bad robot config.
 MissionOptions ResolveOptions(const MissionCliArgs& args) {
   MissionOptions options = args.options;
-  ApplyCameraSize(args.camera_size, options.sim.camera);
+  options.robots = RobotConfigOf(args);
   options.channel.delay_s = args.msg_delay_ms / 1000.0;
   options.channel.jitter_s = args.msg_jitter_ms / 1000.0;
   options.realtime_factor = args.realtime ? 1.0 : 0.0;
@@ -158,7 +168,11 @@ CLI::App* AddMissionCommand(CLI::App& app, MissionCliArgs& args) {
   cmd->add_flag("--realtime", args.realtime, "pace the run to the wall clock");
   cmd->add_option("--endpoint-radius", args.options.endpoint_radius_m, "metres")
       ->check(CLI::Range(1e-3, 20.0))->capture_default_str();
-  cmd->add_option("--camera-size", args.camera_size, "WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--robot-config", args.robot_config,
+                  "every robot's calibration, YAML (default: the installed ATRV-Jr, " +
+                      robot::DefaultRobotConfigPath() + ")");
+  cmd->add_option("--camera-size", args.camera_size,
+                  "WIDTHxHEIGHT: render at this size instead of the robot config's");
   cmd->add_flag("--no-frames", args.no_frames, "write only the arena map, no camera frames");
   cmd->add_flag("--quiet", args.quiet, "no progress line");
   AddRateOptions(*cmd, args.options.rates);
@@ -177,7 +191,7 @@ ExitCode RunMissionCommand(MissionCliArgs args, std::ostream& out, std::ostream&
     arena = std::make_unique<sim::Arena>(sim::LoadArena(args.arena));
     runner = std::make_unique<MissionRunner>(*arena, args.options, args.seed,
                                              DefaultControllerFactory(), args.out_dir);
-  } catch (const sim::ArenaError& e) {
+  } catch (const util::ConfigError& e) {  // arena or robot config: names file and key
     err << kPrefix << e.what() << '\n';
     return ExitCode::kBadInput;
   } catch (const std::exception& e) {  // options, out dir, or an arena the World rejects

@@ -36,6 +36,7 @@ void MissionOptions::Validate() const {
   RequirePositive("progress_every_s", progress_every_s, 3600.0);
   metrics.Validate();
   channel.Validate();
+  robots.Validate();
   sim.Validate();
 }
 

@@ -47,10 +47,10 @@ MissionPictures::MissionPictures(std::string out_dir, const sim::Arena& arena, b
 
 void MissionPictures::OnStateChange(
     double t_s, const std::string& robot, behavior::State from, behavior::State to,
-    const std::array<std::optional<behavior::CameraFrame>, behavior::kNumCameras>& frames) {
+    const std::array<std::optional<robot::CameraFrame>, robot::kNumCameras>& frames) {
   const int number = ++changes_[robot];
   if (!write_frames_) return;
-  for (int c = 0; c < behavior::kNumCameras; ++c) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
     if (!frames[c] || frames[c]->rgb.empty()) continue;
     WriteAnnotated(robot, c, number, frames[c]->rgb, Caption(t_s, robot, c, from, to));
   }

@@ -72,7 +72,7 @@ json OptionsJson(const MissionOptions& o) {
             {"ladar", o.rates.ladar_hz}}},
           {"max_sim_time_s", o.max_sim_time_s},
           {"endpoint_radius_m", o.endpoint_radius_m},
-          {"camera_px", {o.sim.camera.width_px, o.sim.camera.height_px}},
+          {"camera_px", {o.robots.every().camera.width_px, o.robots.every().camera.height_px}},
           {"channel",
            {{"delay_s", o.channel.delay_s},
             {"jitter_s", o.channel.jitter_s},

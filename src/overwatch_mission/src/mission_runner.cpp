@@ -50,7 +50,7 @@ MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& opti
       camera_(options.rates.camera_hz),
       max_ns_(std::llround(options.max_sim_time_s * 1e9)) {
   if (options.rates.ladar_hz > 0) ladar_.emplace(options.rates.ladar_hz);
-  world_ = std::make_unique<sim::World>(arena, options.sim, seed);
+  world_ = std::make_unique<sim::World>(arena, options.sim, options.robots, seed);
   const auto names = RobotNames(arena);
   for (const auto& name : names) {
     RobotSetup setup{name, {}, &arena_, &options_};
@@ -58,6 +58,7 @@ MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& opti
                  [&name](const std::string& other) { return other != name; });
     Robot robot;
     robot.name = name;
+    robot.body = std::make_unique<sim::SimulatedRobot>(*world_, name);
     robot.controller = factory(setup);
     robots_.push_back(std::move(robot));
   }
@@ -82,15 +83,18 @@ void MissionRunner::SampleSensors() {
   const bool camera = camera_.Due(now_ns_);
   const bool ladar = ladar_ && ladar_->Due(now_ns_);
   for (auto& robot : robots_) {
-    if (sonar) robot.pending.sonar = world_->Sonar(robot.name);
+    robot::Robot& sensors = *robot.body;  // through the interface, as a bridge samples
+    if (sonar) robot.pending.sonar = sensors.ReadSonar().value;
     if (odometry) {
-      robot.pending.compass_yaw_rad = world_->Compass(robot.name);
-      robot.pending.odometry = world_->Odometry(robot.name);
+      robot.pending.compass_yaw_rad = sensors.ReadCompass().value;
+      robot.pending.odometry = sensors.ReadOdometry().value;
     }
-    if (ladar) robot.pending.ladar = world_->Ladar(robot.name);
-    for (int c = 0; camera && c < behavior::kNumCameras; ++c) {
+    if (ladar) {
+      if (auto scan = sensors.ReadLadar()) robot.pending.ladar = std::move(scan->value);
+    }
+    for (int c = 0; camera && c < robot::kNumCameras; ++c) {
       if (!robot.last.want_frames[c]) continue;
-      robot.pending.frames[c] = world_->RenderCamera(robot.name, c);
+      robot.pending.frames[c] = sensors.GrabFrame(c);
       ++frames_rendered_;
       robot.latest_frames[c] = robot.pending.frames[c];
     }
@@ -111,14 +115,14 @@ void MissionRunner::StepBehaviors() {
     behavior::Outputs out = robot.controller->Step(robot.pending);
     ++behavior_steps_;
     robot.pending = behavior::Inputs{};
-    world_->SetCommand(robot.name, out.cmd_vel);
-    for (int c = 0; c < behavior::kNumCameras; ++c) world_->SetPan(robot.name, c, out.pan_cmd_rad[c]);
+    robot.body->SetCommand(out.cmd_vel);
+    for (int c = 0; c < robot::kNumCameras; ++c) robot.body->SetPan(c, out.pan_cmd_rad[c]);
     for (const auto& message : out.outbox) {
       channel_.Publish(robot.name, message, now_ns_);
       metrics_.OnPublish(t_s, message);
     }
     const bool changed = out.state != robot.last.state;
-    metrics_.OnBehavior(t_s, robot.name, out, world_->Truth(robot.name).pose);
+    metrics_.OnBehavior(t_s, robot.name, out, robot.body->Truth().pose);
     if (changed && pictures_) {
       pictures_->OnStateChange(t_s, robot.name, robot.last.state, out.state, robot.latest_frames);
     }
@@ -140,7 +144,7 @@ void MissionRunner::StepPhysics(std::int64_t until_ns) {
   now_ns_ = until_ns;
   std::map<std::string, Twist2D> velocity;
   for (auto& robot : robots_) {
-    const sim::GroundTruth truth = world_->Truth(robot.name);
+    const sim::GroundTruth truth = robot.body->Truth();
     velocity[robot.name] = truth.velocity;
     if (truth.collisions > robot.collisions) metrics_.OnCollision(time_s(), robot.name, truth.pose);
     robot.collisions = truth.collisions;
@@ -202,7 +206,7 @@ MissionResult MissionRunner::Run() {
 
 
 RobotResult MissionRunner::RobotOutcome(const Robot& robot) const {
-  const sim::GroundTruth truth = world_->Truth(robot.name);
+  const sim::GroundTruth truth = robot.body->Truth();
   const RobotRecord& record = metrics_.robot(robot.name);
   RobotResult r;
   r.name = robot.name;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,6 +45,19 @@ TEST(MissionCli, InvalidSimOptionsAreBadInputNamingTheField) {
   const CliRun r = Cli({"mission", "--arena", kLab.c_str(), "--camera-size", "8x8"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("width_px"), std::string::npos) << r.err;
+}
+
+TEST(MissionCli, BadRobotConfigsAreBadInputNamingFileAndKey) {
+  const std::string missing = ::testing::TempDir() + "/no_such_robot.yaml";
+  CliRun r = Cli({"mission", "--arena", kLab.c_str(), "--robot-config", missing.c_str()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const std::string bad = ::testing::TempDir() + "/bad_robot.yaml";
+  std::ofstream(bad) << "model: x\n";
+  r = Cli({"mission", "--arena", kLab.c_str(), "--robot-config", bad.c_str()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(bad + ": base: missing required key"), std::string::npos) << r.err;
 }
 
 TEST(MissionCli, ShortRunFailsWithExitOneAndSummary) {

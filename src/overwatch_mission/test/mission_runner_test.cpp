@@ -78,10 +78,12 @@ Outputs Hold(State state, double speed = 0, bool frames = false) {
 }
 
 MissionOptions Short(double max_s) {
+  robot::RobotConfig small = robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  small.camera.width_px = 64;
+  small.camera.height_px = 48;
   MissionOptions options;
   options.max_sim_time_s = max_s;
-  options.sim.camera.width_px = 64;
-  options.sim.camera.height_px = 48;
+  options.robots = small;
   return options;
 }
 
@@ -283,9 +285,10 @@ TEST(MissionRunner, RealtimeFactorPacesTheRunToTheWallClock) {
 
 TEST(MissionRunner, RejectsInvalidOptions) {
   const auto arena = Room();
-  MissionOptions options;
+  MissionOptions options = Short(1.0);
   options.rates.behavior_hz = 0;
   EXPECT_THROW(MissionRunner(arena, options, 1), std::invalid_argument);
+  EXPECT_THROW(MissionRunner(arena, MissionOptions{}, 1), std::invalid_argument);  // no robot config
 }
 
 nlohmann::json Comparable(const MissionResult& r, const MissionOptions& options) {

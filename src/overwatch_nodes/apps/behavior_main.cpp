@@ -1,7 +1,9 @@
 // overwatch_behavior: one robot's bounding-overwatch behavior (the same as `overwatch
 // mission` runs) fed from DDS, on the sim clock from rt/clock.
 //   overwatch_behavior --robot r4 [--companion r5] [--domain N] [--log FILE.jsonl]
-//                      [--max-sim-time S] [--linger S] [--use-ladar] [--lease-ms N]
+//                      [--robot-config FILE] [--max-sim-time S] [--linger S] [--use-ladar]
+//                      [--lease-ms N]
+// --robot-config: this robot's calibration (default: the installed ATRV-Jr).
 // Vendor: OVERWATCH_DDS, config: OVERWATCH_DDS_CONFIG.
 // Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 companion lost
 // (robot stopped), 4 clock lost (robot stopped), 5 stopped by SIGINT/SIGTERM.
@@ -16,6 +18,7 @@
 #include "overwatch/nodes/behavior/behavior_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace {
 
@@ -28,6 +31,8 @@ struct Args {
   int domain = 0;
   int lease_ms = 1000;
   std::string log;
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
+  overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
 };
 
 int ExitCode(EndReason reason) {
@@ -42,7 +47,8 @@ int ExitCode(EndReason reason) {
 }
 
 int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
-  nodes::BehaviorDriver driver(args.behavior, nodes::MakeMissionController(args.behavior));
+  nodes::BehaviorDriver driver(args.behavior,
+                               nodes::MakeMissionController(args.behavior, args.config));
   // DDS first: a bad vendor or config fails before the log file is created.
   const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
       args.domain, args.behavior.robot + "_behavior"));
@@ -79,6 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--log", args.log, "write the behavior log (JSON lines) here");
+  app.add_option("--robot-config", args.robot_config, "this robot's calibration, YAML")
+      ->capture_default_str();
   app.add_option("--max-sim-time", args.behavior.max_sim_time_s, "give up at this sim time");
   app.add_option("--linger", args.behavior.linger_s, "sim seconds in END before ending");
   app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
@@ -92,9 +100,13 @@ int main(int argc, char** argv) {
     }
     args.behavior.Validate();
     args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
+    args.config = overwatch::robot::LoadRobotConfig(args.robot_config);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_behavior");
   } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_behavior: " << e.what() << '\n';
+    return 2;
+  } catch (const overwatch::util::ConfigError& e) {  // the robot config: file, key, value
     std::cerr << "overwatch_behavior: " << e.what() << '\n';
     return 2;
   }

@@ -1,7 +1,8 @@
-// overwatch_bridge: one robot's hardware (RobotBackend) on its DDS topics.
+// overwatch_bridge: one robot (the robot::Robot its --backend gives) on its DDS topics.
 //   overwatch_bridge --robot r4 [--backend sim] [--world-socket PATH] [--domain N]
-//                    [--clock sim|wall] [--sonar-hz X] [--odometry-hz X] [--camera-hz X]
-//                    [--ladar-hz X] [--command-deadline S]
+//                    [--robot-config FILE] [--clock sim|wall] [--sonar-hz X] [--odometry-hz X]
+//                    [--camera-hz X] [--ladar-hz X] [--command-deadline S]
+// --robot-config: the robot's calibration (default: the installed ATRV-Jr).
 // Vendor: OVERWATCH_DDS (fastdds | cyclonedds), config: OVERWATCH_DDS_CONFIG (default: the
 // shipped loopback-only file). Runs until SIGINT/SIGTERM or until the robot is lost.
 // Exit codes: 0 stopped by signal, 1 robot lost, 2 bad input or setup failure.
@@ -16,6 +17,7 @@
 #include "overwatch/nodes/bridge/bridge_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace {
 
@@ -25,6 +27,8 @@ struct Args {
   std::string backend = "sim";
   std::string clock = "sim";
   int domain = 0;
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
+  overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
   nodes::BackendOptions backend_options;
   nodes::BridgeOptions bridge;
 };
@@ -33,25 +37,25 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
   // DDS first: a bad vendor or config fails before the backend connects to the robot.
   const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
       args.domain, args.backend_options.robot + "_bridge"));
-  std::unique_ptr<nodes::RobotBackend> backend = nodes::MakeBackend(args.backend_options);
-  nodes::BridgeNode node(participant, *backend, args.bridge);
-  std::cerr << "overwatch_bridge: " << backend->robot() << " on "
+  std::unique_ptr<overwatch::robot::Robot> backend = nodes::MakeRobot(args.backend_options);
+  nodes::BridgeNode node(participant, *backend, args.config, args.bridge);
+  std::cerr << "overwatch_bridge: " << backend->name() << " on "
             << to_string(participant.vendor()) << ", domain " << args.domain << ", backend "
             << args.backend << ", clock " << to_string(args.bridge.clock) << '\n';
   try {
     while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(5));
-  } catch (const nodes::BackendError& e) {
+  } catch (const overwatch::robot::RobotError& e) {
     std::cerr << "overwatch_bridge: " << args.backend_options.robot << " lost: " << e.what()
               << "; " << nodes::CpuUsageFields() << '\n';
     return 1;
   }
   try {
     backend->Stop();
-  } catch (const nodes::BackendError& e) {  // e.g. the world was stopped first (Ctrl-C)
+  } catch (const overwatch::robot::RobotError& e) {  // e.g. the world was stopped first (Ctrl-C)
     std::cerr << "overwatch_bridge: " << args.backend_options.robot
               << ": could not stop the base: " << e.what() << '\n';
   }
-  std::cerr << "overwatch_bridge: " << backend->robot() << " stopped (watchdog stops: "
+  std::cerr << "overwatch_bridge: " << backend->name() << " stopped (watchdog stops: "
             << node.watchdog().stops() << "); " << nodes::CpuUsageFields() << '\n';
   return 0;
 }
@@ -69,6 +73,8 @@ int main(int argc, char** argv) {
                  "/tmp/overwatch_world/<robot>.sock)");
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
+  app.add_option("--robot-config", args.robot_config, "the robot's calibration, YAML")
+      ->capture_default_str();
   app.add_option("--clock", args.clock, "sim (rt/clock) or wall")
       ->check(CLI::IsMember({"sim", "wall"}));
   app.add_option("--sonar-hz", args.bridge.sonar_hz);
@@ -86,9 +92,13 @@ int main(int argc, char** argv) {
     }
     args.backend_options.Validate();
     args.bridge.Validate();
+    args.config = overwatch::robot::LoadRobotConfig(args.robot_config);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_bridge");
   } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_bridge: " << e.what() << '\n';
+    return 2;
+  } catch (const overwatch::util::ConfigError& e) {  // the robot config: file, key, value
     std::cerr << "overwatch_bridge: " << e.what() << '\n';
     return 2;
   }

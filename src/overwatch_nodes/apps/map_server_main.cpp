@@ -1,7 +1,9 @@
 // overwatch_map_server: the shared obstacle map of up to five robots (ARL-MR-589 2.2).
 //   overwatch_map_server --robots r4,r5 [--domain N] [--png FILE.png] [--png-period S]
 //                        [--publish-period S] [--extent X0,Y0,X1,Y1] [--resolution M]
-//                        [--ladar-forward M]
+//                        [--robot-config FILE]
+// The robots' sonar ring and LADAR mount come from their robot config (default: the installed
+// ATRV-Jr).
 // Publishes rt/map; writes the PNG every --png-period and once more on SIGINT/SIGTERM.
 // Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
@@ -19,6 +21,8 @@
 #include "overwatch/nodes/map/map_server_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/util/config_error.hpp"
 
 namespace {
 
@@ -32,7 +36,7 @@ struct Args {
   double publish_period_s = 1;
   std::vector<double> extent{-5, -5, 25, 25};
   double resolution_m = 0.05;
-  double ladar_forward_m = 0.20;  // the simulator's LADAR mount (sim::LadarOptions)
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
 };
 
 std::chrono::milliseconds Millis(double s) {
@@ -75,7 +79,10 @@ nodes::MapServerOptions ToOptions(const Args& a) {
   o.map.grid.origin_y_m = a.extent[1];
   o.map.grid.width_cells = static_cast<int>(std::ceil((a.extent[2] - a.extent[0]) / a.resolution_m));
   o.map.grid.height_cells = static_cast<int>(std::ceil((a.extent[3] - a.extent[1]) / a.resolution_m));
-  o.map.ladar_mount = {a.ladar_forward_m, 0, 0};
+  // Every robot of the map is of the --robot-config model (one config for all, for now).
+  const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(a.robot_config);
+  o.map.sonar = overwatch::map::SonarModel::Of(robot.sonar);
+  o.map.ladar_mount = {robot.ladar.mount_forward_m, 0, 0};
   o.png_path = a.png;
   o.png_period = Millis(a.png_period_s);
   o.publish_period = Millis(a.publish_period_s);
@@ -114,7 +121,9 @@ int main(int argc, char** argv) {
   app.add_option("--publish-period", args.publish_period_s, "wall seconds between rt/map samples");
   app.add_option("--extent", args.extent, "X0,Y0,X1,Y1 in metres")->delimiter(',');
   app.add_option("--resolution", args.resolution_m, "metres per cell");
-  app.add_option("--ladar-forward", args.ladar_forward_m, "LADAR mount, body x, metres");
+  app.add_option("--robot-config", args.robot_config,
+                 "the robots' calibration (sonar ring, LADAR mount), YAML")
+      ->capture_default_str();
   nodes::MapServerOptions options;
   try {
     app.parse(argc, argv);
@@ -122,6 +131,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_map_server");
   } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+    return 2;
+  } catch (const overwatch::util::ConfigError& e) {  // the robot config: file, key, value
     std::cerr << "overwatch_map_server: " << e.what() << '\n';
     return 2;
   }

@@ -1,11 +1,13 @@
 // overwatch_world: hosts the shared simulated world for the DDS deployment.
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
+//                   [--robot-config FILE]
 //   overwatch_world --arena FILE --list-robots | --print-extent
 //                   [--wait-readers N]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
-// connected and rt/clock has --wait-readers readers (unless --no-wait).
+// connected and rt/clock has --wait-readers readers (unless --no-wait). Every robot is built
+// from --robot-config (default: the installed ATRV-Jr).
 // Exit codes: 0 clean stop, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -26,6 +28,7 @@
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 #include "overwatch/nodes/world/world_loop.hpp"
 #include "overwatch/nodes/world/world_server.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/arena.hpp"
 #include "overwatch/sim/world.hpp"
 
@@ -44,6 +47,7 @@ struct Args {
   bool print_extent = false;
   int domain = 0;
   int wait_readers = 0;
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   nw::WorldLoopOptions loop;
 };
 
@@ -60,6 +64,7 @@ void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunS
 
 int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
+  const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(args.robot_config);
   if (args.list_robots) {
     for (std::size_t i = 0; i < arena.robots.size(); ++i) {
       std::cout << (i ? " " : "") << arena.robots[i].name;
@@ -78,7 +83,7 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   overwatch::dds::Writer<overwatch::msgs::Clock> clock(
       participant, std::string(overwatch::dds::topics::kClock),
       overwatch::dds::QosProfile::Clock());
-  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
+  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, robot, args.seed);
   nw::WorldServer server(world, args.socket_dir);
   std::optional<overwatch::nodes::report::TruthLogWriter> truth;
   if (!args.truth_log.empty()) truth.emplace(args.truth_log);
@@ -117,6 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--rtf", args.loop.pacer.rtf, "target real-time factor, (0, 1000]");
   app.add_option("--step", args.loop.pacer.step_s, "physics step, sim seconds");
   app.add_option("--socket-dir", args.socket_dir, "directory of the per-robot bridge sockets");
+  app.add_option("--robot-config", args.robot_config, "every robot's calibration, YAML")
+      ->capture_default_str();
   app.add_option("--truth-log", args.truth_log, "write the ground-truth track (CSV) here");
   app.add_option("--summary", args.summary, "write a JSON run summary here on exit");
   app.add_option("--max-sim-time", args.loop.max_sim_time_s, "stop at this sim time (0: never)");
@@ -140,7 +147,7 @@ int main(int argc, char** argv) {
   }
   try {
     return Run(args, shutdown);
-  } catch (const overwatch::sim::ArenaError& e) {
+  } catch (const overwatch::util::ConfigError& e) {  // arena or robot config: file, key, value
     std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -55,7 +55,8 @@ std::string ReadAll(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// The files the cases name: arenas with one bad key or value, valid and broken logs.
+// The files the cases name: arenas with one bad key or value, a robot config with a value out
+// of range, valid and broken logs.
 void WriteFixtures(const TempDir& dir) {
   const std::string lab = ReadAll(Lab());
   std::string bad_key = lab, bad_value = lab;
@@ -63,6 +64,9 @@ void WriteFixtures(const TempDir& dir) {
   bad_value.replace(bad_value.find("wall_height: 1.0"), 16, "wall_height: tall");
   Write(dir / "bad_key.yaml", bad_key);
   Write(dir / "bad_value.yaml", bad_value);
+  std::string robot = ReadAll(std::string(OVERWATCH_SOURCE_ROOT) + "/config/robots/atrv_jr.yaml");
+  robot.replace(robot.find("hfov_rad: 1.0472"), 16, "hfov_rad: 3");
+  Write(dir / "bad_robot.yaml", robot);
   const std::string header =
       "t_s,robot,x_m,y_m,yaw_rad,linear_mps,angular_radps,distance_m,collisions\n";
   Write(dir / "truth.csv", header + "0,r4,1.3,3.2,0,0,0,0,0\n0,r5,1.3,4.8,0,0,0,0,0\n");
@@ -131,6 +135,11 @@ std::vector<BadInput> WorldCases() {
        {"@DIR@/bad_key.yaml", "wal_height"}},
       {"world_arena_bad_value", {kWorld, "--arena", "@DIR@/bad_value.yaml"},
        {"@DIR@/bad_value.yaml", "wall_height", "tall"}},
+      {"world_robot_config_missing", {kWorld, "--arena", lab, "--robot-config", "@DIR@/none.yaml"},
+       {"@DIR@/none.yaml", "cannot open"}},
+      {"world_robot_config_bad_value",
+       {kWorld, "--arena", lab, "--robot-config", "@DIR@/bad_robot.yaml"},
+       {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
       {"world_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, nothing},
       {"world_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, nothing},
   };
@@ -146,6 +155,11 @@ std::vector<BadInput> BridgeCases() {
       {"bridge_domain_minus_1", {kBridge, "--robot", "r4", "--domain", "-1"}, {"--domain", "-1"}},
       {"bridge_backend_bogus", {kBridge, "--robot", "r4", "--backend", "bogus"},
        {"backend", "bogus"}},
+      {"bridge_robot_config_missing",
+       {kBridge, "--robot", "r4", "--robot-config", "@DIR@/none.yaml"}, {"@DIR@/none.yaml"}},
+      {"bridge_robot_config_bad_value",
+       {kBridge, "--robot", "r4", "--robot-config", "@DIR@/bad_robot.yaml"},
+       {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
       {"bridge_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"bridge_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
   };
@@ -167,6 +181,10 @@ std::vector<BadInput> BehaviorCases() {
       {"behavior_domain_minus_1", with({"--domain", "-1"}), {"--domain", "-1"}},
       {"behavior_companion_is_robot", {kBehavior, "--robot", "r4", "--companion", "r4"},
        {"companion", "r4"}},
+      {"behavior_robot_config_missing", with({"--robot-config", "@DIR@/none.yaml"}),
+       {"@DIR@/none.yaml"}},
+      {"behavior_robot_config_bad_value", with({"--robot-config", "@DIR@/bad_robot.yaml"}),
+       {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
       {"behavior_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, {"@DIR@/b.jsonl"}},
       {"behavior_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, {"@DIR@/b.jsonl"}},
   };
@@ -186,6 +204,9 @@ std::vector<BadInput> MapServerCases() {
       {"map_extent_text", {kMap, "--robots", "r4", "--extent", "a,b,c,d"}, {"--extent", "a"}},
       {"map_png_missing_dir", {kMap, "--robots", "r4", "--png", "@DIR@/nodir/map.png"},
        {"--png", "@DIR@/nodir"}},
+      {"map_robot_config_bad_value",
+       {kMap, "--robots", "r4", "--robot-config", "@DIR@/bad_robot.yaml"},
+       {"@DIR@/bad_robot.yaml", "camera.hfov_rad"}},
       {"map_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"map_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
   };
@@ -248,6 +269,10 @@ std::vector<BadInput> LaunchCases() {
        {"--vendor", "r9"}},
       {"launch_sim_arena_missing", LaunchSim({"--arena", "@DIR@/none.yaml"}),
        {"--arena", "@DIR@/none.yaml"}},
+      {"launch_sim_robot_config_missing", LaunchSim({"--robot-config", "@DIR@/none.yaml"}),
+       {"--robot-config", "@DIR@/none.yaml"}},
+      {"launch_sim_robot_config_bad_value", LaunchSim({"--robot-config", "@DIR@/bad_robot.yaml"}),
+       {"@DIR@/bad_robot.yaml", "camera.hfov_rad"}},
       {"launch_robot_vendor_bogus",
        {"/bin/bash", kLaunchRobot, "r4", "--vendor", "bogus", "--domain", "228", "--out-dir",
         "@DIR@/out"},

@@ -66,13 +66,13 @@ TEST(E2eBridge, KilledBridgeStopsItsRobotWithinOneSecond) {
     try {
       truth = std::make_unique<world::WorldClient>(rig.socket("r4"));
       return true;
-    } catch (const BackendError&) {
+    } catch (const robot::RobotError&) {
       return false;
     }
   }, milliseconds(5000)));
   std::optional<double> stopped_at;
   ASSERT_TRUE(WaitUntil([&] {
-    const Stamped<world::Truth> t = truth->GetTruth();
+    const robot::Stamped<world::Truth> t = truth->GetTruth();
     if (std::abs(t.value.velocity.linear_mps) > 1e-3) return false;
     stopped_at = static_cast<double>(t.stamp_ns) * 1e-9;
     return true;

@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "e2e_common.hpp"
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/topics.hpp"
 #include "overwatch/dds/writer.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::nodes::testing {
 namespace {
@@ -28,8 +28,15 @@ constexpr double kResolutionM = 0.05;   // the server's --resolution; --extent 0
 constexpr double kPngPeriodS = 2;       // --png-period
 constexpr double kPublishPeriodS = 8;   // --publish-period: long, so a late joiner's sample
                                         // can only come from the writer's history
-constexpr int kFrontSonar = 8;          // sonar::kSonarLayout: body (0.40, 0), along +x
+constexpr int kFrontSonar = 8;          // ATRV-Jr ring: body (0.40, 0), along +x
 constexpr double kEchoM = 2.0;          // its one echo; every other sonar says nothing (NaN)
+
+// The map server's default robot config, the shipped ATRV-Jr.
+const robot::RobotConfig& AtrvJr() {
+  static const robot::RobotConfig config =
+      robot::LoadRobotConfig(std::string(OVERWATCH_SOURCE_ROOT) + "/config/robots/atrv_jr.yaml");
+  return config;
+}
 
 struct RobotAt {
   std::string name;
@@ -45,7 +52,7 @@ const std::array<RobotAt, 5> kRobots{{{"r1", {1.0, 2.0, 0.0}, true},
 
 // A world point `along_m` metres down robot r's front sonar beam (from the transducer).
 Eigen::Vector2d OnBeam(const RobotAt& r, double along_m) {
-  const double forward = sonar::kSonarLayout[kFrontSonar].x_m + along_m;
+  const double forward = AtrvJr().sonar.mounts[kFrontSonar].x_m + along_m;
   return r.pose.position() +
          forward * Eigen::Vector2d(std::cos(r.pose.yaw_rad), std::sin(r.pose.yaw_rad));
 }
@@ -110,10 +117,11 @@ class Feeder {
     }
     for (const RobotAt& r : kRobots) {
       if (!r.sonar) continue;
-      sonar::SonarRing ranges;
+      robot::SonarRing ranges;
       ranges.fill(std::nan(""));
       ranges[kFrontSonar] = kEchoM;
-      sonar_[ring++]->Write(dds::ToMsg(ranges, dds::MakeHeader(stamp_ns_, r.name + "/base_link")));
+      sonar_[ring++]->Write(dds::ToMsg(ranges, AtrvJr().sonar,
+                                       dds::MakeHeader(stamp_ns_, r.name + "/base_link")));
     }
   }
 

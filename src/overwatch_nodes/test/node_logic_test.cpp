@@ -102,7 +102,7 @@ TEST(BehaviorDriver, FramesOnlyForCamerasTheBehaviorWants) {
   std::vector<behavior::Inputs> seen;
   BehaviorDriver d(Options(), std::make_unique<Scripted>(std::vector<State>{State::kWatch}, &seen));
   d.Step(0);  // the scripted behavior wants camera 0 only
-  behavior::CameraFrame f;
+  robot::CameraFrame f;
   f.rgb = cv::Mat(2, 2, CV_8UC3);
   d.OnFrame(0, f);
   d.OnFrame(1, f);
@@ -173,7 +173,8 @@ TEST(BehaviorNodeOptions, RejectsBadFieldsByName) {
 }
 
 TEST(MakeMissionController, BuildsTheProductBehavior) {
-  auto controller = MakeMissionController(Options());
+  auto controller =
+      MakeMissionController(Options(), robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG));
   ASSERT_NE(controller, nullptr);
   behavior::Inputs in;
   const behavior::Outputs out = controller->Step(in);

@@ -31,20 +31,20 @@ TEST(Protocol, OdometryAndTruthRoundTrip) {
 }
 
 TEST(Protocol, SonarRingKeepsNoEchoAsInfinity) {
-  sonar::SonarRing ring{};
-  for (int i = 0; i < sonar::kNumSonars; ++i) ring[i] = 0.5 + i;
+  robot::SonarRing ring{};
+  for (int i = 0; i < robot::kNumSonars; ++i) ring[i] = 0.5 + i;
   ring[3] = std::numeric_limits<double>::infinity();
   wire::Encoder e;
   Put(e, ring);
   const wire::Bytes bytes = e.Take();
   wire::Decoder d(bytes);
-  const sonar::SonarRing back = GetSonar(d);
+  const robot::SonarRing back = GetSonar(d);
   EXPECT_TRUE(std::isinf(back[3]));
   EXPECT_EQ(back[16], 16.5);
 }
 
 TEST(Protocol, CameraFrameRoundTripsPixelsExactly) {
-  behavior::CameraFrame f;
+  robot::CameraFrame f;
   f.rgb.create(24, 32, CV_8UC3);
   cv::RNG rng(42);
   rng.fill(f.rgb, cv::RNG::UNIFORM, 0, 256);
@@ -54,7 +54,7 @@ TEST(Protocol, CameraFrameRoundTripsPixelsExactly) {
   Put(e, f);
   const wire::Bytes bytes = e.Take();
   wire::Decoder d(bytes);
-  const behavior::CameraFrame back = GetCameraFrame(d);
+  const robot::CameraFrame back = GetCameraFrame(d);
   EXPECT_EQ(back.stamp_ns, f.stamp_ns);
   EXPECT_EQ(back.pan_rad, f.pan_rad);
   ASSERT_EQ(back.rgb.type(), CV_8UC3);
@@ -64,7 +64,7 @@ TEST(Protocol, CameraFrameRoundTripsPixelsExactly) {
 TEST(Protocol, CameraFrameFromARoiIsPackedFirst) {
   cv::Mat big(40, 40, CV_8UC3, cv::Scalar(1, 2, 3));
   big(cv::Rect(5, 5, 10, 10)).setTo(cv::Scalar(9, 8, 7));
-  behavior::CameraFrame f;
+  robot::CameraFrame f;
   f.rgb = big(cv::Rect(5, 5, 10, 10));
   wire::Encoder e;
   Put(e, f);
@@ -75,7 +75,7 @@ TEST(Protocol, CameraFrameFromARoiIsPackedFirst) {
 }
 
 TEST(Protocol, CameraFrameWithLyingSizeThrows) {
-  behavior::CameraFrame f;
+  robot::CameraFrame f;
   f.rgb = cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 0));
   wire::Encoder e;
   Put(e, f);
@@ -86,7 +86,7 @@ TEST(Protocol, CameraFrameWithLyingSizeThrows) {
 }
 
 TEST(Protocol, LadarRoundTrips) {
-  behavior::LadarScan s;
+  robot::LadarScan s;
   s.angle_min_rad = -1.5;
   s.angle_increment_rad = 0.01;
   s.range_max_m = 8;
@@ -95,7 +95,7 @@ TEST(Protocol, LadarRoundTrips) {
   Put(e, s);
   const wire::Bytes bytes = e.Take();
   wire::Decoder d(bytes);
-  const behavior::LadarScan back = GetLadar(d);
+  const robot::LadarScan back = GetLadar(d);
   EXPECT_EQ(back.angle_min_rad, -1.5);
   ASSERT_EQ(back.ranges_m.size(), 3u);
   EXPECT_EQ(back.ranges_m[1], 2.5f);

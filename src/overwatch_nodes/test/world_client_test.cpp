@@ -1,4 +1,4 @@
-// WorldClient and SimBackend against a scripted fake world (no simulator needed).
+// WorldClient and WorldRobot against a scripted fake world (no simulator needed).
 #include "overwatch/nodes/world/world_client.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "overwatch/nodes/backend/backend_factory.hpp"
-#include "overwatch/nodes/backend/sim_backend.hpp"
+#include "overwatch/nodes/backend/world_robot.hpp"
 #include "temp_dir.hpp"
 
 namespace overwatch::nodes::world {
@@ -72,7 +72,7 @@ TEST(WorldClient, HandshakeLearnsTheRobotAndCallsCarrySimTime) {
   FakeWorld world(dir / "r4.sock", Scripted("r4"));
   WorldClient client(dir / "r4.sock");
   EXPECT_EQ(client.robot(), "r4");
-  const Stamped<double> yaw = client.Compass();
+  const robot::Stamped<double> yaw = client.Compass();
   EXPECT_EQ(yaw.value, 1.25);
   EXPECT_EQ(yaw.stamp_ns, 7);
 }
@@ -84,7 +84,7 @@ TEST(WorldClient, RefusalBecomesBackendErrorWithTheReason) {
   try {
     client.Odometry();
     FAIL() << "refusal not reported";
-  } catch (const BackendError& e) {
+  } catch (const robot::RobotError& e) {
     EXPECT_NE(std::string(e.what()).find("scripted refusal"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ODOMETRY"), std::string::npos) << e.what();
   }
@@ -94,7 +94,7 @@ TEST(WorldClient, LostWorldBecomesBackendError) {
   testing::TempDir dir;
   FakeWorld world(dir / "r4.sock", Scripted("r4"));
   WorldClient client(dir / "r4.sock");
-  EXPECT_THROW(client.Sonar(), BackendError);
+  EXPECT_THROW(client.Sonar(), robot::RobotError);
 }
 
 TEST(WorldClient, OtherProtocolVersionIsRejected) {
@@ -102,7 +102,7 @@ TEST(WorldClient, OtherProtocolVersionIsRejected) {
   FakeWorld world(dir / "r4.sock", [](const wire::Bytes&) -> std::optional<wire::Bytes> {
     return HelloReply(kProtocolVersion + 1, "r4");
   });
-  EXPECT_THROW(WorldClient(dir / "r4.sock"), BackendError);
+  EXPECT_THROW(WorldClient(dir / "r4.sock"), robot::RobotError);
 }
 
 TEST(WorldClient, ResponseWithTrailingBytesIsMalformed) {
@@ -115,18 +115,18 @@ TEST(WorldClient, ResponseWithTrailingBytesIsMalformed) {
     return e.Take();
   });
   WorldClient client(dir / "r4.sock");
-  EXPECT_THROW(client.Compass(), BackendError);
+  EXPECT_THROW(client.Compass(), robot::RobotError);
 }
 
 TEST(WorldClient, NoWorldIsBackendError) {
   testing::TempDir dir;
-  EXPECT_THROW(WorldClient(dir / "none.sock"), BackendError);
+  EXPECT_THROW(WorldClient(dir / "none.sock"), robot::RobotError);
 }
 
-TEST(SimBackend, RefusesASocketServingAnotherRobot) {
+TEST(WorldRobot, RefusesASocketServingAnotherRobot) {
   testing::TempDir dir;
   FakeWorld world(dir / "r4.sock", Scripted("r5"));
-  EXPECT_THROW(SimBackend("r4", dir / "r4.sock"), BackendError);
+  EXPECT_THROW(WorldRobot("r4", dir / "r4.sock"), robot::RobotError);
 }
 
 TEST(BackendFactory, ParsesKnownNamesAndRejectsOthers) {

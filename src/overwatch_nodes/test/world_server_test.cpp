@@ -10,7 +10,7 @@
 #include <future>
 #include <thread>
 
-#include "overwatch/nodes/backend/sim_backend.hpp"
+#include "overwatch/nodes/backend/world_robot.hpp"
 #include "overwatch/nodes/report/truth_log.hpp"
 #include "overwatch/nodes/world/world_client.hpp"
 #include "overwatch/nodes/world/world_dispatch.hpp"
@@ -21,6 +21,11 @@ namespace overwatch::nodes::world {
 namespace {
 
 using std::chrono::milliseconds;
+
+const robot::RobotConfig& AtrvJr() {
+  static const robot::RobotConfig config = robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  return config;
+}
 
 sim::Arena TwoRobotRoom() {
   return sim::ParseArenaText(R"(
@@ -38,7 +43,7 @@ robots:
 class ServedWorld {
  public:
   explicit ServedWorld(const std::string& dir)
-      : world_(TwoRobotRoom(), sim::SimOptions{}, 3), server_(world_, dir),
+      : world_(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 3), server_(world_, dir),
         thread_([this] {
           while (!stop_) server_.Serve(milliseconds(5));
         }) {}
@@ -80,27 +85,27 @@ bool EventuallyOnServer(ServedWorld& served, Pred pred, milliseconds deadline = 
 TEST(WorldServer, ServesEverySensorOfTheRightRobot) {
   testing::TempDir dir;
   ServedWorld served(dir.path());
-  SimBackend r4("r4", dir / "r4.sock");
+  WorldRobot r4("r4", dir / "r4.sock");
   const auto odo = r4.ReadOdometry();
   EXPECT_NEAR(odo.value.pose.x_m, 1.0, 0.05);
   EXPECT_NEAR(odo.value.pose.y_m, 1.5, 0.05);
   EXPECT_NEAR(r4.ReadCompass().value, 0.0, 0.2);
   const auto ring = r4.ReadSonar();
-  EXPECT_EQ(ring.value.size(), static_cast<std::size_t>(sonar::kNumSonars));
-  const behavior::CameraFrame frame = r4.GrabFrame(0);
+  EXPECT_EQ(ring.value.size(), static_cast<std::size_t>(robot::kNumSonars));
+  const robot::CameraFrame frame = r4.GrabFrame(0);
   EXPECT_EQ(frame.rgb.type(), CV_8UC3);
   EXPECT_EQ(frame.rgb.cols, 320);
   EXPECT_EQ(frame.rgb.rows, 240);
   r4.SetPan(1, 0.5);
   EXPECT_TRUE(r4.ReadLadar().has_value());
-  SimBackend r5("r5", dir / "r5.sock");
+  WorldRobot r5("r5", dir / "r5.sock");
   EXPECT_NEAR(r5.ReadOdometry().value.pose.y_m, 2.8, 0.05);
 }
 
 TEST(WorldServer, CommandsReachTheWorld) {
   testing::TempDir dir;
   ServedWorld served(dir.path());
-  SimBackend r4("r4", dir / "r4.sock");
+  WorldRobot r4("r4", dir / "r4.sock");
   r4.SetCommand({0.3, 0.0});
   const double v = served.WithWorld([](sim::World& w, WorldServer&) {
     w.Step(1.0);
@@ -113,7 +118,7 @@ TEST(WorldServer, ABridgeThatGoesAwayStopsItsRobot) {
   testing::TempDir dir;
   ServedWorld served(dir.path());
   {
-    SimBackend r4("r4", dir / "r4.sock");
+    WorldRobot r4("r4", dir / "r4.sock");
     r4.SetCommand({0.4, 0.0});
     EXPECT_TRUE(EventuallyOnServer(served, [](sim::World&, WorldServer& s) {
       return s.connected("r4");
@@ -133,23 +138,24 @@ TEST(WorldServer, ABridgeThatGoesAwayStopsItsRobot) {
 TEST(WorldServer, ASecondBridgeForTheSameRobotIsRefusedWithAReason) {
   testing::TempDir dir;
   ServedWorld served(dir.path());
-  SimBackend first("r4", dir / "r4.sock");
+  WorldRobot first("r4", dir / "r4.sock");
   ASSERT_TRUE(EventuallyOnServer(served, [](sim::World&, WorldServer& s) {
     return s.connected("r4");
   }));
   try {
-    SimBackend second("r4", dir / "r4.sock");
+    WorldRobot second("r4", dir / "r4.sock");
     FAIL() << "second bridge accepted";
-  } catch (const BackendError& e) {
+  } catch (const robot::RobotError& e) {
     EXPECT_NE(std::string(e.what()).find("already has a bridge"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(first.ReadCompass());  // the first one is unaffected
 }
 
 TEST(WorldDispatch, MalformedRequestsGetBadRequestNotACrash) {
-  sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
+  sim::SimulatedRobot r4(world, "r4");
   auto status_of = [&](const wire::Bytes& request) {
-    const wire::Bytes response = Dispatch(world, "r4", request);
+    const wire::Bytes response = Dispatch(r4, request);
     wire::Decoder d(response);
     return GetResponseHeader(d).status;
   };
@@ -167,7 +173,7 @@ TEST(WorldDispatch, MalformedRequestsGetBadRequestNotACrash) {
 
 TEST(WorldLoop, HoldsTimeUntilReadyThenPacesAndReportsClockAndTruth) {
   testing::TempDir dir;
-  sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
   WorldServer server(world, dir.path());
   WorldLoopOptions options;
   options.pacer.rtf = 20.0;
@@ -196,7 +202,7 @@ TEST(WorldLoop, HoldsTimeUntilReadyThenPacesAndReportsClockAndTruth) {
 
 TEST(WorldLoop, StopsWhenTheShutdownFdIsReadable) {
   testing::TempDir dir;
-  sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
   WorldServer server(world, dir.path());
   int fds[2];
   ASSERT_EQ(pipe(fds), 0);

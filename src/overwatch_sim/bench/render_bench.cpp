@@ -30,10 +30,10 @@ double PeakRssMb() {
 }
 
 World MakeLab(int width, int height) {
-  SimOptions options;
-  options.camera.width_px = width;
-  options.camera.height_px = height;
-  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), options, 1);
+  overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  robot.camera.width_px = width;
+  robot.camera.height_px = height;
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), SimOptions{}, robot, 1);
   world.SetCommand("r4", {0.3, 0.05});
   world.SetPan("r4", 0, -0.2);
   world.Step(2.0);
@@ -42,7 +42,7 @@ World MakeLab(int width, int height) {
 
 void BM_RenderCameraInto(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  overwatch::behavior::CameraFrame frame;
+  overwatch::robot::CameraFrame frame;
   for (auto _ : state) {
     world.RenderCameraInto("r4", 0, frame);
     benchmark::DoNotOptimize(frame.rgb.data);
@@ -53,7 +53,7 @@ void BM_RenderCameraInto(benchmark::State& state) {
 void BM_RenderCamera(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) {
-    overwatch::behavior::CameraFrame frame = world.RenderCamera("r4", 0);
+    overwatch::robot::CameraFrame frame = world.RenderCamera("r4", 0);
     benchmark::DoNotOptimize(frame.rgb.data);
   }
 }
@@ -94,7 +94,7 @@ void BM_Step20ms(benchmark::State& state) {
 // Counter sim_x_realtime: simulated seconds per wall-clock second for the simulator alone.
 void BM_SimSecondLab(benchmark::State& state) {
   World world = MakeLab(320, 240);
-  overwatch::behavior::CameraFrame frames[2][2];
+  overwatch::robot::CameraFrame frames[2][2];
   int tick = 0;
   for (auto _ : state) {
     for (int k = 0; k < 50; ++k, ++tick) {

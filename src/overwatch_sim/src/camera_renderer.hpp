@@ -14,7 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "overwatch/sim/arena.hpp"
-#include "overwatch/sim/sim_options.hpp"
+#include "camera_options.hpp"
 #include "scene.hpp"
 
 namespace overwatch::sim {

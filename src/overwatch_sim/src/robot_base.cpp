@@ -18,9 +18,14 @@ double StepToward(double current, double target, double max_delta) {
 
 }  // namespace
 
-RobotBase::RobotBase(int index, const Pose2D& start, const BaseOptions& base,
-                     const OdometryOptions& odo, std::uint64_t rng_seed)
-    : index_(index), base_(base), odo_(odo), pose_(start), rng_(rng_seed) {
+RobotBase::RobotBase(int index, const Pose2D& start, const robot::BaseConfig& base,
+                     double contact_margin_m, const OdometryOptions& odo, std::uint64_t rng_seed)
+    : index_(index),
+      base_(base),
+      contact_margin_m_(contact_margin_m),
+      odo_(odo),
+      pose_(start),
+      rng_(rng_seed) {
   odometry_.pose = start;
   left_scale_ = 1.0 + Gauss(rng_, odo_.wheel_scale_sigma);
   right_scale_ = 1.0 + Gauss(rng_, odo_.wheel_scale_sigma);
@@ -81,7 +86,7 @@ void RobotBase::UpdateContact(bool blocked, const Scene& scene) {
   if (!in_contact_ && (blocked || clearance < base_.radius_m + kTouchM)) {
     in_contact_ = true;
     ++collisions_;
-  } else if (in_contact_ && clearance > base_.radius_m + base_.contact_margin_m) {
+  } else if (in_contact_ && clearance > base_.radius_m + contact_margin_m_) {
     in_contact_ = false;
   }
 }

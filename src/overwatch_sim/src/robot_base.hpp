@@ -4,7 +4,8 @@
 // World frame, metres, radians, seconds.
 #include <random>
 
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/sim_options.hpp"
 #include "scene.hpp"
 
@@ -12,9 +13,10 @@ namespace overwatch::sim {
 
 class RobotBase {
  public:
-  // `index` is this robot's cylinder robot-index in the Scene. `rng` seeds the odometry errors.
-  RobotBase(int index, const Pose2D& start, const BaseOptions& base, const OdometryOptions& odo,
-            std::uint64_t rng_seed);
+  // `index` is this robot's cylinder robot-index in the Scene; `base` its robot config's base;
+  // contact_margin_m as PhysicsOptions. `rng` seeds the odometry errors.
+  RobotBase(int index, const Pose2D& start, const robot::BaseConfig& base, double contact_margin_m,
+            const OdometryOptions& odo, std::uint64_t rng_seed);
 
   // Clamps to |v| <= max_speed, |w| <= max_yaw_rate; held until the next call.
   void SetCommand(const Twist2D& cmd);
@@ -38,7 +40,8 @@ class RobotBase {
   void UpdateOdometry(double dt_s);
 
   int index_;
-  BaseOptions base_;
+  robot::BaseConfig base_;
+  double contact_margin_m_;
   OdometryOptions odo_;
   Pose2D pose_;
   Twist2D velocity_;

@@ -1,5 +1,6 @@
 #include "overwatch/sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -22,15 +23,17 @@ constexpr std::uint64_t kNoiseBankStream = 1;
 
 struct RobotSim {
   std::string name;
+  robot::RobotConfig config;
   RobotBase base;
-  std::array<double, behavior::kNumCameras> pan{};
-  std::array<double, behavior::kNumCameras> pan_target{};
-  std::array<double, behavior::kNumCameras> gain{};        // per-run camera gain
-  std::array<double, behavior::kNumCameras> gain_phase{};  // drift phase, radians
+  CameraRenderer renderer;  // this robot's cameras (noise bank: the run's, shared by all)
+  std::array<double, robot::kNumCameras> pan{};
+  std::array<double, robot::kNumCameras> pan_target{};
+  std::array<double, robot::kNumCameras> gain{};        // per-run camera gain
+  std::array<double, robot::kNumCameras> gain_phase{};  // drift phase, radians
   std::mt19937_64 sonar_rng;
   std::mt19937_64 compass_rng;
   std::mt19937_64 ladar_rng;
-  std::array<std::mt19937_64, behavior::kNumCameras> camera_rng;
+  std::array<std::mt19937_64, robot::kNumCameras> camera_rng;
 };
 
 std::uint64_t RobotStream(std::size_t robot, Stream s) { return kRobotStreams * (robot + 1) + s; }
@@ -38,10 +41,11 @@ std::uint64_t RobotStream(std::size_t robot, Stream s) { return kRobotStreams * 
 }  // namespace
 
 struct World::Impl {
-  Impl(const Arena& a, const SimOptions& o, std::uint64_t seed)
-      : arena(a), options(o), scene(a),
-        renderer(a, o.camera, StreamSeed(seed, kNoiseBankStream)) {
-    for (std::size_t i = 0; i < arena.robots.size(); ++i) AddRobot(i, seed);
+  Impl(const Arena& a, const SimOptions& o, const robot::RobotConfigs& configs, std::uint64_t seed)
+      : arena(a), options(o), scene(a) {
+    for (std::size_t i = 0; i < arena.robots.size(); ++i) {
+      AddRobot(i, configs.For(arena.robots[i].name), seed);
+    }
     for (const Intruder& in : arena.intruders) {
       scene.cylinders().push_back(
           {in.path.front(), in.radius_m, in.height_m, in.rgb, Material::kIntruder, -1});
@@ -49,11 +53,15 @@ struct World::Impl {
     CheckStarts();
   }
 
-  void AddRobot(std::size_t i, std::uint64_t seed) {
+  void AddRobot(std::size_t i, const robot::RobotConfig& config, std::uint64_t seed) {
     const RobotStart& start = arena.robots[i];
     RobotSim r{start.name,
-               RobotBase(static_cast<int>(i), start.pose, options.base, options.odometry,
+               config,
+               RobotBase(static_cast<int>(i), start.pose, config.base,
+                         options.physics.contact_margin_m, options.odometry,
                          StreamSeed(seed, RobotStream(i, kOdometry))),
+               CameraRenderer(arena, RenderOptions(config.camera, options.camera),
+                              StreamSeed(seed, kNoiseBankStream)),
                {}, {}, {}, {},
                std::mt19937_64(StreamSeed(seed, RobotStream(i, kSonar))),
                std::mt19937_64(StreamSeed(seed, RobotStream(i, kCompass))),
@@ -61,21 +69,21 @@ struct World::Impl {
                {std::mt19937_64(StreamSeed(seed, RobotStream(i, kCamera0))),
                 std::mt19937_64(StreamSeed(seed, RobotStream(i, kCamera1)))}};
     std::mt19937_64 lighting(StreamSeed(seed, RobotStream(i, kLighting)));
-    for (int c = 0; c < behavior::kNumCameras; ++c) {
+    for (int c = 0; c < robot::kNumCameras; ++c) {
       const double spread = options.camera.gain_spread;
       r.gain[c] = spread > 0 ? Uniform(lighting, 1.0 - spread, 1.0 + spread) : 1.0;
       r.gain_phase[c] = Uniform(lighting, 0.0, 2.0 * geo::kPi);
     }
     robots.push_back(std::move(r));
-    scene.cylinders().push_back({start.pose.position(), options.base.radius_m,
-                                 options.base.height_m, {}, Material::kRobot,
+    scene.cylinders().push_back({start.pose.position(), config.base.radius_m,
+                                 config.base.height_m, {}, Material::kRobot,
                                  static_cast<int>(i)});
   }
 
   void CheckStarts() const {
     for (const RobotSim& r : robots) {
       const double clearance = scene.Clearance(r.base.pose().position(), IndexOf(r.name));
-      if (clearance <= options.base.radius_m + options.base.contact_margin_m) {
+      if (clearance <= r.config.base.radius_m + options.physics.contact_margin_m) {
         throw std::invalid_argument("World: robot " + r.name + " starts " +
                                     std::to_string(clearance) +
                                     " m from a wall or robot, inside base.radius_m + margin");
@@ -95,7 +103,7 @@ struct World::Impl {
   }
 
   static void CheckCamera(int camera) {
-    if (camera < 0 || camera >= behavior::kNumCameras) {
+    if (camera < 0 || camera >= robot::kNumCameras) {
       throw std::out_of_range("World: camera index " + std::to_string(camera) + " not in [0, 1]");
     }
   }
@@ -107,9 +115,9 @@ struct World::Impl {
     }
   }
 
-  void MovePans(RobotSim& r, double dt_s) const {
-    const double max_delta = options.camera.pan_rate_radps * dt_s;
-    for (int c = 0; c < behavior::kNumCameras; ++c) {
+  static void MovePans(RobotSim& r, double dt_s) {
+    const double max_delta = r.config.camera.pan_rate_radps * dt_s;
+    for (int c = 0; c < robot::kNumCameras; ++c) {
       r.pan[c] += std::clamp(r.pan_target[c] - r.pan[c], -max_delta, max_delta);
     }
   }
@@ -129,7 +137,7 @@ struct World::Impl {
     CameraView view;
     view.position = geo::BodyToWorld(
         p.position(), p.yaw_rad,
-        {options.camera.mount_forward_m, side * options.camera.lateral_offset_m});
+        {r.config.camera.mount_forward_m, side * r.config.camera.lateral_offset_m});
     view.yaw_rad = p.yaw_rad + r.pan[camera];
     view.robot = index;
     const double t = static_cast<double>(time_ns) * 1e-9;
@@ -143,21 +151,26 @@ struct World::Impl {
   Arena arena;
   SimOptions options;
   Scene scene;
-  CameraRenderer renderer;
   std::vector<RobotSim> robots;
   std::int64_t time_ns = 0;
 };
 
-World::World(const Arena& arena, const SimOptions& options, std::uint64_t seed) {
+World::World(const Arena& arena, const SimOptions& options, const robot::RobotConfigs& robots,
+             std::uint64_t seed) {
   options.Validate();
   ArenaRules rules;
-  rules.robot_clearance_m = options.base.radius_m;
+  rules.robot_clearance_m = 0;
+  for (const RobotStart& start : arena.robots) {
+    const robot::RobotConfig& config = robots.For(start.name);
+    config.Validate();
+    rules.robot_clearance_m = std::max(rules.robot_clearance_m, config.base.radius_m);
+  }
   try {
     ValidateArena(arena, rules);
   } catch (const ArenaError& e) {
     throw std::invalid_argument(std::string("World: ") + e.what());
   }
-  impl_ = std::make_unique<Impl>(arena, options, seed);
+  impl_ = std::make_unique<Impl>(arena, options, robots, seed);
 }
 
 World::~World() = default;
@@ -174,6 +187,9 @@ double World::time_s() const { return static_cast<double>(impl_->time_ns) * 1e-9
 std::int64_t World::time_ns() const { return impl_->time_ns; }
 const Arena& World::arena() const { return impl_->arena; }
 const SimOptions& World::options() const { return impl_->options; }
+const robot::RobotConfig& World::robot_config(const std::string& robot) const {
+  return impl_->Find(robot).config;
+}
 
 void World::Step(double dt_s) {
   if (!(dt_s >= 0) || !std::isfinite(dt_s)) {
@@ -181,7 +197,7 @@ void World::Step(double dt_s) {
   }
   const std::int64_t start_ns = impl_->time_ns;
   const std::int64_t end_ns = start_ns + std::llround(dt_s * 1e9);
-  const int n = static_cast<int>(std::ceil(dt_s / impl_->options.base.max_substep_s - 1e-9));
+  const int n = static_cast<int>(std::ceil(dt_s / impl_->options.physics.max_substep_s - 1e-9));
   for (int k = 1; k <= n; ++k) {
     const double t_end = static_cast<double>(start_ns) * 1e-9 + dt_s * k / n;
     impl_->SubStep(dt_s / n, t_end);
@@ -196,8 +212,9 @@ void World::SetCommand(const std::string& robot, const Twist2D& cmd) {
 void World::SetPan(const std::string& robot, int camera, double pan_rad) {
   Impl::CheckCamera(camera);
   const double target = std::isfinite(pan_rad) ? pan_rad : 0.0;
-  impl_->Find(robot).pan_target[camera] =
-      std::clamp(target, impl_->options.camera.pan_min_rad, impl_->options.camera.pan_max_rad);
+  RobotSim& r = impl_->Find(robot);
+  r.pan_target[camera] =
+      std::clamp(target, r.config.camera.pan_min_rad, r.config.camera.pan_max_rad);
 }
 
 double World::Pan(const std::string& robot, int camera) const {
@@ -205,10 +222,11 @@ double World::Pan(const std::string& robot, int camera) const {
   return impl_->Find(robot).pan[camera];
 }
 
-sonar::SonarRing World::Sonar(const std::string& robot) {
+robot::SonarRing World::Sonar(const std::string& robot) {
   const int index = impl_->IndexOf(robot);
   RobotSim& r = impl_->robots[static_cast<std::size_t>(index)];
-  return ReadSonar(impl_->scene, r.base.pose(), index, impl_->options.sonar, r.sonar_rng);
+  return ReadSonar(impl_->scene, r.base.pose(), index, r.config.sonar, impl_->options.sonar,
+                   r.sonar_rng);
 }
 
 double World::Compass(const std::string& robot) {
@@ -221,13 +239,13 @@ Odometry2D World::Odometry(const std::string& robot) const {
   return impl_->Find(robot).base.odometry();
 }
 
-behavior::CameraFrame World::RenderCamera(const std::string& robot, int camera) {
-  behavior::CameraFrame frame;
+robot::CameraFrame World::RenderCamera(const std::string& robot, int camera) {
+  robot::CameraFrame frame;
   RenderCameraInto(robot, camera, frame);
   return frame;
 }
 
-void World::RenderCameraInto(const std::string& robot, int camera, behavior::CameraFrame& frame) {
+void World::RenderCameraInto(const std::string& robot, int camera, robot::CameraFrame& frame) {
   Impl::CheckCamera(camera);
   const int index = impl_->IndexOf(robot);
   RobotSim& r = impl_->robots[static_cast<std::size_t>(index)];
@@ -235,15 +253,16 @@ void World::RenderCameraInto(const std::string& robot, int camera, behavior::Cam
   std::uniform_int_distribution<int> offset(0, CameraRenderer::kNoiseMargin - 1);
   view.noise_dx = offset(r.camera_rng[camera]);
   view.noise_dy = offset(r.camera_rng[camera]);
-  impl_->renderer.Render(impl_->scene, view, frame.rgb);
+  r.renderer.Render(impl_->scene, view, frame.rgb);
   frame.stamp_ns = impl_->time_ns;
   frame.pan_rad = r.pan[camera];
 }
 
-behavior::LadarScan World::Ladar(const std::string& robot) {
+robot::LadarScan World::Ladar(const std::string& robot) {
   const int index = impl_->IndexOf(robot);
   RobotSim& r = impl_->robots[static_cast<std::size_t>(index)];
-  return ReadLadar(impl_->scene, r.base.pose(), index, impl_->options.ladar, r.ladar_rng);
+  return ReadLadar(impl_->scene, r.base.pose(), index, r.config.ladar, impl_->options.ladar,
+                   r.ladar_rng);
 }
 
 GroundTruth World::Truth(const std::string& robot) const {
@@ -266,6 +285,8 @@ std::vector<Eigen::Vector2d> World::IntruderPositions() const {
   return out;
 }
 
-double World::CameraFocalPx() const { return impl_->renderer.focal_px(); }
+double World::CameraFocalPx(const std::string& robot) const {
+  return impl_->Find(robot).renderer.focal_px();
+}
 
 }  // namespace overwatch::sim

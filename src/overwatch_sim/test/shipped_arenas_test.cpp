@@ -6,9 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "overwatch/sim/world.hpp"
+#include "sim_test_util.hpp"
 
 namespace overwatch::sim {
 namespace {
+
+using test::AtrvJr;
 
 const std::string kArenas = OVERWATCH_ARENAS_DIR;
 
@@ -27,7 +30,7 @@ double DistanceToLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const 
 
 TEST_P(ShippedArena, EveryRobotSeesTheBeaconFromItsStart) {
   const Arena arena = Load();
-  World world(arena, SimOptions{}, 1);
+  World world(arena, SimOptions{}, AtrvJr(), 1);
   for (const RobotStart& r : arena.robots) {
     const cv::Mat rgb = world.RenderCamera(r.name, 0).rgb;
     int red = 0;

@@ -25,38 +25,38 @@ TEST(SimOptions, DefaultsAreValid) { EXPECT_NO_THROW(SimOptions{}.Validate()); }
 
 TEST(SimOptions, ValidateNamesTheFieldAndRange) {
   SimOptions o;
-  o.camera.hfov_rad = 3.0;
+  o.camera.noise_sigma = 50;
   try {
     o.Validate();
     ADD_FAILURE();
   } catch (const util::OptionError& e) {  // typed: the loader reads field and problem
-    EXPECT_STREQ(e.what(), "camera.hfov_rad = 3: must be in (0.1, 2.6]");
-    EXPECT_EQ(e.field(), "camera.hfov_rad");
+    EXPECT_STREQ(e.what(), "camera.noise_sigma = 50: must be in [0, 40]");
+    EXPECT_EQ(e.field(), "camera.noise_sigma");
   }
 }
 
 TEST(SimOptions, FileOverridesOnlyWhatItNames) {
   const SimOptions o = LoadSimOptions(kData + "/sim_options.yaml");
-  EXPECT_DOUBLE_EQ(o.base.max_speed_mps, 0.6);
-  EXPECT_EQ(o.camera.width_px, 640);
-  EXPECT_EQ(o.camera.height_px, 480);
-  EXPECT_DOUBLE_EQ(o.camera.hfov_rad, 0.9);
-  EXPECT_FALSE(o.ladar.enabled);
-  EXPECT_DOUBLE_EQ(o.base.radius_m, SimOptions{}.base.radius_m);
+  EXPECT_DOUBLE_EQ(o.physics.max_substep_s, 0.005);
+  EXPECT_EQ(o.camera.noise_sigma, 0);
+  EXPECT_DOUBLE_EQ(o.camera.gain_spread, 0.2);
+  EXPECT_EQ(o.ladar.noise_sigma_m, 0);
+  EXPECT_DOUBLE_EQ(o.physics.contact_margin_m, SimOptions{}.physics.contact_margin_m);
   EXPECT_DOUBLE_EQ(o.sonar.dropout_probability, SimOptions{}.sonar.dropout_probability);
   EXPECT_NO_THROW(ParseSimOptionsText("", "empty.yaml"));
 }
 
 TEST(SimOptions, BadFilesNameKeyAndProblem) {
-  ExpectError("camra: {width_px: 10}\n", "camra", "unknown key");
-  ExpectError("camera: {widht_px: 10}\n", "camera.widht_px", "unknown key");
-  ExpectError("camera: {width_px: wide}\n", "camera.width_px", "expected an integer");
-  ExpectError("camera: {hfov_rad: 3.0}\n", "camera.hfov_rad", "must be in (0.1, 2.6], got 3");
-  ExpectError("base: {max_speed_mps: 0.7}\n", "base.max_speed_mps", "got 0.7");
-  ExpectError("ladar: {enabled: maybe}\n", "ladar.enabled", "expected true or false");
-  ExpectError("ladar: {range_min_m: 9}\n", "ladar.range_min_m", "must be");
+  ExpectError("camra: {noise_sigma: 1}\n", "camra", "unknown key");
+  ExpectError("camera: {noise_sigam: 1}\n", "camera.noise_sigam", "unknown key");
+  // Calibration is the robot config's, not the simulator's.
+  ExpectError("camera: {width_px: 640}\n", "camera.width_px", "unknown key");
+  ExpectError("sonar: {rays_per_cone: many}\n", "sonar.rays_per_cone", "expected an integer");
+  ExpectError("camera: {noise_sigma: 50}\n", "camera.noise_sigma", "must be in [0, 40], got 50");
+  ExpectError("physics: {max_substep_s: 0.1}\n", "physics.max_substep_s", "got 0.1");
+  ExpectError("ladar: {noise_sigma_m: -1}\n", "ladar.noise_sigma_m", "must be");
   ExpectError("camera: [1, 2]\n", "camera", "expected a map");
-  ExpectError("base: {radius_m: [1\n", "<document>", "YAML syntax error");
+  ExpectError("physics: {max_substep_s: [1\n", "<document>", "YAML syntax error");
   try {
     LoadSimOptions(kData + "/missing.yaml");
     ADD_FAILURE();

@@ -1,11 +1,19 @@
 #pragma once
-// Shared fixtures for the World tests: small arenas built from YAML text, noise-free options.
+// Shared fixtures for the World tests: small arenas built from YAML text, noise-free options,
+// the shipped ATRV-Jr robot config.
 #include <string>
 
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/arena.hpp"
 #include "overwatch/sim/sim_options.hpp"
 
 namespace overwatch::sim::test {
+
+// config/robots/atrv_jr.yaml, loaded once.
+inline const robot::RobotConfig& AtrvJr() {
+  static const robot::RobotConfig config = robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  return config;
+}
 
 // A 6 m x 4 m room, beacon on the east wall at (5.95, 2.0), robots as given, extra YAML appended.
 inline Arena Room(const std::string& robots_yaml, const std::string& extra = "cover: []\n") {

@@ -9,6 +9,8 @@
 namespace overwatch::sim {
 namespace {
 
+using test::AtrvJr;
+
 using test::Ideal;
 using test::Room;
 
@@ -49,16 +51,17 @@ double ProjectColumn(const World& world, const std::string& robot, int cam,
   const Pose2D c = world.CameraPose(robot, cam);
   const double angle = std::remainder(std::atan2(p.y() - c.y_m, p.x() - c.x_m) - c.yaw_rad,
                                       2 * 3.14159265358979323846);
-  return 0.5 * world.options().camera.width_px - world.CameraFocalPx() * std::tan(angle);
+  return 0.5 * world.robot_config(robot).camera.width_px -
+         world.CameraFocalPx(robot) * std::tan(angle);
 }
 
 TEST(WorldCamera, FrameIsRgbAtTheConfiguredSize) {
-  SimOptions options;
-  options.camera.width_px = 160;
-  options.camera.height_px = 120;
-  World world(Room("  r4: [2.0, 2.0, 0]\n"), options, 1);
+  robot::RobotConfig small = AtrvJr();
+  small.camera.width_px = 160;
+  small.camera.height_px = 120;
+  World world(Room("  r4: [2.0, 2.0, 0]\n"), SimOptions{}, small, 1);
   world.Step(0.5);
-  const behavior::CameraFrame f = world.RenderCamera("r4", 1);
+  const robot::CameraFrame f = world.RenderCamera("r4", 1);
   EXPECT_EQ(f.rgb.type(), CV_8UC3);
   EXPECT_EQ(f.rgb.cols, 160);
   EXPECT_EQ(f.rgb.rows, 120);
@@ -67,7 +70,7 @@ TEST(WorldCamera, FrameIsRgbAtTheConfiguredSize) {
 
 TEST(WorldCamera, BeaconShowsRedAndBlueAtItsProjectedColumn) {
   for (const SimOptions& options : {Ideal(), SimOptions{}}) {
-    World world(Room("  r4: [2.0, 1.7, 0]\n"), options, 5);
+    World world(Room("  r4: [2.0, 1.7, 0]\n"), options, AtrvJr(), 5);
     for (int cam = 0; cam < 2; ++cam) {
       const cv::Mat rgb = world.RenderCamera("r4", cam).rgb;
       const Blob red = Find(rgb, IsRed);
@@ -83,7 +86,7 @@ TEST(WorldCamera, BeaconShowsRedAndBlueAtItsProjectedColumn) {
 }
 
 TEST(WorldCamera, PanningMovesTheBeaconAcrossTheImage) {
-  World world(Room("  r4: [2.0, 2.0, 0]\n"), Ideal(), 1);
+  World world(Room("  r4: [2.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   world.SetPan("r4", 0, 0.3);  // look left: the beacon moves right in the image
   world.Step(1.0);
   const Blob red = Find(world.RenderCamera("r4", 0).rgb, IsRed);
@@ -96,7 +99,7 @@ TEST(WorldCamera, PanningMovesTheBeaconAcrossTheImage) {
 }
 
 TEST(WorldCamera, CoverIsYellowWhereItIsAndTheBeaconIsNot) {
-  World world(Room("  r4: [2.0, 2.0, 0]\n", "cover:\n  - [[4.0, 2.5], [4.0, 3.5]]\n"), Ideal(), 1);
+  World world(Room("  r4: [2.0, 2.0, 0]\n", "cover:\n  - [[4.0, 2.5], [4.0, 3.5]]\n"), Ideal(), AtrvJr(), 1);
   const cv::Mat rgb = world.RenderCamera("r4", 0).rgb;
   const double left_end = ProjectColumn(world, "r4", 0, {4.0, 2.5});
   ASSERT_GT(left_end, 40);
@@ -110,14 +113,14 @@ TEST(WorldCamera, CoverIsYellowWhereItIsAndTheBeaconIsNot) {
 }
 
 TEST(WorldCamera, CoverHidesTheBeaconBehindIt) {
-  World world(Room("  r4: [2.0, 2.0, 0]\n", "cover:\n  - [[4.0, 1.0], [4.0, 3.0]]\n"), Ideal(), 1);
+  World world(Room("  r4: [2.0, 2.0, 0]\n", "cover:\n  - [[4.0, 1.0], [4.0, 3.0]]\n"), Ideal(), AtrvJr(), 1);
   const cv::Mat rgb = world.RenderCamera("r4", 0).rgb;
   EXPECT_EQ(Find(rgb, IsRed).count, 0);
   EXPECT_GT(Find(rgb, IsYellow).count, rgb.rows * rgb.cols / 10);
 }
 
 TEST(WorldCamera, RobotsSeeEachOther) {
-  World world(Room("  r4: [1.0, 2.0, 0]\n  r5: [3.0, 2.0, 180]\n"), Ideal(), 1);
+  World world(Room("  r4: [1.0, 2.0, 0]\n  r5: [3.0, 2.0, 180]\n"), Ideal(), AtrvJr(), 1);
   for (const char* robot : {"r4", "r5"}) {
     const cv::Mat rgb = world.RenderCamera(robot, 0).rgb;
     const Blob dark = Find(rgb, IsDark);
@@ -127,7 +130,7 @@ TEST(WorldCamera, RobotsSeeEachOther) {
     EXPECT_NEAR(dark.mean_x, ProjectColumn(world, robot, 0, at), 4.0) << robot;
   }
   // Without the companion, the same view has no dark body in it.
-  World alone(Room("  r4: [1.0, 2.0, 0]\n"), Ideal(), 1);
+  World alone(Room("  r4: [1.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   EXPECT_EQ(Find(alone.RenderCamera("r4", 0).rgb, IsDark).count, 0);
 }
 
@@ -135,7 +138,7 @@ TEST(WorldCamera, IntrudersAppearAndMove) {
   World world(Room("  r4: [1.0, 2.0, 0]\n",
                    "cover: []\nintruders:\n  - {path: [[4.0, 1.0], [4.0, 3.0]], speed: 0.5, "
                    "start_s: 1}\n"),
-              Ideal(), 1);
+              Ideal(), AtrvJr(), 1);
   const Blob before = Find(world.RenderCamera("r4", 0).rgb, IsGreen);
   world.Step(2.0);
   const Blob after = Find(world.RenderCamera("r4", 0).rgb, IsGreen);
@@ -147,12 +150,12 @@ TEST(WorldCamera, IntrudersAppearAndMove) {
 }
 
 TEST(WorldCamera, NoiseAndLightingVaryButKeepColoursRecognisable) {
-  World world(Room("  r4: [2.0, 2.0, 0]\n"), SimOptions{}, 9);
+  World world(Room("  r4: [2.0, 2.0, 0]\n"), SimOptions{}, AtrvJr(), 9);
   const cv::Mat a = world.RenderCamera("r4", 0).rgb;
   const cv::Mat b = world.RenderCamera("r4", 0).rgb;
   EXPECT_GT(cv::norm(a, b, cv::NORM_L1), 0.0);     // fresh noise every frame
   EXPECT_LT(cv::norm(a, b, cv::NORM_INF), 60.0);   // but only noise
-  World ideal(Room("  r4: [2.0, 2.0, 0]\n"), Ideal(), 9);
+  World ideal(Room("  r4: [2.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 9);
   const cv::Mat clean = ideal.RenderCamera("r4", 0).rgb;
   EXPECT_EQ(cv::norm(clean, ideal.RenderCamera("r4", 0).rgb, cv::NORM_INF), 0.0);
 }

@@ -2,21 +2,24 @@
 #include <gtest/gtest.h>
 
 #include "overwatch/sim/world.hpp"
+#include "sim_test_util.hpp"
 
 namespace overwatch::sim {
 namespace {
+
+using test::AtrvJr;
 
 const std::string kArenas = OVERWATCH_ARENAS_DIR;
 
 struct Trace {
   std::vector<cv::Mat> frames;
-  std::vector<sonar::SonarRing> sonar;
+  std::vector<robot::SonarRing> sonar;
   std::vector<double> compass;
   std::vector<Pose2D> odometry;
 };
 
 Trace RunLab(std::uint64_t seed) {
-  World world(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, seed);
+  World world(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), seed);
   Trace trace;
   world.SetCommand("r4", {0.3, 0.1});
   world.SetCommand("r5", {0.2, -0.1});
@@ -62,8 +65,8 @@ TEST(WorldDeterminism, DifferentSeedGivesDifferentNoise) {
 }
 
 TEST(WorldDeterminism, SamplingOneSensorDoesNotChangeAnother) {
-  World a(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, 5);
-  World b(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, 5);
+  World a(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
+  World b(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
   for (int k = 0; k < 5; ++k) b.Sonar("r4");  // extra sonar reads only in b
   EXPECT_EQ(a.Compass("r4"), b.Compass("r4"));
   EXPECT_EQ(cv::norm(a.RenderCamera("r4", 0).rgb, b.RenderCamera("r4", 0).rgb, cv::NORM_INF), 0);

@@ -10,11 +10,13 @@
 namespace overwatch::sim {
 namespace {
 
+using test::AtrvJr;
+
 using test::Ideal;
 using test::Room;
 
 TEST(WorldDrive, SpeedYawRateAndAccelerationAreLimited) {
-  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), 1);
+  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   world.SetCommand("r4", {5.0, 9.0});
   world.Step(0.1);
   EXPECT_NEAR(world.Truth("r4").velocity.linear_mps, 0.1, 1e-9);    // 1 m/s^2
@@ -30,7 +32,7 @@ TEST(WorldDrive, SpeedYawRateAndAccelerationAreLimited) {
 }
 
 TEST(WorldDrive, StraightLineMatchesKinematics) {
-  World world(Room("  r4: [1.0, 2.0, 0]\n"), Ideal(), 1);
+  World world(Room("  r4: [1.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   world.SetCommand("r4", {0.4, 0.0});
   // 40 sub-steps of 10 ms accelerating by 0.01 m/s each (semi-implicit Euler: 0.082 m), then
   // 4.6 s at 0.4 m/s.
@@ -44,9 +46,9 @@ TEST(WorldDrive, StraightLineMatchesKinematics) {
 
 TEST(WorldDrive, RobotDrivenAtAWallStopsAtItWithOneCollision) {
   const SimOptions options = Ideal();
-  World world(Room("  r4: [1.0, 2.0, 0]\n"), options, 1);
+  World world(Room("  r4: [1.0, 2.0, 0]\n"), options, AtrvJr(), 1);
   world.SetCommand("r4", {0.5, 0.0});
-  const double limit = 6.0 - options.base.radius_m;
+  const double limit = 6.0 - AtrvJr().base.radius_m;
   for (int i = 0; i < 1000; ++i) {  // 20 s, pushing against the wall for most of it
     world.Step(0.02);
     ASSERT_LE(world.Truth("r4").pose.x_m, limit + 1e-9) << "t=" << world.time_s();
@@ -63,7 +65,7 @@ TEST(WorldDrive, RobotDrivenAtAWallStopsAtItWithOneCollision) {
 }
 
 TEST(WorldDrive, ThinCoverSegmentIsNeverCrossedEvenAtSlantAndLargeSteps) {
-  World world(Room("  r4: [1.0, 1.6, 0.3]\n", "cover:\n  - [[3.0, 1.0], [3.0, 3.5]]\n"), Ideal(),
+  World world(Room("  r4: [1.0, 1.6, 0.3]\n", "cover:\n  - [[3.0, 1.0], [3.0, 3.5]]\n"), Ideal(), AtrvJr(),
               1);
   world.SetCommand("r4", {0.5, 0.0});
   for (int i = 0; i < 40; ++i) {
@@ -74,7 +76,7 @@ TEST(WorldDrive, ThinCoverSegmentIsNeverCrossedEvenAtSlantAndLargeSteps) {
 }
 
 TEST(WorldDrive, RobotsCollideWithEachOtherAndNeverOverlap) {
-  World world(Room("  r4: [1.5, 2.0, 0]\n  r5: [4.5, 2.0, 180]\n"), Ideal(), 1);
+  World world(Room("  r4: [1.5, 2.0, 0]\n  r5: [4.5, 2.0, 180]\n"), Ideal(), AtrvJr(), 1);
   world.SetCommand("r4", {0.5, 0.0});
   world.SetCommand("r5", {0.5, 0.0});
   for (int i = 0; i < 500; ++i) {
@@ -89,7 +91,7 @@ TEST(WorldDrive, RobotsCollideWithEachOtherAndNeverOverlap) {
 TEST(WorldDrive, IntrudersDoNotBlockOrCountAsCollisions) {
   World world(Room("  r4: [1.0, 2.0, 0]\n",
                    "cover: []\nintruders:\n  - {path: [[3, 2], [3, 2.1]], speed: 0}\n"),
-              Ideal(), 1);
+              Ideal(), AtrvJr(), 1);
   world.SetCommand("r4", {0.5, 0.0});
   world.Step(8.0);
   EXPECT_GT(world.Truth("r4").pose.x_m, 4.0);
@@ -97,7 +99,7 @@ TEST(WorldDrive, IntrudersDoNotBlockOrCountAsCollisions) {
 }
 
 TEST(WorldDrive, PanSlewsAtItsRateAndIsClampedToItsLimits) {
-  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), 1);
+  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   world.SetPan("r4", 0, 1.0);
   world.SetPan("r4", 1, -10.0);
   world.Step(0.25);
@@ -105,12 +107,12 @@ TEST(WorldDrive, PanSlewsAtItsRateAndIsClampedToItsLimits) {
   EXPECT_NEAR(world.Pan("r4", 1), -0.5, 1e-9);
   world.Step(2.0);
   EXPECT_NEAR(world.Pan("r4", 0), 1.0, 1e-9);
-  EXPECT_NEAR(world.Pan("r4", 1), Ideal().camera.pan_min_rad, 1e-9);
+  EXPECT_NEAR(world.Pan("r4", 1), AtrvJr().camera.pan_min_rad, 1e-9);
   EXPECT_NEAR(world.RenderCamera("r4", 0).pan_rad, 1.0, 1e-9);
 }
 
 TEST(WorldDrive, BadNamesIndicesAndStepsThrow) {
-  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), 1);
+  World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), AtrvJr(), 1);
   EXPECT_THROW(world.SetCommand("r9", {}), std::out_of_range);
   EXPECT_THROW(world.Truth("r9"), std::out_of_range);
   EXPECT_THROW(world.SetPan("r4", 2, 0.0), std::out_of_range);
@@ -120,20 +122,23 @@ TEST(WorldDrive, BadNamesIndicesAndStepsThrow) {
 }
 
 TEST(WorldDrive, InvalidOptionsAndStartsAreRejectedNamingTheField) {
-  SimOptions fast = Ideal();
-  fast.base.max_speed_mps = 0.7;
+  robot::RobotConfig fast = AtrvJr();
+  fast.base.max_speed_mps = 5.0;
   try {
-    World world(Room("  r4: [3.0, 2.0, 0]\n"), fast, 1);
-    ADD_FAILURE() << "accepted max_speed_mps 0.7";
+    World world(Room("  r4: [3.0, 2.0, 0]\n"), Ideal(), fast, 1);
+    ADD_FAILURE() << "accepted max_speed_mps 5";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("base.max_speed_mps"), std::string::npos) << e.what();
   }
-  SimOptions big = Ideal();
+  robot::RobotConfig big = AtrvJr();
   big.base.radius_m = 1.0;  // the start is 1.0 m from the west wall: touching
-  EXPECT_THROW(World(Room("  r4: [1.0, 2.0, 0]\n"), big, 1), std::invalid_argument);
+  EXPECT_THROW(World(Room("  r4: [1.0, 2.0, 0]\n"), Ideal(), big, 1), std::invalid_argument);
   big.base.radius_m = 0.6;  // starts 1.0 m apart, need 1.2
-  EXPECT_THROW(World(Room("  r4: [2.0, 2.0, 0]\n  r5: [3.0, 2.0, 0]\n"), big, 1),
+  EXPECT_THROW(World(Room("  r4: [2.0, 2.0, 0]\n  r5: [3.0, 2.0, 0]\n"), Ideal(), big, 1),
                std::invalid_argument);
+  SimOptions coarse = Ideal();
+  coarse.physics.max_substep_s = 0.1;
+  EXPECT_THROW(World(Room("  r4: [3.0, 2.0, 0]\n"), coarse, AtrvJr(), 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -117,6 +117,20 @@ std::string YamlField::AsString() const {
   return node_.Scalar();
 }
 
+void ReadFields(const YamlField& section, const std::vector<FieldRef>& fields, Presence presence) {
+  std::vector<const char*> names;
+  for (const FieldRef& ref : fields) names.push_back(ref.name);
+  section.RejectUnknownKeys(names);
+  for (const FieldRef& ref : fields) {
+    const YamlField f = presence == Presence::kRequired ? section.Required(ref.name)
+                                                        : section.Optional(ref.name);
+    if (!f.IsDefined()) continue;
+    if (auto* d = std::get_if<double*>(&ref.target)) **d = f.AsDouble();
+    if (auto* i = std::get_if<int*>(&ref.target)) **i = f.AsInt();
+    if (auto* b = std::get_if<bool*>(&ref.target)) **b = f.AsBool();
+  }
+}
+
 std::string ReadConfigFile(const std::string& path, ErrorFn fail) {
   std::ifstream in(path);
   if (!in) Raise(fail, path, "<document>", "cannot open the file");

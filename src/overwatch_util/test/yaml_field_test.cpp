@@ -61,5 +61,19 @@ TEST(ValidateLoaded, TurnsTheTypedOptionErrorIntoTheLoadersError) {
   }
 }
 
+TEST(ReadFields, FillsTheTableAndNamesWhatIsWrong) {
+  double speed = 1;
+  int beams = 0;
+  bool fitted = false;
+  const std::vector<FieldRef> fields{{"speed", &speed}, {"beams", &beams}, {"fitted", &fitted}};
+  ReadFields(Root("{beams: 181, fitted: true}"), fields, Presence::kOptional);
+  EXPECT_EQ(speed, 1);  // left out: kept
+  EXPECT_EQ(beams, 181);
+  EXPECT_TRUE(fitted);
+  EXPECT_THROW(ReadFields(Root("{beams: 181, fitted: true}"), fields, Presence::kRequired),
+               TestError);  // speed missing
+  EXPECT_THROW(ReadFields(Root("{spede: 1}"), fields, Presence::kOptional), TestError);
+}
+
 }  // namespace
 }  // namespace overwatch::util

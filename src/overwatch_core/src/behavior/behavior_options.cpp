@@ -9,23 +9,12 @@
 namespace overwatch::behavior {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Throws "BehaviorOptions.<field> = <value>: must be in [lo, hi]" unless lo <= value <= hi.
 void InRange(double value, double lo, double hi, const char* field) {
   util::RequireInRange(std::string("BehaviorOptions.") + field, value, util::Range::Closed(lo, hi));
 }
 
 }  // namespace
-
-void CameraCalibration::Validate() const {
-  InRange(hfov_rad, 0.1, 2.6, "camera.hfov_rad");
-  InRange(height_m, 0.05, 3.0, "camera.height_m");
-  InRange(mount_forward_m, -1.0, 1.0, "camera.mount_forward_m");
-  InRange(lateral_offset_m, 0.0, 1.0, "camera.lateral_offset_m");
-  InRange(pan_min_rad, -kPi, 0.0, "camera.pan_min_rad");
-  InRange(pan_max_rad, 0.0, kPi, "camera.pan_max_rad");
-}
 
 double BehaviorOptions::EndRange() const {
   return std::min(end_range_m, 2.0 / 3.0 * endpoint_radius_m);
@@ -58,7 +47,7 @@ void BehaviorOptions::Validate() const {
   InRange(start_tie_tolerance_m, 0.0, 10.0, "start_tie_tolerance_m");
   InRange(stopped_hold_s, 0.0, 5.0, "stopped_hold_s");
   InRange(routine_timeout_s, 5.0, 600.0, "routine_timeout_s");
-  camera.Validate();
+  robot.Validate();
   messages.Validate();
 }
 

@@ -5,7 +5,6 @@
 
 #include "overwatch/core/behavior/cover_sighting.hpp"
 #include "overwatch/core/behavior/eyes.hpp"
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/core/vision/bearing.hpp"
 
 namespace overwatch::behavior {
@@ -20,7 +19,7 @@ constexpr double kRefineMaxTurnRadps = 0.3;
 
 // Column where the endpoint estimate falls in a frame (may lie outside the image).
 double PredictedBeaconX(const FrameRecord& frame, const WorldModel& world,
-                        const CameraCalibration& calibration) {
+                        const robot::CameraConfig& calibration) {
   if (frame.beacon) return frame.beacon->x_px;
   const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
   if (!endpoint) return 0.5 * frame.rgb.cols;
@@ -33,7 +32,7 @@ double PredictedBeaconX(const FrameRecord& frame, const WorldModel& world,
 }
 
 std::vector<WallSegment> WallsIn(const FrameRecord& frame, const WorldModel& world,
-                                 const CameraCalibration& calibration) {
+                                 const robot::CameraConfig& calibration) {
   std::vector<WallSegment> walls;
   const double beacon_x = PredictedBeaconX(frame, world, calibration);
   for (const CoverPiece& piece : FindCoverPieces(frame.rgb, frame.pose, calibration, beacon_x)) {
@@ -91,7 +90,7 @@ WayPointSide ApproachSide(const WorldModel& world, WayPointSide fallback) {
 }
 
 BoundForward::BoundForward(const BehaviorOptions& options)
-    : options_(options), search_(options.camera) {}
+    : options_(options), search_(options.robot.camera) {}
 
 void BoundForward::Start(const BoundRequest& request, const WorldModel& world) {
   request_ = request;
@@ -135,35 +134,35 @@ void BoundForward::Enter(BoundPhase phase, const WorldModel& world) {
   }
 }
 
-std::array<double, kNumCameras> BoundForward::ScanPans(const WorldModel& world) const {
-  const double centre = KeepEyesOnWaypoint(world, 0, options_.camera).value_or(0.0);
-  const CameraCalibration& c = options_.camera;
+std::array<double, robot::kNumCameras> BoundForward::ScanPans(const WorldModel& world) const {
+  const double centre = KeepEyesOnWaypoint(world, 0, options_.robot.camera).value_or(0.0);
+  const robot::CameraConfig& c = options_.robot.camera;
   return {std::clamp(centre + options_.scan_pan_offset_rad, c.pan_min_rad, c.pan_max_rad),
           std::clamp(centre - options_.scan_pan_offset_rad, c.pan_min_rad, c.pan_max_rad)};
 }
 
-std::array<double, kNumCameras> BoundForward::Pans(const WorldModel& world) const {
+std::array<double, robot::kNumCameras> BoundForward::Pans(const WorldModel& world) const {
   if (phase_ == BoundPhase::kScan) return ScanPans(world);
   if (phase_ == BoundPhase::kSearch) return search_pans_;
-  const double eyes = KeepEyesOnWaypoint(world, 0, options_.camera).value_or(0.0);
+  const double eyes = KeepEyesOnWaypoint(world, 0, options_.robot.camera).value_or(0.0);
   double wall = eyes;
   if (cover_ && (phase_ == BoundPhase::kToWall || phase_ == BoundPhase::kRotate)) {
-    wall = PanToward(world, 0.5 * (cover_->wall.near + cover_->goal), 1, options_.camera);
+    wall = PanToward(world, 0.5 * (cover_->wall.near + cover_->goal), 1, options_.robot.camera);
   }
   return {eyes, wall};
 }
 
 void BoundForward::CollectScan(const WorldModel& world) {
-  const std::array<double, kNumCameras> pans = ScanPans(world);
+  const std::array<double, robot::kNumCameras> pans = ScanPans(world);
   if (!IsStill(world)) return;
-  for (int camera = 0; camera < kNumCameras; ++camera) {
+  for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     auto& done = scanned_[static_cast<std::size_t>(camera)];
     if (done || !FreshFrameAt(world, camera, pans[static_cast<std::size_t>(camera)],
                               kScanPanToleranceRad)) {
       continue;
     }
     done = true;
-    const std::vector<WallSegment> seen = WallsIn(*world.frame(camera), world, options_.camera);
+    const std::vector<WallSegment> seen = WallsIn(*world.frame(camera), world, options_.robot.camera);
     walls_.insert(walls_.end(), seen.begin(), seen.end());
   }
 }
@@ -183,7 +182,7 @@ void BoundForward::RefineCover(const WorldModel& world) {
       std::abs(world.velocity().angular_radps) > kRefineMaxTurnRadps) {
     return;
   }
-  for (const WallSegment& wall : WallsIn(*frame, world, options_.camera)) {
+  for (const WallSegment& wall : WallsIn(*frame, world, options_.robot.camera)) {
     const bool close = world.DistanceTo(wall.near) < kRefineMaxRangeM;
     const bool same = (wall.near - cover_->wall.near).norm() < kRefineMatchM;
     if (!close || !same) continue;
@@ -204,9 +203,10 @@ void BoundForward::StartRelocation(const WorldModel& world) {
   // Toward the sonar that sees farthest (no echo counts as far), nearest to ahead on ties.
   double best_yaw = 0;
   double best_range = -1;
-  for (int i = 0; i < sonar::kNumSonars; ++i) {
-    const double range = std::min(world.sonar().reading(i), sonar::kMaxRangeM);
-    const double yaw = sonar::kSonarLayout[static_cast<std::size_t>(i)].yaw_rad;
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    const robot::SonarLayout& layout = world.sonar().layout();
+    const double range = std::min(world.sonar().reading(i), layout.max_range_m);
+    const double yaw = layout.mounts[static_cast<std::size_t>(i)].yaw_rad;
     if (range > best_range + 1e-6 ||
         (std::abs(range - best_range) <= 1e-6 && std::abs(yaw) < std::abs(best_yaw))) {
       best_range = range;

@@ -33,9 +33,9 @@ BoundingBehavior::BoundingBehavior(const BehaviorOptions& options)
       world_(options_),
       messenger_(options_.robot_name, options_.companion_name, options_.messages),
       coordinator_(options_.robot_name, options_.companion_name, options_.start_tie_tolerance_m),
-      search_(options_.camera),
+      search_(options_.robot.camera),
       bound_(options_),
-      eyes_(options_.camera) {}
+      eyes_(options_.robot.camera) {}
 
 bool BoundingBehavior::danger_active() const {
   return danger_until_ns_ && world_.now_ns() < *danger_until_ns_;
@@ -142,9 +142,9 @@ DriveContext BoundingBehavior::Drive() const {
 }
 
 void BoundingBehavior::EyesOnWaypoint(Outputs& out) const {
-  for (int camera = 0; camera < kNumCameras; ++camera) {
+  for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     out.pan_cmd_rad[static_cast<std::size_t>(camera)] =
-        KeepEyesOnWaypoint(world_, camera, options_.camera).value_or(0.0);
+        KeepEyesOnWaypoint(world_, camera, options_.robot.camera).value_or(0.0);
   }
 }
 

@@ -7,7 +7,7 @@
 namespace overwatch::behavior {
 
 CameraPose CameraPoseAt(const Pose2D& robot, int camera, double pan_rad,
-                        const CameraCalibration& calibration) {
+                        const robot::CameraConfig& calibration) {
   const double lateral = camera == 0 ? calibration.lateral_offset_m : -calibration.lateral_offset_m;
   const double c = std::cos(robot.yaw_rad);
   const double s = std::sin(robot.yaw_rad);

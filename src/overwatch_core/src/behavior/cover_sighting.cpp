@@ -19,7 +19,7 @@ struct Run {
 struct FrameContext {
   const cv::Mat& yellow;  // CV_8UC1
   const CameraPose& camera;
-  const CameraCalibration& calibration;
+  const robot::CameraConfig& calibration;
   double focal_px;
   int min_column_px;  // yellow pixels a column needs to count as wall
 };
@@ -62,7 +62,7 @@ std::vector<cv::Point2f> FloorPoints(const FrameContext& ctx, const Run& run) {
     const std::optional<int> row = LowestYellowRow(ctx.yellow, x);
     if (!row || *row >= ctx.yellow.rows - 1) continue;
     const std::optional<double> depth =
-        FloorDepthBelowRow(*row, ctx.yellow.rows, ctx.focal_px, ctx.calibration.height_m);
+        FloorDepthBelowRow(*row, ctx.yellow.rows, ctx.focal_px, ctx.calibration.mount_height_m);
     if (!depth) continue;
     const double angle = ColumnAngle(x, ctx.yellow.cols, ctx.calibration.hfov_rad);
     const Eigen::Vector2d p = PointOnRay(ctx.camera, *depth, angle);
@@ -132,7 +132,7 @@ void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bo
 }  // namespace
 
 std::vector<CoverPiece> FindCoverPieces(const cv::Mat& rgb, const CameraPose& camera,
-                                        const CameraCalibration& calibration, double beacon_x_px,
+                                        const robot::CameraConfig& calibration, double beacon_x_px,
                                         const vision::WallOptions& options, int max_pieces) {
   const vision::ColorMasks masks = vision::ClassifyImage(rgb, options.color);
   const FrameContext ctx{masks.yellow, camera, calibration, FocalPx(rgb.cols, calibration.hfov_rad),

@@ -8,7 +8,7 @@
 namespace overwatch::behavior {
 
 double PanToward(const WorldModel& world, const Eigen::Vector2d& target, int camera,
-                 const CameraCalibration& calibration) {
+                 const robot::CameraConfig& calibration) {
   const CameraPose mount = CameraPoseAt(world.pose(), camera, 0.0, calibration);
   const Eigen::Vector2d d = target - mount.position;
   const double pan = vision::AngleDifference(std::atan2(d.y(), d.x()), world.pose().yaw_rad);
@@ -16,7 +16,7 @@ double PanToward(const WorldModel& world, const Eigen::Vector2d& target, int cam
 }
 
 std::optional<double> KeepEyesOnWaypoint(const WorldModel& world, int camera,
-                                         const CameraCalibration& calibration) {
+                                         const robot::CameraConfig& calibration) {
   const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
   if (!endpoint) return std::nullopt;
   return PanToward(world, *endpoint, camera, calibration);
@@ -34,22 +34,22 @@ bool FreshFrameAt(const WorldModel& world, int camera, double pan_rad, double to
   return frame && frame->fresh && std::abs(frame->pan_rad - pan_rad) <= tolerance_rad;
 }
 
-BeaconSearch::BeaconSearch(const CameraCalibration& calibration) : calibration_(calibration) {
+BeaconSearch::BeaconSearch(const robot::CameraConfig& calibration) : calibration_(calibration) {
   const double step_rad = 0.85 * calibration_.hfov_rad;
   const double reach = std::max(calibration_.pan_max_rad, -calibration_.pan_min_rad);
   steps_ = 1 + static_cast<int>(std::ceil(reach / step_rad));
 }
 
-std::array<double, kNumCameras> BeaconSearch::PansFor(int step) const {
+std::array<double, robot::kNumCameras> BeaconSearch::PansFor(int step) const {
   const double step_rad = 0.85 * calibration_.hfov_rad;
   return {std::min(calibration_.pan_max_rad, step * step_rad),
           std::max(calibration_.pan_min_rad, -step * step_rad)};
 }
 
-std::array<double, kNumCameras> BeaconSearch::Step(const WorldModel& world,
-                                                   const std::array<bool, kNumCameras>& use) {
-  std::array<double, kNumCameras> pans = PansFor(step_);
-  for (int camera = 0; camera < kNumCameras; ++camera) {
+std::array<double, robot::kNumCameras> BeaconSearch::Step(const WorldModel& world,
+                                                   const std::array<bool, robot::kNumCameras>& use) {
+  std::array<double, robot::kNumCameras> pans = PansFor(step_);
+  for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     const auto c = static_cast<std::size_t>(camera);
     if (!use[c] || FreshFrameAt(world, camera, pans[c])) seen_[c] = true;
   }

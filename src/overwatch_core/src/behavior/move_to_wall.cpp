@@ -6,9 +6,17 @@
 namespace overwatch::behavior {
 namespace {
 
-constexpr double kFrontOverhangM = 0.40;  // body centre to the front sonars (kSonarLayout)
 constexpr double kWallMatchM = 0.8;       // wall line estimate vs echo: same wall if this close
 constexpr double kPassedM = 0.4;
+
+// Body centre to the front sonars (0.40 m on the ATRV-Jr): the farthest forward front mount.
+double FrontOverhangM(const robot::SonarLayout& layout) {
+  double overhang = 0;
+  for (const robot::SonarMount& m : layout.mounts) {
+    if (m.side == robot::SonarSide::kFront) overhang = std::max(overhang, m.x_m);
+  }
+  return overhang;
+}
 
 double DistanceToLine(const Eigen::Vector2d& p, const WallSegment& wall) {
   const Eigen::Vector2d along = (wall.far - wall.near).normalized();
@@ -26,7 +34,8 @@ void MoveToWall::Start(const CoverGoal& goal, const WorldModel& world) {
 }
 
 bool MoveToWall::EchoIsWall(const WorldModel& world, double ahead_m) const {
-  const double to_line = DistanceToLine(world.pose().position(), goal_.wall) - kFrontOverhangM;
+  const double to_line = DistanceToLine(world.pose().position(), goal_.wall) -
+                         FrontOverhangM(world.sonar().layout());
   return to_line <= ahead_m + kWallMatchM;
 }
 

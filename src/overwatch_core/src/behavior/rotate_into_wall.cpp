@@ -3,7 +3,6 @@
 #include <cmath>
 #include <utility>
 
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/core/vision/bearing.hpp"
 
 namespace overwatch::behavior {
@@ -14,15 +13,16 @@ constexpr double kSquareUpMaxRad = 0.35;  // corrections above this are not this
 constexpr double kSideMaxM = 1.5;
 
 // The two sonars of a side whose beams are perpendicular to it, aft one first.
-std::pair<int, int> PerpendicularPair(bool left) {
+std::pair<int, int> PerpendicularPair(const robot::SonarLayout& layout, bool left) {
   int aft = -1;
   int fore = -1;
   const double want = left ? 1.5708 : -1.5708;
-  for (int i = 0; i < sonar::kNumSonars; ++i) {
-    const sonar::SonarMount& m = sonar::kSonarLayout[static_cast<std::size_t>(i)];
+  const auto x_of = [&layout](int i) { return layout.mounts[static_cast<std::size_t>(i)].x_m; };
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    const robot::SonarMount& m = layout.mounts[static_cast<std::size_t>(i)];
     if (std::abs(m.yaw_rad - want) > 0.01) continue;
-    if (aft < 0 || m.x_m < sonar::kSonarLayout[static_cast<std::size_t>(aft)].x_m) aft = i;
-    if (fore < 0 || m.x_m > sonar::kSonarLayout[static_cast<std::size_t>(fore)].x_m) fore = i;
+    if (aft < 0 || m.x_m < x_of(aft)) aft = i;
+    if (fore < 0 || m.x_m > x_of(fore)) fore = i;
   }
   return {aft, fore};
 }
@@ -36,13 +36,14 @@ void RotateIntoWall::Start(double heading_rad, bool wall_on_left, std::int64_t n
 }
 
 std::optional<double> RotateIntoWall::SonarCorrection(const WorldModel& world) const {
-  const auto [aft, fore] = PerpendicularPair(wall_on_left_);
+  const robot::SonarLayout& layout = world.sonar().layout();
+  const auto [aft, fore] = PerpendicularPair(layout, wall_on_left_);
   if (aft < 0 || fore < 0 || aft == fore) return std::nullopt;
   const double a = world.sonar().reading(aft);
   const double f = world.sonar().reading(fore);
   if (!(a < kSideMaxM) || !(f < kSideMaxM)) return std::nullopt;
-  const double dx = sonar::kSonarLayout[static_cast<std::size_t>(fore)].x_m -
-                    sonar::kSonarLayout[static_cast<std::size_t>(aft)].x_m;
+  const double dx = layout.mounts[static_cast<std::size_t>(fore)].x_m -
+                    layout.mounts[static_cast<std::size_t>(aft)].x_m;
   // The wall closing in ahead means the robot points into it: turn away from it.
   const double toward_wall = std::atan2(a - f, dx);
   const double correction = wall_on_left_ ? -toward_wall : toward_wall;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "overwatch/core/sonar/sonar_layout.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -12,18 +11,21 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kAheadHalfRad = 20.0 * 3.14159265358979323846 / 180.0;
 
-bool IsEcho(double range_m) {
-  return std::isfinite(range_m) && range_m >= sonar::kMinRangeM && range_m < sonar::kMaxRangeM;
+bool IsEcho(double range_m, const robot::SonarLayout& layout) {
+  return std::isfinite(range_m) && range_m >= layout.min_range_m && range_m < layout.max_range_m;
 }
 
 }  // namespace
 
-SonarView::SonarView(double hold_s) : hold_s_(hold_s) { held_.fill(kInf); }
+SonarView::SonarView(const robot::SonarLayout& layout, double hold_s)
+    : layout_(layout), options_(sonar::SonarOptions::Of(layout)), hold_s_(hold_s) {
+  held_.fill(kInf);
+}
 
-void SonarView::Update(const sonar::SonarRing& ring, std::int64_t now_ns) {
+void SonarView::Update(const robot::SonarRing& ring, std::int64_t now_ns) {
   const auto hold_ns = static_cast<std::int64_t>(hold_s_ * 1e9);
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    if (IsEcho(ring[i])) {
+    if (IsEcho(ring[i], layout_)) {
       held_[i] = ring[i];
       echo_ns_[i] = now_ns;
     } else if (!has_data_ || now_ns - echo_ns_[i] > hold_ns) {
@@ -31,7 +33,7 @@ void SonarView::Update(const sonar::SonarRing& ring, std::int64_t now_ns) {
     }
   }
   has_data_ = true;
-  check_ = sonar::CheckSonar(held_);
+  check_ = sonar::CheckSonar(held_, layout_, options_);
   recent_ahead_[static_cast<std::size_t>(updates_ % 3)] = ahead_m();
   ++updates_;
 }
@@ -39,7 +41,7 @@ void SonarView::Update(const sonar::SonarRing& ring, std::int64_t now_ns) {
 double SonarView::MinInSector(double lo_rad, double hi_rad) const {
   double best = kInf;
   for (std::size_t i = 0; i < held_.size(); ++i) {
-    const double yaw = sonar::kSonarLayout[i].yaw_rad;
+    const double yaw = layout_.mounts[i].yaw_rad;
     if (yaw >= lo_rad && yaw <= hi_rad) best = std::min(best, held_[i]);
   }
   return best;
@@ -48,7 +50,7 @@ double SonarView::MinInSector(double lo_rad, double hi_rad) const {
 double SonarView::ahead_m() const {
   double best = kInf;
   for (std::size_t i = 0; i < held_.size(); ++i) {
-    const double yaw = sonar::kSonarLayout[i].yaw_rad;
+    const double yaw = layout_.mounts[i].yaw_rad;
     if (std::abs(yaw) <= kAheadHalfRad) best = std::min(best, held_[i] * std::cos(yaw));
   }
   return best;

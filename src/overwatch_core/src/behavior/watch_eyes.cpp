@@ -15,7 +15,7 @@ constexpr double kSameYawRad = 0.005;
 
 }  // namespace
 
-WatchEyes::WatchEyes(const CameraCalibration& calibration, const WatchEyesOptions& options)
+WatchEyes::WatchEyes(const robot::CameraConfig& calibration, const WatchEyesOptions& options)
     : calibration_(calibration), options_(options) {}
 
 void WatchEyes::Reset() {
@@ -78,7 +78,7 @@ WatchOutput WatchEyes::Step(const WorldModel& world) {
     hold_pan_rad_ = target;
   }
   std::optional<double> seen;
-  for (int camera = 0; camera < kNumCameras; ++camera) {
+  for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     const std::optional<double> bearing = Look(camera, world);
     if (bearing && !IsCompanion(*bearing, world)) seen = bearing;
   }

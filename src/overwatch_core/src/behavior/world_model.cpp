@@ -17,7 +17,8 @@ double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 }  // namespace
 
-WorldModel::WorldModel(const BehaviorOptions& options) : options_(options) {}
+WorldModel::WorldModel(const BehaviorOptions& options)
+    : options_(options), sonar_(options.robot.sonar) {}
 
 void WorldModel::Update(const Inputs& inputs) {
   now_ns_ = inputs.now_ns;
@@ -25,7 +26,7 @@ void WorldModel::Update(const Inputs& inputs) {
   if (inputs.odometry) UpdatePose(*inputs.odometry);
   if (inputs.compass_yaw_rad) UpdateCompass(*inputs.compass_yaw_rad);
   if (inputs.sonar) sonar_.Update(*inputs.sonar, now_ns_);
-  for (int camera = 0; camera < kNumCameras; ++camera) {
+  for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     const auto& frame = inputs.frames[static_cast<std::size_t>(camera)];
     if (frame && !frame->rgb.empty()) UpdateFrame(camera, *frame);
   }
@@ -64,13 +65,13 @@ Pose2D WorldModel::PoseAt(std::int64_t stamp_ns) const {
   return best ? best->second : pose_;
 }
 
-void WorldModel::UpdateFrame(int camera, const CameraFrame& frame) {
+void WorldModel::UpdateFrame(int camera, const robot::CameraFrame& frame) {
   FrameRecord& record = frames_[static_cast<std::size_t>(camera)];
   record.rgb = frame.rgb;
   record.pan_rad = frame.pan_rad;
   record.stamp_ns = frame.stamp_ns;
-  record.pose = CameraPoseAt(PoseAt(frame.stamp_ns), camera, frame.pan_rad, options_.camera);
-  record.beacon = SightBeacon(frame.rgb, options_.camera.hfov_rad, options_.beacon_side_m);
+  record.pose = CameraPoseAt(PoseAt(frame.stamp_ns), camera, frame.pan_rad, options_.robot.camera);
+  record.beacon = SightBeacon(frame.rgb, options_.robot.camera.hfov_rad, options_.beacon_side_m);
   record.fresh = true;
   has_frame_[static_cast<std::size_t>(camera)] = true;
   if (!record.beacon || !has_pose_) return;
@@ -83,7 +84,7 @@ void WorldModel::UpdateFrame(int camera, const CameraFrame& frame) {
 }
 
 const FrameRecord* WorldModel::frame(int camera) const {
-  if (camera < 0 || camera >= kNumCameras || !has_frame_[static_cast<std::size_t>(camera)]) {
+  if (camera < 0 || camera >= robot::kNumCameras || !has_frame_[static_cast<std::size_t>(camera)]) {
     return nullptr;
   }
   return &frames_[static_cast<std::size_t>(camera)];

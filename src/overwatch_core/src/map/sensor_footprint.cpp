@@ -8,7 +8,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "overwatch/core/geometry/transform.hpp"
-#include "overwatch/core/sonar/sonar_layout.hpp"
+#include "overwatch/util/option_error.hpp"
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::map {
 namespace {
@@ -65,13 +66,13 @@ void AddSonarBeam(const OccupancyGrid& grid, Footprint& f, const Pose2D& sensor,
   const cv::Point2d apex = InRoi(grid, f, sensor.position());
   const bool no_echo = range_m >= model.ranges.max_range_m;  // includes +inf, not NaN
   if (no_echo) {
-    DrawCone(f.free, apex, model.ranges.max_range_m / res, sensor.yaw_rad, model.beam_width_rad,
-             false);
+    DrawCone(f.free, apex, model.ranges.max_range_m / res, sensor.yaw_rad,
+             model.layout.beam_width_rad, false);
     return;
   }
   if (!sonar::IsEcho(range_m, model.ranges)) return;  // NaN, <= 0, below min: no information
-  DrawCone(f.free, apex, range_m / res - 1, sensor.yaw_rad, model.beam_width_rad, false);
-  DrawCone(f.hit, apex, range_m / res, sensor.yaw_rad, model.beam_width_rad, true);
+  DrawCone(f.free, apex, range_m / res - 1, sensor.yaw_rad, model.layout.beam_width_rad, false);
+  DrawCone(f.hit, apex, range_m / res, sensor.yaw_rad, model.layout.beam_width_rad, true);
 }
 
 void AddLadarRay(const OccupancyGrid& grid, Footprint& f, const Pose2D& sensor, double angle_rad,
@@ -95,28 +96,38 @@ void AddLadarRay(const OccupancyGrid& grid, Footprint& f, const Pose2D& sensor, 
 
 }  // namespace
 
+SonarModel SonarModel::Of(const robot::SonarLayout& layout) {
+  SonarModel model;
+  model.layout = layout;
+  model.ranges = sonar::SonarOptions::Of(layout);
+  return model;
+}
+
 void SonarModel::Validate() const {
   ranges.Validate();
-  if (!(beam_width_rad > 0 && beam_width_rad < M_PI)) {
-    throw std::invalid_argument("SonarModel.beam_width_rad = " + std::to_string(beam_width_rad) +
-                                ": must be in (0, pi)");
+  const double width = layout.beam_width_rad;
+  if (!(width > 0 && width < M_PI)) {
+    throw util::OptionError("SonarModel.layout.beam_width_rad", util::FormatNumber(width),
+                            "must be in (0, pi)");
   }
 }
 
-bool ValidScan(const behavior::LadarScan& scan) {
+bool ValidScan(const robot::LadarScan& scan) {
   return std::isfinite(scan.range_max_m) && scan.range_max_m > 0 &&
          scan.range_max_m <= kMaxLadarRangeM &&
          std::isfinite(scan.angle_min_rad) && std::isfinite(scan.angle_increment_rad);
 }
 
 Footprint SonarRingFootprint(const OccupancyGrid& grid, const Pose2D& robot_pose,
-                             const sonar::SonarRing& ring, const SonarModel& model) {
-  constexpr double kBodyReachM = 0.5;  // mounts lie within this of the body origin
-  Footprint f =
-      EmptyFootprint(grid, robot_pose.position(), model.ranges.max_range_m + kBodyReachM);
+                             const robot::SonarRing& ring, const SonarModel& model) {
+  double reach_m = 0.5;  // at least this, so that a compact ring's footprint keeps its size
+  for (const robot::SonarMount& m : model.layout.mounts) {
+    reach_m = std::max(reach_m, std::hypot(m.x_m, m.y_m));
+  }
+  Footprint f = EmptyFootprint(grid, robot_pose.position(), model.ranges.max_range_m + reach_m);
   if (f.empty()) return f;
-  for (int i = 0; i < sonar::kNumSonars; ++i) {
-    const sonar::SonarMount& m = sonar::kSonarLayout[static_cast<std::size_t>(i)];
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    const robot::SonarMount& m = model.layout.mounts[static_cast<std::size_t>(i)];
     const Pose2D sensor = geometry::Compose(robot_pose, Pose2D{m.x_m, m.y_m, m.yaw_rad});
     AddSonarBeam(grid, f, sensor, ring[static_cast<std::size_t>(i)], model);
   }
@@ -124,7 +135,7 @@ Footprint SonarRingFootprint(const OccupancyGrid& grid, const Pose2D& robot_pose
 }
 
 Footprint LadarScanFootprint(const OccupancyGrid& grid, const Pose2D& sensor_pose,
-                             const behavior::LadarScan& scan) {
+                             const robot::LadarScan& scan) {
   Footprint f = EmptyFootprint(grid, sensor_pose.position(), scan.range_max_m);
   if (f.empty()) return f;
   for (std::size_t j = 0; j < scan.ranges_m.size(); ++j) {

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "overwatch/util/option_error.hpp"
+
 namespace overwatch::sonar {
 namespace {
 
@@ -12,7 +14,7 @@ constexpr std::size_t kMaxWindow = 1000;
 
 // Mean of the finite per-sample minima of one side; +inf when there is none.
 template <typename Samples>
-double MeanOfEchoes(const Samples& samples, Side side) {
+double MeanOfEchoes(const Samples& samples, robot::SonarSide side) {
   double sum = 0;
   int count = 0;
   for (const auto& s : samples) {
@@ -49,29 +51,30 @@ double NearestSlope(const Samples& samples) {
 void SonarFilterOptions::Validate() const {
   sonar.Validate();
   if (window < 1 || window > kMaxWindow) {
-    throw std::invalid_argument("SonarFilterOptions.window = " + std::to_string(window) +
-                                ": must be in [1, " + std::to_string(kMaxWindow) + "]");
+    throw util::OptionError("SonarFilterOptions.window", std::to_string(window),
+                            "must be in [1, " + std::to_string(kMaxWindow) + "]");
   }
 }
 
-SonarFilter::SonarFilter(const SonarFilterOptions& options) : options_(options) {
+SonarFilter::SonarFilter(const robot::SonarLayout& layout, const SonarFilterOptions& options)
+    : layout_(layout), options_(options) {
   options_.Validate();
 }
 
-bool SonarFilter::Add(const SonarRing& ring, double t_s) {
+bool SonarFilter::Add(const robot::SonarRing& ring, double t_s) {
   if (!std::isfinite(t_s)) return false;
   if (!window_.empty() && t_s <= window_.back().t_s) return false;
-  window_.push_back({t_s, GroupBySide(ring, options_.sonar)});
+  window_.push_back({t_s, GroupBySide(ring, layout_, options_.sonar)});
   while (window_.size() > options_.window) window_.pop_front();
   return true;
 }
 
 FilteredSonar SonarFilter::Current() const {
   FilteredSonar out;
-  out.smoothed.front_m = MeanOfEchoes(window_, Side::kFront);
-  out.smoothed.rear_m = MeanOfEchoes(window_, Side::kRear);
-  out.smoothed.left_m = MeanOfEchoes(window_, Side::kLeft);
-  out.smoothed.right_m = MeanOfEchoes(window_, Side::kRight);
+  out.smoothed.front_m = MeanOfEchoes(window_, robot::SonarSide::kFront);
+  out.smoothed.rear_m = MeanOfEchoes(window_, robot::SonarSide::kRear);
+  out.smoothed.left_m = MeanOfEchoes(window_, robot::SonarSide::kLeft);
+  out.smoothed.right_m = MeanOfEchoes(window_, robot::SonarSide::kRight);
   out.nearest_m = out.smoothed.Min();
   out.closing_rate_mps = NearestSlope(window_);
   out.samples = window_.size();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "test_world.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -18,7 +19,7 @@ cv::Mat View(const Eigen::Vector2d& beacon_at, double facing_rad, double camera_
   scene.beacon = TestBeacon{beacon_at, facing_rad, 0.6, 0.5};
   CameraPose pose;
   pose.yaw_rad = camera_yaw;
-  return RenderScene(scene, pose, CameraCalibration{});
+  return RenderScene(scene, pose, AtrvJrConfig().camera);
 }
 
 TEST(BeaconSighting, RangeFromApparentHeightHeadOn) {
@@ -50,7 +51,8 @@ TEST(BeaconSighting, CloseUpIsClipped) {
 TEST(BeaconSighting, NothingWithoutTheBeacon) {
   TestScene scene;
   scene.walls.push_back({{3.0, -2.0}, {3.0, 2.0}, true});
-  EXPECT_FALSE(SightBeacon(RenderScene(scene, CameraPose{}, CameraCalibration{}), 1.0472, 0.6));
+  EXPECT_FALSE(
+      SightBeacon(RenderScene(scene, CameraPose{}, AtrvJrConfig().camera), 1.0472, 0.6));
   EXPECT_FALSE(SightBeacon(View({5.0, 0.0}, M_PI, M_PI), 1.0472, 0.6));  // behind the camera
 }
 

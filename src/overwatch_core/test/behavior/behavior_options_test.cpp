@@ -8,6 +8,7 @@
 #include <string>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -16,6 +17,7 @@ BehaviorOptions Valid() {
   BehaviorOptions o;
   o.robot_name = "r4";
   o.companion_name = "r5";
+  o.robot = AtrvJrConfig();
   return o;
 }
 
@@ -42,8 +44,8 @@ TEST(BehaviorOptions, RejectionsNameTheField) {
   ExpectRejected([](BehaviorOptions& o) { o.open_clearance_m = 0.2; }, "open_clearance_m");
   ExpectRejected([](BehaviorOptions& o) { o.wall_stop_m = 0.05; }, "wall_stop_m");
   ExpectRejected([](BehaviorOptions& o) { o.normal_speed_mps = NAN; }, "normal_speed_mps");
-  ExpectRejected([](BehaviorOptions& o) { o.camera.hfov_rad = 3.0; }, "camera.hfov_rad");
-  ExpectRejected([](BehaviorOptions& o) { o.camera.pan_max_rad = -1.0; }, "camera.pan_max_rad");
+  ExpectRejected([](BehaviorOptions& o) { o.robot.camera.hfov_rad = 3.0; }, "camera.hfov_rad");
+  ExpectRejected([](BehaviorOptions& o) { o.robot.camera.pan_max_rad = -1.0; }, "camera.pan_max_rad");
   ExpectRejected([](BehaviorOptions& o) { o.messages.position_period_s = 100; },
                  "position_period_s");
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "test_world.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -33,13 +34,14 @@ class Rig {
  public:
   explicit Rig(TestScene scene, Pose2D start = Pose2D{0, 0, 0})
       : options_(Options()),
-        world_(std::move(scene), start, options_.camera),
+        world_(std::move(scene), start, options_.robot),
         behavior_(options_) {}
 
   static BehaviorOptions Options() {
     BehaviorOptions o;
     o.robot_name = "r4";
     o.companion_name = "r5";
+    o.robot = AtrvJrConfig();
     return o;
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "test_world.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -24,7 +25,7 @@ TEST(CoverSighting, WallAlongTheLineOfSightBecomesAFloorSegment) {
   TestScene scene;
   scene.walls.push_back({{3.0, -0.8}, {4.2, -0.8}, true});
   CameraPose pose;
-  CameraCalibration calibration;
+  const robot::CameraConfig calibration = AtrvJrConfig().camera;
   const cv::Mat frame = RenderScene(scene, pose, calibration);
   const auto pieces = FindCoverPieces(frame, pose, calibration, 160.0);
   ASSERT_EQ(pieces.size(), 1u);
@@ -43,7 +44,7 @@ TEST(CoverSighting, WallAcrossTheViewAndInAnotherFrame) {
   CameraPose pose;
   pose.position = {1.0, 2.0};
   pose.yaw_rad = M_PI / 2;
-  CameraCalibration calibration;
+  const robot::CameraConfig calibration = AtrvJrConfig().camera;
   const cv::Mat frame = RenderScene(scene, pose, calibration);
   const auto pieces = FindCoverPieces(frame, pose, calibration, 200.0);
   ASSERT_EQ(pieces.size(), 1u);
@@ -59,7 +60,7 @@ TEST(CoverSighting, OnePiecePerWallOnBothSides) {
   scene.walls.push_back({{4.0, -1.0}, {5.0, -1.0}, true});
   scene.walls.push_back({{6.0, -3.0}, {6.0, -2.0}, false});  // grey: not cover
   CameraPose pose;
-  CameraCalibration calibration;
+  const robot::CameraConfig calibration = AtrvJrConfig().camera;
   const auto pieces =
       FindCoverPieces(RenderScene(scene, pose, calibration), pose, calibration, 160.0);
   ASSERT_EQ(pieces.size(), 2u);
@@ -72,7 +73,7 @@ TEST(CoverSighting, NoYellowNoPieces) {
   TestScene scene;
   scene.walls.push_back({{3.0, -2.0}, {3.0, 2.0}, false});
   CameraPose pose;
-  CameraCalibration calibration;
+  const robot::CameraConfig calibration = AtrvJrConfig().camera;
   EXPECT_TRUE(
       FindCoverPieces(RenderScene(scene, pose, calibration), pose, calibration, 160.0).empty());
 }
@@ -88,7 +89,7 @@ TEST(CameraGeometry, FloorDepthAndRays) {
   const Eigen::Vector2d p = PointOnRay(pose, 2.0, 0.0);
   EXPECT_NEAR(p.x(), 1.0, 1e-9);
   EXPECT_NEAR(p.y(), 3.0, 1e-9);
-  const CameraPose left = CameraPoseAt(Pose2D{0, 0, 0}, 0, 0.3, CameraCalibration{});
+  const CameraPose left = CameraPoseAt(Pose2D{0, 0, 0}, 0, 0.3, AtrvJrConfig().camera);
   EXPECT_NEAR(left.position.x(), 0.25, 1e-9);
   EXPECT_NEAR(left.position.y(), 0.10, 1e-9);
   EXPECT_NEAR(left.yaw_rad, 0.3, 1e-9);

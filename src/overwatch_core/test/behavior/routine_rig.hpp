@@ -7,6 +7,7 @@
 #include "overwatch/core/behavior/motion.hpp"
 #include "overwatch/core/behavior/world_model.hpp"
 #include "test_world.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::behavior::testing {
 
@@ -15,11 +16,12 @@ struct RoutineRig {
     BehaviorOptions o;
     o.robot_name = "r4";
     o.companion_name = "r5";
+    o.robot = AtrvJrConfig();
     return o;
   }
 
   RoutineRig(TestScene scene, Pose2D start)
-      : options(DefaultOptions()), world(std::move(scene), start, options.camera), model(options) {
+      : options(DefaultOptions()), world(std::move(scene), start, options.robot), model(options) {
     Sense();
   }
 
@@ -37,7 +39,7 @@ struct RoutineRig {
       status = s.status;
       Outputs out;
       out.cmd_vel = s.cmd;
-      out.pan_cmd_rad[0] = KeepEyesOnWaypoint(model, 0, options.camera).value_or(0.0);
+      out.pan_cmd_rad[0] = KeepEyesOnWaypoint(model, 0, options.robot.camera).value_or(0.0);
       world.Apply(out, 0.05);
       min_clearance_m = std::min(min_clearance_m, ClearanceOfWalls());
       Sense(tick % 2 == 1);

@@ -8,7 +8,6 @@
 #include "overwatch/core/behavior/move_to_waypoint.hpp"
 #include "overwatch/core/behavior/orient_vehicle.hpp"
 #include "overwatch/core/behavior/rotate_into_wall.hpp"
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "routine_rig.hpp"
 
 namespace overwatch::behavior {

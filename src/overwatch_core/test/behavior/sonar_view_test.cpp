@@ -5,21 +5,23 @@
 #include <cmath>
 #include <limits>
 
+#include "robot_fixture.hpp"
+
 namespace overwatch::behavior {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kMs = 1'000'000;
 
-sonar::SonarRing Empty() {
-  sonar::SonarRing ring;
+robot::SonarRing Empty() {
+  robot::SonarRing ring;
   ring.fill(kInf);
   return ring;
 }
 
 TEST(SonarView, AheadIsTheFrontCentreSonars) {
-  SonarView view;
-  sonar::SonarRing ring = Empty();
+  SonarView view(AtrvJrConfig().sonar);
+  robot::SonarRing ring = Empty();
   ring[8] = 1.2;
   ring[6] = 0.5;  // 30 degrees left: not "ahead"
   view.Update(ring, 0);
@@ -29,8 +31,8 @@ TEST(SonarView, AheadIsTheFrontCentreSonars) {
 }
 
 TEST(SonarView, OneDropoutIsBridgedAndAStaleEchoExpires) {
-  SonarView view(0.3);
-  sonar::SonarRing ring = Empty();
+  SonarView view(AtrvJrConfig().sonar, 0.3);
+  robot::SonarRing ring = Empty();
   ring[8] = 0.9;
   view.Update(ring, 0);
   view.Update(Empty(), 100 * kMs);
@@ -40,8 +42,8 @@ TEST(SonarView, OneDropoutIsBridgedAndAStaleEchoExpires) {
 }
 
 TEST(SonarView, ReadingsBelowTheMinimumAreNoEcho) {
-  SonarView view;
-  sonar::SonarRing ring = Empty();
+  SonarView view(AtrvJrConfig().sonar);
+  robot::SonarRing ring = Empty();
   ring[8] = 0.05;
   view.Update(ring, 0);
   EXPECT_TRUE(std::isinf(view.ahead_m()));

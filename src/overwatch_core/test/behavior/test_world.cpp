@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "overwatch/core/sonar/sonar_layout.hpp"
 #include "overwatch/core/vision/bearing.hpp"
 
 namespace overwatch::behavior::testing {
@@ -44,7 +43,7 @@ void PaintRows(cv::Mat& rgb, int x, double z0, double z1, double depth, double f
 }  // namespace
 
 cv::Mat RenderScene(const TestScene& scene, const CameraPose& pose,
-                    const CameraCalibration& calibration, int width_px, int height_px) {
+                    const robot::CameraConfig& calibration, int width_px, int height_px) {
   cv::Mat rgb(height_px, width_px, CV_8UC3);
   rgb.rowRange(0, height_px / 2).setTo(kCeiling);
   rgb.rowRange(height_px / 2, height_px).setTo(kFloor);
@@ -62,7 +61,7 @@ cv::Mat RenderScene(const TestScene& scene, const CameraPose& pose,
     }
     const double cosine = std::cos(angle);
     if (wall) {
-      PaintRows(rgb, x, 0.0, scene.wall_height_m, best * cosine, focal, calibration.height_m,
+      PaintRows(rgb, x, 0.0, scene.wall_height_m, best * cosine, focal, calibration.mount_height_m,
                 wall->yellow ? kYellow : kGrey);
     }
     if (!scene.beacon) continue;
@@ -75,15 +74,15 @@ cv::Mat RenderScene(const TestScene& scene, const CameraPose& pose,
     const int column = std::min(3, static_cast<int>(h->second * 4));
     for (int row = 0; row < 4; ++row) {
       const double z1 = b.centre_height_m + 0.5 * b.side_m - row * b.side_m / 4;
-      PaintRows(rgb, x, z1 - b.side_m / 4, z1, depth, focal, calibration.height_m,
+      PaintRows(rgb, x, z1 - b.side_m / 4, z1, depth, focal, calibration.mount_height_m,
                 (row + column) % 2 == 0 ? kRed : kBlue);
     }
   }
   return rgb;
 }
 
-TestWorld::TestWorld(TestScene scene, Pose2D start, const CameraCalibration& calibration)
-    : scene_(std::move(scene)), pose_(start), calibration_(calibration) {}
+TestWorld::TestWorld(TestScene scene, Pose2D start, const robot::RobotConfig& config)
+    : scene_(std::move(scene)), pose_(start), calibration_(config.camera), sonar_(config.sonar) {}
 
 double TestWorld::RayDistance(const Eigen::Vector2d& from, double yaw_rad) const {
   const Eigen::Vector2d dir(std::cos(yaw_rad), std::sin(yaw_rad));
@@ -94,31 +93,31 @@ double TestWorld::RayDistance(const Eigen::Vector2d& from, double yaw_rad) const
   return best;
 }
 
-Inputs TestWorld::Sense(const std::array<bool, kNumCameras>& want, bool frames_due) {
+Inputs TestWorld::Sense(const std::array<bool, robot::kNumCameras>& want, bool frames_due) {
   Inputs in;
   in.now_ns = now_ns_;
   in.odometry = Odometry2D{pose_, velocity_};
   in.compass_yaw_rad = pose_.yaw_rad;
-  sonar::SonarRing ring{};
+  robot::SonarRing ring{};
   const double c = std::cos(pose_.yaw_rad);
   const double s = std::sin(pose_.yaw_rad);
-  for (int i = 0; i < sonar::kNumSonars; ++i) {
-    const sonar::SonarMount& m = sonar::kSonarLayout[static_cast<std::size_t>(i)];
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    const robot::SonarMount& m = sonar_.mounts[static_cast<std::size_t>(i)];
     const Eigen::Vector2d at =
         pose_.position() + Eigen::Vector2d(c * m.x_m - s * m.y_m, s * m.x_m + c * m.y_m);
     double best = kInf;
     for (double k : {-0.5, -0.25, 0.0, 0.25, 0.5}) {
-      best = std::min(best, RayDistance(at, pose_.yaw_rad + m.yaw_rad + k * sonar::kBeamWidthRad));
+      best = std::min(best, RayDistance(at, pose_.yaw_rad + m.yaw_rad + k * sonar_.beam_width_rad));
     }
-    ring[static_cast<std::size_t>(i)] = best < sonar::kMaxRangeM ? best : kInf;
+    ring[static_cast<std::size_t>(i)] = best < sonar_.max_range_m ? best : kInf;
   }
   in.sonar = ring;
-  for (int camera = 0; frames_due && camera < kNumCameras; ++camera) {
+  for (int camera = 0; frames_due && camera < robot::kNumCameras; ++camera) {
     if (!want[static_cast<std::size_t>(camera)]) continue;
     const double pan = pan_[static_cast<std::size_t>(camera)];
     const CameraPose pose = CameraPoseAt(pose_, camera, pan, calibration_);
     in.frames[static_cast<std::size_t>(camera)] =
-        CameraFrame{RenderScene(scene_, pose, calibration_), now_ns_, pan};
+        robot::CameraFrame{RenderScene(scene_, pose, calibration_), now_ns_, pan};
   }
   in.inbox = std::move(inbox);
   inbox.clear();

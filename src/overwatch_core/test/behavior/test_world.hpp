@@ -35,16 +35,17 @@ struct TestScene {
   double wall_height_m = 1.0;
 };
 
-// Renders camera `pose` (level, calibration.height_m above the floor) as a CV_8UC3 RGB frame.
+// Renders camera `pose` (level, calibration.mount_height_m above the floor) as a CV_8UC3 RGB frame.
 cv::Mat RenderScene(const TestScene& scene, const CameraPose& pose,
-                    const CameraCalibration& calibration, int width_px = 320, int height_px = 240);
+                    const robot::CameraConfig& calibration, int width_px = 320, int height_px = 240);
 
 class TestWorld {
  public:
-  TestWorld(TestScene scene, Pose2D start, const CameraCalibration& calibration);
+  // The robot has `config`'s cameras and sonar ring.
+  TestWorld(TestScene scene, Pose2D start, const robot::RobotConfig& config);
 
   // Sensors at the current time. Frames only for cameras marked in want (and when due).
-  Inputs Sense(const std::array<bool, kNumCameras>& want, bool frames_due = true);
+  Inputs Sense(const std::array<bool, robot::kNumCameras>& want, bool frames_due = true);
   // Applies the outputs for dt_s: pans jump to their targets, the body follows cmd_vel.
   void Apply(const Outputs& out, double dt_s);
 
@@ -60,8 +61,9 @@ class TestWorld {
   TestScene scene_;
   Pose2D pose_;
   Twist2D velocity_;
-  CameraCalibration calibration_;
-  std::array<double, kNumCameras> pan_{};
+  robot::CameraConfig calibration_;
+  robot::SonarLayout sonar_;
+  std::array<double, robot::kNumCameras> pan_{};
   std::int64_t now_ns_ = 0;
 };
 

@@ -10,12 +10,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include "overwatch/core/map/map_legend.hpp"
+#include "synthetic_scenes.hpp"
 
 namespace overwatch::map {
 namespace {
 
 SharedMapOptions SmallMap() {
   SharedMapOptions o;
+  o.sonar = scenes::AtrvJrSonarModel();
   o.grid.resolution_m = 0.1;
   o.grid.origin_x_m = 0;
   o.grid.origin_y_m = 0;

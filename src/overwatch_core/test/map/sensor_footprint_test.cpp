@@ -69,9 +69,9 @@ class FacingAWall : public ::testing::TestWithParam<double> {
 };
 
 TEST_P(FacingAWall, SonarRingMarksTheWallOccupiedAndTheSpaceBeforeItFree) {
-  const sonar::SonarRing ring = scenes::SonarRingFacing(robot_, WallAhead(robot_, kWallM));
+  const robot::SonarRing ring = scenes::SonarRingFacing(robot_, WallAhead(robot_, kWallM));
   ASSERT_NEAR(ring[8], kWallM - 0.40, 1e-9);  // the centre front sonar sees the wall head-on
-  Fuse(grid_, SonarRingFootprint(grid_, robot_, ring, SonarModel{}), 3);
+  Fuse(grid_, SonarRingFootprint(grid_, robot_, ring, scenes::AtrvJrSonarModel()), 3);
   const OccupancyView view(grid_);
   for (double lateral : {-0.1, 0.0, 0.1}) {
     EXPECT_GT(view.MaxAround(Ahead(robot_, kWallM, lateral)), 50) << "lateral " << lateral;
@@ -86,7 +86,7 @@ TEST_P(FacingAWall, SonarRingMarksTheWallOccupiedAndTheSpaceBeforeItFree) {
 }
 
 TEST_P(FacingAWall, LadarScanMarksTheWallOccupiedAndTheSpaceBeforeItFree) {
-  const behavior::LadarScan scan = scenes::LadarScanFacing(robot_, WallAhead(robot_, kWallM));
+  const robot::LadarScan scan = scenes::LadarScanFacing(robot_, WallAhead(robot_, kWallM));
   Fuse(grid_, LadarScanFootprint(grid_, robot_, scan), 2);
   const OccupancyView view(grid_);
   int wall_cells = 0;
@@ -116,9 +116,9 @@ INSTANTIATE_TEST_SUITE_P(Headings, FacingAWall,
 TEST(SonarRingFootprint, NoEchoClearsTheConeToMaxRange) {
   OccupancyGrid grid{GridOptions{}};
   const Pose2D robot{0, 0, 0};
-  sonar::SonarRing ring;
+  robot::SonarRing ring;
   ring.fill(kInf);
-  const Footprint f = SonarRingFootprint(grid, robot, ring, SonarModel{});
+  const Footprint f = SonarRingFootprint(grid, robot, ring, scenes::AtrvJrSonarModel());
   EXPECT_EQ(cv::countNonZero(f.hit), 0);
   Fuse(grid, f);
   const OccupancyView view(grid);
@@ -129,22 +129,22 @@ TEST(SonarRingFootprint, NoEchoClearsTheConeToMaxRange) {
 
 TEST(SonarRingFootprint, ReadingsThatSayNothingLeaveTheGridUnknown) {
   const OccupancyGrid grid{GridOptions{}};
-  sonar::SonarRing ring;
+  robot::SonarRing ring;
   ring.fill(std::numeric_limits<double>::quiet_NaN());
   ring[0] = -1.0;
   ring[1] = 0.0;
   ring[2] = 0.05;  // below the 0.15 m minimum
-  const Footprint f = SonarRingFootprint(grid, Pose2D{}, ring, SonarModel{});
+  const Footprint f = SonarRingFootprint(grid, Pose2D{}, ring, scenes::AtrvJrSonarModel());
   EXPECT_EQ(cv::countNonZero(f.free), 0);
   EXPECT_EQ(cv::countNonZero(f.hit), 0);
 }
 
 TEST(SonarRingFootprint, OneEchoHitsAnArcAtItsRange) {
   const OccupancyGrid grid{GridOptions{}};
-  sonar::SonarRing ring;
+  robot::SonarRing ring;
   ring.fill(std::numeric_limits<double>::quiet_NaN());
   ring[8] = 1.0;  // front centre, mounted at (0.4, 0) facing +x
-  const Footprint f = SonarRingFootprint(grid, Pose2D{}, ring, SonarModel{});
+  const Footprint f = SonarRingFootprint(grid, Pose2D{}, ring, scenes::AtrvJrSonarModel());
   const cv::Point2d apex = grid.ToGridCoords({0.4, 0.0}) - cv::Point2d(f.roi.tl());
   std::vector<cv::Point> hits;
   cv::findNonZero(f.hit, hits);
@@ -153,7 +153,7 @@ TEST(SonarRingFootprint, OneEchoHitsAnArcAtItsRange) {
     const double range_cells = std::hypot(h.x - apex.x, h.y - apex.y);
     const double bearing = std::atan2(h.y - apex.y, h.x - apex.x);
     EXPECT_NEAR(range_cells, 20.0, 1.5);  // 1 m at 0.05 m
-    EXPECT_LE(std::abs(bearing), sonar::kBeamWidthRad / 2 + 0.06);
+    EXPECT_LE(std::abs(bearing), scenes::AtrvJrSonar().beam_width_rad / 2 + 0.06);
   }
   // The arc spans the cone: 25 degrees of a 20-cell radius is about 9 cells.
   EXPECT_GE(hits.size(), 8u);
@@ -161,14 +161,14 @@ TEST(SonarRingFootprint, OneEchoHitsAnArcAtItsRange) {
 
 TEST(SonarRingFootprint, RobotOffTheGridTouchesNothing) {
   const OccupancyGrid grid{GridOptions{}};
-  sonar::SonarRing ring;
+  robot::SonarRing ring;
   ring.fill(1.0);
-  EXPECT_TRUE(SonarRingFootprint(grid, Pose2D{100, 100, 0}, ring, SonarModel{}).empty());
-  EXPECT_TRUE(SonarRingFootprint(grid, Pose2D{1e15, -1e15, 0}, ring, SonarModel{}).empty());
+  EXPECT_TRUE(SonarRingFootprint(grid, Pose2D{100, 100, 0}, ring, scenes::AtrvJrSonarModel()).empty());
+  EXPECT_TRUE(SonarRingFootprint(grid, Pose2D{1e15, -1e15, 0}, ring, scenes::AtrvJrSonarModel()).empty());
 }
 
 TEST(LadarScanFootprint, ValidScanChecksRangeAndAngles) {
-  behavior::LadarScan scan;
+  robot::LadarScan scan;
   scan.angle_increment_rad = 0.01;
   scan.range_max_m = 8;
   EXPECT_TRUE(ValidScan(scan));
@@ -183,7 +183,7 @@ TEST(LadarScanFootprint, ValidScanChecksRangeAndAngles) {
 
 TEST(LadarScanFootprint, NaNAndNonPositiveRangesSayNothing) {
   const OccupancyGrid grid{GridOptions{}};
-  behavior::LadarScan scan;
+  robot::LadarScan scan;
   scan.angle_increment_rad = 0.1;
   scan.range_max_m = 8;
   scan.ranges_m = {std::numeric_limits<float>::quiet_NaN(), -1.0f, 0.0f};
@@ -193,12 +193,12 @@ TEST(LadarScanFootprint, NaNAndNonPositiveRangesSayNothing) {
 }
 
 TEST(SonarModel, RejectsBadValuesNamingTheField) {
-  SonarModel model;
-  model.beam_width_rad = 0;
+  SonarModel model = scenes::AtrvJrSonarModel();
+  model.layout.beam_width_rad = 0;
   EXPECT_THAT([&] { model.Validate(); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::HasSubstr("beam_width_rad")));
-  model = {};
+  model = scenes::AtrvJrSonarModel();
   model.ranges.min_valid_m = -1;
   EXPECT_THAT([&] { model.Validate(); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("min_valid_m")));

@@ -13,6 +13,13 @@
 namespace overwatch::map {
 namespace {
 
+// The map of the tests: default grid and tracks, the ATRV-Jr sonar ring.
+SharedMapOptions MapOptions() {
+  SharedMapOptions o;
+  o.sonar = scenes::AtrvJrSonarModel();
+  return o;
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 PositionReport At(const std::string& robot, const Pose2D& pose, std::int64_t stamp_ns,
@@ -40,7 +47,7 @@ std::vector<int> OccupancyAt(const SharedMap& map, const std::vector<Eigen::Vect
 int Occupancy(const SharedMap& map, const Eigen::Vector2d& p) { return OccupancyAt(map, {p})[0]; }
 
 // A LADAR scan of a wall distance_m ahead of the sensor at pose.
-behavior::LadarScan ScanOfWall(const Pose2D& pose, double distance_m) {
+robot::LadarScan ScanOfWall(const Pose2D& pose, double distance_m) {
   return scenes::LadarScanFacing(pose, scenes::WallAhead(pose, distance_m));
 }
 
@@ -50,7 +57,7 @@ bool SameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
 }
 
 TEST(SharedMap, FiveRobotsEachMapTheirOwnWall) {
-  SharedMap map{SharedMapOptions{}};
+  SharedMap map{MapOptions()};
   std::vector<Pose2D> poses;
   for (int i = 0; i < 5; ++i) {
     poses.push_back(Pose2D{-7.0 + 3.5 * i + 0.01, -3.03, M_PI / 2});
@@ -82,7 +89,7 @@ TEST(SharedMap, FiveRobotsEachMapTheirOwnWall) {
 
 TEST(SharedMap, ObstacleReportWithoutPoseUsesTheLatestPosition) {
   const Pose2D pose{0.51, 0.47, 0.4};
-  SharedMap explicit_pose{SharedMapOptions{}}, latest_pose{SharedMapOptions{}};
+  SharedMap explicit_pose{MapOptions()}, latest_pose{MapOptions()};
   ASSERT_EQ(explicit_pose.Add(RingAt("r4", pose, 1.8, pose)), ReportOutcome::kFused);
   ASSERT_EQ(latest_pose.Add(At("r4", Pose2D{9, 9, 0}, 1)), ReportOutcome::kFused);
   ASSERT_EQ(latest_pose.Add(At("r4", pose, 2)), ReportOutcome::kFused);
@@ -91,7 +98,7 @@ TEST(SharedMap, ObstacleReportWithoutPoseUsesTheLatestPosition) {
 }
 
 TEST(SharedMap, ObstacleReportWithNoPoseAtAllIsDropped) {
-  SharedMap map{SharedMapOptions{}};
+  SharedMap map{MapOptions()};
   EXPECT_EQ(map.Add(RingAt("r4", Pose2D{}, 1.0, std::nullopt)), ReportOutcome::kNoPose);
   LadarReport ladar{"r4", 0, std::nullopt, ScanOfWall(Pose2D{}, 1)};
   EXPECT_EQ(map.Add(ladar), ReportOutcome::kNoPose);
@@ -100,7 +107,7 @@ TEST(SharedMap, ObstacleReportWithNoPoseAtAllIsDropped) {
 }
 
 TEST(SharedMap, LadarReportsUseTheMount) {
-  SharedMapOptions options;
+  SharedMapOptions options = MapOptions();
   options.ladar_mount = Pose2D{0.3, 0.0, 0.0};
   SharedMap map(options);
   const Pose2D robot{0.01, 0.01, 0};
@@ -114,7 +121,7 @@ TEST(SharedMap, LadarReportsUseTheMount) {
 }
 
 TEST(SharedMap, InvalidReportsAreDropped) {
-  SharedMap map{SharedMapOptions{}};
+  SharedMap map{MapOptions()};
   EXPECT_EQ(map.Add(At("", Pose2D{}, 1)), ReportOutcome::kInvalid);
   EXPECT_EQ(map.Add(At("r4", Pose2D{kNaN, 0, 0}, 1)), ReportOutcome::kInvalid);
   EXPECT_EQ(map.Add(RingAt("r4", Pose2D{}, 1.0, Pose2D{0, 0, kNaN})), ReportOutcome::kInvalid);
@@ -128,7 +135,7 @@ TEST(SharedMap, InvalidReportsAreDropped) {
 }
 
 TEST(SharedMap, TracksArePerSourceWithSpacingAndALimit) {
-  SharedMapOptions options;
+  SharedMapOptions options = MapOptions();
   options.track_spacing_m = 0.045;
   options.max_track_points = 6;
   SharedMap map(options);
@@ -153,7 +160,7 @@ TEST(SharedMap, TracksArePerSourceWithSpacingAndALimit) {
 }
 
 TEST(SharedMap, StaleReportsArePerSource) {
-  SharedMap map{SharedMapOptions{}};
+  SharedMap map{MapOptions()};
   ASSERT_EQ(map.Add(At("r4", Pose2D{1, 0, 0}, 100)), ReportOutcome::kFused);
   EXPECT_EQ(map.Add(At("r4", Pose2D{2, 0, 0}, 50)), ReportOutcome::kStale);
   EXPECT_EQ(map.Add(At("r4", Pose2D{2, 0, 0}, 50, PositionSource::kInu)), ReportOutcome::kFused);
@@ -164,7 +171,7 @@ TEST(SharedMap, StaleReportsArePerSource) {
 }
 
 TEST(SharedMap, CompassGivesHeadingOnly) {
-  SharedMap map{SharedMapOptions{}};
+  SharedMap map{MapOptions()};
   EXPECT_EQ(map.Add(At("r4", Pose2D{5, 5, 1.0}, 1, PositionSource::kCompass)),
             ReportOutcome::kNoPose);
   ASSERT_EQ(map.Add(At("r4", Pose2D{1, 2, 0.0}, 2)), ReportOutcome::kFused);
@@ -205,30 +212,30 @@ TEST(SharedMapOptions, RejectsBadValuesNamingTheField) {
     EXPECT_THAT([&] { SharedMap map(o); },
                 ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(field)));
   };
-  SharedMapOptions o;
+  SharedMapOptions o = MapOptions();
   o.max_robots = 0;
   rejects(o, "max_robots");
   o.max_robots = 9;
   rejects(o, "max_robots");
-  o = {};
+  o = MapOptions();
   o.track_spacing_m = -0.1;
   rejects(o, "track_spacing_m");
-  o = {};
+  o = MapOptions();
   o.track_spacing_m = kNaN;
   rejects(o, "track_spacing_m");
-  o = {};
+  o = MapOptions();
   o.max_track_points = 1;
   rejects(o, "max_track_points");
-  o = {};
+  o = MapOptions();
   o.ladar_mount.yaw_rad = kNaN;
   rejects(o, "ladar_mount");
-  o = {};
+  o = MapOptions();
   o.grid.resolution_m = -1;
   rejects(o, "resolution_m");
-  o = {};
-  o.sonar.beam_width_rad = 4;
+  o = MapOptions();
+  o.sonar.layout.beam_width_rad = 4;
   rejects(o, "beam_width_rad");
-  EXPECT_NO_THROW(SharedMap{SharedMapOptions{}});
+  EXPECT_NO_THROW(SharedMap{MapOptions()});
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "overwatch/core/geometry/transform.hpp"
-#include "overwatch/core/sonar/sonar_layout.hpp"
+#include "robot_fixture.hpp"
 
 namespace overwatch::map::scenes {
 
@@ -27,24 +27,29 @@ double RangeToWall(const Eigen::Vector2d& from, double heading_rad, const Wall& 
   return (wall.point - from).dot(wall.normal) / closing;
 }
 
-sonar::SonarRing SonarRingFacing(const Pose2D& robot, const Wall& wall, double max_range_m) {
+const robot::SonarLayout& AtrvJrSonar() { return AtrvJrConfig().sonar; }
+
+SonarModel AtrvJrSonarModel() { return SonarModel::Of(AtrvJrSonar()); }
+
+robot::SonarRing SonarRingFacing(const Pose2D& robot, const Wall& wall) {
   constexpr int kRaysPerCone = 51;
-  sonar::SonarRing ring;
-  for (int i = 0; i < sonar::kNumSonars; ++i) {
-    const sonar::SonarMount& m = sonar::kSonarLayout[i];
+  const robot::SonarLayout& layout = AtrvJrSonar();
+  robot::SonarRing ring;
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    const robot::SonarMount& m = layout.mounts[i];
     const Pose2D s = geometry::Compose(robot, Pose2D{m.x_m, m.y_m, m.yaw_rad});
     double nearest = kInf;
     for (int k = 0; k < kRaysPerCone; ++k) {
-      const double offset = sonar::kBeamWidthRad * (k / (kRaysPerCone - 1.0) - 0.5);
+      const double offset = layout.beam_width_rad * (k / (kRaysPerCone - 1.0) - 0.5);
       nearest = std::min(nearest, RangeToWall(s.position(), s.yaw_rad + offset, wall));
     }
-    ring[i] = nearest < max_range_m ? nearest : kInf;
+    ring[i] = nearest < layout.max_range_m ? nearest : kInf;
   }
   return ring;
 }
 
-behavior::LadarScan LadarScanFacing(const Pose2D& robot, const Wall& wall) {
-  behavior::LadarScan scan;
+robot::LadarScan LadarScanFacing(const Pose2D& robot, const Wall& wall) {
+  robot::LadarScan scan;
   scan.angle_min_rad = -M_PI / 2;
   scan.angle_increment_rad = M_PI / 180;
   scan.range_max_m = 8.0;

@@ -3,7 +3,8 @@
 #include <Eigen/Core>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
+#include "overwatch/core/map/sensor_footprint.hpp"
 #include "overwatch/core/sonar/check_sonar.hpp"
 
 namespace overwatch::map::scenes {
@@ -21,12 +22,15 @@ Eigen::Vector2d Ahead(const Pose2D& robot, double distance_m, double lateral_m =
 // Range along a ray to the wall; +inf when the ray does not reach it.
 double RangeToWall(const Eigen::Vector2d& from, double heading_rad, const Wall& wall);
 
-// What each sonar reports: the nearest wall range within its 25-degree cone (sampled), +inf
-// when that is at or beyond max_range_m.
-sonar::SonarRing SonarRingFacing(const Pose2D& robot, const Wall& wall,
-                                 double max_range_m = sonar::kMaxRangeM);
+// What each sonar of the ATRV-Jr ring reports: the nearest wall range within its 25-degree cone
+// (sampled), +inf when that is at or beyond the ring's max range.
+robot::SonarRing SonarRingFacing(const Pose2D& robot, const Wall& wall);
+
+// The ATRV-Jr's sonar ring (the shipped robot config) and the map's model of it.
+const robot::SonarLayout& AtrvJrSonar();
+SonarModel AtrvJrSonarModel();
 
 // A LADAR at the body origin, rays every degree over [-90, 90] degrees, range_max 8 m.
-behavior::LadarScan LadarScanFacing(const Pose2D& robot, const Wall& wall);
+robot::LadarScan LadarScanFacing(const Pose2D& robot, const Wall& wall);
 
 }  // namespace overwatch::map::scenes

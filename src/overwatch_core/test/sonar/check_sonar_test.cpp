@@ -7,20 +7,28 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "robot_fixture.hpp"
+
 namespace overwatch::sonar {
 namespace {
+
+using Side = robot::SonarSide;
+
+const robot::SonarLayout& Layout() { return AtrvJrConfig().sonar; }
+SonarOptions Defaults() { return SonarOptions::Of(Layout()); }
+Side SideOf(int index) { return Layout().SideOf(index); }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-SonarRing NoEcho() {
-  SonarRing ring;
+robot::SonarRing NoEcho() {
+  robot::SonarRing ring;
   ring.fill(kInf);
   return ring;
 }
 
-SonarRing WithSide(Side side, double range_m, SonarRing ring = NoEcho()) {
-  for (int i = 0; i < kNumSonars; ++i) {
+robot::SonarRing WithSide(Side side, double range_m, robot::SonarRing ring = NoEcho()) {
+  for (int i = 0; i < robot::kNumSonars; ++i) {
     if (SideOf(i) == side) ring[i] = range_m;
   }
   return ring;
@@ -30,7 +38,7 @@ SonarRing WithSide(Side side, double range_m, SonarRing ring = NoEcho()) {
 double AngleDiff(double a, double b) { return std::remainder(a - b, 2 * M_PI); }
 
 TEST(GroupBySide, AllNoEchoGivesInfinityEverywhere) {
-  const SideDistances d = GroupBySide(NoEcho());
+  const SideDistances d = GroupBySide(NoEcho(), Layout(), Defaults());
   EXPECT_EQ(d.front_m, kInf);
   EXPECT_EQ(d.rear_m, kInf);
   EXPECT_EQ(d.left_m, kInf);
@@ -39,7 +47,7 @@ TEST(GroupBySide, AllNoEchoGivesInfinityEverywhere) {
 }
 
 TEST(GroupBySide, TakesTheMinimumOfEachSide) {
-  SonarRing ring = NoEcho();
+  robot::SonarRing ring = NoEcho();
   ring[6] = 2.0;
   ring[8] = 1.2;
   ring[10] = 3.0;
@@ -49,7 +57,7 @@ TEST(GroupBySide, TakesTheMinimumOfEachSide) {
   ring[5] = 1.4;
   ring[11] = 2.5;
   ring[15] = 2.2;
-  const SideDistances d = GroupBySide(ring);
+  const SideDistances d = GroupBySide(ring, Layout(), Defaults());
   EXPECT_DOUBLE_EQ(d.front_m, 1.2);
   EXPECT_DOUBLE_EQ(d.rear_m, 0.9);
   EXPECT_DOUBLE_EQ(d.left_m, 1.4);
@@ -59,10 +67,10 @@ TEST(GroupBySide, TakesTheMinimumOfEachSide) {
 }
 
 TEST(GroupBySide, EachSonarAloneReachesOnlyItsSide) {
-  for (int i = 0; i < kNumSonars; ++i) {
-    SonarRing ring = NoEcho();
+  for (int i = 0; i < robot::kNumSonars; ++i) {
+    robot::SonarRing ring = NoEcho();
     ring[i] = 1.0;
-    const SideDistances d = GroupBySide(ring);
+    const SideDistances d = GroupBySide(ring, Layout(), Defaults());
     for (Side side : {Side::kFront, Side::kRear, Side::kLeft, Side::kRight}) {
       EXPECT_EQ(d.Of(side), side == SideOf(i) ? 1.0 : kInf) << "sonar " << i;
     }
@@ -70,12 +78,12 @@ TEST(GroupBySide, EachSonarAloneReachesOnlyItsSide) {
 }
 
 TEST(GroupBySide, IgnoresReadingsThatAreNotEchoes) {
-  const SonarOptions options;  // min 0.15, max 5.0
+  const SonarOptions options = Defaults();  // min 0.15, max 5.0
   for (double bad : {kNaN, -kInf, kInf, -1.0, 0.0, 0.1, 5.0, 7.5}) {
-    SonarRing ring = NoEcho();
+    robot::SonarRing ring = NoEcho();
     ring[8] = bad;   // front
     ring[7] = 2.0;   // front, valid
-    EXPECT_DOUBLE_EQ(GroupBySide(ring, options).front_m, 2.0) << "reading " << bad;
+    EXPECT_DOUBLE_EQ(GroupBySide(ring, Layout(), options).front_m, 2.0) << "reading " << bad;
     EXPECT_FALSE(IsEcho(bad, options)) << "reading " << bad;
   }
   EXPECT_TRUE(IsEcho(options.min_valid_m, options));
@@ -83,34 +91,34 @@ TEST(GroupBySide, IgnoresReadingsThatAreNotEchoes) {
 }
 
 TEST(CheckSonar, AllNoEchoIsSafeWithNoPreferredDirection) {
-  const SonarCheck check = CheckSonar(NoEcho());
+  const SonarCheck check = CheckSonar(NoEcho(), Layout(), Defaults());
   EXPECT_EQ(check.status, Proximity::kSafe);
   EXPECT_EQ(check.best_direction_rad, 0);
 }
 
 TEST(CheckSonar, NaNEverywhereIsSafe) {
-  SonarRing ring;
+  robot::SonarRing ring;
   ring.fill(kNaN);
-  const SonarCheck check = CheckSonar(ring);
+  const SonarCheck check = CheckSonar(ring, Layout(), Defaults());
   EXPECT_EQ(check.status, Proximity::kSafe);
   EXPECT_EQ(check.nearest.Min(), kInf);
   EXPECT_EQ(check.best_direction_rad, 0);
 }
 
 TEST(CheckSonar, ExactlyAtTheThresholdIsSafe) {
-  const SonarOptions options;
-  EXPECT_EQ(CheckSonar(WithSide(Side::kFront, options.safe_distance_m), options).status,
+  const SonarOptions options = Defaults();
+  EXPECT_EQ(CheckSonar(WithSide(Side::kFront, options.safe_distance_m), Layout(), options).status,
             Proximity::kSafe);
   const double just_inside = std::nextafter(options.safe_distance_m, 0.0);
-  EXPECT_EQ(CheckSonar(WithSide(Side::kFront, just_inside), options).status,
+  EXPECT_EQ(CheckSonar(WithSide(Side::kFront, just_inside), Layout(), options).status,
             Proximity::kTooCloseFront);
 }
 
 TEST(CheckSonar, UsesTheConfiguredThreshold) {
-  SonarOptions options;
+  SonarOptions options = Defaults();
   options.safe_distance_m = 1.0;
-  EXPECT_EQ(CheckSonar(WithSide(Side::kLeft, 0.9), options).status, Proximity::kTooCloseLeft);
-  EXPECT_EQ(CheckSonar(WithSide(Side::kLeft, 0.9)).status, Proximity::kSafe);
+  EXPECT_EQ(CheckSonar(WithSide(Side::kLeft, 0.9), Layout(), options).status, Proximity::kTooCloseLeft);
+  EXPECT_EQ(CheckSonar(WithSide(Side::kLeft, 0.9), Layout(), Defaults()).status, Proximity::kSafe);
 }
 
 struct SideCase {
@@ -122,7 +130,7 @@ struct SideCase {
 class ObstacleOnOneSide : public ::testing::TestWithParam<SideCase> {};
 
 TEST_P(ObstacleOnOneSide, ReportsThatSideAndPointsAway) {
-  const SonarCheck check = CheckSonar(WithSide(GetParam().side, 0.3));
+  const SonarCheck check = CheckSonar(WithSide(GetParam().side, 0.3), Layout(), Defaults());
   EXPECT_EQ(check.status, GetParam().expected);
   EXPECT_DOUBLE_EQ(check.nearest.Of(GetParam().side), 0.3);
   EXPECT_NEAR(AngleDiff(check.best_direction_rad, GetParam().away_rad), 0, 1e-9);
@@ -136,50 +144,53 @@ INSTANTIATE_TEST_SUITE_P(
                       SideCase{Side::kRight, Proximity::kTooCloseRight, M_PI / 2}));
 
 TEST(CheckSonar, SeveralSidesTooCloseReportsTheNearest) {
-  SonarRing ring = WithSide(Side::kFront, 0.30);
+  robot::SonarRing ring = WithSide(Side::kFront, 0.30);
   ring = WithSide(Side::kRight, 0.20, ring);
   ring = WithSide(Side::kRear, 0.35, ring);
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseRight);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseRight);
   ring[12] = 0.5;  // one right sonar further does not change the right minimum
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseRight);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseRight);
   ring = WithSide(Side::kRight, 0.32, ring);
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseFront);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseFront);
 }
 
 TEST(CheckSonar, ExactTiesGoFrontRearLeftRight) {
-  SonarRing ring = WithSide(Side::kRight, 0.2);
+  robot::SonarRing ring = WithSide(Side::kRight, 0.2);
   ring = WithSide(Side::kLeft, 0.2, ring);
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseLeft);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseLeft);
   ring = WithSide(Side::kRear, 0.2, ring);
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseRear);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseRear);
   ring = WithSide(Side::kFront, 0.2, ring);
-  EXPECT_EQ(CheckSonar(ring).status, Proximity::kTooCloseFront);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).status, Proximity::kTooCloseFront);
 }
 
 TEST(CheckSonar, FrontAndLeftObstaclesSendItBackAndRight) {
-  SonarRing ring = WithSide(Side::kFront, 0.5);
+  robot::SonarRing ring = WithSide(Side::kFront, 0.5);
   ring = WithSide(Side::kLeft, 0.5, ring);
-  const double best = CheckSonar(ring).best_direction_rad;
+  const double best = CheckSonar(ring, Layout(), Defaults()).best_direction_rad;
   EXPECT_LT(best, -M_PI / 2);
   EXPECT_GT(best, -M_PI);
 }
 
 TEST(CheckSonar, NearerObstaclesWeighMore) {
-  SonarRing ring = WithSide(Side::kLeft, 0.4);
+  robot::SonarRing ring = WithSide(Side::kLeft, 0.4);
   ring = WithSide(Side::kRight, 2.0, ring);
-  EXPECT_NEAR(CheckSonar(ring).best_direction_rad, -M_PI / 2, 1e-9);
+  EXPECT_NEAR(CheckSonar(ring, Layout(), Defaults()).best_direction_rad, -M_PI / 2, 1e-9);
 }
 
 TEST(CheckSonar, BalancedCorridorHasNoPreferredDirection) {
-  SonarRing ring = WithSide(Side::kLeft, 0.6);
+  robot::SonarRing ring = WithSide(Side::kLeft, 0.6);
   ring = WithSide(Side::kRight, 0.6, ring);
-  EXPECT_EQ(CheckSonar(ring).best_direction_rad, 0);
+  EXPECT_EQ(CheckSonar(ring, Layout(), Defaults()).best_direction_rad, 0);
 }
 
-TEST(SonarOptions, DefaultsAreTheSeeds) {
-  const SonarOptions options;
+TEST(SonarOptions, OfALayoutIsTheSeedsWithItsRangeLimits) {
+  const SonarOptions options = Defaults();
   EXPECT_DOUBLE_EQ(options.safe_distance_m, 15 * 0.0254);
+  EXPECT_EQ(options.min_valid_m, Layout().min_range_m);
+  EXPECT_EQ(options.max_range_m, Layout().max_range_m);
   EXPECT_NO_THROW(options.Validate());
+  EXPECT_THROW(SonarOptions{}.Validate(), std::invalid_argument);  // no ranges without a layout
 }
 
 TEST(SonarOptions, RejectsBadValuesNamingTheField) {
@@ -192,22 +203,22 @@ TEST(SonarOptions, RejectsBadValuesNamingTheField) {
     }
     return "";
   };
-  SonarOptions o;
+  SonarOptions o = Defaults();
   o.safe_distance_m = 0;
   EXPECT_THAT(message_of(o), HasSubstr("safe_distance_m"));
-  o = {};
+  o = Defaults();
   o.safe_distance_m = kNaN;
   EXPECT_THAT(message_of(o), HasSubstr("safe_distance_m"));
-  o = {};
+  o = Defaults();
   o.min_valid_m = -0.1;
   EXPECT_THAT(message_of(o), HasSubstr("min_valid_m"));
-  o = {};
+  o = Defaults();
   o.max_range_m = 0.1;  // below min_valid_m
   EXPECT_THAT(message_of(o), HasSubstr("min_valid_m"));
-  o = {};
+  o = Defaults();
   o.max_range_m = kInf;
   EXPECT_THAT(message_of(o), HasSubstr("max_range_m"));
-  o = {};
+  o = Defaults();
   o.safe_distance_m = 6.0;
   EXPECT_THAT(message_of(o), HasSubstr("safe_distance_m"));
 }

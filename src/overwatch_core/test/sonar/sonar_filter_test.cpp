@@ -7,22 +7,33 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "robot_fixture.hpp"
+
 namespace overwatch::sonar {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+const robot::SonarLayout& Layout() { return AtrvJrConfig().sonar; }
+
+// The seed's filter on the ATRV-Jr ring: its echo interval, five samples.
+SonarFilterOptions Defaults() {
+  SonarFilterOptions options;
+  options.sonar = SonarOptions::Of(Layout());
+  return options;
+}
+
 // A ring whose only echo is the front centre sonar (index 8) at range_m.
-SonarRing FrontAt(double range_m) {
-  SonarRing ring;
+robot::SonarRing FrontAt(double range_m) {
+  robot::SonarRing ring;
   ring.fill(kInf);
   ring[8] = range_m;
   return ring;
 }
 
 TEST(SonarFilter, EmptyFilterReportsNothing) {
-  const SonarFilter filter;
+  const SonarFilter filter(Layout(), Defaults());
   const FilteredSonar out = filter.Current();
   EXPECT_EQ(out.samples, 0u);
   EXPECT_EQ(out.nearest_m, kInf);
@@ -30,7 +41,7 @@ TEST(SonarFilter, EmptyFilterReportsNothing) {
 }
 
 TEST(SonarFilter, AveragesTheLastFiveSamples) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   for (int k = 1; k <= 7; ++k) ASSERT_TRUE(filter.Add(FrontAt(k * 0.5), k * 0.1));
   const FilteredSonar out = filter.Current();
   EXPECT_EQ(out.samples, 5u);
@@ -40,16 +51,16 @@ TEST(SonarFilter, AveragesTheLastFiveSamples) {
 }
 
 TEST(SonarFilter, WindowLengthIsAnOption) {
-  SonarFilterOptions options;
+  SonarFilterOptions options = Defaults();
   options.window = 2;
-  SonarFilter filter(options);
+  SonarFilter filter(Layout(), options);
   for (int k = 1; k <= 4; ++k) filter.Add(FrontAt(k), k);
   EXPECT_EQ(filter.Current().samples, 2u);
   EXPECT_DOUBLE_EQ(filter.Current().smoothed.front_m, 3.5);
 }
 
 TEST(SonarFilter, NoEchoAndMaxRangeReadingsDoNotEnterTheMean) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   const double readings[] = {1.0, kInf, 5.0, kNaN, 1.2, -3.0, 0.05, 9.0};
   double t = 0;
   for (double r : readings) filter.Add(FrontAt(r), t += 0.1);
@@ -58,7 +69,7 @@ TEST(SonarFilter, NoEchoAndMaxRangeReadingsDoNotEnterTheMean) {
 }
 
 TEST(SonarFilter, OutlierReadingsAreRejectedAmongGoodOnes) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   const double readings[] = {2.0, 5.0, 2.2, 25.0, 2.4};  // max-range and beyond in between
   double t = 0;
   for (double r : readings) filter.Add(FrontAt(r), t += 0.1);
@@ -66,7 +77,7 @@ TEST(SonarFilter, OutlierReadingsAreRejectedAmongGoodOnes) {
 }
 
 TEST(SonarFilter, SideWithoutAnyEchoInTheWindowIsInfinite) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   for (int k = 0; k < 5; ++k) filter.Add(FrontAt(kInf), k);
   const FilteredSonar out = filter.Current();
   EXPECT_EQ(out.samples, 5u);
@@ -76,20 +87,20 @@ TEST(SonarFilter, SideWithoutAnyEchoInTheWindowIsInfinite) {
 }
 
 TEST(SonarFilter, ClosingRateOnAnApproachingRamp) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   for (int k = 0; k < 8; ++k) filter.Add(FrontAt(3.0 - 0.3 * (k * 0.1)), k * 0.1);
   EXPECT_NEAR(filter.Current().closing_rate_mps, -0.3, 1e-9);
 }
 
 TEST(SonarFilter, OpeningRateOnARecedingRampWithUnevenSpacing) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   const double times[] = {0.0, 0.07, 0.2, 0.21, 0.5};
   for (double t : times) filter.Add(FrontAt(1.0 + 0.8 * t), t);
   EXPECT_NEAR(filter.Current().closing_rate_mps, 0.8, 1e-9);
 }
 
 TEST(SonarFilter, RateSkipsSamplesWithoutAnEcho) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   filter.Add(FrontAt(2.0), 0.0);
   filter.Add(FrontAt(kInf), 0.1);
   filter.Add(FrontAt(1.6), 0.2);
@@ -97,7 +108,7 @@ TEST(SonarFilter, RateSkipsSamplesWithoutAnEcho) {
 }
 
 TEST(SonarFilter, RateNeedsTwoSamplesWithAnEcho) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   filter.Add(FrontAt(2.0), 0.0);
   EXPECT_EQ(filter.Current().closing_rate_mps, 0);
   filter.Add(FrontAt(kInf), 0.1);
@@ -105,8 +116,8 @@ TEST(SonarFilter, RateNeedsTwoSamplesWithAnEcho) {
 }
 
 TEST(SonarFilter, RateFollowsTheNearestSideSampleBySample) {
-  SonarFilter filter;
-  SonarRing ring = FrontAt(kInf);
+  SonarFilter filter(Layout(), Defaults());
+  robot::SonarRing ring = FrontAt(kInf);
   ring[3] = 1.0;  // left, constant
   filter.Add(ring, 0.0);
   ring[8] = 0.8;  // front appears nearer: nearest drops from 1.0 to 0.8 in 0.1 s
@@ -116,7 +127,7 @@ TEST(SonarFilter, RateFollowsTheNearestSideSampleBySample) {
 }
 
 TEST(SonarFilter, OutOfOrderAndRepeatedTimestampsAreIgnored) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   EXPECT_TRUE(filter.Add(FrontAt(1.0), 1.0));
   EXPECT_TRUE(filter.Add(FrontAt(1.1), 2.0));
   EXPECT_FALSE(filter.Add(FrontAt(0.2), 1.5));   // older than the newest
@@ -131,7 +142,7 @@ TEST(SonarFilter, OutOfOrderAndRepeatedTimestampsAreIgnored) {
 }
 
 TEST(SonarFilter, ResetEmptiesTheWindowAndAcceptsEarlierTimes) {
-  SonarFilter filter;
+  SonarFilter filter(Layout(), Defaults());
   filter.Add(FrontAt(1.0), 10.0);
   filter.Reset();
   EXPECT_EQ(filter.Current().samples, 0u);
@@ -140,13 +151,13 @@ TEST(SonarFilter, ResetEmptiesTheWindowAndAcceptsEarlierTimes) {
 }
 
 TEST(SonarFilterOptions, RejectsBadValuesNamingTheField) {
-  SonarFilterOptions options;
+  SonarFilterOptions options = Defaults();
   options.window = 0;
-  EXPECT_THAT([&] { SonarFilter f(options); },
+  EXPECT_THAT([&] { SonarFilter f(Layout(), options); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("window")));
   options.window = 5;
   options.sonar.max_range_m = kNaN;
-  EXPECT_THAT([&] { SonarFilter f(options); },
+  EXPECT_THAT([&] { SonarFilter f(Layout(), options); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("max_range_m")));
 }
 

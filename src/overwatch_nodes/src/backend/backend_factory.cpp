@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "overwatch/nodes/backend/sim_backend.hpp"
+#include "overwatch/nodes/backend/world_robot.hpp"
 
 namespace overwatch::nodes {
 
@@ -25,11 +25,11 @@ void BackendOptions::Validate() const {
   }
 }
 
-std::unique_ptr<RobotBackend> MakeBackend(const BackendOptions& options) {
+std::unique_ptr<robot::Robot> MakeRobot(const BackendOptions& options) {
   options.Validate();
   switch (options.kind) {
     case BackendKind::kSim:
-      return std::make_unique<SimBackend>(options.robot, options.world_socket);
+      return std::make_unique<WorldRobot>(options.robot, options.world_socket);
   }
   throw std::invalid_argument("backend kind not handled");
 }

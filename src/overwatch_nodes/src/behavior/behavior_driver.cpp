@@ -39,12 +39,12 @@ BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
   if (!controller_) throw std::invalid_argument("behavior controller: must not be null");
 }
 
-void BehaviorDriver::OnFrame(int camera, behavior::CameraFrame frame) {
-  if (camera < 0 || camera >= behavior::kNumCameras || !last_.want_frames[camera]) return;
+void BehaviorDriver::OnFrame(int camera, robot::CameraFrame frame) {
+  if (camera < 0 || camera >= robot::kNumCameras || !last_.want_frames[camera]) return;
   pending_.frames[camera] = std::move(frame);
 }
 
-void BehaviorDriver::OnLadar(behavior::LadarScan scan) {
+void BehaviorDriver::OnLadar(robot::LadarScan scan) {
   if (options_.use_ladar) pending_.ladar = std::move(scan);
 }
 
@@ -88,9 +88,11 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   return step;
 }
 
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options) {
+std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                           const robot::RobotConfig& config) {
   options.Validate();
-  const mission::MissionOptions briefing;  // the in-process runner's defaults
+  mission::MissionOptions briefing;  // the in-process runner's defaults, this robot's config
+  briefing.robots = config;
   mission::RobotSetup setup;
   setup.name = options.robot;
   if (!options.companion.empty()) setup.companions.push_back(options.companion);

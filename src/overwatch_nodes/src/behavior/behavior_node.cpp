@@ -55,7 +55,7 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
     companion_ = std::make_unique<dds::Reader<msgs::RobotMessage>>(
         participant, topics::Message(driver.options().companion), MessageQos(options.liveliness_lease));
   }
-  for (int c = 0; c < behavior::kNumCameras; ++c) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
     cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
         participant, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
     cameras_[c].state = std::make_unique<dds::Reader<msgs::PanTiltState>>(
@@ -90,7 +90,7 @@ void BehaviorNode::TakeFrames(int camera) {
   if (images.empty()) return;
   std::optional<cv::Mat> rgb = dds::ToRgbMat(images.back());
   if (!rgb) return;  // not an image this node can read: as if none arrived
-  behavior::CameraFrame frame;
+  robot::CameraFrame frame;
   frame.rgb = std::move(*rgb);
   frame.stamp_ns = dds::ToNanoseconds(images.back().header.stamp);
   frame.pan_rad = PanAt(cam.pans, frame.stamp_ns);
@@ -106,7 +106,7 @@ void BehaviorNode::TakeSensors() {
   if (!odometry.empty()) driver_.OnOdometry(dds::ToCore(odometry.back()));
   const auto scans = scan_.Take();
   if (!scans.empty()) driver_.OnLadar(dds::ToCore(scans.back()));
-  for (int c = 0; c < behavior::kNumCameras; ++c) TakeFrames(c);
+  for (int c = 0; c < robot::kNumCameras; ++c) TakeFrames(c);
 }
 
 void BehaviorNode::TakeMessages() {
@@ -122,7 +122,7 @@ void BehaviorNode::TakeMessages() {
 void BehaviorNode::PublishCommands() {
   const behavior::Outputs& out = driver_.last();
   cmd_vel_.Write(dds::ToMsg(out.cmd_vel));
-  for (int c = 0; c < behavior::kNumCameras; ++c) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
     msgs::PanTiltCommand cmd;
     cmd.header = dds::MakeHeader(now_ns_.value_or(0), robot_ + "/camera_" +
                                                           std::string(topics::to_string(Side(c))) +

@@ -73,11 +73,12 @@ void BridgeOptions::Validate() const {
   }
 }
 
-BridgeNode::BridgeNode(const dds::Participant& participant, RobotBackend& backend,
-                       const BridgeOptions& options)
+BridgeNode::BridgeNode(const dds::Participant& participant, robot::Robot& backend,
+                       const robot::RobotConfig& config, const BridgeOptions& options)
     : backend_(backend),
       options_(Validated(options)),
-      robot_(backend.robot()),
+      robot_(backend.name()),
+      sonar_layout_(config.sonar),
       clock_(participant, std::string(topics::kClock), QosProfile::Clock()),
       cmd_vel_(participant, topics::CmdVel(robot_), CommandQos(options.command_deadline_s)),
       sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
@@ -91,7 +92,7 @@ BridgeNode::BridgeNode(const dds::Participant& participant, RobotBackend& backen
       camera_tick_(Every(options.camera_hz)),
       ladar_tick_(Every(options.ladar_hz)),
       wall_start_(std::chrono::steady_clock::now()) {
-  for (int c = 0; c < behavior::kNumCameras; ++c) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
     Camera& cam = cameras_[c];
     cam.command = std::make_unique<dds::Reader<msgs::PanTiltCommand>>(
         participant, topics::PanTiltCommand(robot_, Side(c)), CommandQos(options.command_deadline_s));
@@ -130,22 +131,23 @@ void BridgeNode::ApplyCommands() {
     std::cerr << "overwatch_bridge: " << robot_ << ": no drive command for "
               << options_.command_deadline_s << " s: base stopped\n";
   }
-  for (int c = 0; c < behavior::kNumCameras; ++c) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
     const std::vector<msgs::PanTiltCommand> pans = cameras_[c].command->Take();
     if (!pans.empty() && std::isfinite(pans.back().pan)) backend_.SetPan(c, pans.back().pan);
   }
 }
 
 void BridgeNode::PublishSonar() {
-  const Stamped<sonar::SonarRing> ring = backend_.ReadSonar();
-  sonar_.Write(dds::ToMsg(ring.value, dds::MakeHeader(ring.stamp_ns, robot_ + "/base_link")));
+  const robot::Stamped<robot::SonarRing> ring = backend_.ReadSonar();
+  sonar_.Write(
+      dds::ToMsg(ring.value, sonar_layout_, dds::MakeHeader(ring.stamp_ns, robot_ + "/base_link")));
 }
 
 void BridgeNode::PublishOdometry() {
-  const Stamped<Odometry2D> odo = backend_.ReadOdometry();
+  const robot::Stamped<Odometry2D> odo = backend_.ReadOdometry();
   odometry_.Write(dds::ToMsg(odo.value, dds::MakeHeader(odo.stamp_ns, robot_ + "/odom"),
                              robot_ + "/base_link"));
-  const Stamped<double> yaw = backend_.ReadCompass();
+  const robot::Stamped<double> yaw = backend_.ReadCompass();
   compass_.Write(dds::ToCompassMsg(yaw.value, dds::MakeHeader(yaw.stamp_ns, robot_ + "/base_link")));
   msgs::PositionReport report;
   report.header = dds::MakeHeader(odo.stamp_ns, "map");
@@ -164,7 +166,7 @@ void BridgeNode::PublishOdometry() {
 
 void BridgeNode::PublishCamera(int camera) {
   Camera& cam = cameras_[camera];
-  const behavior::CameraFrame frame = backend_.GrabFrame(camera);
+  const robot::CameraFrame frame = backend_.GrabFrame(camera);
   msgs::PanTiltState state;
   state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
   state.pan = frame.pan_rad;
@@ -173,7 +175,7 @@ void BridgeNode::PublishCamera(int camera) {
 }
 
 void BridgeNode::PublishLadar() {
-  const std::optional<Stamped<behavior::LadarScan>> scan = backend_.ReadLadar();
+  const std::optional<robot::Stamped<robot::LadarScan>> scan = backend_.ReadLadar();
   if (!scan) return;
   scan_.Write(dds::ToMsg(scan->value, dds::MakeHeader(scan->stamp_ns, robot_ + "/laser")));
 }
@@ -184,7 +186,7 @@ void BridgeNode::PublishDue() {
   if (Due(sonar_tick_, now)) PublishSonar();
   if (Due(odometry_tick_, now)) PublishOdometry();
   if (Due(camera_tick_, now)) {
-    for (int c = 0; c < behavior::kNumCameras; ++c) PublishCamera(c);
+    for (int c = 0; c < robot::kNumCameras; ++c) PublishCamera(c);
   }
   if (Due(ladar_tick_, now)) PublishLadar();
 }

@@ -53,11 +53,11 @@ void Put(wire::Encoder& e, const Odometry2D& v) {
   Put(e, v.velocity);
 }
 
-void Put(wire::Encoder& e, const sonar::SonarRing& v) {
+void Put(wire::Encoder& e, const robot::SonarRing& v) {
   for (double r : v) e.F64(r);
 }
 
-void Put(wire::Encoder& e, const behavior::CameraFrame& v) {
+void Put(wire::Encoder& e, const robot::CameraFrame& v) {
   e.I64(v.stamp_ns);
   e.F64(v.pan_rad);
   const cv::Mat rgb = v.rgb.isContinuous() ? v.rgb : v.rgb.clone();
@@ -66,7 +66,7 @@ void Put(wire::Encoder& e, const behavior::CameraFrame& v) {
   e.Blob(rgb.data, rgb.total() * rgb.elemSize());
 }
 
-void Put(wire::Encoder& e, const behavior::LadarScan& v) {
+void Put(wire::Encoder& e, const robot::LadarScan& v) {
   e.F64(v.angle_min_rad);
   e.F64(v.angle_increment_rad);
   e.F64(v.range_max_m);
@@ -102,14 +102,14 @@ Odometry2D GetOdometry(wire::Decoder& d) {
   return o;
 }
 
-sonar::SonarRing GetSonar(wire::Decoder& d) {
-  sonar::SonarRing ring{};
+robot::SonarRing GetSonar(wire::Decoder& d) {
+  robot::SonarRing ring{};
   for (double& r : ring) r = d.F64();
   return ring;
 }
 
-behavior::CameraFrame GetCameraFrame(wire::Decoder& d) {
-  behavior::CameraFrame f;
+robot::CameraFrame GetCameraFrame(wire::Decoder& d) {
+  robot::CameraFrame f;
   f.stamp_ns = d.I64();
   f.pan_rad = d.F64();
   const std::int32_t rows = d.I32();
@@ -126,8 +126,8 @@ behavior::CameraFrame GetCameraFrame(wire::Decoder& d) {
   return f;
 }
 
-behavior::LadarScan GetLadar(wire::Decoder& d) {
-  behavior::LadarScan s;
+robot::LadarScan GetLadar(wire::Decoder& d) {
+  robot::LadarScan s;
   s.angle_min_rad = d.F64();
   s.angle_increment_rad = d.F64();
   s.range_max_m = d.F64();
@@ -149,9 +149,9 @@ Truth GetTruth(wire::Decoder& d) {
 
 int GetCamera(wire::Decoder& d) {
   const std::uint8_t camera = d.U8();
-  if (camera >= behavior::kNumCameras) {
+  if (camera >= robot::kNumCameras) {
     throw wire::WireError("camera " + std::to_string(camera) + " out of range [0, " +
-                          std::to_string(behavior::kNumCameras - 1) + "]");
+                          std::to_string(robot::kNumCameras - 1) + "]");
   }
   return camera;
 }

@@ -9,7 +9,7 @@ UnixSocket ConnectOrThrow(const std::string& path) {
   try {
     return UnixSocket::Connect(path);
   } catch (const SocketError& e) {
-    throw BackendError(e.what());
+    throw robot::RobotError(e.what());
   }
 }
 
@@ -37,23 +37,23 @@ auto WorldClient::Call(const wire::Bytes& request, Decode&& decode) {
   try {
     socket_.SendFrame(request);
     std::optional<wire::Bytes> response = socket_.ReceiveFrame(timeout_);
-    if (!response) throw BackendError(where + "the world closed the connection");
+    if (!response) throw robot::RobotError(where + "the world closed the connection");
     wire::Decoder d(*response);
     const ResponseHeader header = GetResponseHeader(d);
     if (header.status != Status::kOk) {
-      throw BackendError(where + std::string(to_string(header.status)) + ": " +
+      throw robot::RobotError(where + std::string(to_string(header.status)) + ": " +
                          d.String(kMaxReasonBytes));
     }
     using Value = decltype(decode(d));
-    Stamped<Value> result;
+    robot::Stamped<Value> result;
     result.value = decode(d);
     result.stamp_ns = header.sim_time_ns;
     d.ExpectEnd();
     return result;
   } catch (const SocketError& e) {
-    throw BackendError(where + e.what());
+    throw robot::RobotError(where + e.what());
   } catch (const wire::WireError& e) {
-    throw BackendError(where + "malformed response: " + e.what());
+    throw robot::RobotError(where + "malformed response: " + e.what());
   }
 }
 
@@ -67,7 +67,7 @@ WorldClient::WorldClient(const std::string& socket_path, std::chrono::millisecon
     return std::make_pair(version, d.String(kMaxNameBytes));
   });
   if (hello.value.first != kProtocolVersion) {
-    throw BackendError("world at '" + path_ + "' speaks protocol " +
+    throw robot::RobotError("world at '" + path_ + "' speaks protocol " +
                        std::to_string(hello.value.first) + ", this client " +
                        std::to_string(kProtocolVersion));
   }
@@ -89,32 +89,32 @@ std::int64_t WorldClient::SetPan(int camera, double pan_rad) {
   return Call(e.Take(), [](wire::Decoder&) { return Nothing{}; }).stamp_ns;
 }
 
-Stamped<double> WorldClient::Pan(int camera) {
+robot::Stamped<double> WorldClient::Pan(int camera) {
   return Call(CameraRequest(Op::kPan, camera), [](wire::Decoder& d) { return d.F64(); });
 }
 
-Stamped<sonar::SonarRing> WorldClient::Sonar() {
+robot::Stamped<robot::SonarRing> WorldClient::Sonar() {
   return Call(Request(Op::kSonar), [](wire::Decoder& d) { return GetSonar(d); });
 }
 
-Stamped<double> WorldClient::Compass() {
+robot::Stamped<double> WorldClient::Compass() {
   return Call(Request(Op::kCompass), [](wire::Decoder& d) { return d.F64(); });
 }
 
-Stamped<Odometry2D> WorldClient::Odometry() {
+robot::Stamped<Odometry2D> WorldClient::Odometry() {
   return Call(Request(Op::kOdometry), [](wire::Decoder& d) { return GetOdometry(d); });
 }
 
-behavior::CameraFrame WorldClient::Camera(int camera) {
+robot::CameraFrame WorldClient::Camera(int camera) {
   return Call(CameraRequest(Op::kCamera, camera),
               [](wire::Decoder& d) { return GetCameraFrame(d); }).value;
 }
 
-Stamped<behavior::LadarScan> WorldClient::Ladar() {
+robot::Stamped<robot::LadarScan> WorldClient::Ladar() {
   return Call(Request(Op::kLadar), [](wire::Decoder& d) { return GetLadar(d); });
 }
 
-Stamped<Truth> WorldClient::GetTruth() {
+robot::Stamped<Truth> WorldClient::GetTruth() {
   return Call(Request(Op::kTruth), [](wire::Decoder& d) { return world::GetTruth(d); });
 }
 

@@ -1,6 +1,7 @@
 #include "overwatch/nodes/world/world_dispatch.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "overwatch/nodes/world/protocol.hpp"
 
@@ -22,8 +23,7 @@ double FiniteOrThrow(double v, const char* what) {
 }
 
 // Appends the op's result to `out`; throws WireError for malformed arguments.
-void Serve(sim::World& world, const std::string& robot, Op op, wire::Decoder& in,
-           wire::Encoder& out) {
+void Serve(sim::SimulatedRobot& robot, Op op, wire::Decoder& in, wire::Encoder& out) {
   switch (op) {
     case Op::kHello: {
       const std::uint32_t version = in.U32();
@@ -31,7 +31,7 @@ void Serve(sim::World& world, const std::string& robot, Op op, wire::Decoder& in
         throw wire::WireError("protocol version " + std::to_string(version) + " unsupported");
       }
       out.U32(kProtocolVersion);
-      out.String(robot);
+      out.String(robot.name());
       return;
     }
     case Op::kSetCommand: {
@@ -39,40 +39,45 @@ void Serve(sim::World& world, const std::string& robot, Op op, wire::Decoder& in
       FiniteOrThrow(cmd.linear_mps, "linear_mps");
       FiniteOrThrow(cmd.angular_radps, "angular_radps");
       in.ExpectEnd();
-      world.SetCommand(robot, cmd);
+      robot.SetCommand(cmd);
       return;
     }
     case Op::kSetPan: {
       const int camera = GetCamera(in);
       const double pan = FiniteOrThrow(in.F64(), "pan_rad");
       in.ExpectEnd();
-      world.SetPan(robot, camera, pan);
+      robot.SetPan(camera, pan);
       return;
     }
     case Op::kPan: {
       const int camera = GetCamera(in);
       in.ExpectEnd();
-      out.F64(world.Pan(robot, camera));
+      out.F64(robot.ReadPan(camera).value);
       return;
     }
     case Op::kCamera: {
       const int camera = GetCamera(in);
       in.ExpectEnd();
-      Put(out, world.RenderCamera(robot, camera));
+      Put(out, robot.GrabFrame(camera));
       return;
     }
-    case Op::kSonar: in.ExpectEnd(); Put(out, world.Sonar(robot)); return;
-    case Op::kCompass: in.ExpectEnd(); out.F64(world.Compass(robot)); return;
-    case Op::kOdometry: in.ExpectEnd(); Put(out, world.Odometry(robot)); return;
-    case Op::kLadar: in.ExpectEnd(); Put(out, world.Ladar(robot)); return;
-    case Op::kTruth: in.ExpectEnd(); Put(out, ToTruth(world.Truth(robot))); return;
+    case Op::kSonar: in.ExpectEnd(); Put(out, robot.ReadSonar().value); return;
+    case Op::kCompass: in.ExpectEnd(); out.F64(robot.ReadCompass().value); return;
+    case Op::kOdometry: in.ExpectEnd(); Put(out, robot.ReadOdometry().value); return;
+    case Op::kLadar: {  // a robot without a LADAR answers a scan without ranges
+      in.ExpectEnd();
+      const std::optional<robot::Stamped<robot::LadarScan>> scan = robot.ReadLadar();
+      Put(out, scan ? scan->value : robot::LadarScan{});
+      return;
+    }
+    case Op::kTruth: in.ExpectEnd(); Put(out, ToTruth(robot.Truth())); return;
   }
 }
 
 }  // namespace
 
-wire::Bytes Dispatch(sim::World& world, const std::string& robot, const wire::Bytes& request) {
-  const std::int64_t now_ns = world.time_ns();
+wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request) {
+  const std::int64_t now_ns = robot.now_ns();
   if (request.empty()) return ErrorResponse(Status::kBadRequest, now_ns, "empty request");
   const std::optional<Op> op = OpFromByte(request[0]);
   if (!op) {
@@ -82,7 +87,7 @@ wire::Bytes Dispatch(sim::World& world, const std::string& robot, const wire::By
   wire::Decoder in(request.data() + 1, request.size() - 1);
   wire::Encoder out = BeginResponse(Status::kOk, now_ns);
   try {
-    Serve(world, robot, *op, in, out);
+    Serve(robot, *op, in, out);
     return out.Take();
   } catch (const wire::WireError& e) {
     return ErrorResponse(Status::kBadRequest, now_ns, std::string(to_string(*op)) + ": " + e.what());

@@ -26,6 +26,7 @@ WorldServer::WorldServer(sim::World& world, const std::string& socket_dir) : wor
   for (const std::string& name : world_.robot_names()) {
     Robot r;
     r.listener = std::make_unique<UnixListener>(socket_dir + "/" + name + ".sock");
+    r.body = std::make_unique<sim::SimulatedRobot>(world_, name);
     robots_.emplace(name, std::move(r));
   }
 }
@@ -94,7 +95,7 @@ void WorldServer::ServeRequest(const std::string& name, Robot& robot) {
       Drop(name, robot, "bridge closed its connection");
       return;
     }
-    robot.bridge->SendFrame(Dispatch(world_, name, *request));
+    robot.bridge->SendFrame(Dispatch(*robot.body, *request));
   } catch (const SocketError& e) {
     Drop(name, robot, e.what());
   }
@@ -102,7 +103,7 @@ void WorldServer::ServeRequest(const std::string& name, Robot& robot) {
 
 void WorldServer::Drop(const std::string& name, Robot& robot, const std::string& why) {
   robot.bridge.reset();
-  world_.SetCommand(name, Twist2D{});
+  robot.body->Stop();
   ++disconnects_;
   std::cerr << "overwatch_world: " << name << ": " << why << "; robot stopped\n";
 }

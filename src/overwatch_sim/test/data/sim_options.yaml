@@ -1,9 +1,8 @@
 # A partial options file: everything not named keeps its default.
-base:
-  max_speed_mps: 0.6
+physics:
+  max_substep_s: 0.005
 camera:
-  width_px: 640
-  height_px: 480
-  hfov_rad: 0.9
+  noise_sigma: 0
+  gain_spread: 0.2
 ladar:
-  enabled: false
+  noise_sigma_m: 0

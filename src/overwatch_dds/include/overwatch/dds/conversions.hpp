@@ -16,12 +16,12 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-#include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
 #include "overwatch/core/map/map_reports.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
-#include "overwatch/core/sonar/check_sonar.hpp"
 #include "overwatch/msgs/all.hpp"
+#include "overwatch/robot/pose.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/robot/sensors.hpp"
 
 namespace overwatch::dds {
 
@@ -58,17 +58,18 @@ Odometry2D ToCore(const msgs::Odometry& odometry);
 msgs::Image ToImageMsg(const cv::Mat& rgb, const msgs::Header& header);
 std::optional<cv::Mat> ToRgbMat(const msgs::Image& image);
 
-// Sonar: field of view and range limits from overwatch::sonar's layout constants.
-msgs::SonarRing ToMsg(const sonar::SonarRing& ranges_m, const msgs::Header& header);
-sonar::SonarRing ToCore(const msgs::SonarRing& ring);
+// Sonar: field of view and range limits from the robot's sonar layout (its robot config).
+msgs::SonarRing ToMsg(const robot::SonarRing& ranges_m, const robot::SonarLayout& layout,
+                      const msgs::Header& header);
+robot::SonarRing ToCore(const msgs::SonarRing& ring);
 
 // Compass: world yaw, radians CCW from +x.
 msgs::CompassHeading ToCompassMsg(double yaw_rad, const msgs::Header& header,
                                   double variance = 0);
 
 // LADAR: angle_max = angle_min + (n - 1) * increment; range_min 0.
-msgs::LaserScan ToMsg(const behavior::LadarScan& scan, const msgs::Header& header);
-behavior::LadarScan ToCore(const msgs::LaserScan& scan);
+msgs::LaserScan ToMsg(const robot::LadarScan& scan, const msgs::Header& header);
+robot::LadarScan ToCore(const msgs::LaserScan& scan);
 
 // Robot messages. ToMsg throws std::invalid_argument for a sender over 32 or a text over 80
 // characters (the IDL bounds); ToCore never throws.

@@ -23,8 +23,8 @@ class Controller {
 // What a factory is told about the robot it builds a controller for. The arena is the runner's
 // and outlives the controller; a real behavior must not read the arena's ground truth (beacon,
 // cover), it has only its sensors; it may use its own start pose and companions' names.
-// mission gives what the robot is briefed with (endpoint radius) and knows of itself (camera
-// calibration in mission->sim.camera).
+// mission gives what the robot is briefed with (endpoint radius) and knows of itself (its
+// robot config in mission->robots).
 struct RobotSetup {
   std::string name;
   std::vector<std::string> companions;  // every other robot, arena order

@@ -23,7 +23,8 @@ struct MissionCliArgs {
   bool realtime = false;
   bool no_frames = false;
   bool quiet = false;                 // no progress line
-  std::string camera_size = "320x240";
+  std::string robot_config;           // empty: robot::DefaultRobotConfigPath() (ATRV-Jr)
+  std::string camera_size;            // empty: the robot config's image size
   std::vector<std::uint64_t> drop_messages;  // 1-based message numbers to drop (all lines)
   double msg_delay_ms = 0;
   double msg_jitter_ms = 0;

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/sim/arena.hpp"
 

@@ -6,6 +6,7 @@
 
 #include "overwatch/mission/message_channel.hpp"
 #include "overwatch/mission/mission_metrics.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/sim_options.hpp"
 
 namespace overwatch::mission {
@@ -34,7 +35,11 @@ struct MissionOptions {
   ChannelOptions channel;           // channel.seed is ignored: see channel_seed
   // Seeds the channel's loss and jitter; empty: derived from the mission seed.
   std::optional<std::uint64_t> channel_seed;
-  sim::SimOptions sim;
+  // Each robot's calibration, which the simulator builds it from and its behavior is briefed
+  // with: `overwatch mission --robot-config FILE` for every robot (default: the installed
+  // ATRV-Jr). No default here (an empty config is invalid).
+  robot::RobotConfigs robots;
+  sim::SimOptions sim;  // what is only simulation (noise, dropouts, sub-steps)
   void Validate() const;
 };
 

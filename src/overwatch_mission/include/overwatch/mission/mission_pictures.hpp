@@ -28,8 +28,8 @@ class MissionPictures {
   // write_frames is false. Throws std::runtime_error naming a file it cannot write.
   void OnStateChange(double t_s, const std::string& robot, behavior::State from,
                      behavior::State to,
-                     const std::array<std::optional<behavior::CameraFrame>,
-                                      behavior::kNumCameras>& frames);
+                     const std::array<std::optional<robot::CameraFrame>,
+                                      robot::kNumCameras>& frames);
 
   // The map with the tracks of `metrics`; returns its path.
   std::string WriteArenaMap(const MissionMetrics& metrics, double endpoint_radius_m);

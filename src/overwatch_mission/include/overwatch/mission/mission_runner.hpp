@@ -1,6 +1,8 @@
 #pragma once
 // One `overwatch mission` run in one process: the simulated World, one Controller per robot and
-// the in-process MessageChannel, ticked on sim time at the rates of MissionOptions.
+// the in-process MessageChannel, ticked on sim time at the rates of MissionOptions. Each robot
+// is sampled and commanded through the robot interface (robot::Robot, a sim::SimulatedRobot):
+// the same path into the World as the DDS deployment's world server.
 //
 // Contract: deterministic. The same arena, options, seed, factory and drop hook give the same
 // MissionResult (except wall_time_s) whether or not pictures are written and however fast the
@@ -21,6 +23,7 @@
 #include "overwatch/mission/mission_result.hpp"
 #include "overwatch/util/periodic.hpp"
 #include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/simulated_robot.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace overwatch::mission {
@@ -39,8 +42,8 @@ using ProgressFn = std::function<void(const Progress&)>;
 class MissionRunner {
  public:
   // out_dir: where pictures go (created if missing); empty: no pictures.
-  // Throws std::invalid_argument for invalid options, and whatever World throws for an arena it
-  // rejects (a start inside a wall for its robot size).
+  // Throws std::invalid_argument for invalid options (robot configs included), and whatever
+  // World throws for an arena it rejects (a start inside a wall for its robot size).
   MissionRunner(const sim::Arena& arena, const MissionOptions& options, std::uint64_t seed,
                 ControllerFactory factory = DefaultControllerFactory(), std::string out_dir = {});
   ~MissionRunner();
@@ -67,10 +70,11 @@ class MissionRunner {
  private:
   struct Robot {
     std::string name;
+    std::unique_ptr<sim::SimulatedRobot> body;  // this robot in the World
     std::unique_ptr<Controller> controller;
     behavior::Inputs pending;   // sensor samples gathered since the last Step
     behavior::Outputs last;     // held until the next Step
-    std::array<std::optional<behavior::CameraFrame>, behavior::kNumCameras> latest_frames;
+    std::array<std::optional<robot::CameraFrame>, robot::kNumCameras> latest_frames;
     int collisions = 0;         // the World's count after the last physics step
   };
   void SampleSensors();

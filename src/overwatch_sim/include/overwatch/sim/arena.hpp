@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 #include "overwatch/sim/config_error.hpp"
 
 namespace overwatch::sim {

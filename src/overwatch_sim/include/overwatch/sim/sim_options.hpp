@@ -1,9 +1,12 @@
 #pragma once
-// Everything about the simulated robots and sensors that is not the room: the ATRV-Jr-like
-// base, the sonar ring's imperfections, the pan-tilt cameras, compass, odometry and LADAR.
-// Units: metres, seconds, radians; image noise in 8-bit levels. Body frame: x forward, y left.
+// What is only simulation about the robots and sensors: physics sub-steps and contacts, and
+// the imperfections of the sonar ring, pan-tilt cameras, compass, odometry and LADAR (noise,
+// dropouts, gain drift). What a robot *is* (base size and limits, camera field of view, image
+// size and mounting, sonar layout, LADAR geometry) is its robot config
+// (overwatch/robot/robot_config.hpp), not here.
+// Units: metres, seconds, radians; image noise in 8-bit levels.
 // Each struct's Validate() throws util::OptionError naming the field (its YAML key, e.g.
-// `camera.hfov_rad`) and its allowed range.
+// `camera.noise_sigma`) and its allowed range.
 #include <cstdint>
 #include <string>
 
@@ -11,22 +14,14 @@
 
 namespace overwatch::sim {
 
-// Skid-steer base (ATRV-Jr: about 0.55 m wide, 0.8 m long).
-struct BaseOptions {
-  double radius_m = 0.40;               // collision circle; (0.1, 1.0]
-  double width_m = 0.55;                // track width used by the wheel/odometry model
-  double length_m = 0.80;
-  double height_m = 0.55;               // how tall other robots see it
-  double max_speed_mps = 0.5;           // |v| limit; (0, 0.6] (0.6 leaves room for DANGER)
-  double max_yaw_rate_radps = 1.2;      // |w| limit; (0, 3]
-  double max_linear_accel_mps2 = 1.0;   // (0, 10]
-  double max_angular_accel_radps2 = 3.0;// (0, 30]
+struct PhysicsOptions {
   double max_substep_s = 0.01;          // physics sub-step; (0, 0.05]
-  double contact_margin_m = 0.002;      // contact ends when clearance exceeds radius + this
+  double contact_margin_m = 0.002;      // contact ends when clearance exceeds radius + this;
+                                        // (0, 0.05]
   void Validate() const;
 };
 
-// Sonar ring imperfections (geometry comes from sonar::kSonarLayout and its beam constants).
+// Sonar ring imperfections (the geometry is the robot config's sonar layout).
 struct SonarSimOptions {
   int rays_per_cone = 5;                // rays across the beam width, nearest hit wins; [1, 32]
   double noise_sigma_m = 0.01;          // Gaussian range noise: sigma_m + sigma_fraction * range
@@ -35,17 +30,8 @@ struct SonarSimOptions {
   void Validate() const;
 };
 
-// The two pan-tilt cameras (0 = left, 1 = right). Tilt is fixed level.
-struct CameraOptions {
-  int width_px = 320;                   // [16, 4096]
-  int height_px = 240;                  // [16, 4096]
-  double hfov_rad = 1.0472;             // 60 deg; (0.1, 2.6]
-  double mount_forward_m = 0.25;        // both cameras, body x
-  double lateral_offset_m = 0.10;       // left at +y, right at -y; [0, 1]
-  double mount_height_m = 0.50;         // above the floor; (0, wall height) checked by World
-  double pan_min_rad = -2.8;            // + = left; [-pi, 0]
-  double pan_max_rad = 2.8;             // [0, pi]
-  double pan_rate_radps = 2.0;          // slew rate toward the commanded pan; (0, 20]
+// Imperfections of both pan-tilt cameras (their calibration is the robot config's).
+struct CameraSimOptions {
   double noise_sigma = 3.0;             // per-channel Gaussian noise, 8-bit levels; [0, 40]
   double gain_spread = 0.08;            // per-run, per-camera gain drawn in 1 +- spread; [0, 0.5]
   double gain_drift_amplitude = 0.04;   // slow sinusoidal gain drift; [0, 0.3]
@@ -67,32 +53,26 @@ struct OdometryOptions {
   void Validate() const;
 };
 
-// Single-line LADAR, sensor_msgs/LaserScan semantics, mounted level at body (forward_m, 0).
-struct LadarOptions {
-  bool enabled = true;                  // false: Ladar() returns a scan with no ranges
-  int beams = 181;                      // [2, 4096]
-  double fov_rad = 3.14159265358979;    // beams span [-fov/2, +fov/2]; (0, 2 pi]
-  double range_max_m = 8.0;             // (0, 100]
-  double range_min_m = 0.05;            // [0, range_max)
+// LADAR imperfections (whether one is fitted, and its geometry, is the robot config's).
+struct LadarSimOptions {
   double noise_sigma_m = 0.01;          // [0, 1]
-  double mount_forward_m = 0.20;
   void Validate() const;
 };
 
 struct SimOptions {
-  BaseOptions base;
+  PhysicsOptions physics;
   SonarSimOptions sonar;
-  CameraOptions camera;
+  CameraSimOptions camera;
   CompassOptions compass;
   OdometryOptions odometry;
-  LadarOptions ladar;
+  LadarSimOptions ladar;
   void Validate() const;                // all of the above
 };
 
-// Options from YAML: a map of sections (base, sonar, camera, compass, odometry, ladar), each a
-// map of the field names above, e.g. `camera: {width_px: 640, height_px: 480}`. Fields left out
-// keep their value in `defaults`. Unknown sections or fields, wrong types, and values that
-// Validate() rejects throw SimOptionsError ("<file>: camera.hfov_rad: must be in (0.1, 2.6], got 3").
+// Options from YAML: a map of sections (physics, sonar, camera, compass, odometry, ladar), each
+// a map of the field names above, e.g. `camera: {noise_sigma: 0}`. Fields left out keep their
+// value in `defaults`. Unknown sections or fields, wrong types, and values that Validate()
+// rejects throw SimOptionsError ("<file>: camera.noise_sigma: must be in [0, 40], got 50").
 SimOptions LoadSimOptions(const std::string& path, const SimOptions& defaults = {});
 SimOptions ParseSimOptionsText(const std::string& yaml_text, const std::string& source,
                                const SimOptions& defaults = {});

@@ -3,7 +3,9 @@
 // the loader's ConfigError (sim::ArenaError, sim::SimOptionsError, robot::RobotConfigError)
 // naming the file, the key (e.g. `robots.r4[1]`) and the problem with the offending value.
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -50,6 +52,21 @@ class YamlField {
   std::string path_;
   ErrorFn fail_;
 };
+
+// One field of an options struct as a loader's table names it: its key in the section's map
+// and where its value goes.
+struct FieldRef {
+  const char* name;
+  std::variant<double*, int*, bool*> target;
+};
+
+enum class Presence : std::uint8_t {
+  kOptional,  // a key left out keeps the target's current value
+  kRequired,  // a key left out is "missing required key"
+};
+
+// Reads the map `section` into the targets of `fields`, rejecting keys that are not among them.
+void ReadFields(const YamlField& section, const std::vector<FieldRef>& fields, Presence presence);
 
 // The text of a configuration file; fail(path, "<document>", "cannot open the file") when it
 // cannot be read.

@@ -1,23 +1,14 @@
 #pragma once
 // Tunables of the bounding-overwatch behavior. Every default is reasoned from the robot, its
 // sensors or the seed (ARL-MR-589), never from a particular arena: see docs/behavior.md.
+// The robot's calibration is not a tunable: it comes from its robot config (`robot`).
 // Units: metres, seconds, radians.
 #include <string>
 
 #include "overwatch/core/behavior/messenger.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::behavior {
-
-// The robot's own camera calibration (both pan-tilt cameras alike; tilt is level).
-struct CameraCalibration {
-  double hfov_rad = 1.0472;        // horizontal field of view; square pixels assumed
-  double height_m = 0.50;          // optical centre above the floor
-  double mount_forward_m = 0.25;   // body x of both cameras
-  double lateral_offset_m = 0.10;  // left camera at +y, right camera at -y
-  double pan_min_rad = -2.8;       // reachable pan range, + = left
-  double pan_max_rad = 2.8;
-  void Validate() const;
-};
 
 struct BehaviorOptions {
   std::string robot_name;      // this robot, e.g. "r4"
@@ -58,10 +49,13 @@ struct BehaviorOptions {
   double stopped_hold_s = 0.3;      // measured still this long before WATCHING is sent
   double routine_timeout_s = 60.0;  // any single movement routine gives up after this
 
-  CameraCalibration camera;
+  // This robot's calibration (cameras, sonar layout, base, LADAR), from its robot config file;
+  // no default (a default-constructed one is invalid).
+  robot::RobotConfig robot;
   MessengerOptions messages;
 
-  // Throws std::invalid_argument naming the field and its allowed range.
+  // Throws std::invalid_argument (util::OptionError for ranges) naming the field and its
+  // allowed range; robot as robot::RobotConfig::Validate.
   void Validate() const;
   // The range at which MoveToWaypoint ends: end_range_m, but never beyond two thirds of the
   // endpoint radius (noise in the range estimate must not put the robot outside it).

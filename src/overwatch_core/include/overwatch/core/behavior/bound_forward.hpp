@@ -41,8 +41,8 @@ std::string_view to_string(BoundOutcome o);
 
 struct BoundStep {
   Twist2D cmd;
-  std::array<double, kNumCameras> pan_rad{};
-  std::array<bool, kNumCameras> want_frames{true, false};
+  std::array<double, robot::kNumCameras> pan_rad{};
+  std::array<bool, robot::kNumCameras> want_frames{true, false};
   BoundOutcome outcome = BoundOutcome::kRunning;
 };
 
@@ -82,8 +82,8 @@ class BoundForward {
   void CollectScan(const WorldModel& world);
   void FinishScan(const WorldModel& world);
   void RefineCover(const WorldModel& world);
-  std::array<double, kNumCameras> ScanPans(const WorldModel& world) const;
-  std::array<double, kNumCameras> Pans(const WorldModel& world) const;
+  std::array<double, robot::kNumCameras> ScanPans(const WorldModel& world) const;
+  std::array<double, robot::kNumCameras> Pans(const WorldModel& world) const;
 
   BehaviorOptions options_;
   BoundRequest request_;
@@ -96,7 +96,7 @@ class BoundForward {
   RotateIntoWall rotate_;
   MoveToWaypoint to_waypoint_;
   BeaconSearch search_;
-  std::array<double, kNumCameras> search_pans_{};
+  std::array<double, robot::kNumCameras> search_pans_{};
   int search_sweeps_seen_ = 0;
   int relocations_ = 0;
   bool relocating_ = false;
@@ -104,7 +104,7 @@ class BoundForward {
   OrientVehicle relocate_turn_;
   bool relocate_turned_ = false;
   std::int64_t phase_start_ns_ = 0;
-  std::array<bool, kNumCameras> scanned_{};
+  std::array<bool, robot::kNumCameras> scanned_{};
   std::vector<WallSegment> walls_;
   std::optional<CoverGoal> cover_;
 };

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 
 namespace overwatch::behavior {
 
@@ -18,7 +18,7 @@ struct CameraPose {
 
 // camera: 0 left (+y mount), 1 right. pan_rad relative to the body, + = left.
 CameraPose CameraPoseAt(const Pose2D& robot, int camera, double pan_rad,
-                        const CameraCalibration& calibration);
+                        const robot::CameraConfig& calibration);
 
 // Focal length in pixels for an image width_px wide.
 double FocalPx(int width_px, double hfov_rad);

@@ -27,7 +27,7 @@ struct CoverPiece {
 // is in view) with FindNearestWall, nearest the beacon first, up to max_pieces per side. Pieces
 // whose floor line is not visible (closer than the image bottom shows) are skipped.
 std::vector<CoverPiece> FindCoverPieces(const cv::Mat& rgb, const CameraPose& camera,
-                                        const CameraCalibration& calibration, double beacon_x_px,
+                                        const robot::CameraConfig& calibration, double beacon_x_px,
                                         const vision::WallOptions& options = {},
                                         int max_pieces = 3);
 

@@ -14,11 +14,11 @@ namespace overwatch::behavior {
 
 // The pan that puts odometry-frame `target` at the centre of camera `camera`.
 double PanToward(const WorldModel& world, const Eigen::Vector2d& target, int camera,
-                 const CameraCalibration& calibration);
+                 const robot::CameraConfig& calibration);
 
 // KeepEyesOnWaypoint: the pan that centres the endpoint estimate; empty before any sighting.
 std::optional<double> KeepEyesOnWaypoint(const WorldModel& world, int camera,
-                                         const CameraCalibration& calibration);
+                                         const robot::CameraConfig& calibration);
 
 // GetWayPointBearing: absolute (compass) bearing from the robot to the endpoint, radians.
 std::optional<double> GetWayPointBearing(const WorldModel& world);
@@ -31,20 +31,20 @@ bool FreshFrameAt(const WorldModel& world, int camera, double pan_rad, double to
 // it once the WorldModel has a sighting.
 class BeaconSearch {
  public:
-  explicit BeaconSearch(const CameraCalibration& calibration);
+  explicit BeaconSearch(const robot::CameraConfig& calibration);
   // Pans for this tick, advancing the sweep once every camera in `use` has delivered a frame at
   // its step's pan.
-  std::array<double, kNumCameras> Step(const WorldModel& world,
-                                       const std::array<bool, kNumCameras>& use = {true, true});
+  std::array<double, robot::kNumCameras> Step(const WorldModel& world,
+                                       const std::array<bool, robot::kNumCameras>& use = {true, true});
   int completed_sweeps() const { return sweeps_; }
 
  private:
-  std::array<double, kNumCameras> PansFor(int step) const;
+  std::array<double, robot::kNumCameras> PansFor(int step) const;
 
-  CameraCalibration calibration_;
+  robot::CameraConfig calibration_;
   int steps_ = 1;
   int step_ = 0;
-  std::array<bool, kNumCameras> seen_{};
+  std::array<bool, robot::kNumCameras> seen_{};
   int sweeps_ = 0;
 };
 

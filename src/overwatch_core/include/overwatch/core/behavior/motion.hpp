@@ -8,7 +8,7 @@
 
 #include "overwatch/core/behavior/behavior_options.hpp"
 #include "overwatch/core/behavior/world_model.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 
 namespace overwatch::behavior {
 

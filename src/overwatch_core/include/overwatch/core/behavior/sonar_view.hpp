@@ -11,11 +11,12 @@ namespace overwatch::behavior {
 
 class SonarView {
  public:
-  // A reading without echo keeps the previous echo of that sonar for up to hold_s, so one
-  // dropout does not make an obstacle vanish.
-  explicit SonarView(double hold_s = 0.3);
+  // The ring has the geometry and echo interval of `layout` (the robot's calibration). A reading
+  // without echo keeps the previous echo of that sonar for up to hold_s, so one dropout does not
+  // make an obstacle vanish.
+  explicit SonarView(const robot::SonarLayout& layout, double hold_s = 0.3);
 
-  void Update(const sonar::SonarRing& ring, std::int64_t now_ns);
+  void Update(const robot::SonarRing& ring, std::int64_t now_ns);
   bool has_data() const { return has_data_; }
 
   // CheckSonar on the held ring.
@@ -29,14 +30,17 @@ class SonarView {
   // routine early (what a stopping distance is compared with).
   double ahead_settled_m() const;
   double nearest_m() const { return check_.nearest.Min(); }
-  // One sonar's held reading; precondition 0 <= index < kNumSonars.
+  // One sonar's held reading; precondition 0 <= index < robot::kNumSonars.
   double reading(int index) const { return held_[static_cast<std::size_t>(index)]; }
+  const robot::SonarLayout& layout() const { return layout_; }
 
  private:
+  robot::SonarLayout layout_;
+  sonar::SonarOptions options_;  // SonarOptions::Of(layout_)
   double hold_s_;
   bool has_data_ = false;
-  sonar::SonarRing held_{};
-  std::array<std::int64_t, sonar::kNumSonars> echo_ns_{};
+  robot::SonarRing held_{};
+  std::array<std::int64_t, robot::kNumSonars> echo_ns_{};
   sonar::SonarCheck check_{};
   std::array<double, 3> recent_ahead_{};
   int updates_ = 0;

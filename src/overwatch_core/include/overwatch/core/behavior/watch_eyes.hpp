@@ -21,8 +21,8 @@
 namespace overwatch::behavior {
 
 struct WatchOutput {
-  std::array<double, kNumCameras> pan_rad{};
-  std::array<bool, kNumCameras> want_frames{true, false};
+  std::array<double, robot::kNumCameras> pan_rad{};
+  std::array<bool, robot::kNumCameras> want_frames{true, false};
   std::optional<double> danger_bearing_rad;  // absolute (compass) bearing, when reported now
 };
 
@@ -37,7 +37,7 @@ struct WatchEyesOptions {
 
 class WatchEyes {
  public:
-  WatchEyes(const CameraCalibration& calibration, const WatchEyesOptions& options = {});
+  WatchEyes(const robot::CameraConfig& calibration, const WatchEyesOptions& options = {});
   void Reset();
   WatchOutput Step(const WorldModel& world);
   int movements_seen() const { return movements_seen_; }
@@ -54,9 +54,9 @@ class WatchEyes {
   bool IsCompanion(double bearing_rad, const WorldModel& world) const;
   void Follow(double bearing_rad, const WorldModel& world);
 
-  CameraCalibration calibration_;
+  robot::CameraConfig calibration_;
   WatchEyesOptions options_;
-  std::array<History, kNumCameras> history_{};
+  std::array<History, robot::kNumCameras> history_{};
   std::optional<double> hold_pan_rad_;
   std::optional<double> follow_pan_rad_;
   std::int64_t last_movement_ns_ = 0;

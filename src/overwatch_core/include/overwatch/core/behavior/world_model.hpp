@@ -74,7 +74,7 @@ class WorldModel {
  private:
   void UpdatePose(const Odometry2D& odometry);
   void UpdateCompass(double compass_yaw_rad);
-  void UpdateFrame(int camera, const CameraFrame& frame);
+  void UpdateFrame(int camera, const robot::CameraFrame& frame);
   Pose2D PoseAt(std::int64_t stamp_ns) const;
 
   const BehaviorOptions& options_;
@@ -89,8 +89,8 @@ class WorldModel {
   EndpointTracker endpoint_;
   std::optional<std::int64_t> last_beacon_ns_;
   std::optional<double> last_range_m_;
-  std::array<FrameRecord, kNumCameras> frames_;
-  std::array<bool, kNumCameras> has_frame_{};
+  std::array<FrameRecord, robot::kNumCameras> frames_;
+  std::array<bool, robot::kNumCameras> has_frame_{};
   std::optional<double> companion_bearing_rad_;
   std::optional<double> companion_range_m_;
   std::optional<std::int64_t> companion_report_ns_;

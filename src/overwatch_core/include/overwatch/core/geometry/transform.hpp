@@ -2,7 +2,7 @@
 // Planar frame arithmetic on Pose2D (REP-103: metres, radians CCW). Free functions, no state.
 #include <Eigen/Core>
 
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 
 namespace overwatch::geometry {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 #include "overwatch/core/sonar/check_sonar.hpp"
 
 namespace overwatch::map {
@@ -32,14 +32,14 @@ struct PositionReport {
   Pose2D pose;
 };
 
-// One sonar ring (metres by sonar index, sonar::kSonarLayout). pose: the robot's pose when the
+// One sonar ring (metres by sonar index, the robot's robot::SonarLayout). pose: the robot's pose when the
 // ring was taken; empty = the robot's latest position.
 struct SonarReport {
   static constexpr ObstacleSource kSource = ObstacleSource::kSonar;
   std::string robot;
   std::int64_t stamp_ns = 0;
   std::optional<Pose2D> pose;
-  sonar::SonarRing ranges_m{};
+  robot::SonarRing ranges_m{};
 };
 
 // One LADAR scan in the sensor frame (mounted at SharedMapOptions::ladar_mount). pose as above.
@@ -48,7 +48,7 @@ struct LadarReport {
   std::string robot;
   std::int64_t stamp_ns = 0;
   std::optional<Pose2D> pose;
-  behavior::LadarScan scan;
+  robot::LadarScan scan;
 };
 
 // What became of one report (an expected per-cycle outcome, not an error).

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 #include "overwatch/core/map/map_reports.hpp"
 #include "overwatch/core/map/occupancy_grid.hpp"
 #include "overwatch/core/map/sensor_footprint.hpp"
@@ -22,7 +22,7 @@ namespace overwatch::map {
 
 struct SharedMapOptions {
   GridOptions grid;
-  SonarModel sonar;
+  SonarModel sonar;                 // the robots' ring: SonarModel::Of(their robot config's layout)
   Pose2D ladar_mount;               // LADAR frame in the body frame; default: body origin, forward
   int max_robots = 5;               // the seed's server serves up to five robots
   double track_spacing_m = 0.05;    // a path gets a new point only this far from its last one

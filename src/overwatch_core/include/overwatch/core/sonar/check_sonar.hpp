@@ -5,13 +5,14 @@
 #include <limits>
 #include <string_view>
 
-#include "overwatch/core/sonar/sonar_layout.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/robot/sensors.hpp"
 
 namespace overwatch::sonar {
 
-// One set of ranges in metres, indexed by sonar number. A reading that is not finite, <= 0, below
-// min_valid_m or at/over max_range_m means "no echo" and is ignored.
-using SonarRing = std::array<double, kNumSonars>;
+// Rings are robot::SonarRing (metres by sonar index) with the geometry of the robot's
+// robot::SonarLayout. A reading that is not finite, <= 0, below min_valid_m or at/over
+// max_range_m means "no echo" and is ignored.
 
 // The seed's SAFE / TooClose{Front,Rear,Left,Right}. A side is too close when its nearest echo
 // is strictly closer than safe_distance_m (an echo exactly at the threshold is SAFE). When several
@@ -27,9 +28,11 @@ std::string_view to_string(Proximity p);
 
 struct SonarOptions {
   double safe_distance_m = 0.381;  // the seed's SafeDistance, 15 in
-  double min_valid_m = kMinRangeM;
-  double max_range_m = kMaxRangeM;
-  // Throws std::invalid_argument naming the field and its allowed range:
+  double min_valid_m = 0;          // echo interval; Of(): the robot's layout's range limits
+  double max_range_m = 0;
+  // The seed's options for a robot's ring: SafeDistance, and the layout's valid echo interval.
+  static SonarOptions Of(const robot::SonarLayout& layout);
+  // Throws util::OptionError naming the field and its allowed range:
   // 0 <= min_valid_m < max_range_m, 0 < safe_distance_m < max_range_m, all finite.
   void Validate() const;
 };
@@ -42,7 +45,7 @@ struct SideDistances {
   double left_m = kNoEcho;
   double right_m = kNoEcho;
   double Min() const;
-  double Of(Side side) const;
+  double Of(robot::SonarSide side) const;
 };
 
 struct SonarCheck {
@@ -55,11 +58,14 @@ struct SonarCheck {
   double best_direction_rad = 0;
 };
 
-// True when the reading is an echo under options (see SonarRing).
-bool IsEcho(double range_m, const SonarOptions& options = {});
+// True when the reading is an echo under options (see robot::SonarRing).
+bool IsEcho(double range_m, const SonarOptions& options);
 
-// Precondition for both: options.Validate() passes.
-SideDistances GroupBySide(const SonarRing& ring, const SonarOptions& options = {});
-SonarCheck CheckSonar(const SonarRing& ring, const SonarOptions& options = {});
+// The ring's geometry (sides, mounts) is `layout`'s. Precondition for both: options.Validate()
+// passes.
+SideDistances GroupBySide(const robot::SonarRing& ring, const robot::SonarLayout& layout,
+                          const SonarOptions& options);
+SonarCheck CheckSonar(const robot::SonarRing& ring, const robot::SonarLayout& layout,
+                      const SonarOptions& options);
 
 }  // namespace overwatch::sonar

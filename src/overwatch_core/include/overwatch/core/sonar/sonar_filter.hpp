@@ -9,7 +9,7 @@
 namespace overwatch::sonar {
 
 struct SonarFilterOptions {
-  SonarOptions sonar;
+  SonarOptions sonar;      // e.g. SonarOptions::Of(the robot's layout)
   std::size_t window = 5;  // the seed keeps the last five samples
   // Throws std::invalid_argument naming the field: sonar as SonarOptions::Validate, window in
   // [1, 1000].
@@ -29,12 +29,12 @@ struct FilteredSonar {
 
 class SonarFilter {
  public:
-  // Throws std::invalid_argument when options are invalid.
-  explicit SonarFilter(const SonarFilterOptions& options = {});
+  // Rings have the geometry of `layout`. Throws util::OptionError when options are invalid.
+  SonarFilter(const robot::SonarLayout& layout, const SonarFilterOptions& options);
   // Adds one ring taken at time t_s (seconds, monotonic). A sample that is not newer than the
   // newest one (older, or the same time), or whose time is not finite, is ignored; Add returns
   // false for it and true when the sample entered the window.
-  bool Add(const SonarRing& ring, double t_s);
+  bool Add(const robot::SonarRing& ring, double t_s);
   FilteredSonar Current() const;
   void Reset();
 
@@ -43,6 +43,7 @@ class SonarFilter {
     double t_s;
     SideDistances sides;
   };
+  robot::SonarLayout layout_;
   SonarFilterOptions options_;
   std::deque<Sample> window_;
 };

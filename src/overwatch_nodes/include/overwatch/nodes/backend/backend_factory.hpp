@@ -1,11 +1,11 @@
 #pragma once
-// The one place that maps `--backend NAME` to a RobotBackend implementation. Adding a hardware
+// The one place that maps `--backend NAME` to a robot::Robot implementation. Adding a hardware
 // backend means one enumerator, one case here and its class; the bridge and topics are untouched.
 #include <memory>
 #include <string>
 #include <string_view>
 
-#include "overwatch/nodes/backend/robot_backend.hpp"
+#include "overwatch/robot/robot.hpp"
 
 namespace overwatch::nodes {
 
@@ -22,7 +22,8 @@ struct BackendOptions {
   void Validate() const;
 };
 
-// Throws BackendError when the backend cannot be reached.
-std::unique_ptr<RobotBackend> MakeBackend(const BackendOptions& options);
+// The robot the bridge drives: kSim is WorldRobot (the shared simulated world over the world
+// IPC). Throws robot::RobotError when it cannot be reached.
+std::unique_ptr<robot::Robot> MakeRobot(const BackendOptions& options);
 
 }  // namespace overwatch::nodes

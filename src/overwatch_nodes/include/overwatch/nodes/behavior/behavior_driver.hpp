@@ -21,6 +21,7 @@
 #include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/behavior/companion_monitor.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::nodes {
 
@@ -47,12 +48,12 @@ class BehaviorDriver {
                  std::unique_ptr<mission::Controller> controller);
 
   // Samples since the previous tick; for sensors the newest wins.
-  void OnSonar(const sonar::SonarRing& ring) { pending_.sonar = ring; }
+  void OnSonar(const robot::SonarRing& ring) { pending_.sonar = ring; }
   void OnCompass(double yaw_rad) { pending_.compass_yaw_rad = yaw_rad; }
   void OnOdometry(const Odometry2D& odometry) { pending_.odometry = odometry; }
   // Dropped unless the behavior asked for this camera at its last tick.
-  void OnFrame(int camera, behavior::CameraFrame frame);
-  void OnLadar(behavior::LadarScan scan);
+  void OnFrame(int camera, robot::CameraFrame frame);
+  void OnLadar(robot::LadarScan scan);
   // Everything on the companion's line, in arrival order, malformed or not (the behavior's
   // protocol parser makes anything it does not understand UNKNOWN).
   void OnCompanionMessage(const protocol::RobotMessage& message);
@@ -78,7 +79,9 @@ class BehaviorDriver {
   bool ended_ = false;
 };
 
-// The product's behavior for a robot, built exactly as `overwatch mission` builds it.
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options);
+// The product's behavior for a robot of calibration `config`, built exactly as `overwatch
+// mission` builds it. Throws std::invalid_argument for invalid options or config.
+std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                           const robot::RobotConfig& config);
 
 }  // namespace overwatch::nodes

@@ -76,7 +76,7 @@ class BehaviorNode {
   std::unique_ptr<dds::Reader<msgs::RobotMessage>> companion_;
   dds::Writer<msgs::Twist> cmd_vel_;
   dds::Writer<msgs::RobotMessage> message_;
-  std::array<Camera, behavior::kNumCameras> cameras_;
+  std::array<Camera, robot::kNumCameras> cameras_;
   std::optional<std::int64_t> now_ns_;
   behavior::State state_ = behavior::State::kStart;
   std::chrono::steady_clock::time_point started_, last_clock_, last_commands_;

@@ -1,5 +1,5 @@
 #pragma once
-// overwatch_bridge's node: one robot's RobotBackend on its DDS topics (docs/topics.md).
+// overwatch_bridge's node: one robot's robot::Robot on its DDS topics (docs/topics.md).
 //
 //   subscribes  rt/<r>/cmd_vel (commands), rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
 //               rt/clock (clock; with ClockSource::kSim)
@@ -22,8 +22,10 @@
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/util/periodic.hpp"
-#include "overwatch/nodes/backend/robot_backend.hpp"
+#include "overwatch/robot/robot.hpp"
 #include "overwatch/nodes/bridge/command_watchdog.hpp"
+#include "overwatch/robot/robot.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::nodes {
 
@@ -46,11 +48,13 @@ class BridgeNode {
  public:
   // participant and backend are borrowed and must outlive the node. Throws dds errors when an
   // entity cannot be created, std::invalid_argument for invalid options.
-  BridgeNode(const dds::Participant& participant, RobotBackend& backend,
-             const BridgeOptions& options);
+  // config is the robot's calibration (what its sensor messages quote: the sonar cone and
+  // echo interval).
+  BridgeNode(const dds::Participant& participant, robot::Robot& backend,
+             const robot::RobotConfig& config, const BridgeOptions& options);
 
   // One iteration: waits up to `wait` for the clock, applies new commands, runs the watchdog,
-  // publishes the sensors that are due. Throws BackendError when the robot is lost.
+  // publishes the sensors that are due. Throws robot::RobotError when the robot is lost.
   void Spin(std::chrono::milliseconds wait);
 
   const CommandWatchdog& watchdog() const { return watchdog_; }
@@ -71,9 +75,10 @@ class BridgeNode {
   void PublishCamera(int camera);
   void PublishLadar();
 
-  RobotBackend& backend_;
+  robot::Robot& backend_;  // the robot the --backend factory built
   BridgeOptions options_;
-  std::string robot_;
+  std::string robot_;       // its name
+  robot::SonarLayout sonar_layout_;
   dds::Reader<msgs::Clock> clock_;
   dds::Reader<msgs::Twist> cmd_vel_;
   dds::Writer<msgs::SonarRing> sonar_;
@@ -81,7 +86,7 @@ class BridgeNode {
   dds::Writer<msgs::Odometry> odometry_;
   dds::Writer<msgs::LaserScan> scan_;
   dds::Writer<msgs::PositionReport> position_;
-  std::array<Camera, behavior::kNumCameras> cameras_;
+  std::array<Camera, robot::kNumCameras> cameras_;
   CommandWatchdog watchdog_;
   std::optional<util::Periodic> sonar_tick_, odometry_tick_, camera_tick_, ladar_tick_;
   std::optional<std::int64_t> now_ns_;

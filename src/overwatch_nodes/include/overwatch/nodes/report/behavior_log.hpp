@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
+#include "overwatch/robot/pose.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 
 namespace overwatch::nodes::report {

@@ -16,16 +16,16 @@
 //   kCamera     u8 camera                         -> CameraFrame
 //   kLadar      -                                 -> LadarScan (zero ranges: robot has none)
 //   kTruth      -                                 -> Truth
+// (SonarRing, CameraFrame, LadarScan: the robot interface's types, overwatch/robot/sensors.hpp.)
 // The numbers are part of the wire format: append new ops, never renumber.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/core/geometry/pose.hpp"
-#include "overwatch/core/sonar/check_sonar.hpp"
 #include "overwatch/nodes/world/wire.hpp"
+#include "overwatch/robot/pose.hpp"
+#include "overwatch/robot/sensors.hpp"
 
 namespace overwatch::nodes::world {
 
@@ -72,19 +72,19 @@ struct ResponseHeader {
 void Put(wire::Encoder& e, const Pose2D& v);
 void Put(wire::Encoder& e, const Twist2D& v);
 void Put(wire::Encoder& e, const Odometry2D& v);
-void Put(wire::Encoder& e, const sonar::SonarRing& v);
-void Put(wire::Encoder& e, const behavior::CameraFrame& v);  // rgb must be CV_8UC3 or empty
-void Put(wire::Encoder& e, const behavior::LadarScan& v);
+void Put(wire::Encoder& e, const robot::SonarRing& v);
+void Put(wire::Encoder& e, const robot::CameraFrame& v);  // rgb must be CV_8UC3 or empty
+void Put(wire::Encoder& e, const robot::LadarScan& v);
 void Put(wire::Encoder& e, const Truth& v);
 Pose2D GetPose(wire::Decoder& d);
 Twist2D GetTwist(wire::Decoder& d);
 Odometry2D GetOdometry(wire::Decoder& d);
-sonar::SonarRing GetSonar(wire::Decoder& d);
-behavior::CameraFrame GetCameraFrame(wire::Decoder& d);  // owns its pixels
-behavior::LadarScan GetLadar(wire::Decoder& d);
+robot::SonarRing GetSonar(wire::Decoder& d);
+robot::CameraFrame GetCameraFrame(wire::Decoder& d);  // owns its pixels
+robot::LadarScan GetLadar(wire::Decoder& d);
 Truth GetTruth(wire::Decoder& d);
 
-// Camera index on the wire; throws WireError unless 0 <= index < kNumCameras.
+// Camera index on the wire; throws WireError unless 0 <= index < robot::kNumCameras.
 int GetCamera(wire::Decoder& d);
 
 // Response framing.

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include "overwatch/nodes/backend/robot_backend.hpp"
+#include "overwatch/robot/robot.hpp"
 #include "overwatch/nodes/world/protocol.hpp"
 #include "overwatch/nodes/world/unix_socket.hpp"
 
@@ -12,7 +12,7 @@ namespace overwatch::nodes::world {
 
 class WorldClient {
  public:
-  // Connects to socket_path and says hello. Throws BackendError when nobody listens there, the
+  // Connects to socket_path and says hello. Throws robot::RobotError when nobody listens there, the
   // world speaks another protocol version, or the socket already serves another bridge.
   explicit WorldClient(const std::string& socket_path,
                        std::chrono::milliseconds timeout = std::chrono::seconds(5));
@@ -21,17 +21,17 @@ class WorldClient {
 
   std::int64_t SetCommand(const Twist2D& cmd);
   std::int64_t SetPan(int camera, double pan_rad);
-  Stamped<double> Pan(int camera);
-  Stamped<sonar::SonarRing> Sonar();
-  Stamped<double> Compass();
-  Stamped<Odometry2D> Odometry();
-  behavior::CameraFrame Camera(int camera);
-  Stamped<behavior::LadarScan> Ladar();
-  Stamped<Truth> GetTruth();
+  robot::Stamped<double> Pan(int camera);
+  robot::Stamped<robot::SonarRing> Sonar();
+  robot::Stamped<double> Compass();
+  robot::Stamped<Odometry2D> Odometry();
+  robot::CameraFrame Camera(int camera);
+  robot::Stamped<robot::LadarScan> Ladar();
+  robot::Stamped<Truth> GetTruth();
 
  private:
   // Sends the request, checks the response header and decodes the result with `decode`
-  // (called with a wire::Decoder positioned after the header). Throws BackendError on a lost
+  // (called with a wire::Decoder positioned after the header). Throws robot::RobotError on a lost
   // connection, a timeout, a non-OK status or a malformed response.
   template <typename Decode>
   auto Call(const wire::Bytes& request, Decode&& decode);

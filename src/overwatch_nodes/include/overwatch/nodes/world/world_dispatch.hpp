@@ -1,14 +1,13 @@
 #pragma once
-// Serves one world IPC request for one robot against the simulator (protocol.hpp). Never
-// throws for bad input: a malformed or unknown request yields a kBadRequest response, a
+// Serves one world IPC request (protocol.hpp) onto one robot of the simulator, through its
+// robot::Robot (sim::SimulatedRobot): the same path into the World as the in-process runner.
+// Never throws for bad input: a malformed or unknown request yields a kBadRequest response, a
 // simulator exception a kFailed one.
-#include <string>
-
 #include "overwatch/nodes/world/wire.hpp"
-#include "overwatch/sim/world.hpp"
+#include "overwatch/sim/simulated_robot.hpp"
 
 namespace overwatch::nodes::world {
 
-wire::Bytes Dispatch(sim::World& world, const std::string& robot, const wire::Bytes& request);
+wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request);
 
 }  // namespace overwatch::nodes::world

@@ -1,8 +1,8 @@
 #pragma once
 // Serves a sim::World to the robots' bridges: one listening Unix socket per robot at
 // <socket_dir>/<robot>.sock, at most one bridge per robot, strict request/response
-// (protocol.hpp). Single-threaded: the owner calls Serve() between physics steps, so requests
-// see a consistent world.
+// (protocol.hpp), each request served onto that robot's sim::SimulatedRobot. Single-threaded:
+// the owner calls Serve() between physics steps, so requests see a consistent world.
 //
 // Safety contract: the moment a robot's bridge goes away (closes, crashes, sends a malformed
 // frame or stalls mid-frame), that robot's command is set to zero.
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "overwatch/nodes/world/unix_socket.hpp"
+#include "overwatch/sim/simulated_robot.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace overwatch::nodes::world {
@@ -38,6 +39,7 @@ class WorldServer {
   struct Robot {
     std::unique_ptr<UnixListener> listener;
     std::optional<UnixSocket> bridge;
+    std::unique_ptr<sim::SimulatedRobot> body;  // what the bridge's requests reach
   };
   void AcceptOn(const std::string& name, Robot& robot);
   void ServeRequest(const std::string& name, Robot& robot);

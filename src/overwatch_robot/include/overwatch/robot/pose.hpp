@@ -1,5 +1,6 @@
 #pragma once
-// Planar pose and velocity types shared by the behavior, the simulator and the conversions.
+// Planar pose and velocity: the vocabulary of every package (robot interface, behavior,
+// simulator, conversions), hence in namespace overwatch itself.
 // World frame: x right (east), y up (north), yaw CCW from +x, metres and radians (REP-103).
 #include <Eigen/Core>
 
