@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # One robot of the DDS deployment: its bridge (its robot::Robot -> rt/<robot>/... topics) and its
-# behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md).
+# behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md);
+# with --netns LAB, inside the robot's namespace of network lab LAB (made by launch_sim.sh
+# --netns or deploy/netns.sh up) with that lab's config (docs/network.md).
 #
 #   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
-#                          [--max-sim-time S] [--robot-config FILE]
+#                          [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
+#                          [--netns LAB]
 #
 # --robot-config: the robot's calibration for its bridge and behavior (default: the installed
 # ATRV-Jr).
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
 # stops both processes by PID and removes the shared-memory files they left.
+# --secure: DDS-Security, the bridge as enclave /ROBOT/bridge and the behavior as
+# /ROBOT/behavior of KEYSTORE (docs/security.md); also on when started by launch_sim --secure.
 # Exit codes: 0 mission done, 1 failed, 2 bad input, 130/143 interrupted.
 set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -25,7 +30,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time="" robot_config=""
+world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -39,6 +44,8 @@ while [ $# -gt 0 ]; do
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
     --robot-config) robot_config="$2"; shift 2 ;;
+    --secure) secure="$2"; shift 2 ;;
+    --netns) netns="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
   esac
@@ -54,6 +61,20 @@ robot_args=()  # the executables' own default when not given
 [ -n "$robot_config" ] && robot_args=(--robot-config "$robot_config")
 ow_vendor_env "$vendor" || exit 2
 ow_use_install || exit 2
+if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
+ow_enclave "/$robot/bridge" && ow_enclave "/$robot/behavior" || exit 2
+# --netns LAB: both nodes in this robot's namespace of the lab, on the lab's config.
+in_ns=()
+if [ -n "$netns" ]; then
+  source "$(dirname "${BASH_SOURCE[0]}")/lib_netns.sh"
+  ow_netns_check || exit 2
+  ns=""
+  [[ "$netns" =~ ^owlab[0-9]+$ ]] && ns=$(ow_netns_ns "$netns" "$robot")
+  [ -n "$ns" ] || {
+    echo "launch_robot: --netns '$netns': no such lab, or it has no namespace for $robot" >&2; exit 2; }
+  OVERWATCH_DDS_CONFIG=$(ow_netns_config "$netns" "$robot" "$vendor"); export OVERWATCH_DDS_CONFIG
+  in_ns=(ip netns exec "$ns")
+fi
 world_socket="${world_socket:-/tmp/overwatch_world/$robot.sock}"
 out_dir="${out_dir:-$OW_ROOT/out/$robot}"
 mkdir -p "$out_dir"
@@ -69,15 +90,18 @@ trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was started
 
-ow_start bridge "$out_dir/${robot}_bridge.log" \
+ow_enclave "/$robot/bridge"
+ow_start bridge "$out_dir/${robot}_bridge.log" "${in_ns[@]+"${in_ns[@]}"}" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
   --domain "$domain" "${robot_args[@]}"
 behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl"
                "${robot_args[@]}")
 [ -n "$companion" ] && behavior_args+=(--companion "$companion")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
-ow_start behavior "$out_dir/${robot}_behavior.log" overwatch_behavior "${behavior_args[@]}"
-echo "launch_robot: $robot on $vendor (domain $domain): bridge pid $(ow_pid bridge)," \
+ow_enclave "/$robot/behavior"
+ow_start behavior "$out_dir/${robot}_behavior.log" "${in_ns[@]+"${in_ns[@]}"}" overwatch_behavior \
+  "${behavior_args[@]}"
+echo "launch_robot: $robot on $vendor (domain $domain${netns:+, lab $netns namespace $ns}): bridge pid $(ow_pid bridge)," \
   "behavior pid $(ow_pid behavior); logs in $out_dir"
 
 # The behavior decides when this robot is done; a bridge that dies first ends the robot too.
