@@ -179,7 +179,7 @@ if [ -n "$secure" ]; then echo "launch_sim: DDS-Security on, keystore $ROS_SECUR
 # Progress every few seconds until every robot's launcher has ended.
 progress() {
   local line states="" r
-  line=$(grep -a '^world:' "$out_dir/world.log" 2>/dev/null | tail -n 1 || true)
+  line=$(grep -ao 'world: sim .*' "$out_dir/world.log" 2>/dev/null | tail -n 1 || true)
   for r in $robots; do
     states+=" | $r $(grep -ao 'state [A-Z_]*' "$out_dir/${r}_behavior.log" 2>/dev/null |
       tail -n 1 | cut -d' ' -f2 || true)"

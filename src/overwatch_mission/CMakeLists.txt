@@ -3,6 +3,7 @@ project(overwatch_mission CXX)
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
+find_package(overwatch_log REQUIRED)
 find_package(overwatch_robot REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
@@ -20,7 +21,7 @@ set_target_properties(overwatch_mission PROPERTIES EXPORT_NAME mission)  # overw
 target_include_directories(overwatch_mission PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(overwatch_mission PUBLIC overwatch::util overwatch::robot overwatch::sim overwatch::overwatch_core opencv_core
+target_link_libraries(overwatch_mission PUBLIC overwatch::util overwatch::log overwatch::robot overwatch::sim overwatch::overwatch_core opencv_core
   opencv_imgproc opencv_imgcodecs Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The product's command line.
@@ -36,6 +37,7 @@ install(EXPORT overwatch_missionTargets NAMESPACE overwatch:: DESTINATION share/
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_missionConfig.cmake
 "include(CMakeFindDependencyMacro)
 find_dependency(overwatch_util)
+find_dependency(overwatch_log)
 find_dependency(overwatch_robot)
 find_dependency(overwatch_core)
 find_dependency(overwatch_sim)

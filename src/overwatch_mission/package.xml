@@ -10,6 +10,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
   <depend>overwatch_util</depend>
+  <depend>overwatch_log</depend>
   <depend>overwatch_robot</depend>
   <depend>overwatch_core</depend>
   <depend>overwatch_sim</depend>

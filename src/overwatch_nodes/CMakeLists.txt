@@ -2,27 +2,28 @@ cmake_minimum_required(VERSION 3.16)
 project(overwatch_nodes CXX)
 
 # The DDS deployment: thin executables over small libraries.
-#   overwatch_nodes_ipc    world IPC (wire, sockets, client), WorldRobot (robot::Robot over it); no DDS
+#   overwatch_nodes_ipc    world IPC (wire, sockets, client), WorldRobot (robot::Robot over it);
+#                          no DDS
+#   overwatch_nodes_logs   the deployment's log formats (truth log, behavior log); no DDS
 #   overwatch_nodes_world  the world server over overwatch_sim; no DDS
-#   overwatch_nodes_report the deployment's report (logs replayed into overwatch_mission)
 #   overwatch_nodes_logic  DDS-free node logic (watchdog, companion monitor, behavior driver)
 #   overwatch_nodes_dds    the node classes on overwatch_dds
+# The robot's executables (overwatch_behavior, overwatch_bridge) link neither overwatch_sim nor
+# overwatch_mission (checked below); only overwatch_world links the simulator. The deployment's
+# report, which replays the logs into overwatch_mission's metrics, is package overwatch_report.
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_util REQUIRED)
+find_package(overwatch_log REQUIRED)
 find_package(overwatch_robot REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(overwatch_sim REQUIRED)
-find_package(overwatch_mission REQUIRED)
 find_package(overwatch_dds REQUIRED)
-# The installed overwatch_core export names its target overwatch::overwatch_core; accept both.
-if(NOT TARGET overwatch::core)
-  add_library(overwatch::core INTERFACE IMPORTED)
-  target_link_libraries(overwatch::core INTERFACE overwatch::overwatch_core)
-endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)  # the libraries log through spdlog's default logger
 
-set(NODES_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+set(NODES_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                  $<INSTALL_INTERFACE:include>)
 
 add_library(overwatch_nodes_ipc
   src/world/wire.cpp
@@ -35,29 +36,26 @@ add_library(overwatch_nodes_ipc
   src/util/shutdown_signal.cpp
   src/util/cpu_usage.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
+set_target_properties(overwatch_nodes_ipc PROPERTIES EXPORT_NAME nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
-target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::robot overwatch::core overwatch::util)
+target_link_libraries(overwatch_nodes_ipc PUBLIC overwatch::robot overwatch::overwatch_core
+                                                 overwatch::util spdlog::spdlog)
+
+# The log formats the world and the behavior nodes write and overwatch_report reads.
+add_library(overwatch_nodes_logs
+  src/report/behavior_log.cpp
+  src/report/truth_log.cpp)
+overwatch_target_defaults(overwatch_nodes_logs)
+set_target_properties(overwatch_nodes_logs PROPERTIES EXPORT_NAME nodes_logs)
+target_link_libraries(overwatch_nodes_logs PUBLIC overwatch_nodes_ipc
+                                           PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(overwatch_nodes_world
   src/world/world_dispatch.cpp
   src/world/world_server.cpp
-  src/world/world_loop.cpp
-  src/report/truth_log.cpp)
+  src/world/world_loop.cpp)
 overwatch_target_defaults(overwatch_nodes_world)
-target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_ipc overwatch::sim)
-
-
-# The deployment's report: truth + behavior logs replayed into overwatch_mission's metrics.
-add_library(overwatch_nodes_report
-  src/report/behavior_log.cpp
-  src/report/deploy_report.cpp)
-overwatch_target_defaults(overwatch_nodes_report)
-target_link_libraries(overwatch_nodes_report PUBLIC overwatch_nodes_world overwatch::mission
-                                                    nlohmann_json::nlohmann_json)
-
-add_executable(overwatch_deploy_report apps/deploy_report_main.cpp)
-overwatch_target_defaults(overwatch_deploy_report)
-target_link_libraries(overwatch_deploy_report PRIVATE overwatch_nodes_report CLI11::CLI11)
+target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_logs overwatch::sim)
 
 # The nodes' DDS-free logic: command watchdog, companion monitor, behavior driver.
 add_library(overwatch_nodes_logic
@@ -65,7 +63,7 @@ add_library(overwatch_nodes_logic
   src/behavior/companion_monitor.cpp
   src/behavior/behavior_driver.cpp)
 overwatch_target_defaults(overwatch_nodes_logic)
-target_link_libraries(overwatch_nodes_logic PUBLIC overwatch_nodes_report overwatch::mission)
+target_link_libraries(overwatch_nodes_logic PUBLIC overwatch_nodes_logs)
 
 # The DDS side: one node class per executable.
 add_library(overwatch_nodes_dds
@@ -79,12 +77,29 @@ target_link_libraries(overwatch_nodes_dds PUBLIC overwatch_nodes_logic overwatch
 foreach(_app world bridge behavior map_server)
   add_executable(overwatch_${_app} apps/${_app}_main.cpp)
   overwatch_target_defaults(overwatch_${_app})
-  target_link_libraries(overwatch_${_app} PRIVATE overwatch_nodes_dds CLI11::CLI11
+  target_link_libraries(overwatch_${_app} PRIVATE overwatch_nodes_dds overwatch::log CLI11::CLI11
                                                  nlohmann_json::nlohmann_json)
 endforeach()
+target_link_libraries(overwatch_world PRIVATE overwatch_nodes_world)
 
 install(TARGETS overwatch_world overwatch_bridge overwatch_behavior overwatch_map_server
-                overwatch_deploy_report RUNTIME DESTINATION bin)
+        RUNTIME DESTINATION bin)
+# The IPC and the log formats, for overwatch_report (and tools that read the logs).
+install(TARGETS overwatch_nodes_ipc overwatch_nodes_logs EXPORT overwatch_nodesTargets
+  ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT overwatch_nodesTargets NAMESPACE overwatch:: DESTINATION share/overwatch_nodes/cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_nodesConfig.cmake
+"include(CMakeFindDependencyMacro)
+find_dependency(overwatch_util)
+find_dependency(overwatch_robot)
+find_dependency(overwatch_core)
+find_dependency(nlohmann_json)
+find_dependency(spdlog)
+include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_nodesTargets.cmake)
+")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_nodesConfig.cmake
+  DESTINATION share/overwatch_nodes/cmake)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -95,9 +110,9 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_world_test LABEL integration
     SOURCES test/world_server_test.cpp
     LIBS overwatch_nodes_world)
-  overwatch_add_gtest(overwatch_nodes_report_test LABEL unit
-    SOURCES test/deploy_report_test.cpp
-    LIBS overwatch_nodes_report)
+  overwatch_add_gtest(overwatch_nodes_logs_test LABEL unit
+    SOURCES test/behavior_log_test.cpp
+    LIBS overwatch_nodes_logs)
   overwatch_add_gtest(overwatch_nodes_logic_test LABEL unit
     SOURCES test/node_logic_test.cpp
     LIBS overwatch_nodes_logic)
@@ -105,6 +120,20 @@ if(BUILD_TESTING)
     target_compile_definitions(${_t} PRIVATE
       OVERWATCH_ROBOT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots/atrv_jr.yaml")
   endforeach()
+
+  # Issue 9 section 3: the robot's executables link neither the simulator nor the in-process
+  # runner. Checked on what was really linked: the link command line CMake generated, the
+  # executable's symbols and its shared libraries (test/check_robot_links.sh). The check is
+  # also run on overwatch_world, which does link the simulator, and must find it there.
+  foreach(_app behavior bridge)
+    overwatch_add_check(overwatch_${_app}_links_no_sim_or_mission LABEL unit
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/check_robot_links.sh $<TARGET_FILE:overwatch_${_app}>
+              ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/overwatch_${_app}.dir/link.txt)
+  endforeach()
+  overwatch_add_check(overwatch_links_check_finds_the_sim_in_the_world LABEL unit
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/check_robot_links.sh --expect-sim
+            $<TARGET_FILE:overwatch_world>
+            ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/overwatch_world.dir/link.txt)
 
   # Bad command lines, environments and files for every executable and launch script: each case
   # runs the real program and expects exit 2 with one line; none starts a DDS participant.
@@ -118,7 +147,7 @@ if(BUILD_TESTING)
     OVERWATCH_NODES_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     OVERWATCH_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   add_dependencies(overwatch_nodes_cli_test overwatch_world overwatch_bridge overwatch_behavior
-                   overwatch_map_server overwatch_deploy_report)
+                   overwatch_map_server)
   gtest_discover_tests(overwatch_nodes_cli_test DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 120 LABELS integration)
 
@@ -139,7 +168,7 @@ if(BUILD_TESTING)
     OVERWATCH_NODES_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     OVERWATCH_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../..")
   add_dependencies(overwatch_nodes_e2e_test overwatch_world overwatch_bridge overwatch_behavior
-                   overwatch_map_server overwatch_deploy_report)
+                   overwatch_map_server)
   gtest_discover_tests(overwatch_nodes_e2e_test DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS e2e)
 endif()

@@ -10,6 +10,7 @@
   <license>Apache-2.0</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
+  <build_depend>overwatch_log</build_depend>  <!-- the benches only -->
   <depend>overwatch_util</depend>
   <depend>overwatch_robot</depend>
   <depend>libopencv-dev</depend>

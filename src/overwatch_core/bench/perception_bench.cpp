@@ -1,7 +1,7 @@
 // Per-frame perception (FindWayPoint + FindNearestWall + LookForMovement) against a memcpy of
 // the same frame, at 320x240 and 640x480, on one core.
 //
-//   <build>/overwatch_core/perception_bench [--simd=all] --benchmark_repetitions=5
+//   <build>/overwatch_core/perception_bench [--simd=all] [--log-level=L] --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true     (one command line)
 //
 // Counters: memcpy_us is the CPU time of copying one frame, measured in the same process right
@@ -11,13 +11,18 @@
 #include <cstring>
 #include <string>
 #include <ctime>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <spdlog/spdlog.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "overwatch/core/vision/movement.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/core/vision/perception.hpp"
 #include "overwatch/core/vision/wall.hpp"
 #include "overwatch/core/vision/waypoint.hpp"
@@ -171,21 +176,34 @@ int main(int argc, char** argv) {
   const SimdLevel best = overwatch::vision::detail::BestSimdLevel();
   std::vector<SimdLevel> levels{best};
   std::vector<char*> rest;
+  std::string log_level;
+  std::optional<std::string> simd;  // --simd=: which SIMD levels to run
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--simd=", 0) != 0) {
+    if (arg.rfind("--log-level=", 0) == 0) {
+      log_level = arg.substr(12);
+    } else if (arg.rfind("--simd=", 0) == 0) {
+      simd = arg.substr(7);
+    } else {
       rest.push_back(argv[i]);
-      continue;
     }
-    const std::string want = arg.substr(7);
+  }
+  try {
+    overwatch::log::Init("perception_bench", log_level);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "perception_bench: " << e.what() << '\n';
+    return 2;
+  }
+  if (simd) {
+    const std::string& want = *simd;
     levels.clear();
     for (int l = static_cast<int>(best); l >= 0; --l) {
       const auto level = static_cast<SimdLevel>(l);
       if (want == "all" || want == overwatch::vision::detail::to_string(level)) levels.push_back(level);
     }
     if (levels.empty()) {
-      std::fprintf(stderr, "perception_bench: --simd: '%s' is not all or a level <= %s\n",
-                   want.c_str(), std::string(overwatch::vision::detail::to_string(best)).c_str());
+      spdlog::error("--simd: '{}' is not all or a level <= {}", want,
+                    overwatch::vision::detail::to_string(best));
       return 2;
     }
   }

@@ -8,7 +8,8 @@
 // Exit code 0 when the overall wall ratio reaches --min-ratio (default: issue 14's targets,
 // 200 up to 320x240 and 50 above) and the peak RSS stays under --max-rss-mib (default 100),
 // 1 otherwise, 2 on bad input. sim/cpu is the figure to read on a loaded machine: sim/wall
-// there measures how much of a core the run got.
+// there measures how much of a core the run got. --log-level: overwatch_log's level (node
+// mission_bench); the figures go to stdout.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -20,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "overwatch/log/log.hpp"
 #include "overwatch/mission/mission_runner.hpp"
 #include "overwatch/sim/arena.hpp"
 
@@ -121,8 +123,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-rss-mib", max_rss_mib, "peak RSS allowed for exit code 0")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1e6));
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
   CLI11_PARSE(app, argc, argv);
   try {
+    overwatch::log::Init("mission_bench", log_level);
     overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(robot_config);
     if (width > 0) robot.camera.width_px = width;
     if (height > 0) robot.camera.height_px = height;

@@ -1,6 +1,5 @@
 #include <memory>
 
-#include "overwatch/core/behavior/bounding_behavior.hpp"
 #include "overwatch/mission/controller.hpp"
 
 namespace overwatch::mission {
@@ -20,21 +19,10 @@ behavior::BehaviorOptions Briefing(const RobotSetup& setup) {
   return options;
 }
 
-class BoundingController : public Controller {
- public:
-  explicit BoundingController(const RobotSetup& setup) : behavior_(Briefing(setup)) {}
-  behavior::Outputs Step(const behavior::Inputs& inputs) override { return behavior_.Step(inputs); }
-
- private:
-  behavior::BoundingBehavior behavior_;
-};
-
 }  // namespace
 
 ControllerFactory DefaultControllerFactory() {
-  return [](const RobotSetup& setup) -> std::unique_ptr<Controller> {
-    return std::make_unique<BoundingController>(setup);
-  };
+  return [](const RobotSetup& setup) { return behavior::MakeBoundingController(Briefing(setup)); };
 }
 
 }  // namespace overwatch::mission

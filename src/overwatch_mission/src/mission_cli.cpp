@@ -10,6 +10,9 @@
 #include <set>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
+#include "overwatch/log/log.hpp"
 #include "overwatch/mission/mission_report.hpp"
 #include "overwatch/mission/mission_runner.hpp"
 #include "overwatch/mission/progress_printer.hpp"
@@ -142,7 +145,7 @@ ExitCode Execute(MissionRunner& runner, const MissionOptions& options, const std
   try {
     result = runner.Run();
   } catch (const std::exception& e) {
-    err << kPrefix << "the run failed: " << e.what() << '\n';
+    spdlog::error("the run failed: {}", e.what());
     return ExitCode::kMissionFailed;
   }
   try {
@@ -175,6 +178,7 @@ CLI::App* AddMissionCommand(CLI::App& app, MissionCliArgs& args) {
                   "WIDTHxHEIGHT: render at this size instead of the robot config's");
   cmd->add_flag("--no-frames", args.no_frames, "write only the arena map, no camera frames");
   cmd->add_flag("--quiet", args.quiet, "no progress line");
+  log::AddLogLevelOption(*cmd, args.log_level);
   AddRateOptions(*cmd, args.options.rates);
   AddChannelOptions(*cmd, args);
   return cmd;
@@ -185,6 +189,7 @@ ExitCode RunMissionCommand(MissionCliArgs args, std::ostream& out, std::ostream&
   std::unique_ptr<MissionRunner> runner;
   const std::string report = ReportPath(args);
   try {
+    log::Init("overwatch", args.log_level);  // throws std::invalid_argument for a bad level
     args.options = ResolveOptions(args);
     CreateOutDir(args.out_dir);
     CheckReportPath(report);

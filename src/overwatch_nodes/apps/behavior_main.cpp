@@ -2,19 +2,23 @@
 // mission` runs) fed from DDS, on the sim clock from rt/clock.
 //   overwatch_behavior --robot r4 [--companion r5] [--domain N] [--log FILE.jsonl]
 //                      [--robot-config FILE] [--max-sim-time S] [--linger S] [--use-ladar]
-//                      [--lease-ms N]
+//                      [--lease-ms N] [--log-level L]
 // --robot-config: this robot's calibration (default: the installed ATRV-Jr).
+// Logs through overwatch_log as node "<robot>/behavior" (--log-level, else OVERWATCH_LOG_LEVEL);
+// bad input is one line "overwatch_behavior: ..." on stderr and exit code 2.
 // Vendor: OVERWATCH_DDS, config: OVERWATCH_DDS_CONFIG.
 // Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 companion lost
 // (robot stopped), 4 clock lost (robot stopped), 5 stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/participant.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/behavior/behavior_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
@@ -31,6 +35,7 @@ struct Args {
   int domain = 0;
   int lease_ms = 1000;
   std::string log;
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
 };
@@ -55,9 +60,9 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   std::optional<nodes::report::BehaviorLogWriter> log;
   if (!args.log.empty()) log.emplace(args.log);
   nodes::BehaviorNode node(participant, driver, log ? &*log : nullptr, args.dds);
-  std::cerr << "overwatch_behavior: " << args.behavior.robot << " (companion "
-            << (args.behavior.companion.empty() ? "none" : args.behavior.companion) << ") on "
-            << to_string(participant.vendor()) << ", domain " << args.domain << '\n';
+  spdlog::info("{} (companion {}) on {}, domain {}", args.behavior.robot,
+               args.behavior.companion.empty() ? "none" : args.behavior.companion,
+               to_string(participant.vendor()), args.domain);
   std::optional<EndReason> end;
   while (!end) {
     if (shutdown.Wait(std::chrono::milliseconds(0))) {
@@ -68,9 +73,8 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
     }
     end = node.Spin(std::chrono::milliseconds(5));
   }
-  std::cerr << "overwatch_behavior: " << args.behavior.robot << " ended at t=" << node.now_s()
-            << " s: " << to_string(*end) << " (companion " << to_string(driver.companion())
-            << "); " << nodes::CpuUsageFields() << '\n';
+  spdlog::info("{} ended at t={} s: {} (companion {}); {}", args.behavior.robot, node.now_s(),
+               to_string(*end), to_string(driver.companion()), nodes::CpuUsageFields());
   return ExitCode(*end);
 }
 
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
   app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
   app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")
       ->check(CLI::Range(100, 60000));
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
     if (args.behavior.companion == args.behavior.robot) {
@@ -101,6 +106,7 @@ int main(int argc, char** argv) {
     args.behavior.Validate();
     args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
     args.config = overwatch::robot::LoadRobotConfig(args.robot_config);
+    overwatch::log::Init(args.behavior.robot + "/behavior", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_behavior");
   } catch (const std::invalid_argument& e) {

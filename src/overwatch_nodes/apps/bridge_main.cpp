@@ -1,18 +1,22 @@
 // overwatch_bridge: one robot (the robot::Robot its --backend gives) on its DDS topics.
 //   overwatch_bridge --robot r4 [--backend sim] [--world-socket PATH] [--domain N]
 //                    [--robot-config FILE] [--clock sim|wall] [--sonar-hz X] [--odometry-hz X]
-//                    [--camera-hz X] [--ladar-hz X] [--command-deadline S]
+//                    [--camera-hz X] [--ladar-hz X] [--command-deadline S] [--log-level L]
 // --robot-config: the robot's calibration (default: the installed ATRV-Jr).
+// Logs through overwatch_log as node "<robot>/bridge" (--log-level, else OVERWATCH_LOG_LEVEL);
+// bad input is one line "overwatch_bridge: ..." on stderr and exit code 2.
 // Vendor: OVERWATCH_DDS (fastdds | cyclonedds), config: OVERWATCH_DDS_CONFIG (default: the
 // shipped loopback-only file). Runs until SIGINT/SIGTERM or until the robot is lost.
 // Exit codes: 0 stopped by signal, 1 robot lost, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/participant.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/backend/backend_factory.hpp"
 #include "overwatch/nodes/bridge/bridge_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
@@ -26,6 +30,7 @@ namespace nodes = overwatch::nodes;
 struct Args {
   std::string backend = "sim";
   std::string clock = "sim";
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   int domain = 0;
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
@@ -39,24 +44,23 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
       args.domain, args.backend_options.robot + "_bridge"));
   std::unique_ptr<overwatch::robot::Robot> backend = nodes::MakeRobot(args.backend_options);
   nodes::BridgeNode node(participant, *backend, args.config, args.bridge);
-  std::cerr << "overwatch_bridge: " << backend->name() << " on "
-            << to_string(participant.vendor()) << ", domain " << args.domain << ", backend "
-            << args.backend << ", clock " << to_string(args.bridge.clock) << '\n';
+  spdlog::info("{} on {}, domain {}, backend {}, clock {}", backend->name(),
+               to_string(participant.vendor()), args.domain, args.backend,
+               to_string(args.bridge.clock));
   try {
     while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(5));
   } catch (const overwatch::robot::RobotError& e) {
-    std::cerr << "overwatch_bridge: " << args.backend_options.robot << " lost: " << e.what()
-              << "; " << nodes::CpuUsageFields() << '\n';
+    spdlog::error("{} lost: {}; {}", args.backend_options.robot, e.what(),
+                  nodes::CpuUsageFields());
     return 1;
   }
   try {
     backend->Stop();
   } catch (const overwatch::robot::RobotError& e) {  // e.g. the world was stopped first (Ctrl-C)
-    std::cerr << "overwatch_bridge: " << args.backend_options.robot
-              << ": could not stop the base: " << e.what() << '\n';
+    spdlog::warn("{}: could not stop the base: {}", args.backend_options.robot, e.what());
   }
-  std::cerr << "overwatch_bridge: " << backend->name() << " stopped (watchdog stops: "
-            << node.watchdog().stops() << "); " << nodes::CpuUsageFields() << '\n';
+  spdlog::info("{} stopped (watchdog stops: {}); {}", backend->name(), node.watchdog().stops(),
+               nodes::CpuUsageFields());
   return 0;
 }
 
@@ -82,6 +86,7 @@ int main(int argc, char** argv) {
   app.add_option("--camera-hz", args.bridge.camera_hz);
   app.add_option("--ladar-hz", args.bridge.ladar_hz);
   app.add_option("--command-deadline", args.bridge.command_deadline_s, "seconds of wall time");
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
     args.backend_options.kind = nodes::ParseBackendKind(args.backend);
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
     args.backend_options.Validate();
     args.bridge.Validate();
     args.config = overwatch::robot::LoadRobotConfig(args.robot_config);
+    overwatch::log::Init(args.backend_options.robot + "/bridge", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_bridge");
   } catch (const std::invalid_argument& e) {

@@ -1,12 +1,15 @@
 // overwatch_map_server: the shared obstacle map of up to five robots (ARL-MR-589 2.2).
 //   overwatch_map_server --robots r4,r5 [--domain N] [--png FILE.png] [--png-period S]
 //                        [--publish-period S] [--extent X0,Y0,X1,Y1] [--resolution M]
-//                        [--robot-config FILE]
+//                        [--robot-config FILE] [--log-level L]
 // The robots' sonar ring and LADAR mount come from their robot config (default: the installed
 // ATRV-Jr).
+// Logs through overwatch_log as node "map_server" (--log-level, else OVERWATCH_LOG_LEVEL); bad
+// input is one line "overwatch_map_server: ..." on stderr and exit code 2.
 // Publishes rt/map; writes the PNG every --png-period and once more on SIGINT/SIGTERM.
 // Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <unistd.h>
 
@@ -15,9 +18,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/participant.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/map/map_server_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
@@ -94,16 +98,16 @@ int Run(const nodes::MapServerOptions& options, int domain, nodes::ShutdownSigna
   const overwatch::dds::Participant participant(
       overwatch::dds::ParticipantOptions::FromEnvironment(domain, "map_server"));
   nodes::MapServerNode node(participant, options);
-  std::cerr << "overwatch_map_server: " << options.robots.size() << " robots on "
-            << to_string(participant.vendor()) << ", domain " << domain << '\n';
+  spdlog::info("{} robots on {}, domain {}", options.robots.size(),
+               to_string(participant.vendor()), domain);
   while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(20));
   node.PublishGrid();
   node.WriteSnapshot();
   for (const auto& [what, n] : node.counts().outcomes) {
-    std::cerr << "overwatch_map_server: " << what << ": " << n << '\n';
+    spdlog::info("{}: {}", what, n);
   }
-  if (!options.png_path.empty()) std::cerr << "overwatch_map_server: wrote " << options.png_path << '\n';
-  std::cerr << "overwatch_map_server: stopped; " << nodes::CpuUsageFields() << '\n';
+  if (!options.png_path.empty()) spdlog::info("wrote {}", options.png_path);
+  spdlog::info("stopped; {}", nodes::CpuUsageFields());
   return 0;
 }
 
@@ -124,10 +128,13 @@ int main(int argc, char** argv) {
   app.add_option("--robot-config", args.robot_config,
                  "the robots' calibration (sonar ring, LADAR mount), YAML")
       ->capture_default_str();
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
+  overwatch::log::AddLogLevelOption(app, log_level);
   nodes::MapServerOptions options;
   try {
     app.parse(argc, argv);
     options = ToOptions(args);
+    overwatch::log::Init("map_server", log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_map_server");
   } catch (const std::invalid_argument& e) {
@@ -139,8 +146,8 @@ int main(int argc, char** argv) {
   }
   try {
     return Run(options, args.domain, shutdown);
-  } catch (const overwatch::map::SnapshotWriteError& e) {
-    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+  } catch (const overwatch::map::SnapshotWriteError& e) {  // at run time: logged
+    spdlog::error("{}", e.what());
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "overwatch_map_server: " << e.what() << '\n';

@@ -1,28 +1,32 @@
 // overwatch_world: hosts the shared simulated world for the DDS deployment.
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
-//                   [--robot-config FILE]
+//                   [--robot-config FILE] [--log-level L]
 //   overwatch_world --arena FILE --list-robots | --print-extent
 //                   [--wait-readers N]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
 // connected and rt/clock has --wait-readers readers (unless --no-wait). Every robot is built
 // from --robot-config (default: the installed ATRV-Jr).
+// Logs through overwatch_log as node "world" (--log-level, else OVERWATCH_LOG_LEVEL); bad input
+// is one line "overwatch_world: ..." on stderr and exit code 2.
 // Exit codes: 0 clean stop, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/topics.hpp"
 #include "overwatch/dds/writer.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/report/truth_log.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
@@ -47,6 +51,7 @@ struct Args {
   bool print_extent = false;
   int domain = 0;
   int wait_readers = 0;
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   nw::WorldLoopOptions loop;
 };
@@ -98,16 +103,16 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   hooks.truth = [&](double t, const std::string& robot, const overwatch::sim::GroundTruth& g) {
     if (truth) truth->Add({t, robot, {g.pose, g.velocity, g.distance_m, g.collisions}});
   };
-  hooks.progress = [](const std::string& line) { std::cerr << line << '\n'; };
-  std::cerr << "overwatch_world: arena " << arena.name << ", seed " << args.seed << ", sockets in "
-            << args.socket_dir << (args.no_wait ? "" : ", waiting for every bridge") << '\n';
+  hooks.progress = [](const std::string& line) { spdlog::info("{}", line); };
+  spdlog::info("arena {}, seed {}, sockets in {}{}", arena.name, args.seed, args.socket_dir,
+               args.no_wait ? "" : ", waiting for every bridge");
 
   nw::WorldLoop loop(world, server, args.loop, hooks);
   const nw::WorldRunSummary summary = loop.Run(shutdown.fd());
   if (truth) truth->Flush();
   if (!args.summary.empty()) WriteSummary(args.summary, args, summary);
-  std::cerr << "overwatch_world: stopped at sim " << summary.sim_time_s << " s after "
-            << summary.wall_time_s << " s wall; " << overwatch::nodes::CpuUsageFields() << '\n';
+  spdlog::info("stopped at sim {} s after {} s wall; {}", summary.sim_time_s,
+               summary.wall_time_s, overwatch::nodes::CpuUsageFields());
   return 0;
 }
 
@@ -136,9 +141,11 @@ int main(int argc, char** argv) {
   app.add_option("--wait-readers", args.wait_readers,
                  "also hold sim time until rt/clock has this many readers")
       ->check(CLI::Range(0, 100));
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
     args.loop.Validate();
+    overwatch::log::Init("world", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_world");
   } catch (const std::invalid_argument& e) {
@@ -156,8 +163,8 @@ int main(int argc, char** argv) {
   } catch (const overwatch::dds::DdsError& e) {
     std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "overwatch_world: " << e.what() << '\n';
+  } catch (const std::exception& e) {  // at run time: logged
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

@@ -57,7 +57,7 @@ std::string ReadAll(const std::string& path) {
 }
 
 // The files the cases name: arenas with one bad key or value, a robot config with a value out
-// of range, valid and broken logs.
+// of range. (The deployment report's cases, on broken logs, are overwatch_report's.)
 void WriteFixtures(const TempDir& dir) {
   const std::string lab = ReadAll(Lab());
   std::string bad_key = lab, bad_value = lab;
@@ -66,18 +66,16 @@ void WriteFixtures(const TempDir& dir) {
   Write(dir / "bad_key.yaml", bad_key);
   Write(dir / "bad_value.yaml", bad_value);
   std::string robot = ReadAll(std::string(OVERWATCH_SOURCE_ROOT) + "/config/robots/atrv_jr.yaml");
-  robot.replace(robot.find("hfov_rad: 1.0472"), 16, "hfov_rad: 3");
-  Write(dir / "bad_robot.yaml", robot);
-  const std::string header =
-      "t_s,robot,x_m,y_m,yaw_rad,linear_mps,angular_radps,distance_m,collisions\n";
-  Write(dir / "truth.csv", header + "0,r4,1.3,3.2,0,0,0,0,0\n0,r5,1.3,4.8,0,0,0,0,0\n");
-  Write(dir / "truth_truncated.csv", header + "0,r4,1.3,3.2,0,0,0,0,0\n0,r5,1.3,4.");
-  Write(dir / "truth_garbage.csv", header + "\x01\xff garbage \x7f\n0,r5,1.3,4.8,0,0,0,0,0\n");
-  const std::string tick = R"({"t":0,"state":"START","v":0,"w":0})";
-  Write(dir / "behavior.jsonl", tick + "\n" + R"({"t":1,"end":"MISSION_DONE"})" + "\n");
-  Write(dir / "behavior_garbage.jsonl", tick + "\n\x01\xfe{{not json\n" + tick + "\n");
-  Write(dir / "behavior_truncated.jsonl", tick + "\n" + R"({"t":1,"sta)" + "\n" + tick + "\n");
-  Write(dir / "behavior_bad_state.jsonl", R"({"t":0,"state":"DANCING","v":0,"w":0})" "\n");
+  auto robot_with = [&robot](const std::string& from, const std::string& to) {
+    std::string text = robot;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  Write(dir / "bad_robot.yaml", robot_with("hfov_rad: 1.0472", "hfov_rad: 3"));
+  Write(dir / "bad_robot_key.yaml", robot_with("pan_rate_radps:", "pan_rate_dps:"));
+  Write(dir / "bad_robot_type.yaml", robot_with("width_px: 320", "width_px: wide"));
+  Write(dir / "bad_robot_side.yaml", robot_with("side: rear}", "side: top}"));
+  Write(dir / "bad_robot_speed.yaml", robot_with("max_speed_mps: 0.5", "max_speed_mps: -0.5"));
 }
 
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
@@ -117,7 +115,6 @@ const std::string kWorld = "@BIN@/overwatch_world";
 const std::string kBridge = "@BIN@/overwatch_bridge";
 const std::string kBehavior = "@BIN@/overwatch_behavior";
 const std::string kMap = "@BIN@/overwatch_map_server";
-const std::string kReport = "@BIN@/overwatch_deploy_report";
 const std::map<std::string, std::string> kBogusVendor{{"OVERWATCH_DDS", "bogus"}};
 const std::map<std::string, std::string> kNoConfig{{"OVERWATCH_DDS_CONFIG", "@DIR@/none.xml"}};
 
@@ -145,6 +142,13 @@ std::vector<BadInput> WorldCases() {
       {"world_robot_config_bad_value",
        {kWorld, "--arena", lab, "--robot-config", "@DIR@/bad_robot.yaml"},
        {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
+      {"world_robot_config_unknown_key",
+       {kWorld, "--arena", lab, "--robot-config", "@DIR@/bad_robot_key.yaml"},
+       {"@DIR@/bad_robot_key.yaml", "camera.pan_rate_dps"}},
+      {"world_log_level_bogus", {kWorld, "--arena", lab, "--log-level", "loud"},
+       {"--log-level", "loud"}},
+      {"world_log_level_env_bogus", run, {"OVERWATCH_LOG_LEVEL", "shout"},
+       {{"OVERWATCH_LOG_LEVEL", "shout"}}, nothing},
       {"world_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, nothing},
       {"world_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, nothing},
   };
@@ -165,6 +169,14 @@ std::vector<BadInput> BridgeCases() {
       {"bridge_robot_config_bad_value",
        {kBridge, "--robot", "r4", "--robot-config", "@DIR@/bad_robot.yaml"},
        {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
+      {"bridge_robot_config_bad_side",
+       {kBridge, "--robot", "r4", "--robot-config", "@DIR@/bad_robot_side.yaml"},
+       {"@DIR@/bad_robot_side.yaml", "sonar.mounts[0].side", "top"}},
+      {"bridge_robot_config_negative_speed",
+       {kBridge, "--robot", "r4", "--robot-config", "@DIR@/bad_robot_speed.yaml"},
+       {"@DIR@/bad_robot_speed.yaml", "base.max_speed_mps", "-0.5"}},
+      {"bridge_log_level_bogus", {kBridge, "--robot", "r4", "--log-level", "loud"},
+       {"--log-level", "loud"}},
       {"bridge_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"bridge_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
   };
@@ -190,6 +202,10 @@ std::vector<BadInput> BehaviorCases() {
        {"@DIR@/none.yaml"}},
       {"behavior_robot_config_bad_value", with({"--robot-config", "@DIR@/bad_robot.yaml"}),
        {"@DIR@/bad_robot.yaml", "camera.hfov_rad", "got 3"}},
+      {"behavior_robot_config_bad_type", with({"--robot-config", "@DIR@/bad_robot_type.yaml"}),
+       {"@DIR@/bad_robot_type.yaml", "camera.width_px", "wide"}},
+      {"behavior_log_level_env_bogus", run, {"OVERWATCH_LOG_LEVEL", "shout"},
+       {{"OVERWATCH_LOG_LEVEL", "shout"}}, {"@DIR@/b.jsonl"}},
       {"behavior_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, {"@DIR@/b.jsonl"}},
       {"behavior_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, {"@DIR@/b.jsonl"}},
   };
@@ -212,48 +228,13 @@ std::vector<BadInput> MapServerCases() {
       {"map_robot_config_bad_value",
        {kMap, "--robots", "r4", "--robot-config", "@DIR@/bad_robot.yaml"},
        {"@DIR@/bad_robot.yaml", "camera.hfov_rad"}},
+      {"map_robot_config_unknown_key",
+       {kMap, "--robots", "r4", "--robot-config", "@DIR@/bad_robot_key.yaml"},
+       {"@DIR@/bad_robot_key.yaml", "camera.pan_rate_dps"}},
+      {"map_log_level_bogus", {kMap, "--robots", "r4", "--log-level", "loud"},
+       {"--log-level", "loud"}},
       {"map_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"map_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
-  };
-}
-
-std::vector<BadInput> DeployReportCases() {
-  auto report = [](const std::string& arena, const std::string& truth,
-                   const std::string& behavior) {
-    return std::vector<std::string>{kReport, "--arena", arena, "--truth-log", truth,
-                                    "--behavior-log", "r4=" + behavior, "--behavior-log",
-                                    "r5=@DIR@/behavior.jsonl", "--report", "@DIR@/report.json"};
-  };
-  const std::string lab = Lab();
-  const std::string truth = "@DIR@/truth.csv", behavior = "@DIR@/behavior.jsonl";
-  std::vector<std::string> unknown = report(lab, truth, behavior);
-  unknown.push_back("--bogus");
-  const std::vector<std::string> report_absent{"@DIR@/report.json"};
-  return {
-      {"report_unknown_option", unknown, {"--bogus"}, {}, report_absent},
-      {"report_missing_truth_log", {kReport, "--arena", lab, "--report", "@DIR@/report.json"},
-       {"required"}, {}, report_absent},
-      {"report_arena_missing", report("@DIR@/none.yaml", truth, behavior), {"@DIR@/none.yaml"},
-       {}, report_absent},
-      {"report_arena_bad_key", report("@DIR@/bad_key.yaml", truth, behavior),
-       {"@DIR@/bad_key.yaml", "wal_height"}, {}, report_absent},
-      {"report_arena_bad_value", report("@DIR@/bad_value.yaml", truth, behavior),
-       {"@DIR@/bad_value.yaml", "wall_height", "tall"}, {}, report_absent},
-      {"report_truth_truncated", report(lab, "@DIR@/truth_truncated.csv", behavior),
-       {"@DIR@/truth_truncated.csv:3"}, {}, report_absent},
-      {"report_truth_garbage", report(lab, "@DIR@/truth_garbage.csv", behavior),
-       {"@DIR@/truth_garbage.csv:2"}, {}, report_absent},
-      {"report_truth_missing", report(lab, "@DIR@/none.csv", behavior), {"@DIR@/none.csv"}, {},
-       report_absent},
-      {"report_behavior_garbage", report(lab, truth, "@DIR@/behavior_garbage.jsonl"),
-       {"@DIR@/behavior_garbage.jsonl:2"}, {}, report_absent},
-      {"report_behavior_truncated", report(lab, truth, "@DIR@/behavior_truncated.jsonl"),
-       {"@DIR@/behavior_truncated.jsonl:2"}, {}, report_absent},
-      {"report_behavior_bad_state", report(lab, truth, "@DIR@/behavior_bad_state.jsonl"),
-       {"@DIR@/behavior_bad_state.jsonl:1", "DANCING"}, {}, report_absent},
-      {"report_behavior_no_robot", {kReport, "--arena", lab, "--truth-log", truth,
-                                    "--behavior-log", behavior, "--report", "@DIR@/report.json"},
-       {"--behavior-log", behavior}, {}, report_absent},
   };
 }
 
@@ -278,6 +259,13 @@ std::vector<BadInput> LaunchCases() {
        {"--robot-config", "@DIR@/none.yaml"}},
       {"launch_sim_robot_config_bad_value", LaunchSim({"--robot-config", "@DIR@/bad_robot.yaml"}),
        {"@DIR@/bad_robot.yaml", "camera.hfov_rad"}},
+      {"launch_sim_robot_config_bad_type",
+       LaunchSim({"--robot-config", "@DIR@/bad_robot_type.yaml"}),
+       {"@DIR@/bad_robot_type.yaml", "camera.width_px", "wide"}},
+      {"launch_robot_robot_config_missing",
+       {"/bin/bash", kLaunchRobot, "r4", "--robot-config", "@DIR@/none.yaml", "--domain", "228",
+        "--out-dir", "@DIR@/out"},
+       {"--robot-config", "@DIR@/none.yaml"}},
       {"launch_robot_vendor_bogus",
        {"/bin/bash", kLaunchRobot, "r4", "--vendor", "bogus", "--domain", "228", "--out-dir",
         "@DIR@/out"},
@@ -432,10 +420,6 @@ std::vector<BadInput> NetnsCases() {
        {"/bin/bash", kLaunchRobot, "r4", "--netns", "nolab", "--domain", "228", "--out-dir",
         "@DIR@/out"},
        {"--netns"}},
-      {"report_network_missing",
-       {kReport, "--arena", Lab(), "--truth-log", "@DIR@/truth.csv", "--behavior-log",
-        "r4=@DIR@/behavior.jsonl", "--network", "@DIR@/none.json", "--report", "@DIR@/report.json"},
-       {"@DIR@/none.json"}, {}, {"@DIR@/report.json"}},
   };
 }
 
@@ -446,8 +430,6 @@ INSTANTIATE_TEST_SUITE_P(Bridge, CliBadInput, ::testing::ValuesIn(BridgeCases())
 INSTANTIATE_TEST_SUITE_P(Behavior, CliBadInput, ::testing::ValuesIn(BehaviorCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(MapServer, CliBadInput, ::testing::ValuesIn(MapServerCases()),
-                         [](const auto& info) { return info.param.name; });
-INSTANTIATE_TEST_SUITE_P(DeployReport, CliBadInput, ::testing::ValuesIn(DeployReportCases()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Launch, CliBadInput, ::testing::ValuesIn(LaunchCases()),
                          [](const auto& info) { return info.param.name; });

@@ -37,10 +37,15 @@ TEST(E2eLaunch, CtrlCStopsEveryProcessCleanlyAndExits130) {
   EXPECT_EQ(*code, 130) << launch->Log();
   EXPECT_TRUE(NodesOnDomain(kDomain).empty());
   const std::string out = dir / "out";
-  EXPECT_TRUE(Contains(ReadFile(out + "/world.log"), "overwatch_world: stopped at sim"));
-  EXPECT_TRUE(Contains(ReadFile(out + "/map_server.log"), "overwatch_map_server: stopped"));
+  EXPECT_TRUE(Contains(ReadFile(out + "/world.log"), "[world] [info] stopped at sim"));
+  EXPECT_TRUE(Contains(ReadFile(out + "/map_server.log"), "[map_server] [info] stopped"));
   for (const std::string r : {"r4", "r5"}) {
+    // Every node logs through overwatch_log: its name and the level in each line.
+    EXPECT_TRUE(Contains(ReadFile(out + "/" + r + "_behavior.log"), "[" + r + "/behavior] [info]"))
+        << r;
     EXPECT_TRUE(Contains(ReadFile(out + "/" + r + "_behavior.log"), "ended at")) << r;
+    EXPECT_TRUE(Contains(ReadFile(out + "/" + r + "_bridge.log"), "[" + r + "/bridge] [info]"))
+        << r;
     EXPECT_TRUE(Contains(ReadFile(out + "/" + r + "_bridge.log"), "cpu_s=")) << r;  // exit line
   }
   EXPECT_TRUE(std::filesystem::exists(out + "/map.png"));  // the map server's snapshot on exit

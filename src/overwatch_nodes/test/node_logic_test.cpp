@@ -50,7 +50,7 @@ TEST(CompanionMonitor, LivelinessAndStoppedDecideTheStatus) {
 }
 
 // A controller that reports a fixed state sequence, one per tick, and records its inputs.
-class Scripted : public mission::Controller {
+class Scripted : public behavior::Controller {
  public:
   Scripted(std::vector<State> states, std::vector<behavior::Inputs>* seen)
       : states_(std::move(states)), seen_(seen) {}

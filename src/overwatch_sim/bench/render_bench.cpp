@@ -4,15 +4,19 @@
 // asks for a fresh one as the mission runner does), with x_memcpy = CPU time per frame / CPU
 // time of a memcpy of the frame measured in the same run; BM_MemcpyFrame/W/H: memcpy of the same bytes;
 // BM_SimSecondLab: one simulated second of every sensor at the runner's rates.
+// --log-level=L (else OVERWATCH_LOG_LEVEL, else info): overwatch_log's level, node render_bench.
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
+#include "overwatch/log/log.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace {
@@ -164,4 +168,27 @@ BENCHMARK(BM_SimSecondLab)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::string level;
+  std::vector<char*> rest;  // Google Benchmark's flags
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--log-level=", 0) == 0) {
+      level = arg.substr(12);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  try {
+    overwatch::log::Init("render_bench", level);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "render_bench: " << e.what() << '\n';
+    return 2;
+  }
+  int rest_argc = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_argc, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -48,6 +48,10 @@ void BehaviorOptions::Validate() const {
   InRange(stopped_hold_s, 0.0, 5.0, "stopped_hold_s");
   InRange(routine_timeout_s, 5.0, 600.0, "routine_timeout_s");
   robot.Validate();
+  // The robot's speed limits (its robot config): the behavior never plans to drive or turn
+  // faster than its base can, so a slower robot is rejected here, not silently clamped.
+  InRange(danger_speed_mps, normal_speed_mps, robot.base.max_speed_mps, "danger_speed_mps");
+  InRange(max_turn_rate_radps, 0.1, robot.base.max_yaw_rate_radps, "max_turn_rate_radps");
   messages.Validate();
 }
 

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "overwatch/mission/mission_options.hpp"
 
 namespace overwatch::nodes {
 namespace {
@@ -32,7 +31,7 @@ void BehaviorNodeOptions::Validate() const {
 }
 
 BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
-                               std::unique_ptr<mission::Controller> controller)
+                               std::unique_ptr<behavior::Controller> controller)
     : options_(Validated(options)),
       controller_(std::move(controller)),
       tick_(options.behavior_hz) {
@@ -88,16 +87,14 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   return step;
 }
 
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options,
-                                                           const robot::RobotConfig& config) {
+std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                            const robot::RobotConfig& config) {
   options.Validate();
-  mission::MissionOptions briefing;  // the in-process runner's defaults, this robot's config
-  briefing.robots = config;
-  mission::RobotSetup setup;
-  setup.name = options.robot;
-  if (!options.companion.empty()) setup.companions.push_back(options.companion);
-  setup.mission = &briefing;  // read only while the controller is built
-  return mission::DefaultControllerFactory()(setup);
+  behavior::BehaviorOptions briefing;  // the defaults `overwatch mission` briefs with
+  briefing.robot_name = options.robot;
+  briefing.companion_name = options.companion;
+  briefing.robot = config;
+  return behavior::MakeBoundingController(briefing);
 }
 
 }  // namespace overwatch::nodes

@@ -1,8 +1,8 @@
 #include "overwatch/nodes/behavior/behavior_node.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
-#include <cstdio>
-#include <iostream>
 
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/topics.hpp"
@@ -141,8 +141,7 @@ void BehaviorNode::Publish(const behavior::Outputs& out) {
   }
   if (log_) log_->Tick({now_s(), out.state, out.cmd_vel});
   if (out.state != state_) {
-    std::fprintf(stderr, "overwatch_behavior: %s: t=%.2f s state %s\n", robot_.c_str(), now_s(),
-                 std::string(behavior::to_string(out.state)).c_str());
+    spdlog::info("{}: t={:.2f} s state {}", robot_, now_s(), behavior::to_string(out.state));
     state_ = out.state;
   }
 }

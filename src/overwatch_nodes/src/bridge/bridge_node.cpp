@@ -1,7 +1,8 @@
 #include "overwatch/nodes/bridge/bridge_node.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <cmath>
-#include <iostream>
 #include <stdexcept>
 
 #include "overwatch/dds/conversions.hpp"
@@ -128,8 +129,8 @@ void BridgeNode::ApplyCommands() {
   }
   if (watchdog_.StopDue(wall)) {
     backend_.Stop();
-    std::cerr << "overwatch_bridge: " << robot_ << ": no drive command for "
-              << options_.command_deadline_s << " s: base stopped\n";
+    spdlog::warn("{}: no drive command for {} s: base stopped", robot_,
+                 options_.command_deadline_s);
   }
   for (int c = 0; c < robot::kNumCameras; ++c) {
     const std::vector<msgs::PanTiltCommand> pans = cameras_[c].command->Take();

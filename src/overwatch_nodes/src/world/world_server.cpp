@@ -1,12 +1,13 @@
 #include "overwatch/nodes/world/world_server.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <poll.h>
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 
 #include "overwatch/nodes/world/protocol.hpp"
 #include "overwatch/nodes/world/world_dispatch.hpp"
@@ -105,7 +106,7 @@ void WorldServer::Drop(const std::string& name, Robot& robot, const std::string&
   robot.bridge.reset();
   robot.body->Stop();
   ++disconnects_;
-  std::cerr << "overwatch_world: " << name << ": " << why << "; robot stopped\n";
+  spdlog::warn("{}: {}; robot stopped", name, why);
 }
 
 }  // namespace overwatch::nodes::world

@@ -1,24 +1,20 @@
 #pragma once
-// The seam between the mission runner and the per-robot behavior it ticks. The runner owns one
-// Controller per robot and calls Step at the behavior rate with everything new since the last
-// call (behavior_io.hpp). The default factory builds the bounding-overwatch behavior; tests and
-// experiments may pass their own (a scripted robot, a fault injector).
+// How the mission runner gets the per-robot behavior it ticks: a factory of behavior::Controller
+// (overwatch/core/behavior/controller.hpp, the seam the deployment's behavior node uses too).
+// The runner owns one Controller per robot. The default factory builds the bounding-overwatch
+// behavior; tests and experiments may pass their own (a scripted robot, a fault injector).
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "overwatch/core/behavior/behavior_io.hpp"
+#include "overwatch/core/behavior/controller.hpp"
 #include "overwatch/mission/mission_options.hpp"
 #include "overwatch/sim/arena.hpp"
 
 namespace overwatch::mission {
 
-class Controller {
- public:
-  virtual ~Controller() = default;
-  virtual behavior::Outputs Step(const behavior::Inputs& inputs) = 0;
-};
+using Controller = behavior::Controller;
 
 // What a factory is told about the robot it builds a controller for. The arena is the runner's
 // and outlives the controller; a real behavior must not read the arena's ground truth (beacon,

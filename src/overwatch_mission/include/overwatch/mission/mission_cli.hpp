@@ -23,6 +23,7 @@ struct MissionCliArgs {
   bool realtime = false;
   bool no_frames = false;
   bool quiet = false;                 // no progress line
+  std::string log_level;              // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config;           // empty: robot::DefaultRobotConfigPath() (ATRV-Jr)
   std::string camera_size;            // empty: the robot config's image size
   std::vector<std::uint64_t> drop_messages;  // 1-based message numbers to drop (all lines)

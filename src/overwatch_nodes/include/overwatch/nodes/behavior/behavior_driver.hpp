@@ -1,6 +1,6 @@
 #pragma once
 // The DDS-free core of overwatch_behavior: runs one robot's Controller (the same behavior as
-// `overwatch mission`, built by mission::DefaultControllerFactory) on the sim clock, feeding it
+// `overwatch mission`, behavior::MakeBoundingController) on the sim clock, feeding it
 // what arrived since the previous tick, and decides when the node ends.
 //
 // Time: sim nanoseconds from rt/clock, passed to Step. Ticks at exact multiples of the
@@ -17,7 +17,7 @@
 #include <string>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/mission/controller.hpp"
+#include "overwatch/core/behavior/controller.hpp"
 #include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/behavior/companion_monitor.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
@@ -45,7 +45,7 @@ class BehaviorDriver {
  public:
   // Throws std::invalid_argument for invalid options or a null controller.
   BehaviorDriver(const BehaviorNodeOptions& options,
-                 std::unique_ptr<mission::Controller> controller);
+                 std::unique_ptr<behavior::Controller> controller);
 
   // Samples since the previous tick; for sensors the newest wins.
   void OnSonar(const robot::SonarRing& ring) { pending_.sonar = ring; }
@@ -70,7 +70,7 @@ class BehaviorDriver {
   std::optional<report::EndReason> EndDue(std::int64_t now_ns);
 
   BehaviorNodeOptions options_;
-  std::unique_ptr<mission::Controller> controller_;
+  std::unique_ptr<behavior::Controller> controller_;
   util::Periodic tick_;
   behavior::Inputs pending_;
   behavior::Outputs last_;
@@ -79,9 +79,10 @@ class BehaviorDriver {
   bool ended_ = false;
 };
 
-// The product's behavior for a robot of calibration `config`, built exactly as `overwatch
-// mission` builds it. Throws std::invalid_argument for invalid options or config.
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options,
-                                                           const robot::RobotConfig& config);
+// The product's behavior for a robot of calibration `config`, briefed as `overwatch mission`
+// briefs it with its default options (name, companion, the default endpoint radius, the robot
+// config). Throws std::invalid_argument for invalid options or config.
+std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                            const robot::RobotConfig& config);
 
 }  // namespace overwatch::nodes

@@ -1,4 +1,4 @@
-#include "overwatch/nodes/report/deploy_report.hpp"
+#include "overwatch/report/deploy_report.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include "overwatch/mission/mission_report.hpp"
 
-namespace overwatch::nodes::report {
+namespace overwatch::report {
 namespace {
 
 using behavior::State;
@@ -201,4 +201,4 @@ nlohmann::json DeployReportJson(const DeployRun& run, const DeployOutcome& outco
   return report;
 }
 
-}  // namespace overwatch::nodes::report
+}  // namespace overwatch::report

@@ -17,7 +17,11 @@
 #include "overwatch/nodes/report/truth_log.hpp"
 #include "overwatch/sim/arena.hpp"
 
-namespace overwatch::nodes::report {
+namespace overwatch::report {
+
+// The deployment's logs, written by the world (truth) and each behavior node (overwatch_nodes).
+using nodes::report::BehaviorLog;
+using nodes::report::TruthRow;
 
 struct DeployRun {
   const sim::Arena* arena = nullptr;       // borrowed
@@ -42,4 +46,4 @@ nlohmann::json DeployReportJson(const DeployRun& run, const DeployOutcome& outco
                                 const std::map<std::string, std::string>& vendors,
                                 const nlohmann::json& extra);
 
-}  // namespace overwatch::nodes::report
+}  // namespace overwatch::report

@@ -1,15 +1,12 @@
-#include "overwatch/nodes/report/deploy_report.hpp"
+#include "overwatch/report/deploy_report.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-
-#include "temp_dir.hpp"
-
-namespace overwatch::nodes::report {
+namespace overwatch::report {
 namespace {
 
 using behavior::State;
+using nodes::report::EndReason;
 
 sim::Arena Box() {
   return sim::ParseArenaText(R"(
@@ -144,58 +141,5 @@ TEST(DeployReport, RobotsNotInTheArenaAreRejected) {
   EXPECT_THROW(Replay(run), std::invalid_argument);
 }
 
-TEST(BehaviorLog, RoundTripsAndEscapesAnyText) {
-  testing::TempDir dir;
-  {
-    BehaviorLogWriter w(dir / "b.jsonl");
-    w.Tick({0.05, State::kBoundForward, {0.3, -0.1}});
-    w.Sent(0.05, protocol::MakeMessage("r4", "MOVING 2", 50000000, 3));
-    protocol::RobotMessage odd;
-    odd.sender = "r5";
-    odd.text = std::string("\"}\n\xff\x01 junk");
-    odd.number = 9;
-    w.Received(0.10, odd);
-    w.End(0.15, EndReason::kCompanionLost);
-  }
-  const BehaviorLog log = ReadBehaviorLog(dir / "b.jsonl");
-  ASSERT_EQ(log.ticks.size(), 1u);
-  EXPECT_EQ(log.ticks[0].state, State::kBoundForward);
-  EXPECT_DOUBLE_EQ(log.ticks[0].cmd.angular_radps, -0.1);
-  ASSERT_EQ(log.sent.size(), 1u);
-  EXPECT_EQ(log.sent[0].message.text, "MOVING 2");
-  EXPECT_EQ(log.sent[0].message.number, 3u);
-  ASSERT_EQ(log.received.size(), 1u);
-  EXPECT_EQ(log.received[0].message.sender, "r5");
-  EXPECT_EQ(log.received[0].message.number, 9u);
-  EXPECT_EQ(log.end, EndReason::kCompanionLost);
-  EXPECT_DOUBLE_EQ(log.end_t_s, 0.15);
-}
-
-TEST(BehaviorLog, AHalfWrittenLastLineIsIgnoredButABadMiddleLineIsNamed) {
-  testing::TempDir dir;
-  {
-    BehaviorLogWriter w(dir / "b.jsonl");
-    w.Tick({0.05, State::kWatch, {}});
-  }
-  std::ofstream(dir / "b.jsonl", std::ios::app) << R"({"t":0.1,"sta)";
-  EXPECT_EQ(ReadBehaviorLog(dir / "b.jsonl").ticks.size(), 1u);
-  std::ofstream(dir / "b.jsonl", std::ios::app) << "\n" << R"({"t":0.2,"state":"WATCH","v":0,"w":0})" << "\n";
-  try {
-    ReadBehaviorLog(dir / "b.jsonl");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
-  }
-}
-
-TEST(BehaviorLog, NamesParseBack) {
-  for (auto r : {EndReason::kMissionDone, EndReason::kCompanionLost, EndReason::kTimedOut,
-                 EndReason::kSensorsLost, EndReason::kShutdown}) {
-    EXPECT_EQ(ParseEndReason(to_string(r)), r);
-  }
-  EXPECT_EQ(ParseState("BOUND_FORWARD"), State::kBoundForward);
-  EXPECT_EQ(ParseState("bound"), std::nullopt);
-}
-
 }  // namespace
-}  // namespace overwatch::nodes::report
+}  // namespace overwatch::report

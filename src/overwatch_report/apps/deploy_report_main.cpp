@@ -2,27 +2,32 @@
 // the world's truth log and summary and each behavior node's log (deploy/launch_sim.sh runs it).
 //   overwatch_deploy_report --arena FILE --seed N --truth-log FILE [--world-summary FILE]
 //       --behavior-log ROBOT=FILE... [--vendors r4=fastdds,r5=cyclonedds]
-//       [--network FILE.json] --report FILE [--out-dir DIR]
+//       [--network FILE.json] --report FILE [--out-dir DIR] [--log-level L]
+// The result's summary goes to stdout; diagnostics through overwatch_log as node
+// "deploy_report"; bad input is one line "overwatch_deploy_report: ..." on stderr, exit code 2.
 // Exit codes: 0 mission succeeded, 1 mission failed, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/mission/mission_pictures.hpp"
 #include "overwatch/mission/mission_report.hpp"
-#include "overwatch/nodes/report/deploy_report.hpp"
+#include "overwatch/report/deploy_report.hpp"
 
 namespace {
 
-namespace nr = overwatch::nodes::report;
+namespace nr = overwatch::nodes::report;  // the logs
+namespace rp = overwatch::report;
 
 struct Args {
-  std::string arena, truth_log, world_summary, report, out_dir, vendors, network;
+  std::string arena, truth_log, world_summary, report, out_dir, vendors, network, log_level;
   std::uint64_t seed = 1;
   std::vector<std::string> behavior_logs;
   double endpoint_radius_m = 1.5;
@@ -64,7 +69,7 @@ void AddNetworkBlock(nlohmann::json& report, const std::string& network_file) {
 
 int Run(const Args& args) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
-  nr::DeployRun run;
+  rp::DeployRun run;
   run.arena = &arena;
   run.seed = args.seed;
   run.options.endpoint_radius_m = args.endpoint_radius_m;
@@ -77,7 +82,7 @@ int Run(const Args& args) {
     world = ReadJson(args.world_summary);
     run.wall_time_s = world.value("wall_time_s", 0.0);
   }
-  nr::DeployOutcome outcome = nr::Replay(run);
+  rp::DeployOutcome outcome = rp::Replay(run);
   if (!args.out_dir.empty()) {
     overwatch::mission::MissionPictures pictures(args.out_dir, arena, false);
     outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, args.endpoint_radius_m);
@@ -85,9 +90,11 @@ int Run(const Args& args) {
   const auto vendors = Pairs(args.vendors.empty() ? std::vector<std::string>{}
                                                   : std::vector<std::string>{args.vendors},
                              "--vendors");
-  nlohmann::json report = nr::DeployReportJson(run, outcome, vendors, {{"world", world}});
+  nlohmann::json report = rp::DeployReportJson(run, outcome, vendors, {{"world", world}});
   AddNetworkBlock(report, args.network);
   overwatch::mission::WriteReport(args.report, report);
+  spdlog::info("wrote {}{}", args.report,
+               outcome.result.arena_map_png.empty() ? "" : " and " + outcome.result.arena_map_png);
   const auto& r = outcome.result;
   std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
             << r.arena << " seed " << r.seed << ": sim " << r.sim_time_s << " s, wall "
@@ -113,10 +120,15 @@ int main(int argc, char** argv) {
   app.add_option("--out-dir", args.out_dir, "where arena.png goes");
   app.add_option("--endpoint-radius", args.endpoint_radius_m, "metres")
       ->check(CLI::Range(0.01, 20.0));
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
+    overwatch::log::Init("deploy_report", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_deploy_report");
+  } catch (const std::invalid_argument& e) {  // --log-level or OVERWATCH_LOG_LEVEL
+    std::cerr << "overwatch_deploy_report: " << e.what() << '\n';
+    return 2;
   }
   try {
     return Run(args);
