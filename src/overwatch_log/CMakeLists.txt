@@ -20,6 +20,7 @@ install(EXPORT overwatch_logTargets NAMESPACE overwatch:: DESTINATION share/over
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overwatch_logConfig.cmake
 "include(CMakeFindDependencyMacro)
 find_dependency(spdlog)
+find_dependency(CLI11)  # linked privately, but a static library's consumers link it too
 include(\${CMAKE_CURRENT_LIST_DIR}/overwatch_logTargets.cmake)
 ")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/overwatch_logConfig.cmake DESTINATION share/overwatch_log/cmake)

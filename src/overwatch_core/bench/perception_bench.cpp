@@ -175,24 +175,21 @@ void AtLevel(benchmark::State& state, SimdLevel level) {
 int main(int argc, char** argv) {
   const SimdLevel best = overwatch::vision::detail::BestSimdLevel();
   std::vector<SimdLevel> levels{best};
+  try {
+    overwatch::log::Init("perception_bench", overwatch::log::TakeLogLevelFlag(argc, argv));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "perception_bench: " << e.what() << '\n';
+    return 2;
+  }
   std::vector<char*> rest;
-  std::string log_level;
   std::optional<std::string> simd;  // --simd=: which SIMD levels to run
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--log-level=", 0) == 0) {
-      log_level = arg.substr(12);
-    } else if (arg.rfind("--simd=", 0) == 0) {
+    if (arg.rfind("--simd=", 0) == 0) {
       simd = arg.substr(7);
     } else {
       rest.push_back(argv[i]);
     }
-  }
-  try {
-    overwatch::log::Init("perception_bench", log_level);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "perception_bench: " << e.what() << '\n';
-    return 2;
   }
   if (simd) {
     const std::string& want = *simd;

@@ -46,6 +46,23 @@ void AddLogLevelOption(CLI::App& app, std::string& level) {
                      std::string(kLevelEnvVar) + ", else info)");
 }
 
+std::string TakeLogLevelFlag(int& argc, char** argv) {
+  constexpr std::string_view kFlag = "--log-level=";
+  std::string level;
+  int kept = 0;
+  for (int i = 0; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.substr(0, kFlag.size()) == kFlag) {
+      level = std::string(arg.substr(kFlag.size()));
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  if (kept < argc) argv[kept] = nullptr;
+  argc = kept;
+  return level;
+}
+
 void Init(std::string_view node, std::string_view level_text, spdlog::sink_ptr sink) {
   const spdlog::level::level_enum level =
       level_text.empty() ? LevelFromEnvironment().value_or(spdlog::level::info)

@@ -29,6 +29,22 @@ TEST(Log, EveryLineCarriesTheNodeNameAndTheLevel) {
       << text;
 }
 
+TEST(Log, TakeLogLevelFlagRemovesTheFlagAndKeepsTheRest) {
+  std::string a0 = "bench", a1 = "--benchmark_filter=X", a2 = "--log-level=debug", a3 = "-v",
+              a4 = "--log-level=warn";
+  char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
+  int argc = 5;
+  EXPECT_EQ(TakeLogLevelFlag(argc, argv), "warn");  // the last one wins
+  ASSERT_EQ(argc, 3);
+  EXPECT_STREQ(argv[0], "bench");
+  EXPECT_STREQ(argv[1], "--benchmark_filter=X");
+  EXPECT_STREQ(argv[2], "-v");
+  EXPECT_EQ(argv[3], nullptr);
+  int none_argc = 3;
+  EXPECT_EQ(TakeLogLevelFlag(none_argc, argv), "");
+  EXPECT_EQ(none_argc, 3);
+}
+
 TEST(Log, TheLevelFiltersLines) {
   Captured out;
   Init("world", "warn", out.sink);

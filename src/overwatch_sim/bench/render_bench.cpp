@@ -169,25 +169,14 @@ BENCHMARK(BM_SimSecondLab)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string level;
-  std::vector<char*> rest;  // Google Benchmark's flags
-  for (int i = 0; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--log-level=", 0) == 0) {
-      level = arg.substr(12);
-    } else {
-      rest.push_back(argv[i]);
-    }
-  }
   try {
-    overwatch::log::Init("render_bench", level);
+    overwatch::log::Init("render_bench", overwatch::log::TakeLogLevelFlag(argc, argv));
   } catch (const std::invalid_argument& e) {
     std::cerr << "render_bench: " << e.what() << '\n';
     return 2;
   }
-  int rest_argc = static_cast<int>(rest.size());
-  benchmark::Initialize(&rest_argc, rest.data());
-  if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 2;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "overwatch/sim/world.hpp"
+#include "sim_test_util.hpp"
 
 namespace overwatch::sim {
 namespace {
@@ -27,12 +28,13 @@ std::uint64_t Digest(const cv::Mat& rgb, std::uint64_t h) {
 // Both robots turn in place while panning both cameras across their range; a frame of every
 // camera every 0.5 s for 12 s (the intruders walk meanwhile).
 std::uint64_t ArenaDigest(const std::string& arena, int width, int height) {
-  SimOptions options;
-  options.camera.width_px = width;
-  options.camera.height_px = height;
-  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/" + arena + ".yaml"), options, 5);
+  robot::RobotConfig config = test::AtrvJr();
+  config.camera.width_px = width;
+  config.camera.height_px = height;
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/" + arena + ".yaml"), SimOptions{},
+              config, 5);
   std::uint64_t h = 0xcbf29ce484222325ull;
-  behavior::CameraFrame frame;
+  robot::CameraFrame frame;
   for (int k = 0; k < 24; ++k) {
     for (const std::string& r : world.robot_names()) {
       world.SetCommand(r, {0.1, 0.6});
@@ -60,7 +62,8 @@ TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
 // RenderCamera hands out recycled buffers: a frame still held must never be drawn over, and one
 // released is reused instead of a new allocation.
 TEST(CameraRendererGolden, HeldFramesAreNeverReused) {
-  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), SimOptions{}, 3);
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), SimOptions{},
+              test::AtrvJr(), 3);
   std::vector<cv::Mat> held;
   std::vector<cv::Mat> copies;
   for (int k = 0; k < 12; ++k) {  // more than the pool holds

@@ -31,6 +31,11 @@ std::optional<spdlog::level::level_enum> LevelFromEnvironment();
 // Adds --log-level to app, storing the text in `level` (validated by ParseLevel in Init).
 void AddLogLevelOption(CLI::App& app, std::string& level);
 
+// For mains whose command line belongs to another library (Google Benchmark's): removes every
+// "--log-level=LEVEL" from argv (argc shrinks, argv[argc] stays null) and returns the last
+// LEVEL, empty when there is none. The level is checked by Init.
+std::string TakeLogLevelFlag(int& argc, char** argv);
+
 // Makes the default logger write "[time] [node] [level] message" to stderr (or to `sink`, for
 // tests) at the given level: `level_text` when non-empty, else the environment's, else info.
 // Throws std::invalid_argument for a bad level. Call once per process, before any thread logs.
