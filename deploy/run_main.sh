@@ -8,5 +8,5 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 bash "$OW_ROOT/deploy/install_deps.sh"
-overwatch_build --packages-up-to overwatch_nodes overwatch_netlab
+overwatch_build --packages-up-to overwatch_nodes overwatch_report overwatch_netlab
 exec bash "$OW_ROOT/deploy/launch_sim.sh" "$@"
