@@ -10,6 +10,7 @@ namespace overwatch::report {
 namespace {
 
 using behavior::State;
+using nodes::report::TickRecord;
 
 // One replayed event. At equal times physics goes first, as in MissionRunner (the world steps
 // to t, then the behaviors step at t).

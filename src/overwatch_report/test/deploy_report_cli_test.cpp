@@ -63,7 +63,7 @@ void WriteFixtures(const fs::path& dir) {
 }
 
 // Runs the program with args (no shell), its stdout and stderr into `log`; the exit status.
-int Run(const std::vector<std::string>& args, const fs::path& log) {
+int RunReport(const std::vector<std::string>& args, const fs::path& log) {
   const pid_t pid = fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -89,7 +89,7 @@ TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
   WriteFixtures(dir);
   std::vector<std::string> args;
   for (const std::string& a : GetParam().args) args.push_back(Replace(a, "@DIR@", dir.string()));
-  const int code = Run(args, dir / "output.log");
+  const int code = RunReport(args, dir / "output.log");
   const std::string out = ReadAll(dir / "output.log");
   EXPECT_EQ(code, 2) << out;
   ASSERT_FALSE(out.empty());
