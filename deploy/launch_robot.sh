@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# One robot of the DDS deployment: its bridge (RobotBackend -> rt/<robot>/... topics) and its
+# One robot of the DDS deployment: its bridge (its robot::Robot -> rt/<robot>/... topics) and its
 # behavior node, on its own DDS vendor with the shipped loopback config (docs/deployment.md);
 # with --netns LAB, inside the robot's namespace of network lab LAB (made by launch_sim.sh
 # --netns or deploy/netns.sh up) with that lab's config (docs/network.md).
 #
 #   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
-#                          [--max-sim-time S] [--secure KEYSTORE] [--netns LAB]
+#                          [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
+#                          [--netns LAB]
 #
+# --robot-config: the robot's calibration for its bridge and behavior (default: the installed
+# ATRV-Jr).
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
 # stops both processes by PID and removes the shared-memory files they left.
 # --secure: DDS-Security, the bridge as enclave /ROBOT/bridge and the behavior as
@@ -17,7 +20,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -27,7 +30,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time="" secure="" netns=""
+world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -40,6 +43,7 @@ while [ $# -gt 0 ]; do
     --world-socket) world_socket="$2"; shift 2 ;;
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
     --netns) netns="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
@@ -51,6 +55,10 @@ done
   exit 2; }
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
+[ -z "$robot_config" ] || [ -f "$robot_config" ] || {
+  echo "launch_robot: --robot-config '$robot_config': no such file" >&2; exit 2; }
+robot_args=()  # the executables' own default when not given
+[ -n "$robot_config" ] && robot_args=(--robot-config "$robot_config")
 ow_vendor_env "$vendor" || exit 2
 ow_use_install || exit 2
 if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
@@ -85,8 +93,9 @@ trap 'ow_stop_all; ow_shm_cleanup' EXIT  # any unexpected exit stops what was st
 ow_enclave "/$robot/bridge"
 ow_start bridge "$out_dir/${robot}_bridge.log" "${in_ns[@]+"${in_ns[@]}"}" \
   overwatch_bridge --robot "$robot" --backend "$backend" --world-socket "$world_socket" \
-  --domain "$domain"
-behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl")
+  --domain "$domain" "${robot_args[@]}"
+behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl"
+               "${robot_args[@]}")
 [ -n "$companion" ] && behavior_args+=(--companion "$companion")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
 ow_enclave "/$robot/behavior"

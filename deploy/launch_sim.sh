@@ -6,10 +6,12 @@
 #
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
-#                        [--max-sim-time S] [--secure KEYSTORE]
+#                        [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
 #                        [--netns [--link-delay-ms D] [--link-jitter-ms J] [--link-loss P]
 #                         [--link-rate-kbit R] [--link ROBOT[.up|.down]:KEY=VALUE,...]...]
 #
+# --robot-config: every robot's calibration (default: the installed ATRV-Jr), given to the world,
+# the map server and each robot's bridge and behavior.
 # Shows progress, ends when the mission ends, writes the JSON report of `overwatch mission`
 # (default <out-dir>/report.json) and leaves the pictures in the out dir (arena.png: tracks by
 # state; map.png: the map server's grid). Ctrl-C stops everything by PID and cleans up.
@@ -21,10 +23,10 @@ OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
-domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 secure="" netns=0 link_args=()
+domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 robot_config="" secure="" netns=0 link_args=()
 while [ $# -gt 0 ]; do
   if [ "$1" = --netns ]; then netns=1; shift; continue; fi
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
@@ -39,6 +41,7 @@ while [ $# -gt 0 ]; do
     --rtf) rtf="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
     --link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
       link_args+=("$1=$2"); shift 2 ;;  # one word: a value may start with '-'
@@ -48,6 +51,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$arena" ] || { echo "launch_sim: --arena '$arena': no such file" >&2; exit 2; }
+[ -z "$robot_config" ] || [ -f "$robot_config" ] || {
+  echo "launch_sim: --robot-config '$robot_config': no such file" >&2; exit 2; }
+robot_args=()  # the executables' own default when not given
+[ -n "$robot_config" ] && robot_args=(--robot-config "$robot_config")
 [[ "$seed" =~ ^[0-9]+$ ]] || {
   echo "launch_sim: --seed '$seed' must be a non-negative integer" >&2; exit 2; }
 [[ "$rtf" =~ ^([0-9]+\.?[0-9]*|\.[0-9]+)$ ]] && awk -v x="$rtf" 'BEGIN { exit !(x > 0 && x <= 1000) }' || {
@@ -62,8 +69,9 @@ fi
 ow_use_install || exit 2
 if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
 
-# The arena's robots, in file order (the world prints them and exits; it validates the arena).
-robots=$(overwatch_world --arena "$arena" --list-robots) || exit 2
+# The arena's robots, in file order (the world prints them and exits; it validates the arena
+# and the robot config).
+robots=$(overwatch_world --arena "$arena" "${robot_args[@]}" --list-robots) || exit 2
 extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
 # --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
 declare -A vendor_of=()
@@ -139,7 +147,7 @@ n_robots=$(echo $robots | wc -w)
 ow_enclave /world
 ow_start world "$out_dir/world.log" "${in_base[@]+"${in_base[@]}"}" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
-  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots))
+  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots)) "${robot_args[@]}"
 for r in $robots; do
   ow_wait_for_file "$run_dir/$r.sock" 20 "$(ow_pid world)" || {
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2
@@ -147,7 +155,8 @@ for r in $robots; do
 done
 ow_enclave /map_server
 ow_start map_server "$out_dir/map_server.log" "${in_base[@]+"${in_base[@]}"}" overwatch_map_server \
-  --domain "$domain" --robots "$robots_csv" --extent "$extent" --png "$out_dir/map.png"
+  --domain "$domain" --robots "$robots_csv" --extent "$extent" --png "$out_dir/map.png" \
+  "${robot_args[@]}"
 
 for r in $robots; do
   companion=""
@@ -160,7 +169,7 @@ for r in $robots; do
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
     --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
     --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
-    "${robot_netns[@]+"${robot_netns[@]}"}"
+    "${robot_netns[@]+"${robot_netns[@]}"}" "${robot_args[@]}"
   robot_pids+=("$(ow_pid "robot_$r")")
   echo "launch_sim: $r on ${vendor_of[$r]}"
 done
@@ -170,7 +179,7 @@ if [ -n "$secure" ]; then echo "launch_sim: DDS-Security on, keystore $ROS_SECUR
 # Progress every few seconds until every robot's launcher has ended.
 progress() {
   local line states="" r
-  line=$(grep -a '^world:' "$out_dir/world.log" 2>/dev/null | tail -n 1 || true)
+  line=$(grep -ao 'world: sim .*' "$out_dir/world.log" 2>/dev/null | tail -n 1 || true)
   for r in $robots; do
     states+=" | $r $(grep -ao 'state [A-Z_]*' "$out_dir/${r}_behavior.log" 2>/dev/null |
       tail -n 1 | cut -d' ' -f2 || true)"

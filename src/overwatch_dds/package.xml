@@ -11,6 +11,7 @@
   <build_depend>overwatch_cmake</build_depend>
   <build_depend>overwatch_idlgen</build_depend>
   <depend>overwatch_msgs</depend>
+  <depend>overwatch_robot</depend>
   <depend>overwatch_core</depend>
   <depend>libfastrtps-dev</depend>
   <depend>cyclonedds-dev</depend>

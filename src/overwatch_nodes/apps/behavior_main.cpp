@@ -1,21 +1,28 @@
 // overwatch_behavior: one robot's bounding-overwatch behavior (the same as `overwatch
 // mission` runs) fed from DDS, on the sim clock from rt/clock.
 //   overwatch_behavior --robot r4 [--companion r5] [--domain N] [--log FILE.jsonl]
-//                      [--max-sim-time S] [--linger S] [--use-ladar] [--lease-ms N]
+//                      [--robot-config FILE] [--max-sim-time S] [--linger S] [--use-ladar]
+//                      [--lease-ms N] [--log-level L]
+// --robot-config: this robot's calibration (default: the installed ATRV-Jr).
+// Logs through overwatch_log as node "<robot>/behavior" (--log-level, else OVERWATCH_LOG_LEVEL);
+// bad input is one line "overwatch_behavior: ..." on stderr and exit code 2.
 // Vendor: OVERWATCH_DDS, config: OVERWATCH_DDS_CONFIG.
 // Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 companion lost
 // (robot stopped), 4 clock lost (robot stopped), 5 stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/participant.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/behavior/behavior_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace {
 
@@ -28,6 +35,9 @@ struct Args {
   int domain = 0;
   int lease_ms = 1000;
   std::string log;
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
+  overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
 };
 
 int ExitCode(EndReason reason) {
@@ -42,16 +52,17 @@ int ExitCode(EndReason reason) {
 }
 
 int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
-  nodes::BehaviorDriver driver(args.behavior, nodes::MakeMissionController(args.behavior));
+  nodes::BehaviorDriver driver(args.behavior,
+                               nodes::MakeMissionController(args.behavior, args.config));
   // DDS first: a bad vendor or config fails before the log file is created.
   const overwatch::dds::Participant participant(overwatch::dds::ParticipantOptions::FromEnvironment(
       args.domain, args.behavior.robot + "_behavior"));
   std::optional<nodes::report::BehaviorLogWriter> log;
   if (!args.log.empty()) log.emplace(args.log);
   nodes::BehaviorNode node(participant, driver, log ? &*log : nullptr, args.dds);
-  std::cerr << "overwatch_behavior: " << args.behavior.robot << " (companion "
-            << (args.behavior.companion.empty() ? "none" : args.behavior.companion) << ") on "
-            << to_string(participant.vendor()) << ", domain " << args.domain << '\n';
+  spdlog::info("{} (companion {}) on {}, domain {}", args.behavior.robot,
+               args.behavior.companion.empty() ? "none" : args.behavior.companion,
+               to_string(participant.vendor()), args.domain);
   std::optional<EndReason> end;
   while (!end) {
     if (shutdown.Wait(std::chrono::milliseconds(0))) {
@@ -62,9 +73,8 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
     }
     end = node.Spin(std::chrono::milliseconds(5));
   }
-  std::cerr << "overwatch_behavior: " << args.behavior.robot << " ended at t=" << node.now_s()
-            << " s: " << to_string(*end) << " (companion " << to_string(driver.companion())
-            << "); " << nodes::CpuUsageFields() << '\n';
+  spdlog::info("{} ended at t={} s: {} (companion {}); {}", args.behavior.robot, node.now_s(),
+               to_string(*end), to_string(driver.companion()), nodes::CpuUsageFields());
   return ExitCode(*end);
 }
 
@@ -79,11 +89,14 @@ int main(int argc, char** argv) {
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--log", args.log, "write the behavior log (JSON lines) here");
+  app.add_option("--robot-config", args.robot_config, "this robot's calibration, YAML")
+      ->capture_default_str();
   app.add_option("--max-sim-time", args.behavior.max_sim_time_s, "give up at this sim time");
   app.add_option("--linger", args.behavior.linger_s, "sim seconds in END before ending");
   app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
   app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")
       ->check(CLI::Range(100, 60000));
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
     if (args.behavior.companion == args.behavior.robot) {
@@ -92,9 +105,14 @@ int main(int argc, char** argv) {
     }
     args.behavior.Validate();
     args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
+    args.config = overwatch::robot::LoadRobotConfig(args.robot_config);
+    overwatch::log::Init(args.behavior.robot + "/behavior", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_behavior");
   } catch (const std::invalid_argument& e) {
+    std::cerr << "overwatch_behavior: " << e.what() << '\n';
+    return 2;
+  } catch (const overwatch::util::ConfigError& e) {  // the robot config: file, key, value
     std::cerr << "overwatch_behavior: " << e.what() << '\n';
     return 2;
   }

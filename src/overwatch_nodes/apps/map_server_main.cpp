@@ -1,10 +1,15 @@
 // overwatch_map_server: the shared obstacle map of up to five robots (ARL-MR-589 2.2).
 //   overwatch_map_server --robots r4,r5 [--domain N] [--png FILE.png] [--png-period S]
 //                        [--publish-period S] [--extent X0,Y0,X1,Y1] [--resolution M]
-//                        [--ladar-forward M]
+//                        [--robot-config FILE] [--log-level L]
+// The robots' sonar ring and LADAR mount come from their robot config (default: the installed
+// ATRV-Jr).
+// Logs through overwatch_log as node "map_server" (--log-level, else OVERWATCH_LOG_LEVEL); bad
+// input is one line "overwatch_map_server: ..." on stderr and exit code 2.
 // Publishes rt/map; writes the PNG every --png-period and once more on SIGINT/SIGTERM.
 // Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include <unistd.h>
 
@@ -13,12 +18,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/participant.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/map/map_server_node.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/util/config_error.hpp"
 
 namespace {
 
@@ -32,7 +40,7 @@ struct Args {
   double publish_period_s = 1;
   std::vector<double> extent{-5, -5, 25, 25};
   double resolution_m = 0.05;
-  double ladar_forward_m = 0.20;  // the simulator's LADAR mount (sim::LadarOptions)
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
 };
 
 std::chrono::milliseconds Millis(double s) {
@@ -75,7 +83,10 @@ nodes::MapServerOptions ToOptions(const Args& a) {
   o.map.grid.origin_y_m = a.extent[1];
   o.map.grid.width_cells = static_cast<int>(std::ceil((a.extent[2] - a.extent[0]) / a.resolution_m));
   o.map.grid.height_cells = static_cast<int>(std::ceil((a.extent[3] - a.extent[1]) / a.resolution_m));
-  o.map.ladar_mount = {a.ladar_forward_m, 0, 0};
+  // Every robot of the map is of the --robot-config model (one config for all, for now).
+  const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(a.robot_config);
+  o.map.sonar = overwatch::map::SonarModel::Of(robot.sonar);
+  o.map.ladar_mount = {robot.ladar.mount_forward_m, 0, 0};
   o.png_path = a.png;
   o.png_period = Millis(a.png_period_s);
   o.publish_period = Millis(a.publish_period_s);
@@ -87,16 +98,16 @@ int Run(const nodes::MapServerOptions& options, int domain, nodes::ShutdownSigna
   const overwatch::dds::Participant participant(
       overwatch::dds::ParticipantOptions::FromEnvironment(domain, "map_server"));
   nodes::MapServerNode node(participant, options);
-  std::cerr << "overwatch_map_server: " << options.robots.size() << " robots on "
-            << to_string(participant.vendor()) << ", domain " << domain << '\n';
+  spdlog::info("{} robots on {}, domain {}", options.robots.size(),
+               to_string(participant.vendor()), domain);
   while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(20));
   node.PublishGrid();
   node.WriteSnapshot();
   for (const auto& [what, n] : node.counts().outcomes) {
-    std::cerr << "overwatch_map_server: " << what << ": " << n << '\n';
+    spdlog::info("{}: {}", what, n);
   }
-  if (!options.png_path.empty()) std::cerr << "overwatch_map_server: wrote " << options.png_path << '\n';
-  std::cerr << "overwatch_map_server: stopped; " << nodes::CpuUsageFields() << '\n';
+  if (!options.png_path.empty()) spdlog::info("wrote {}", options.png_path);
+  spdlog::info("stopped; {}", nodes::CpuUsageFields());
   return 0;
 }
 
@@ -114,21 +125,29 @@ int main(int argc, char** argv) {
   app.add_option("--publish-period", args.publish_period_s, "wall seconds between rt/map samples");
   app.add_option("--extent", args.extent, "X0,Y0,X1,Y1 in metres")->delimiter(',');
   app.add_option("--resolution", args.resolution_m, "metres per cell");
-  app.add_option("--ladar-forward", args.ladar_forward_m, "LADAR mount, body x, metres");
+  app.add_option("--robot-config", args.robot_config,
+                 "the robots' calibration (sonar ring, LADAR mount), YAML")
+      ->capture_default_str();
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
+  overwatch::log::AddLogLevelOption(app, log_level);
   nodes::MapServerOptions options;
   try {
     app.parse(argc, argv);
     options = ToOptions(args);
+    overwatch::log::Init("map_server", log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_map_server");
   } catch (const std::invalid_argument& e) {
     std::cerr << "overwatch_map_server: " << e.what() << '\n';
     return 2;
+  } catch (const overwatch::util::ConfigError& e) {  // the robot config: file, key, value
+    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+    return 2;
   }
   try {
     return Run(options, args.domain, shutdown);
-  } catch (const overwatch::map::SnapshotWriteError& e) {
-    std::cerr << "overwatch_map_server: " << e.what() << '\n';
+  } catch (const overwatch::map::SnapshotWriteError& e) {  // at run time: logged
+    spdlog::error("{}", e.what());
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "overwatch_map_server: " << e.what() << '\n';

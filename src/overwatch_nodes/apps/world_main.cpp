@@ -1,31 +1,38 @@
 // overwatch_world: hosts the shared simulated world for the DDS deployment.
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
+//                   [--robot-config FILE] [--log-level L]
 //   overwatch_world --arena FILE --list-robots | --print-extent
 //                   [--wait-readers N]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
-// connected and rt/clock has --wait-readers readers (unless --no-wait).
+// connected and rt/clock has --wait-readers readers (unless --no-wait). Every robot is built
+// from --robot-config (default: the installed ATRV-Jr).
+// Logs through overwatch_log as node "world" (--log-level, else OVERWATCH_LOG_LEVEL); bad input
+// is one line "overwatch_world: ..." on stderr and exit code 2.
 // Exit codes: 0 clean stop, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 
-#include "cli_exit.hpp"
+#include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/topics.hpp"
 #include "overwatch/dds/writer.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/nodes/report/truth_log.hpp"
 #include "overwatch/nodes/util/cpu_usage.hpp"
 #include "overwatch/nodes/util/shutdown_signal.hpp"
 #include "overwatch/nodes/world/world_loop.hpp"
 #include "overwatch/nodes/world/world_server.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/arena.hpp"
 #include "overwatch/sim/world.hpp"
 
@@ -44,6 +51,8 @@ struct Args {
   bool print_extent = false;
   int domain = 0;
   int wait_readers = 0;
+  std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
+  std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   nw::WorldLoopOptions loop;
 };
 
@@ -60,6 +69,7 @@ void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunS
 
 int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
+  const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(args.robot_config);
   if (args.list_robots) {
     for (std::size_t i = 0; i < arena.robots.size(); ++i) {
       std::cout << (i ? " " : "") << arena.robots[i].name;
@@ -78,7 +88,7 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   overwatch::dds::Writer<overwatch::msgs::Clock> clock(
       participant, std::string(overwatch::dds::topics::kClock),
       overwatch::dds::QosProfile::Clock());
-  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, args.seed);
+  overwatch::sim::World world(arena, overwatch::sim::SimOptions{}, robot, args.seed);
   nw::WorldServer server(world, args.socket_dir);
   std::optional<overwatch::nodes::report::TruthLogWriter> truth;
   if (!args.truth_log.empty()) truth.emplace(args.truth_log);
@@ -93,16 +103,16 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   hooks.truth = [&](double t, const std::string& robot, const overwatch::sim::GroundTruth& g) {
     if (truth) truth->Add({t, robot, {g.pose, g.velocity, g.distance_m, g.collisions}});
   };
-  hooks.progress = [](const std::string& line) { std::cerr << line << '\n'; };
-  std::cerr << "overwatch_world: arena " << arena.name << ", seed " << args.seed << ", sockets in "
-            << args.socket_dir << (args.no_wait ? "" : ", waiting for every bridge") << '\n';
+  hooks.progress = [](const std::string& line) { spdlog::info("{}", line); };
+  spdlog::info("arena {}, seed {}, sockets in {}{}", arena.name, args.seed, args.socket_dir,
+               args.no_wait ? "" : ", waiting for every bridge");
 
   nw::WorldLoop loop(world, server, args.loop, hooks);
   const nw::WorldRunSummary summary = loop.Run(shutdown.fd());
   if (truth) truth->Flush();
   if (!args.summary.empty()) WriteSummary(args.summary, args, summary);
-  std::cerr << "overwatch_world: stopped at sim " << summary.sim_time_s << " s after "
-            << summary.wall_time_s << " s wall; " << overwatch::nodes::CpuUsageFields() << '\n';
+  spdlog::info("stopped at sim {} s after {} s wall; {}", summary.sim_time_s,
+               summary.wall_time_s, overwatch::nodes::CpuUsageFields());
   return 0;
 }
 
@@ -117,6 +127,8 @@ int main(int argc, char** argv) {
   app.add_option("--rtf", args.loop.pacer.rtf, "target real-time factor, (0, 1000]");
   app.add_option("--step", args.loop.pacer.step_s, "physics step, sim seconds");
   app.add_option("--socket-dir", args.socket_dir, "directory of the per-robot bridge sockets");
+  app.add_option("--robot-config", args.robot_config, "every robot's calibration, YAML")
+      ->capture_default_str();
   app.add_option("--truth-log", args.truth_log, "write the ground-truth track (CSV) here");
   app.add_option("--summary", args.summary, "write a JSON run summary here on exit");
   app.add_option("--max-sim-time", args.loop.max_sim_time_s, "stop at this sim time (0: never)");
@@ -129,9 +141,11 @@ int main(int argc, char** argv) {
   app.add_option("--wait-readers", args.wait_readers,
                  "also hold sim time until rt/clock has this many readers")
       ->check(CLI::Range(0, 100));
+  overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
     args.loop.Validate();
+    overwatch::log::Init("world", args.log_level);
   } catch (const CLI::ParseError& e) {
     return overwatch::nodes::apps::ExitOnParseError(app, e, "overwatch_world");
   } catch (const std::invalid_argument& e) {
@@ -140,7 +154,7 @@ int main(int argc, char** argv) {
   }
   try {
     return Run(args, shutdown);
-  } catch (const overwatch::sim::ArenaError& e) {
+  } catch (const overwatch::util::ConfigError& e) {  // arena or robot config: file, key, value
     std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;
   } catch (const std::invalid_argument& e) {
@@ -149,8 +163,8 @@ int main(int argc, char** argv) {
   } catch (const overwatch::dds::DdsError& e) {
     std::cerr << "overwatch_world: " << e.what() << '\n';
     return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "overwatch_world: " << e.what() << '\n';
+  } catch (const std::exception& e) {  // at run time: logged
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

@@ -4,15 +4,19 @@
 // asks for a fresh one as the mission runner does), with x_memcpy = CPU time per frame / CPU
 // time of a memcpy of the frame measured in the same run; BM_MemcpyFrame/W/H: memcpy of the same bytes;
 // BM_SimSecondLab: one simulated second of every sensor at the runner's rates.
+// --log-level=L (else OVERWATCH_LOG_LEVEL, else info): overwatch_log's level, node render_bench.
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
+#include "overwatch/log/log.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace {
@@ -32,10 +36,10 @@ double PeakRssMb() {
 }
 
 World MakeLab(int width, int height) {
-  SimOptions options;
-  options.camera.width_px = width;
-  options.camera.height_px = height;
-  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), options, 1);
+  overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(OVERWATCH_ROBOT_CONFIG);
+  robot.camera.width_px = width;
+  robot.camera.height_px = height;
+  World world(LoadArena(std::string(OVERWATCH_ARENAS_DIR) + "/lab.yaml"), SimOptions{}, robot, 1);
   world.SetCommand("r4", {0.3, 0.05});
   world.SetPan("r4", 0, -0.2);
   world.Step(2.0);
@@ -77,7 +81,7 @@ void RunAgainstMemcpy(benchmark::State& state, Render&& render) {
 
 void BM_RenderCameraInto(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  overwatch::behavior::CameraFrame frame;
+  overwatch::robot::CameraFrame frame;
   RunAgainstMemcpy(state, [&] {
     world.RenderCameraInto("r4", 0, frame);
     benchmark::DoNotOptimize(frame.rgb.data);
@@ -87,7 +91,7 @@ void BM_RenderCameraInto(benchmark::State& state) {
 void BM_RenderCamera(benchmark::State& state) {
   World world = MakeLab(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   RunAgainstMemcpy(state, [&] {
-    overwatch::behavior::CameraFrame frame = world.RenderCamera("r4", 0);
+    overwatch::robot::CameraFrame frame = world.RenderCamera("r4", 0);
     benchmark::DoNotOptimize(frame.rgb.data);
   });
 }
@@ -128,7 +132,7 @@ void BM_Step20ms(benchmark::State& state) {
 // Counter sim_x_realtime: simulated seconds per wall-clock second for the simulator alone.
 void BM_SimSecondLab(benchmark::State& state) {
   World world = MakeLab(320, 240);
-  overwatch::behavior::CameraFrame frames[2][2];
+  overwatch::robot::CameraFrame frames[2][2];
   int tick = 0;
   for (auto _ : state) {
     for (int k = 0; k < 50; ++k, ++tick) {
@@ -164,4 +168,16 @@ BENCHMARK(BM_SimSecondLab)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  try {
+    overwatch::log::Init("render_bench", overwatch::log::TakeLogLevelFlag(argc, argv));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "render_bench: " << e.what() << '\n';
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "overwatch/mission/mission_options.hpp"
 
 namespace overwatch::nodes {
 namespace {
@@ -32,19 +31,19 @@ void BehaviorNodeOptions::Validate() const {
 }
 
 BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
-                               std::unique_ptr<mission::Controller> controller)
+                               std::unique_ptr<behavior::Controller> controller)
     : options_(Validated(options)),
       controller_(std::move(controller)),
       tick_(options.behavior_hz) {
   if (!controller_) throw std::invalid_argument("behavior controller: must not be null");
 }
 
-void BehaviorDriver::OnFrame(int camera, behavior::CameraFrame frame) {
-  if (camera < 0 || camera >= behavior::kNumCameras || !last_.want_frames[camera]) return;
+void BehaviorDriver::OnFrame(int camera, robot::CameraFrame frame) {
+  if (camera < 0 || camera >= robot::kNumCameras || !last_.want_frames[camera]) return;
   pending_.frames[camera] = std::move(frame);
 }
 
-void BehaviorDriver::OnLadar(behavior::LadarScan scan) {
+void BehaviorDriver::OnLadar(robot::LadarScan scan) {
   if (options_.use_ladar) pending_.ladar = std::move(scan);
 }
 
@@ -88,14 +87,14 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   return step;
 }
 
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options) {
+std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                            const robot::RobotConfig& config) {
   options.Validate();
-  const mission::MissionOptions briefing;  // the in-process runner's defaults
-  mission::RobotSetup setup;
-  setup.name = options.robot;
-  if (!options.companion.empty()) setup.companions.push_back(options.companion);
-  setup.mission = &briefing;  // read only while the controller is built
-  return mission::DefaultControllerFactory()(setup);
+  behavior::BehaviorOptions briefing;  // the defaults `overwatch mission` briefs with
+  briefing.robot_name = options.robot;
+  briefing.companion_name = options.companion;
+  briefing.robot = config;
+  return behavior::MakeBoundingController(briefing);
 }
 
 }  // namespace overwatch::nodes

@@ -6,12 +6,13 @@
 
 #include "overwatch/mission/message_channel.hpp"
 #include "overwatch/mission/mission_metrics.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/sim_options.hpp"
 
 namespace overwatch::mission {
 
 // How often each part of the loop runs, in Hz of sim time. Rates need not divide each other:
-// every activity fires at exact multiples of its own period (see tick_schedule.hpp).
+// every activity fires at exact multiples of its own period (see overwatch/util/periodic.hpp).
 struct TickRates {
   double physics_hz = 50.0;   // World::Step; [1, 1000]
   double behavior_hz = 20.0;  // Step of every behavior; [1, 1000]
@@ -34,7 +35,11 @@ struct MissionOptions {
   ChannelOptions channel;           // channel.seed is ignored: see channel_seed
   // Seeds the channel's loss and jitter; empty: derived from the mission seed.
   std::optional<std::uint64_t> channel_seed;
-  sim::SimOptions sim;
+  // Each robot's calibration, which the simulator builds it from and its behavior is briefed
+  // with: `overwatch mission --robot-config FILE` for every robot (default: the installed
+  // ATRV-Jr). No default here (an empty config is invalid).
+  robot::RobotConfigs robots;
+  sim::SimOptions sim;  // what is only simulation (noise, dropouts, sub-steps)
   void Validate() const;
 };
 

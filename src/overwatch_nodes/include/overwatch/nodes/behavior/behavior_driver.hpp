@@ -1,10 +1,10 @@
 #pragma once
 // The DDS-free core of overwatch_behavior: runs one robot's Controller (the same behavior as
-// `overwatch mission`, built by mission::DefaultControllerFactory) on the sim clock, feeding it
+// `overwatch mission`, behavior::MakeBoundingController) on the sim clock, feeding it
 // what arrived since the previous tick, and decides when the node ends.
 //
 // Time: sim nanoseconds from rt/clock, passed to Step. Ticks at exact multiples of the
-// behavior period (mission::Periodic), as the in-process runner does.
+// behavior period (util::Periodic), as the in-process runner does.
 // End rules (docs/deployment.md, "Ending"):
 //   kMissionDone   in END and the companion finished (said STOPPED) or is gone, for linger_s
 //   kCompanionLost the companion's behavior lost liveliness before this robot reached END:
@@ -17,10 +17,11 @@
 #include <string>
 
 #include "overwatch/core/behavior/behavior_io.hpp"
-#include "overwatch/mission/controller.hpp"
-#include "overwatch/mission/tick_schedule.hpp"
+#include "overwatch/core/behavior/controller.hpp"
+#include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/behavior/companion_monitor.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::nodes {
 
@@ -44,15 +45,15 @@ class BehaviorDriver {
  public:
   // Throws std::invalid_argument for invalid options or a null controller.
   BehaviorDriver(const BehaviorNodeOptions& options,
-                 std::unique_ptr<mission::Controller> controller);
+                 std::unique_ptr<behavior::Controller> controller);
 
   // Samples since the previous tick; for sensors the newest wins.
-  void OnSonar(const sonar::SonarRing& ring) { pending_.sonar = ring; }
+  void OnSonar(const robot::SonarRing& ring) { pending_.sonar = ring; }
   void OnCompass(double yaw_rad) { pending_.compass_yaw_rad = yaw_rad; }
   void OnOdometry(const Odometry2D& odometry) { pending_.odometry = odometry; }
   // Dropped unless the behavior asked for this camera at its last tick.
-  void OnFrame(int camera, behavior::CameraFrame frame);
-  void OnLadar(behavior::LadarScan scan);
+  void OnFrame(int camera, robot::CameraFrame frame);
+  void OnLadar(robot::LadarScan scan);
   // Everything on the companion's line, in arrival order, malformed or not (the behavior's
   // protocol parser makes anything it does not understand UNKNOWN).
   void OnCompanionMessage(const protocol::RobotMessage& message);
@@ -69,8 +70,8 @@ class BehaviorDriver {
   std::optional<report::EndReason> EndDue(std::int64_t now_ns);
 
   BehaviorNodeOptions options_;
-  std::unique_ptr<mission::Controller> controller_;
-  mission::Periodic tick_;
+  std::unique_ptr<behavior::Controller> controller_;
+  util::Periodic tick_;
   behavior::Inputs pending_;
   behavior::Outputs last_;
   CompanionMonitor companion_;
@@ -78,7 +79,10 @@ class BehaviorDriver {
   bool ended_ = false;
 };
 
-// The product's behavior for a robot, built exactly as `overwatch mission` builds it.
-std::unique_ptr<mission::Controller> MakeMissionController(const BehaviorNodeOptions& options);
+// The product's behavior for a robot of calibration `config`, briefed as `overwatch mission`
+// briefs it with its default options (name, companion, the default endpoint radius, the robot
+// config). Throws std::invalid_argument for invalid options or config.
+std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOptions& options,
+                                                            const robot::RobotConfig& config);
 
 }  // namespace overwatch::nodes
