@@ -13,6 +13,9 @@ namespace {
 
 constexpr double kMaxBearingDeg = 360.0;
 constexpr double kMaxTurn = 1000000.0;
+// A range beyond any camera estimate, small enough that two decimals survive a double (the
+// spacing of doubles near 1e6 is 1e-10), so READY round-trips to 0.01 as the header promises.
+constexpr double kMaxRangeM = 1000000.0;
 
 // What the single optional word after the keyword must be.
 enum class Argument : std::uint8_t { kNone, kBearingDeg, kTurn, kRangeM };
@@ -108,7 +111,7 @@ bool InRange(Argument kind, double value) {
   switch (kind) {
     case Argument::kBearingDeg: return std::abs(value) <= kMaxBearingDeg;
     case Argument::kTurn: return value >= 0 && value <= kMaxTurn && std::floor(value) == value;
-    case Argument::kRangeM: return value >= 0;
+    case Argument::kRangeM: return value >= 0 && value <= kMaxRangeM;
     case Argument::kNone: return false;
   }
   return false;

@@ -76,7 +76,7 @@ TEST(RoundTrip, TurnsAreExact) {
 
 TEST(RoundTrip, ReadyRanges) {
   ExpectRoundTrip(MessageType::kReady, std::nullopt, 0);
-  for (double range : {0.0, 0.004, 0.5, 12.34, 1e6, 1e40}) {
+  for (double range : {0.0, 0.004, 0.5, 12.34, 999999.995, 1e6}) {
     ExpectRoundTrip(MessageType::kReady, range, 0.005 + 1e-9);
   }
 }
@@ -99,16 +99,27 @@ TEST(FormatMessage, RejectsWhatTheGrammarDoesNotAllow) {
     EXPECT_THROW(FormatMessage(T::kMoving, bad), std::invalid_argument) << bad;
     EXPECT_THROW(FormatMessage(T::kWatching, bad), std::invalid_argument) << bad;
   }
-  for (double bad : {-0.5, kInf, 1e300}) {  // 1e300 does not fit in 80 characters
+  for (double bad : {-0.5, kInf, 1e6 + 0.01, 1e40, 1e300}) {
     EXPECT_THROW(FormatMessage(T::kReady, bad), std::invalid_argument) << bad;
   }
 }
 
 TEST(ParseMessage, EightyCharactersIsTheLimit) {
-  const std::string at_limit = "READY " + std::string(74, '1');
+  const std::string at_limit = "BEARING 1." + std::string(70, '0');
   ASSERT_EQ(at_limit.size(), kMaxTextLength);
-  EXPECT_EQ(ParseMessage(at_limit).type, MessageType::kReady);
-  EXPECT_TRUE(IsUnknown(at_limit + "1"));
+  EXPECT_EQ(ParseMessage(at_limit).type, MessageType::kBearing);
+  EXPECT_TRUE(IsUnknown(at_limit + "0"));
+}
+
+// Found by the robot_message fuzz target (docs/fuzzing.md): a range this large parsed, but no
+// text gives it back to 0.01 (doubles near 3e15 are 0.5 apart), and a 74-digit one did not even
+// format back into 80 characters. Ranges are now bounded like turns.
+TEST(ParseMessage, RangesAboveAMillionMetresAreUnknown) {
+  EXPECT_TRUE(IsUnknown("READY 3100000063599999.00"));
+  EXPECT_TRUE(IsUnknown("READY " + std::string(74, '9')));
+  EXPECT_TRUE(IsUnknown("READY 1000000.01"));
+  EXPECT_EQ(*ParseMessage("READY 1000000.00").argument, 1e6);
+  ExpectRoundTrip(MessageType::kReady, *ParseMessage("READY 999999.99").argument, 0.005 + 1e-9);
 }
 
 TEST(ParseMessage, EmptyAndHugeInputsAreUnknown) {

@@ -6,7 +6,8 @@
 //   BEARING <deg>        absolute bearing to the endpoint, degrees, finite, in [-360, 360]
 //   MOVING [<turn>]      the sender is bounding; turn = the pair's hand-off counter
 //   WATCHING [<turn>]    the sender is in position and watching; turn as above
-//   READY [<range_m>]    ready for the mission; optional estimated range to the endpoint, >= 0
+//   READY [<range_m>]    ready for the mission; optional estimated range to the endpoint, metres,
+//                        in [0, 1000000]
 //   STOPPED              the sender has ended the mission
 //   DANGER [<deg>]       movement seen; optional absolute bearing of the movement
 // turn is an integer in [0, 1000000]. Anything else (unknown first word, missing or malformed

@@ -1,0 +1,67 @@
+// ParseArenaText on any text (arena.hpp, docs/arenas.md). The contract: an ArenaError whose
+// what() is one line "fuzz.yaml: <key>: <problem>", or an arena that passes ValidateArena again
+// and that the World accepts with the default options (their robot radius is below the
+// default robot_clearance_m) unless the camera sits at or above the walls, which the World
+// refuses with std::invalid_argument (sim_options.hpp: mount height "checked by World"). The
+// accepted arena is then driven and sensed briefly (sim_checks.hpp).
+// Structure-aware: linked with the YAML mutator; seeded with the shipped and test arenas.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <typeinfo>
+
+#include "fuzz_check.hpp"
+#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/world.hpp"
+#include "sim_checks.hpp"
+
+namespace {
+
+using namespace overwatch;
+
+const char* const kSource = "fuzz.yaml";
+
+sim::SimOptions SmallCameras() {
+  sim::SimOptions o;
+  o.camera.width_px = 64;  // the frame's size does not change the geometry; speed does matter
+  o.camera.height_px = 48;
+  return o;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  sim::Arena arena;
+  try {
+    arena = sim::ParseArenaText(text, kSource);
+  } catch (const sim::ArenaError& e) {
+    fuzz::ExpectOneLine(e, "ArenaError");
+    OW_FUZZ_CHECK(e.file() == kSource && !e.key().empty() && !e.problem().empty(), e.what());
+    OW_FUZZ_CHECK(std::string(e.what()).rfind(std::string(kSource) + ": " + e.key() + ": ", 0) == 0,
+                  e.what());
+    return 0;
+  } catch (const std::exception& e) {
+    fuzz::Fail(std::string("ParseArenaText threw ") + typeid(e).name() + ", not ArenaError: " +
+               e.what());
+  }
+  try {
+    sim::ValidateArena(arena);
+  } catch (const sim::ArenaError& e) {
+    fuzz::Fail(std::string("an accepted arena fails ValidateArena: ") + e.what());
+  }
+
+  const sim::SimOptions options = SmallCameras();
+  const bool camera_above_walls = options.camera.mount_height_m >= arena.wall_height_m;
+  try {
+    sim::World world(arena, options, 1);
+    OW_FUZZ_CHECK(!camera_above_walls, "the World accepts wall_height " +
+                                           std::to_string(arena.wall_height_m) +
+                                           " at or below the camera");
+    fuzz::DriveAndSense(world, true);
+  } catch (const std::invalid_argument& e) {
+    fuzz::ExpectOneLine(e, "World");
+    OW_FUZZ_CHECK(camera_above_walls, std::string("the World refuses an accepted arena: ") + e.what());
+  }
+  return 0;
+}
