@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.21)
-project(overwatch_dds CXX)
+project(overwatch_dds C CXX)
 
 # overwatch_dds: typed writers/readers over overwatch_msgs' plain structs, named QoS profiles,
 # status events and message conversions, on Fast DDS or Cyclone DDS chosen at run time.
@@ -8,6 +8,7 @@ project(overwatch_dds CXX)
 #   src/cyclone/*.cpp  the Cyclone backend: sees only the idlc tree
 # The two generated trees share header names, so each backend is its own object library.
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_idlgen REQUIRED)
 find_package(overwatch_msgs REQUIRED)
 find_package(overwatch_core REQUIRED)
 find_package(fastrtps REQUIRED)
@@ -31,11 +32,19 @@ find_library(CYCLONE_SECURITY_AUTH NAMES dds_security_auth REQUIRED
   HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian PATH_SUFFIXES libddsc0debian)
 get_filename_component(CYCLONE_SECURITY_DIR "${CYCLONE_SECURITY_AUTH}" DIRECTORY)
 
+# The per-type glue of each backend (conversions, Binding<T>), generated from the IDL the
+# overwatch_msgs types come from (docs/codegen.md); the samples part serves the tests.
+overwatch_idl_generate(overwatch_dds_glue IDL_ROOT "${overwatch_msgs_IDL_DIR}"
+  OUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/glue" NAMESPACE overwatch::msgs
+  PARTS fastdds cyclone samples)
+
 foreach(_vendor fastdds cyclone)
+  string(TOUPPER ${_vendor} _VENDOR)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor}/*.cpp)
-  add_library(overwatch_dds_${_vendor} OBJECT ${_sources})
+  add_library(overwatch_dds_${_vendor} OBJECT ${_sources} ${overwatch_dds_glue_${_VENDOR}_SOURCES})
   overwatch_target_defaults(overwatch_dds_${_vendor})
-  target_include_directories(overwatch_dds_${_vendor} PRIVATE ${DDS_INCLUDE})
+  target_include_directories(overwatch_dds_${_vendor} PRIVATE ${DDS_INCLUDE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/${_vendor} ${overwatch_dds_glue_${_VENDOR}_DIR})
   target_link_libraries(overwatch_dds_${_vendor} PRIVATE overwatch_msgs::${_vendor}
                         overwatch_msgs::types spdlog::spdlog)
 endforeach()
@@ -97,23 +106,5 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 
 include(CTest)
 if(BUILD_TESTING)
-  file(GLOB DDS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
-  overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${DDS_TESTS} test/test_support.cpp test/peer_process.cpp
-    test/security_test_support.cpp
-    LIBS overwatch_dds spdlog::spdlog)
-  overwatch_add_gtest(overwatch_dds_unit_test LABEL unit SOURCES test/endpoint_qos_unit.cpp LIBS overwatch_dds)
-  target_compile_definitions(overwatch_dds_test PRIVATE
-    OVERWATCH_DDS_TEST_CONFIG_DIR="${OVERWATCH_CONFIG_SOURCE_DIR}"
-    OVERWATCH_DDS_PEER="$<TARGET_FILE:overwatch_dds_peer>"
-    OVERWATCH_DDS_KEYSTORE_SH="${CMAKE_CURRENT_SOURCE_DIR}/../../deploy/keystore.sh")
-  add_dependencies(overwatch_dds_test overwatch_dds_peer)
-  # vendor_qos_test.cpp checks the (private) per-vendor QoS translations.
-  # config_files_test.cpp parses the vendor XML (Fast DDS's parser, tinyxml2).
-  find_package(tinyxml2 REQUIRED)
-  target_link_libraries(overwatch_dds_test PRIVATE fastrtps CycloneDDS::ddsc tinyxml2::tinyxml2)
-  # Each DDS test uses its own domain id (test_support.hpp), so ctest may run them in parallel.
-  # The vendor-neutral core of overwatch_dds must not include vendor headers.
-  overwatch_add_check(overwatch_dds_neutral_sources_have_no_vendor_includes LABEL unit
-    COMMAND sh -c "! grep -En '#include *[<\"](fastdds|fastrtps|fastcdr|dds/)' src/*.cpp src/*.hpp include -r"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  include(test/tests.cmake)
 endif()
