@@ -1,10 +1,12 @@
 cmake_minimum_required(VERSION 3.16)
-project(overwatch_fuzz CXX)
+project(overwatch_fuzz C CXX)
 
 # libFuzzer targets for overwatch's decoders (docs/fuzzing.md). Built with clang only, in its
 # own build tree:
+#   . install/local_setup.sh   # the gcc workspace: overwatch_cmake and overwatch_idlgen
 #   colcon build --base-paths src --packages-select overwatch_fuzz --build-base build-fuzz \
-#     --install-base install-fuzz --cmake-args -DCMAKE_CXX_COMPILER=clang++-14
+#     --install-base install-fuzz --cmake-args -DCMAKE_C_COMPILER=clang-14 \
+#     -DCMAKE_CXX_COMPILER=clang++-14
 # With any other compiler (the workspace's default gcc build) it configures to nothing.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(STATUS "overwatch_fuzz: compiler is ${CMAKE_CXX_COMPILER_ID}, not Clang: no fuzz "
@@ -13,6 +15,10 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 find_package(overwatch_cmake REQUIRED)
+find_package(overwatch_idlgen REQUIRED)  # a build tool (the idlc plugin), not code under test
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -68,6 +74,43 @@ overwatch_fuzz_library(fuzz_bag
   INCLUDES ${PKG}/overwatch_bag/include ${PKG}/overwatch_bag/src
   LIBS ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::LZ4 yaml-cpp)
 
+# The DDS wire -> core path: the topic types of idl/ generated here again (both vendors' types,
+# the mirrors, both vendors' glue), the core parts the conversions feed, and the conversions.
+set(IDL_ROOT ${PKG}/../idl)
+set(GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+overwatch_idl_vendor_libraries(fuzz_msgs IDL_ROOT ${IDL_ROOT} OUT_DIR ${GEN})
+target_compile_options(fuzz_msgs_fastdds PRIVATE ${FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
+overwatch_idl_generate(fuzz_mirrors IDL_ROOT ${IDL_ROOT} OUT_DIR ${GEN} NAMESPACE overwatch::msgs
+  PARTS mirrors)
+overwatch_idl_generate(fuzz_glue IDL_ROOT ${IDL_ROOT} OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/glue
+  NAMESPACE overwatch::msgs PARTS fastdds cyclone samples)
+add_library(fuzz_mirrors INTERFACE ${fuzz_mirrors_MIRROR_HEADERS})
+target_include_directories(fuzz_mirrors INTERFACE ${fuzz_mirrors_INCLUDE_DIR})
+
+file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_core/src/map/*.cpp
+     ${PKG}/overwatch_core/src/geometry/*.cpp ${PKG}/overwatch_core/src/sonar/*.cpp
+     ${PKG}/overwatch_core/src/protocol/*.cpp ${PKG}/overwatch_core/src/util/*.cpp)
+overwatch_fuzz_library(fuzz_core
+  SOURCES ${FUZZ_CORE_SOURCES}
+  INCLUDES ${PKG}/overwatch_core/include
+  LIBS opencv_core opencv_imgproc Eigen3::Eigen)
+file(GLOB FUZZ_CONVERSIONS_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_dds/src/conversions_*.cpp)
+overwatch_fuzz_library(fuzz_dds_conversions
+  SOURCES ${FUZZ_CONVERSIONS_SOURCES}
+  INCLUDES ${PKG}/overwatch_dds/include
+  LIBS fuzz_core fuzz_mirrors)
+# Each vendor's codec sees only its own generated tree (they share header names).
+overwatch_fuzz_library(fuzz_dds_fastdds
+  SOURCES support/dds_fastdds_codec.cpp ${fuzz_glue_FASTDDS_SOURCES}
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/support ${PKG}/overwatch_dds/include
+           ${PKG}/overwatch_dds/src/fastdds ${fuzz_glue_FASTDDS_DIR}
+  LIBS fuzz_msgs_fastdds fuzz_mirrors)
+overwatch_fuzz_library(fuzz_dds_cyclone
+  SOURCES support/dds_cyclone_codec.cpp ${fuzz_glue_CYCLONE_SOURCES}
+  INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/support ${PKG}/overwatch_dds/include
+           ${PKG}/overwatch_dds/src/cyclone ${fuzz_glue_CYCLONE_DIR}
+  LIBS fuzz_msgs_cyclone fuzz_mirrors)
+
 # The targets' own helpers: sanitized, not instrumented (their branches are not findings).
 function(overwatch_fuzz_support name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -81,6 +124,8 @@ overwatch_fuzz_support(fuzz_check SOURCES support/fuzz_check.cpp)
 overwatch_fuzz_support(fuzz_yaml_mutator SOURCES support/yaml_mutator.cpp LIBS yaml-cpp)
 overwatch_fuzz_support(fuzz_sim_checks SOURCES support/sim_checks.cpp LIBS fuzz_check fuzz_sim)
 overwatch_fuzz_support(fuzz_mcap_checks SOURCES support/mcap_checks.cpp LIBS fuzz_check fuzz_bag)
+overwatch_fuzz_support(fuzz_dds_checks SOURCES support/dds_core_checks.cpp
+  LIBS fuzz_check fuzz_dds_conversions)
 
 # Replays run under the same limits as the fuzzing runs (docs/fuzzing.md); a property failure
 # aborts, a sanitizer report exits non-zero: either fails the CTest test.
@@ -130,9 +175,19 @@ overwatch_fuzz_target(mcap_reader LIBS fuzz_bag fuzz_mcap_checks
 overwatch_fuzz_target(mcap_roundtrip LIBS fuzz_bag fuzz_mcap_checks
   ARGS -max_len=16384 -malloc_limit_mb=256 -rss_limit_mb=1024)
 overwatch_fuzz_target(qos_yaml LIBS fuzz_bag fuzz_yaml_mutator ARGS -max_len=2048)
+overwatch_fuzz_target(dds_wire LIBS fuzz_dds_fastdds fuzz_dds_cyclone fuzz_dds_checks
+  ARGS -max_len=8192 -malloc_limit_mb=256 -rss_limit_mb=1024)
 
 # Seed files of the MCAP corpus (not a fuzzer): build/overwatch_fuzz/mcap_seeds DIR.
 add_executable(mcap_seeds tools/mcap_seeds.cpp)
 overwatch_target_defaults(mcap_seeds)
 target_link_options(mcap_seeds PRIVATE ${FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
 target_link_libraries(mcap_seeds PRIVATE fuzz_bag)
+
+# Seed files of the DDS corpus (not a fuzzer): build-fuzz/overwatch_fuzz/dds_seeds DIR.
+add_executable(dds_seeds tools/dds_seeds.cpp ${fuzz_glue_SAMPLES_SOURCES})
+overwatch_target_defaults(dds_seeds)
+target_include_directories(dds_seeds PRIVATE support ${fuzz_glue_SAMPLES_DIR})
+target_compile_options(dds_seeds PRIVATE ${FUZZ_SANITIZERS})
+target_link_options(dds_seeds PRIVATE ${FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
+target_link_libraries(dds_seeds PRIVATE fuzz_dds_fastdds fuzz_dds_cyclone)

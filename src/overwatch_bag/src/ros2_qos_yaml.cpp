@@ -95,6 +95,11 @@ std::vector<RecordedQos> ParseOfferedQosProfiles(const std::string& yaml) {
   using Q = RecordedQos;
   std::vector<RecordedQos> out;
   for (const auto& node : root) {
+    // A scalar or list entry would make node[key] throw YAML::BadSubscript (found by fuzzing).
+    if (!node.IsMap()) {
+      throw std::invalid_argument("offered_qos_profiles: entry " + std::to_string(out.size() + 1) +
+                                  ": not a map of QoS settings");
+    }
     Q q;
     q.history = Enum<Q::History>(node, "history", {{"system_default", Q::History::kSystemDefault},
         {"keep_last", Q::History::kKeepLast}, {"keep_all", Q::History::kKeepAll},

@@ -62,6 +62,19 @@ TEST(Ros2Qos, ReadsTheNamedFormAndRefusesNonsense) {
   EXPECT_THROW(ParseOfferedQosProfiles("{not: a list}"), std::invalid_argument);
 }
 
+// Found by the qos_yaml fuzz target: an entry that is not a map threw YAML::BadSubscript.
+TEST(Ros2Qos, AnEntryThatIsNotAMapIsAnInvalidArgument) {
+  for (const char* yaml : {"[!tag v271.806]", "- 3", "- [history, depth]", "- ~"}) {
+    try {
+      ParseOfferedQosProfiles(yaml);
+      ADD_FAILURE() << yaml << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("offered_qos_profiles: entry 1: not a map"),
+                std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Ros2BagWriter, WritesRosbag2sRecords) {
   TempDir dir;
   McapWriterOptions options;

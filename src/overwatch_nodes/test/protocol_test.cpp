@@ -126,19 +126,75 @@ TEST(Protocol, ErrorResponseCarriesStatusTimeAndReason) {
   EXPECT_EQ(d.String(kMaxReasonBytes), "nope");
 }
 
-TEST(Protocol, RandomBytesNeverCrashTheDecoders) {
-  std::mt19937 rng(7);
-  for (int i = 0; i < 2000; ++i) {
-    wire::Bytes bytes(rng() % 64);
-    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
-    wire::Decoder d(bytes);
-    try {
-      GetCameraFrame(d);
-      GetLadar(d);
-    } catch (const wire::WireError&) {
+// Property checks on mutated frames (seeded): every decoder, given a frame made from a valid
+// encoding by flipping, cutting, extending or overwriting bytes, either takes the whole frame
+// and its value encodes back to exactly those bytes, or refuses it with a wire::WireError whose
+// message is one non-empty line. Any other exception, or a decode that drops or invents bytes,
+// fails. (The fuzz targets world_request and world_response check the same at scale.)
+template <class Get>
+void CheckDecoderOnMutations(const char* name, const wire::Bytes& valid, Get get,
+                             std::mt19937& rng, int& accepted, int& refused) {
+  for (int i = 0; i < 400; ++i) {
+    wire::Bytes frame = valid;
+    switch (rng() % 5) {
+      case 0: if (!frame.empty()) frame[rng() % frame.size()] ^= 1u << (rng() % 8); break;
+      case 1: frame.resize(rng() % (frame.size() + 1)); break;
+      case 2: frame.push_back(static_cast<std::uint8_t>(rng())); break;
+      case 3:  // a length or size field somewhere made large
+        if (frame.size() >= 4) std::fill_n(frame.begin() + rng() % (frame.size() - 3), 4, 0xff);
+        break;
+      default: for (auto& b : frame) if (rng() % 8 == 0) b = static_cast<std::uint8_t>(rng());
     }
+    wire::Encoder again;
+    try {
+      wire::Decoder d(frame);
+      const auto value = get(d);
+      d.ExpectEnd();
+      Put(again, value);
+    } catch (const wire::WireError& e) {
+      const std::string what = e.what();
+      EXPECT_FALSE(what.empty()) << name;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << name << ": " << what;
+      ++refused;
+      continue;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": not a WireError: " << e.what();
+      continue;
+    }
+    EXPECT_EQ(again.Take(), frame) << name << ": the decoded value encodes to other bytes";
+    ++accepted;
   }
-  SUCCEED();
+}
+
+TEST(Protocol, MutatedFramesDecodeAndEncodeBackOrAreRefusedWithAWireError) {
+  std::mt19937 rng(7);
+  const auto encoded = [](const auto& value) {
+    wire::Encoder e;
+    Put(e, value);
+    return e.Take();
+  };
+  sonar::SonarRing ring{};
+  for (int i = 0; i < sonar::kNumSonars; ++i) ring[i] = 0.5 + i;
+  ring[2] = std::numeric_limits<double>::infinity();
+  behavior::CameraFrame frame;
+  frame.rgb = cv::Mat(3, 4, CV_8UC3, cv::Scalar(10, 20, 30));
+  frame.stamp_ns = 123;
+  frame.pan_rad = 0.5;
+  behavior::LadarScan scan{-1.5, 0.01, 8.0, {1.0f, 2.5f, std::numeric_limits<float>::infinity()}};
+  const Truth truth{{2.0, 3.0, -1.0}, {0.5, 0.1}, 12.5, 3};
+  const Odometry2D odometry{{1.25, -3.5, 0.75}, {0.4, -0.2}};
+  int accepted = 0;
+  int refused = 0;
+  CheckDecoderOnMutations("Pose2D", encoded(odometry.pose), GetPose, rng, accepted, refused);
+  CheckDecoderOnMutations("Twist2D", encoded(odometry.velocity), GetTwist, rng, accepted, refused);
+  CheckDecoderOnMutations("Odometry2D", encoded(odometry), GetOdometry, rng, accepted, refused);
+  CheckDecoderOnMutations("SonarRing", encoded(ring), GetSonar, rng, accepted, refused);
+  CheckDecoderOnMutations("CameraFrame", encoded(frame), GetCameraFrame, rng, accepted, refused);
+  CheckDecoderOnMutations("LadarScan", encoded(scan), GetLadar, rng, accepted, refused);
+  CheckDecoderOnMutations("Truth", encoded(truth), GetTruth, rng, accepted, refused);
+  // Both outcomes were exercised (a generator that only made garbage would test one side).
+  EXPECT_GT(accepted, 500);
+  EXPECT_GT(refused, 500);
 }
 
 }  // namespace

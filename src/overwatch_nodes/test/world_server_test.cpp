@@ -165,6 +165,22 @@ TEST(WorldDispatch, MalformedRequestsGetBadRequestNotACrash) {
   EXPECT_EQ(status_of({static_cast<std::uint8_t>(Op::kTruth)}), Status::kOk);
 }
 
+// Found by the world_request fuzz target: HELLO did not check for the end of the request.
+TEST(WorldDispatch, AHelloWithTrailingBytesIsABadRequest) {
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);
+  wire::Encoder hello;
+  hello.U8(static_cast<std::uint8_t>(Op::kHello));
+  hello.U32(kProtocolVersion);
+  wire::Bytes request = hello.Take();
+  const wire::Bytes good = Dispatch(world, "r4", request);
+  wire::Decoder ok(good);
+  EXPECT_EQ(GetResponseHeader(ok).status, Status::kOk);
+  request.push_back(0x11);
+  const wire::Bytes bad = Dispatch(world, "r4", request);
+  wire::Decoder d(bad);
+  EXPECT_EQ(GetResponseHeader(d).status, Status::kBadRequest);
+}
+
 TEST(WorldLoop, HoldsTimeUntilReadyThenPacesAndReportsClockAndTruth) {
   testing::TempDir dir;
   sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);

@@ -30,6 +30,7 @@ void Serve(sim::World& world, const std::string& robot, Op op, wire::Decoder& in
       if (version != kProtocolVersion) {
         throw wire::WireError("protocol version " + std::to_string(version) + " unsupported");
       }
+      in.ExpectEnd();  // found by fuzzing: a HELLO with trailing bytes was served
       out.U32(kProtocolVersion);
       out.String(robot);
       return;
