@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages, builds every package, runs every test (the Release build, then
-# the ASan+UBSan build of overwatch_core), and ends with "N passed, N failed".
+# the ASan+UBSan build of overwatch_core, then the replay of the fuzz corpora in the clang
+# libFuzzer+ASan+UBSan build of overwatch_fuzz), and ends with "N passed, N failed".
 # Exit code: 0 only when every test passed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -22,12 +23,22 @@ colcon test --base-paths src --build-base build-asan --install-base install-asan
   --packages-select overwatch_core --return-code-on-test-failure --ctest-args -j2 \
   >/tmp/overwatch_asan_test.log 2>&1 || status=1
 
-# One summary over both builds: colcon test-result reads the CTest/JUnit results.
+echo "== fuzz build (clang, libFuzzer, ASan+UBSan) of overwatch_fuzz: corpus replay"
+# Its own tree (docs/fuzzing.md); the underlay is the Release install sourced above.
+colcon build --base-paths src --build-base build-fuzz --install-base install-fuzz \
+  --packages-select overwatch_fuzz \
+  --cmake-args -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  >/tmp/overwatch_fuzz_build.log 2>&1 || { tail -n 40 /tmp/overwatch_fuzz_build.log; status=1; }
+colcon test --base-paths src --build-base build-fuzz --install-base install-fuzz \
+  --packages-select overwatch_fuzz --return-code-on-test-failure --ctest-args -j2 \
+  >/tmp/overwatch_fuzz_test.log 2>&1 || status=1
+
+# One summary over all builds: colcon test-result reads the CTest/JUnit results.
 summarize() {
   colcon test-result --test-result-base "$1" --all 2>/dev/null | grep -E '^Summary:' || true
 }
 total=0; failed=0
-for base in build build-asan; do
+for base in build build-asan build-fuzz; do
   line=$(summarize "$base")
   echo "$base: ${line:-no results}"
   colcon test-result --test-result-base "$base" 2>/dev/null | grep -vE '^Summary:' | head -n 40 || true

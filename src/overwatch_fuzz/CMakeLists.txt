@@ -16,9 +16,6 @@ endif()
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_idlgen REQUIRED)  # a build tool (the idlc plugin), not code under test
-find_package(fastcdr REQUIRED)
-find_package(fastrtps REQUIRED)
-find_package(CycloneDDS REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -74,18 +71,15 @@ overwatch_fuzz_library(fuzz_bag
   INCLUDES ${PKG}/overwatch_bag/include ${PKG}/overwatch_bag/src
   LIBS ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::LZ4 yaml-cpp)
 
-# The DDS wire -> core path: the topic types of idl/ generated here again (both vendors' types,
-# the mirrors, both vendors' glue), the core parts the conversions feed, and the conversions.
-set(IDL_ROOT ${PKG}/../idl)
-set(GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
-overwatch_idl_vendor_libraries(fuzz_msgs IDL_ROOT ${IDL_ROOT} OUT_DIR ${GEN})
-target_compile_options(fuzz_msgs_fastdds PRIVATE ${FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
-overwatch_idl_generate(fuzz_mirrors IDL_ROOT ${IDL_ROOT} OUT_DIR ${GEN} NAMESPACE overwatch::msgs
-  PARTS mirrors)
-overwatch_idl_generate(fuzz_glue IDL_ROOT ${IDL_ROOT} OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/glue
-  NAMESPACE overwatch::msgs PARTS fastdds cyclone samples)
-add_library(fuzz_mirrors INTERFACE ${fuzz_mirrors_MIRROR_HEADERS})
-target_include_directories(fuzz_mirrors INTERFACE ${fuzz_mirrors_INCLUDE_DIR})
+# The DDS wire -> core path. The vendors' types (fastddsgen classes, idlc descriptors) and the
+# mirrors come from the gcc-built overwatch_msgs of the underlay: compiling the ~40 fastddsgen
+# files again with ASan would double CI's cost of this package for code that only calls Fast
+# CDR (uninstrumented, it still runs under ASan's allocator). The per-type glue both vendors'
+# conversions are generated from is compiled here, instrumented, with the conversions and the
+# core parts they feed.
+find_package(overwatch_msgs REQUIRED)
+overwatch_idl_generate(fuzz_glue IDL_ROOT ${overwatch_msgs_IDL_DIR}
+  OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/glue NAMESPACE overwatch::msgs PARTS fastdds cyclone samples)
 
 file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_core/src/map/*.cpp
      ${PKG}/overwatch_core/src/geometry/*.cpp ${PKG}/overwatch_core/src/sonar/*.cpp
@@ -98,18 +92,18 @@ file(GLOB FUZZ_CONVERSIONS_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_dds/src/co
 overwatch_fuzz_library(fuzz_dds_conversions
   SOURCES ${FUZZ_CONVERSIONS_SOURCES}
   INCLUDES ${PKG}/overwatch_dds/include
-  LIBS fuzz_core fuzz_mirrors)
+  LIBS fuzz_core overwatch_msgs::types)
 # Each vendor's codec sees only its own generated tree (they share header names).
 overwatch_fuzz_library(fuzz_dds_fastdds
   SOURCES support/dds_fastdds_codec.cpp ${fuzz_glue_FASTDDS_SOURCES}
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/support ${PKG}/overwatch_dds/include
            ${PKG}/overwatch_dds/src/fastdds ${fuzz_glue_FASTDDS_DIR}
-  LIBS fuzz_msgs_fastdds fuzz_mirrors)
+  LIBS overwatch_msgs::fastdds overwatch_msgs::types)
 overwatch_fuzz_library(fuzz_dds_cyclone
   SOURCES support/dds_cyclone_codec.cpp ${fuzz_glue_CYCLONE_SOURCES}
   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/support ${PKG}/overwatch_dds/include
            ${PKG}/overwatch_dds/src/cyclone ${fuzz_glue_CYCLONE_DIR}
-  LIBS fuzz_msgs_cyclone fuzz_mirrors)
+  LIBS overwatch_msgs::cyclone overwatch_msgs::types)
 
 # The targets' own helpers: sanitized, not instrumented (their branches are not findings).
 function(overwatch_fuzz_support name)

@@ -48,7 +48,30 @@ std::optional<Compression> CompressionFromWire(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+// problem with its control bytes as \xNN: a message quotes strings from the file, and an error
+// stays one line whatever they hold (found by fuzzing: a compression name with a newline).
+std::string OneLine(const std::string& problem) {
+  std::string out;
+  for (const char c : problem) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 McapError::McapError(std::uint64_t offset, const std::string& problem)
-    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + problem), offset_(offset) {}
+    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + OneLine(problem)),
+      offset_(offset) {}
 
 }  // namespace overwatch::bag

@@ -22,12 +22,13 @@ bool MessageCursor::Wanted(const DataBlock& block) const {
 }
 
 void MessageCursor::Load(const DataBlock& block) {
+  std::uint64_t index = 0;
   for (auto& m : reader_.ReadBlock(block, buffers_)) {
-    const std::uint64_t order = order_++;
+    const std::uint64_t at = index++;
     if (m.log_time < options_.start_time || m.log_time > options_.end_time) continue;
     if (options_.channels && options_.channels->count(m.channel_id) == 0) continue;
     const Timestamp t = m.log_time;
-    heap_.push(Pending{t, order, std::move(m)});
+    heap_.push(Pending{t, block.offset, at, std::move(m)});
   }
 }
 

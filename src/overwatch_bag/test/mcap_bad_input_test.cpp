@@ -66,6 +66,18 @@ TEST(McapBadInput, UnsupportedCompressionIsNamed) {
             std::string::npos);
 }
 
+// Found by the mcap_reader fuzz target: a compression name with a newline made a two-line error.
+TEST(McapBadInput, ErrorsQuotingTheFileStayOneLine) {
+  Bytes chunk;
+  const std::uint8_t junk[] = {1, 2, 3};
+  detail::EncodeChunkPrefix(chunk, 0, 0, 3, 0, std::string("l\n\x01\r", 4), 3);
+  chunk.insert(chunk.end(), junk, junk + 3);
+  const std::string error = TryReadAll(File({HeaderRecord(), chunk}));
+  EXPECT_NE(error.find("unsupported chunk compression \"l\\x0a\\x01\\x0d\""), std::string::npos)
+      << error;
+  EXPECT_EQ(error.find_first_of("\n\r"), std::string::npos) << error;
+}
+
 TEST(McapBadInput, AChunkThatLiesAboutItsSizeOrCrc) {
   const Bytes good = SampleBytes(Compression::kZstd);
   const McapReader reader = McapReader::ParseFrom(good);

@@ -117,6 +117,38 @@ TEST(McapRoundTrip, SummaryHasEveryGroupAndTheFooterPointsAtIt) {
                                       Opcode::kChunkIndex, Opcode::kMetadataIndex}));
 }
 
+// Found by the mcap_roundtrip fuzz target: a later chunk that starts earlier loads first, and
+// its message tied in log time with one of the earlier chunk came out first.
+TEST(McapRoundTrip, TiesAcrossChunksComeBackInFileOrder) {
+  TempDir dir;
+  {
+    McapWriter writer(dir / "t.mcap", McapWriterOptions{});
+    const ChannelId c = writer.AddChannel("/t", "cdr", 0, {});
+    const std::uint8_t first[] = {1};
+    const std::uint8_t second[] = {2};
+    const std::uint8_t early[] = {3};
+    writer.Write(c, 1, 50, 50, first, 1);   // chunk 1: starts at 50
+    writer.FlushChunk();
+    writer.Write(c, 2, 10, 10, early, 1);   // chunk 2: starts at 10, loads first
+    writer.Write(c, 3, 50, 50, second, 1);  // ties with chunk 1's message
+    writer.Close();
+  }
+  for (const bool indexed : {true, false}) {
+    Bytes bytes = ReadFileBytes(dir / "t.mcap");
+    if (!indexed) {  // the footer's summary fields zeroed: the linear scan
+      const auto fields = bytes.end() - static_cast<long>(kMagic.size() + 20);
+      std::fill(fields, fields + 20, 0);
+    }
+    const McapReader reader = McapReader::ParseFrom(bytes);
+    ASSERT_EQ(reader.indexed(), indexed);
+    const auto messages = ReadAll(reader);
+    ASSERT_EQ(messages.size(), 3u);
+    EXPECT_EQ(messages[0].sequence, 2u);
+    EXPECT_EQ(messages[1].sequence, 1u) << "indexed " << indexed;
+    EXPECT_EQ(messages[2].sequence, 3u) << "indexed " << indexed;
+  }
+}
+
 TEST(McapRoundTrip, EmptyBagAndMetadata) {
   TempDir dir;
   {

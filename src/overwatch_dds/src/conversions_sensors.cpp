@@ -1,4 +1,5 @@
 // Image, sonar, compass, LADAR, robot message and occupancy grid conversions (conversions.hpp).
+#include <climits>
 #include <cstring>
 #include <stdexcept>
 
@@ -20,6 +21,10 @@ std::vector<E> Packed(const cv::Mat& m) {
   for (int r = 0; r < m.rows; ++r) std::memcpy(dst + r * row_bytes, m.ptr(r), row_bytes);
   return out;
 }
+
+// A width or height from the wire that a cv::Mat can have (found by fuzzing: 2^31 x 0 became
+// a matrix with a negative width).
+bool FitsMat(std::uint32_t side) { return side <= static_cast<std::uint32_t>(INT_MAX); }
 
 int ChannelsOf(const std::string& encoding) {
   if (encoding == "rgb8" || encoding == "bgr8") return 3;
@@ -47,9 +52,14 @@ msgs::Image ToImageMsg(const cv::Mat& rgb, const msgs::Header& header) {
 std::optional<cv::Mat> ToRgbMat(const msgs::Image& image) {
   const int channels = ChannelsOf(image.encoding);
   const std::size_t min_step = static_cast<std::size_t>(image.width) * channels;
-  if (channels == 0 || image.step < min_step ||
+  if (channels == 0 || !FitsMat(image.width) || !FitsMat(image.height) || image.step < min_step ||
       image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
     return std::nullopt;
+  }
+  // No pixels: an empty CV_8UC3 matrix of the message's size (found by fuzzing: clone() of an
+  // empty view lost type and size, and cvtColor refuses an empty input with an exception).
+  if (image.width == 0 || image.height == 0) {
+    return cv::Mat(static_cast<int>(image.height), static_cast<int>(image.width), CV_8UC3);
   }
   // A view on the message's bytes, then one copy/convert into an owned RGB matrix.
   const cv::Mat view(static_cast<int>(image.height), static_cast<int>(image.width),
@@ -134,10 +144,13 @@ msgs::OccupancyGrid ToOccupancyGridMsg(const cv::Mat& cells, float resolution_m,
 
 std::optional<cv::Mat> ToGridMat(const msgs::OccupancyGrid& grid) {
   const std::size_t cells = static_cast<std::size_t>(grid.info.width) * grid.info.height;
-  if (grid.data.size() != cells) return std::nullopt;
-  const cv::Mat view(static_cast<int>(grid.info.height), static_cast<int>(grid.info.width),
-                     CV_8SC1, const_cast<std::int8_t*>(grid.data.data()));
-  return view.clone();
+  if (!FitsMat(grid.info.width) || !FitsMat(grid.info.height) || grid.data.size() != cells) {
+    return std::nullopt;
+  }
+  // Allocated, then copied: clone() of an empty view would lose the type and size.
+  cv::Mat out(static_cast<int>(grid.info.height), static_cast<int>(grid.info.width), CV_8SC1);
+  if (cells > 0) std::memcpy(out.data, grid.data.data(), cells);
+  return out;
 }
 
 }  // namespace overwatch::dds

@@ -183,6 +183,49 @@ TEST(Conversions, OccupancyGridRoundTripsRowMajorFromTheOrigin) {
   EXPECT_FALSE(ToGridMat(broken).has_value());
 }
 
+// Found by the dds_wire fuzz target: a side over INT_MAX with no cells (or bytes) made a
+// cv::Mat with a negative side instead of nullopt.
+TEST(Conversions, SidesOverIntMaxGiveNullopt) {
+  msgs::OccupancyGrid grid;
+  grid.info.width = 0x80000000u;
+  grid.info.height = 0;
+  EXPECT_FALSE(ToGridMat(grid).has_value());
+  grid.info.width = 0;
+  grid.info.height = 0x80000000u;
+  EXPECT_FALSE(ToGridMat(grid).has_value());
+  msgs::Image image;
+  image.encoding = "mono8";
+  image.width = 0x80000000u;
+  image.step = 0x80000000u;
+  EXPECT_FALSE(ToRgbMat(image).has_value());
+  image.width = 0;
+  image.step = 0;
+  image.height = 0x80000000u;
+  EXPECT_FALSE(ToRgbMat(image).has_value());
+}
+
+// Found by the dds_wire fuzz target: an empty grid came back as a 0x0 matrix of another type,
+// and an empty bgr8 or mono8 image threw (cvtColor of an empty input).
+TEST(Conversions, EmptyGridsAndImagesKeepTheirTypeAndSize) {
+  msgs::OccupancyGrid grid;
+  grid.info.width = 5;
+  const auto cells = ToGridMat(grid);
+  ASSERT_TRUE(cells.has_value());
+  EXPECT_EQ(cells->type(), CV_8SC1);
+  EXPECT_EQ(cells->cols, 5);
+  EXPECT_EQ(cells->rows, 0);
+  for (const char* encoding : {"rgb8", "bgr8", "mono8"}) {
+    msgs::Image image;
+    image.encoding = encoding;
+    image.height = 3;
+    const auto rgb = ToRgbMat(image);
+    ASSERT_TRUE(rgb.has_value()) << encoding;
+    EXPECT_EQ(rgb->type(), CV_8UC3) << encoding;
+    EXPECT_EQ(rgb->rows, 3) << encoding;
+    EXPECT_EQ(rgb->cols, 0) << encoding;
+  }
+}
+
 }  // namespace
 }  // namespace overwatch::dds
 

@@ -156,7 +156,7 @@ void CheckToCore(const msgs::PositionReport& report) {
 void CheckToCore(const msgs::ObstacleReport& report) {
   CheckStamp(report.header.stamp);
   const std::optional<dds::ObstacleReportVariant> core = dds::ToCore(report);
-  using C = msgs::ObstacleReport_Constants;
+  namespace C = msgs::ObstacleReport_Constants;
   const bool known = report.sensor == C::SENSOR_SONAR || report.sensor == C::SENSOR_LADAR;
   OW_FUZZ_CHECK(core.has_value() == known, "sensor " + std::to_string(report.sensor));
   if (!core) return;

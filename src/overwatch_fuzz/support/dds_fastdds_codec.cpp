@@ -1,11 +1,13 @@
-// Fast DDS half of dds_codec.hpp: the fastddsgen TopicDataType (Binding<T>::PubSub) and the
-// generated conversions (fastdds_glue.hpp), explicitly instantiated for every topic type.
+// Fast DDS half of dds_codec.hpp: the TopicDataType the readers register (CheckedPubSub over
+// fastddsgen's Binding<T>::PubSub) and the generated conversions (fastdds_glue.hpp), explicitly
+// instantiated for every topic type.
 #include <cstring>
 #include <utility>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "dds_codec.hpp"
+#include "fastdds_checked_type.hpp"
 #include "overwatch/msgs/fastdds_glue.hpp"
 
 namespace overwatch::fuzz::fastdds {
@@ -13,7 +15,7 @@ namespace overwatch::fuzz::fastdds {
 template <class T>
 bool Decode(const std::uint8_t* data, std::size_t size, T& out) {
   using B = dds::fastdds::Binding<T>;
-  typename B::PubSub type;
+  dds::fastdds::CheckedPubSub<typename B::PubSub> type;  // what the readers register
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<std::uint32_t>(size);

@@ -137,7 +137,20 @@ void Compare(const bag::McapReader& r, const Written& w, const char* how) {
   std::vector<fuzz::ReadMessage> want = w.messages;
   std::stable_sort(want.begin(), want.end(),
                    [](const auto& a, const auto& b) { return a.log_time < b.log_time; });
-  OW_FUZZ_CHECK(fuzz::ReadAll(r) == want, where + "messages differ");
+  const std::vector<fuzz::ReadMessage> got = fuzz::ReadAll(r);
+  if (got != want) {
+    std::size_t i = 0;
+    while (i < got.size() && i < want.size() && got[i] == want[i]) ++i;
+    const auto text = [](const std::vector<fuzz::ReadMessage>& v, std::size_t at) {
+      if (at >= v.size()) return std::string("(none)");
+      return "channel " + std::to_string(v[at].channel) + " seq " + std::to_string(v[at].sequence) +
+             " log " + std::to_string(v[at].log_time) + " pub " +
+             std::to_string(v[at].publish_time) + " " + std::to_string(v[at].data.size()) + " B";
+    };
+    fuzz::Fail(where + "messages differ at " + std::to_string(i) + " of " +
+               std::to_string(want.size()) + " (read " + std::to_string(got.size()) + "): read " +
+               text(got, i) + ", written " + text(want, i));
+  }
   OW_FUZZ_CHECK(r.statistics().message_count == want.size(), where + "message count");
 }
 

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "fastdds_checked_type.hpp"
 #include "fastdds_convert.hpp"
 #include "fastdds_errors.hpp"
 #include "fastdds_listeners.hpp"
@@ -32,7 +33,8 @@ inline std::shared_ptr<FastDdsParticipant> AsFastDds(const detail::ParticipantPt
 
 template <class T>
 fdds::Topic* TopicFor(FastDdsParticipant& participant, const std::string& name) {
-  const fdds::TypeSupport type(std::make_unique<typename Binding<T>::PubSub>().release());
+  const fdds::TypeSupport type(
+      std::make_unique<CheckedPubSub<typename Binding<T>::PubSub>>().release());
   return participant.GetTopic(name, type);
 }
 

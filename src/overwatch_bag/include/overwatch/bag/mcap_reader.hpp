@@ -74,10 +74,14 @@ class MessageCursor {
  private:
   struct Pending {
     Timestamp log_time;
-    std::uint64_t order;  // file order, for stable ties
+    // Ties in file order: the block's offset, then the place in its block (not the load order:
+    // blocks load by start time, so a later block may load first; found by fuzzing).
+    std::uint64_t block_offset;
+    std::uint64_t index;
     Message message;
     bool operator>(const Pending& o) const {
-      return log_time != o.log_time ? log_time > o.log_time : order > o.order;
+      if (log_time != o.log_time) return log_time > o.log_time;
+      return block_offset != o.block_offset ? block_offset > o.block_offset : index > o.index;
     }
   };
   bool Wanted(const DataBlock& block) const;
@@ -87,7 +91,6 @@ class MessageCursor {
   ReadOptions options_;
   std::vector<const DataBlock*> blocks_;  // by start time
   std::size_t next_block_ = 0;
-  std::uint64_t order_ = 0;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> heap_;
   McapReaderBuffers buffers_;
 };

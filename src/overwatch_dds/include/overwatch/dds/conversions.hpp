@@ -54,7 +54,8 @@ Odometry2D ToCore(const msgs::Odometry& odometry);
 
 // Images. ToImageMsg: rgb must be CV_8UC3 in RGB order; encoding "rgb8", the pixels copied.
 // ToRgbMat: rgb8, bgr8 (converted) and mono8 (expanded); nullopt for other encodings or when
-// data is shorter than step * height or step < width * channels.
+// data is shorter than step * height, step < width * channels, or width or height is over
+// INT_MAX (what a cv::Mat can have).
 msgs::Image ToImageMsg(const cv::Mat& rgb, const msgs::Header& header);
 std::optional<cv::Mat> ToRgbMat(const msgs::Image& image);
 
@@ -76,7 +77,8 @@ msgs::RobotMessage ToMsg(const protocol::RobotMessage& message);
 protocol::RobotMessage ToCore(const msgs::RobotMessage& message);
 
 // Occupancy grid: cells is CV_8SC1, rows = height (row 0 at the origin, as the message's data),
-// values -1 (unknown) or 0..100. ToGridMat: nullopt when data.size() != width * height.
+// values -1 (unknown) or 0..100. ToGridMat: nullopt when data.size() != width * height or
+// width or height is over INT_MAX.
 msgs::OccupancyGrid ToOccupancyGridMsg(const cv::Mat& cells, float resolution_m,
                                        const Pose2D& origin, const msgs::Header& header);
 std::optional<cv::Mat> ToGridMat(const msgs::OccupancyGrid& grid);
