@@ -1,5 +1,7 @@
 #include "overwatch/bag/mcap_types.hpp"
 
+#include "one_line.hpp"
+
 namespace overwatch::bag {
 
 std::string_view to_string(Opcode op) {
@@ -48,30 +50,8 @@ std::optional<Compression> CompressionFromWire(std::string_view name) {
   return std::nullopt;
 }
 
-namespace {
-
-// problem with its control bytes as \xNN: a message quotes strings from the file, and an error
-// stays one line whatever they hold (found by fuzzing: a compression name with a newline).
-std::string OneLine(const std::string& problem) {
-  std::string out;
-  for (const char c : problem) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      const char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[u >> 4];
-      out += hex[u & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 McapError::McapError(std::uint64_t offset, const std::string& problem)
-    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + OneLine(problem)),
+    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + detail::OneLine(problem)),
       offset_(offset) {}
 
 }  // namespace overwatch::bag

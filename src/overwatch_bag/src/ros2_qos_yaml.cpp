@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "one_line.hpp"
 #include "overwatch/bag/ros2_bag.hpp"
 
 namespace overwatch::bag {
@@ -22,7 +23,8 @@ void Duration(std::ostringstream& out, const char* key, const std::optional<std:
 }
 
 [[noreturn]] void Bad(const std::string& key, const std::string& value) {
-  throw std::invalid_argument("offered_qos_profiles: " + key + ": bad value \"" + value + "\"");
+  throw std::invalid_argument("offered_qos_profiles: " + key + ": bad value \"" +
+                              detail::OneLine(value) + "\"");
 }
 
 // An integer (rmw's enum value) or one of the names newer rosbag2 writes.
@@ -89,7 +91,7 @@ std::vector<RecordedQos> ParseOfferedQosProfiles(const std::string& yaml) {
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("offered_qos_profiles: not YAML: " + std::string(e.what()));
+    throw std::invalid_argument("offered_qos_profiles: not YAML: " + detail::OneLine(e.what()));
   }
   if (!root.IsSequence()) throw std::invalid_argument("offered_qos_profiles: not a list");
   using Q = RecordedQos;

@@ -75,6 +75,20 @@ TEST(Ros2Qos, AnEntryThatIsNotAMapIsAnInvalidArgument) {
   }
 }
 
+// Found by the qos_yaml fuzz target: a value with carriage returns made a multi-line error.
+TEST(Ros2Qos, ABadValueIsQuotedOnOneLine) {
+  try {
+    ParseOfferedQosProfiles("- history: 1\n  depth: 1\n  reliability: 1\n"
+                            "  durability: \"transient_local\\r\\r\\n\"\n");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("durability: bad value \"transient_local\\x0d\\x0d\\x0a\""),
+              std::string::npos) << what;
+    EXPECT_EQ(what.find_first_of("\r\n"), std::string::npos) << what;
+  }
+}
+
 TEST(Ros2BagWriter, WritesRosbag2sRecords) {
   TempDir dir;
   McapWriterOptions options;

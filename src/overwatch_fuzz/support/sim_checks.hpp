@@ -1,9 +1,21 @@
 #pragma once
 // Shared by the arena and options targets: drive a World briefly and check what its sensors
 // promise (world.hpp, range_sensors.hpp, camera_renderer.hpp).
+#include <string>
+
+#include "fuzz_check.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace overwatch::fuzz {
+
+// A loader's keyed error (sim::ArenaError, sim::SimOptionsError): one line
+// "<source>: <key>: <problem>", with the file, key and problem it names not empty.
+template <class KeyedError>
+void ExpectKeyedError(const KeyedError& e, const std::string& source, const char* kind) {
+  ExpectOneLine(e, kind);
+  OW_FUZZ_CHECK(e.file() == source && !e.key().empty() && !e.problem().empty(), e.what());
+  OW_FUZZ_CHECK(std::string(e.what()).rfind(source + ": " + e.key() + ": ", 0) == 0, e.what());
+}
 
 // Every robot drives forward and turns for 0.3 s with both cameras panned; then sonar, LADAR,
 // compass, odometry, ground truth and (when render is true) both cameras are read and checked:

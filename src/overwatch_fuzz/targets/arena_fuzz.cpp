@@ -36,10 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     arena = sim::ParseArenaText(text, kSource);
   } catch (const sim::ArenaError& e) {
-    fuzz::ExpectOneLine(e, "ArenaError");
-    OW_FUZZ_CHECK(e.file() == kSource && !e.key().empty() && !e.problem().empty(), e.what());
-    OW_FUZZ_CHECK(std::string(e.what()).rfind(std::string(kSource) + ": " + e.key() + ": ", 0) == 0,
-                  e.what());
+    fuzz::ExpectKeyedError(e, kSource, "ArenaError");
     return 0;
   } catch (const std::exception& e) {
     fuzz::Fail(std::string("ParseArenaText threw ") + typeid(e).name() + ", not ArenaError: " +

@@ -35,10 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     options = sim::ParseSimOptionsText(text, kSource);
   } catch (const sim::SimOptionsError& e) {
-    fuzz::ExpectOneLine(e, "SimOptionsError");
-    OW_FUZZ_CHECK(e.file() == kSource && !e.key().empty() && !e.problem().empty(), e.what());
-    OW_FUZZ_CHECK(std::string(e.what()).rfind(std::string(kSource) + ": " + e.key() + ": ", 0) == 0,
-                  e.what());
+    fuzz::ExpectKeyedError(e, kSource, "SimOptionsError");
     return 0;
   } catch (const std::exception& e) {
     fuzz::Fail(std::string("ParseSimOptionsText threw ") + typeid(e).name() +

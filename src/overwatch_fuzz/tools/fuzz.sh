@@ -16,6 +16,8 @@ exe=$build/${target}_fuzz
 args=$(cat "$build/${target}_fuzz.args")
 run=$build/runs/$target
 committed=$root/src/overwatch_fuzz/corpus/$target
+# Artifacts of an earlier run are kept beside, not mixed with this run's.
+[ -d "$run/artifacts" ] && [ -n "$(ls "$run/artifacts")" ] && mv "$run/artifacts" "$run/artifacts.$(date +%s)"
 mkdir -p "$run/corpus" "$run/artifacts" "$committed"
 python3 "$here/make_seeds.py" "$run/seeds"
 [ -d "$run/seeds/$target" ] && cp -n "$run/seeds/$target"/* "$run/corpus/" 2>/dev/null || true
