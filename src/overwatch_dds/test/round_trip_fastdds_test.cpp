@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <utility>
 
+#include <fastcdr/exceptions/BadParamException.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ namespace overwatch::dds::test {
 namespace {
 
 using fastdds::Binding;
+using fastdds::CheckedPubSub;
 
 template <class T>
 T RoundTrip(const T& sample, typename Binding<T>::Wire& wire) {
