@@ -141,7 +141,10 @@ void CheckDecoderOnMutations(const char* name, const wire::Bytes& valid, Get get
       case 1: frame.resize(rng() % (frame.size() + 1)); break;
       case 2: frame.push_back(static_cast<std::uint8_t>(rng())); break;
       case 3:  // a length or size field somewhere made large
-        if (frame.size() >= 4) std::fill_n(frame.begin() + rng() % (frame.size() - 3), 4, 0xff);
+        if (frame.size() >= 4) {
+          const std::size_t at = rng() % (frame.size() - 3);
+          for (std::size_t j = 0; j < 4; ++j) frame[at + j] = 0xff;
+        }
         break;
       default: for (auto& b : frame) if (rng() % 8 == 0) b = static_cast<std::uint8_t>(rng());
     }
