@@ -117,6 +117,8 @@ endfunction()
 overwatch_fuzz_support(fuzz_check SOURCES support/fuzz_check.cpp)
 overwatch_fuzz_support(fuzz_yaml_mutator SOURCES support/yaml_mutator.cpp LIBS yaml-cpp)
 overwatch_fuzz_support(fuzz_sim_checks SOURCES support/sim_checks.cpp LIBS fuzz_check fuzz_sim)
+target_compile_definitions(fuzz_sim_checks PRIVATE
+  OVERWATCH_FUZZ_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
 overwatch_fuzz_support(fuzz_mcap_checks SOURCES support/mcap_checks.cpp LIBS fuzz_check fuzz_bag)
 overwatch_fuzz_support(fuzz_dds_checks SOURCES support/dds_core_checks.cpp
   LIBS fuzz_check fuzz_dds_conversions)
@@ -162,7 +164,7 @@ overwatch_fuzz_target(robot_message LIBS fuzz_protocol ARGS -max_len=128)
 overwatch_fuzz_target(robot_message_format LIBS fuzz_protocol ARGS -max_len=9)
 overwatch_fuzz_target(arena LIBS fuzz_sim fuzz_sim_checks fuzz_yaml_mutator ARGS -max_len=4096)
 overwatch_fuzz_target(sim_options LIBS fuzz_sim fuzz_sim_checks fuzz_yaml_mutator ARGS -max_len=2048)
-overwatch_fuzz_target(world_request LIBS fuzz_world_ipc ARGS -max_len=512)
+overwatch_fuzz_target(world_request LIBS fuzz_world_ipc fuzz_sim_checks ARGS -max_len=512)
 overwatch_fuzz_target(world_response LIBS fuzz_world_ipc ARGS -max_len=4096)
 overwatch_fuzz_target(mcap_reader LIBS fuzz_bag fuzz_mcap_checks
   ARGS -max_len=65536 -malloc_limit_mb=256 -rss_limit_mb=1024)

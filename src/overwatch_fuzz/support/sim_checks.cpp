@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fuzz_check.hpp"
+#include "overwatch/sim/arena.hpp"
 
 namespace overwatch::fuzz {
 namespace {
@@ -38,6 +39,11 @@ void CheckSensors(sim::World& world, const std::string& robot, bool render) {
 }
 
 }  // namespace
+
+const sim::Arena& Lab() {
+  static const sim::Arena arena = sim::LoadArena(OVERWATCH_FUZZ_ARENAS_DIR "/lab.yaml");
+  return arena;
+}
 
 void DriveAndSense(sim::World& world, bool render) {
   for (const std::string& robot : world.robot_names()) {

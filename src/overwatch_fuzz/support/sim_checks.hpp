@@ -8,6 +8,9 @@
 
 namespace overwatch::fuzz {
 
+// config/arenas/lab.yaml, loaded once.
+const sim::Arena& Lab();
+
 // A loader's keyed error (sim::ArenaError, sim::SimOptionsError): one line
 // "<source>: <key>: <problem>", with the file, key and problem it names not empty.
 template <class KeyedError>

@@ -22,11 +22,6 @@ using namespace overwatch;
 
 const char* const kSource = "fuzz.yaml";
 
-const sim::Arena& Lab() {
-  static const sim::Arena arena = sim::LoadArena(OVERWATCH_FUZZ_ARENAS_DIR "/lab.yaml");
-  return arena;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -47,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::Fail(std::string("accepted options fail Validate(): ") + e.what());
   }
   try {
-    sim::World world(Lab(), options, 1);
+    sim::World world(fuzz::Lab(), options, 1);
     const bool render = options.camera.width_px * options.camera.height_px <= 640 * 480;
     fuzz::DriveAndSense(world, render);
   } catch (const std::invalid_argument& e) {

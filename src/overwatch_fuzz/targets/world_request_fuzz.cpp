@@ -17,17 +17,13 @@
 #include "overwatch/nodes/world/world_dispatch.hpp"
 #include "overwatch/sim/arena.hpp"
 #include "overwatch/sim/world.hpp"
+#include "sim_checks.hpp"
 
 namespace {
 
 using namespace overwatch;
 using namespace overwatch::nodes::world;
 namespace wire = overwatch::nodes::wire;
-
-const sim::Arena& Lab() {
-  static const sim::Arena arena = sim::LoadArena(OVERWATCH_FUZZ_ARENAS_DIR "/lab.yaml");
-  return arena;
-}
 
 double F64At(const wire::Bytes& b, std::size_t at) {
   double v = 0;
@@ -99,7 +95,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sim::SimOptions options;
   options.camera.width_px = 64;  // the frame's size is not what is being tested
   options.camera.height_px = 48;
-  sim::World world(Lab(), options, 1);
+  sim::World world(fuzz::Lab(), options, 1);
   std::size_t at = 0;
   while (at < size) {
     std::size_t n = size - at;
