@@ -1,5 +1,7 @@
 #include "overwatch/bag/mcap_types.hpp"
 
+#include "one_line.hpp"
+
 namespace overwatch::bag {
 
 std::string_view to_string(Opcode op) {
@@ -49,6 +51,7 @@ std::optional<Compression> CompressionFromWire(std::string_view name) {
 }
 
 McapError::McapError(std::uint64_t offset, const std::string& problem)
-    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + problem), offset_(offset) {}
+    : std::runtime_error("MCAP byte " + std::to_string(offset) + ": " + detail::OneLine(problem)),
+      offset_(offset) {}
 
 }  // namespace overwatch::bag
