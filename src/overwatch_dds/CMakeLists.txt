@@ -14,6 +14,7 @@ find_package(overwatch_core REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)  # qos_file.cpp: QoS without recompiling
 find_package(OpenSSL REQUIRED)  # security_files.cpp: the DDS-Security files checked before use
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -62,14 +63,21 @@ target_compile_definitions(overwatch_dds PRIVATE
   OVERWATCH_DDS_CONFIG_DIR="${OVERWATCH_CONFIG_INSTALL_DIR}")
 target_link_libraries(overwatch_dds
   PUBLIC overwatch_msgs::types overwatch::core opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog OpenSSL::Crypto)
+  PRIVATE overwatch_msgs::fastdds overwatch_msgs::cyclone spdlog::spdlog OpenSSL::Crypto yaml-cpp)
 
 # A small peer process for the tests (the other side of a cross-process exchange, bad-config
 # exit codes) and the bench.
 find_package(CLI11 REQUIRED)
+find_package(overwatch_log REQUIRED)  # the tools' logger and --log-level
 add_executable(overwatch_dds_peer tools/overwatch_dds_peer.cpp)
 overwatch_target_defaults(overwatch_dds_peer)
-target_link_libraries(overwatch_dds_peer PRIVATE overwatch_dds CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(overwatch_dds_peer PRIVATE overwatch_dds overwatch::log CLI11::CLI11 spdlog::spdlog)
+
+# overwatch_qos: checks a QoS file, prints the effective profiles (the experiment command uses it).
+find_package(nlohmann_json REQUIRED)
+add_executable(overwatch_qos tools/overwatch_qos.cpp)
+overwatch_target_defaults(overwatch_qos)
+target_link_libraries(overwatch_qos PRIVATE overwatch_dds overwatch::log CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The bench (not a test). Its raw-API baselines see one vendor's generated tree each.
 foreach(_vendor fastdds cyclone)
@@ -80,18 +88,24 @@ endforeach()
 add_executable(overwatch_dds_bench bench/dds_bench.cpp bench/dds_roles.cpp bench/child.cpp
   $<TARGET_OBJECTS:overwatch_dds_bench_raw_fastdds> $<TARGET_OBJECTS:overwatch_dds_bench_raw_cyclone>)
 overwatch_target_defaults(overwatch_dds_bench)
-target_link_libraries(overwatch_dds_bench PRIVATE overwatch_dds CLI11::CLI11)
+target_link_libraries(overwatch_dds_bench PRIVATE overwatch_dds overwatch::log CLI11::CLI11)
 
 install(TARGETS overwatch_dds EXPORT overwatch_ddsTargets ARCHIVE DESTINATION lib)
 install(TARGETS overwatch_dds_peer overwatch_dds_bench RUNTIME DESTINATION lib/overwatch_dds)
+install(TARGETS overwatch_qos RUNTIME DESTINATION bin)
 install(DIRECTORY include/ DESTINATION include)
 install(DIRECTORY "${OVERWATCH_CONFIG_SOURCE_DIR}/" DESTINATION share/overwatch_dds/config)
+# config/qos/: the QoS files (qos_file.hpp); default.yaml is the built-in values.
+set(OVERWATCH_QOS_SOURCE_DIR "${OVERWATCH_CONFIG_SOURCE_DIR}/../qos")
+get_filename_component(OVERWATCH_QOS_SOURCE_DIR "${OVERWATCH_QOS_SOURCE_DIR}" ABSOLUTE)
+install(DIRECTORY "${OVERWATCH_QOS_SOURCE_DIR}/" DESTINATION share/overwatch_dds/qos)
 install(EXPORT overwatch_ddsTargets NAMESPACE overwatch:: DESTINATION share/overwatch_dds/cmake)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/overwatch_ddsConfig.cmake"
 "include(CMakeFindDependencyMacro)
 find_dependency(overwatch_msgs)
 find_dependency(overwatch_core)
 find_dependency(spdlog)
+find_dependency(yaml-cpp)
 find_dependency(OpenSSL)
 find_dependency(OpenCV COMPONENTS core imgproc)
 find_dependency(Eigen3 NO_MODULE)

@@ -12,10 +12,13 @@
   <build_depend>overwatch_idlgen</build_depend>
   <depend>overwatch_msgs</depend>
   <depend>overwatch_core</depend>
+  <depend>overwatch_log</depend>
   <depend>libfastrtps-dev</depend>
   <depend>cyclonedds-dev</depend>
   <depend>libspdlog-dev</depend>
+  <depend>yaml-cpp</depend>
   <depend>libcli11-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>

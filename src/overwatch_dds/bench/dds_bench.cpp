@@ -20,6 +20,8 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +30,7 @@
 #include "dds_roles.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/stop_signal.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -320,7 +323,20 @@ int main(int argc, char** argv) {
   app.add_option("--impl", a.impl, "internal: echo over dds | raw")->check(CLI::IsMember({"dds", "raw"}));
   app.add_option("--domain", a.domain, "internal: the child's domain");
   app.add_flag("--reliable", a.reliable, "internal: reliable image sink");
-  CLI11_PARSE(app, argc, argv);
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
+  try {
+    app.parse(argc, argv);
+    overwatch::log::Init(a.role.empty() ? "overwatch_dds_bench" : "overwatch_dds_bench/" + a.role,
+                         log_level);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_dds_bench: " << e.what() << std::endl;
+    return overwatch::dds::kSetupExitCode;
+  } catch (const std::invalid_argument& e) {  // --log-level
+    std::cerr << "overwatch_dds_bench: " << e.what() << std::endl;
+    return overwatch::dds::kSetupExitCode;
+  }
 
   const overwatch::dds::StopSignal stop_signal;
   const std::atomic<bool>& stop = stop_signal.flag();

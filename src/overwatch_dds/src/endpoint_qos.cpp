@@ -55,15 +55,6 @@ std::string_view to_string(DurabilityKind d) {
   return "volatile";
 }
 
-std::string_view to_string(LivelinessKind l) {
-  switch (l) {
-    case LivelinessKind::kAutomatic: return "automatic";
-    case LivelinessKind::kManualByParticipant: return "manual_by_participant";
-    case LivelinessKind::kManualByTopic: return "manual_by_topic";
-  }
-  return "automatic";
-}
-
 std::string_view to_string(OwnershipKind o) {
   switch (o) {
     case OwnershipKind::kShared: return "shared";
@@ -82,6 +73,7 @@ EndpointQos EndpointQos::From(const QosProfile& p) {
   q.history = p.history;
   q.depth = p.depth;
   q.deadline = p.deadline;
+  q.liveliness = p.liveliness;
   q.liveliness_lease = p.liveliness_lease;
   return q;
 }

@@ -56,6 +56,7 @@ ParticipantOptions ParticipantOptions::FromEnvironment(int domain_id, std::strin
     options.config_file = config;
   }
   options.security = SecurityOptions::FromEnvironment();
+  options.qos = QosFile::FromEnvironment();
   return options;
 }
 
@@ -73,7 +74,17 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   options_.config_file = ResolveConfigFile(options_);
   options_.security.Validate();
   impl_ = CreateImpl(options_);
+  qos_log_ = std::make_shared<EffectiveQosLog>();
 }
+
+QosProfile Participant::ResolveQos(const std::string& topic, EntityKind kind,
+                                   const QosProfile& requested) const {
+  const QosProfile effective = options_.qos.Apply(requested);
+  qos_log_->Record(TopicQos{topic, kind, effective});
+  return effective;
+}
+
+std::vector<TopicQos> Participant::EffectiveQos() const { return qos_log_->Entries(); }
 
 Participant::~Participant() = default;
 Participant::Participant(Participant&&) noexcept = default;

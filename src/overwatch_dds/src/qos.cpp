@@ -29,6 +29,15 @@ std::string_view to_string(History h) {
   return "unknown";
 }
 
+std::string_view to_string(LivelinessKind l) {
+  switch (l) {
+    case LivelinessKind::kAutomatic: return "automatic";
+    case LivelinessKind::kManualByParticipant: return "manual_by_participant";
+    case LivelinessKind::kManualByTopic: return "manual_by_topic";
+  }
+  return "automatic";
+}
+
 std::string_view to_string(SampleSize s) {
   switch (s) {
     case SampleSize::kSmall: return "small";
@@ -83,6 +92,7 @@ void QosProfile::Validate() const {
   Require(history == History::kKeepAll || (depth >= 1 && depth <= 10000), name, "depth",
           "in [1, 10000] for keep_last");
   Require(!deadline || deadline->count() > 0, name, "deadline", "> 0 when set");
+  Require(!lifespan || lifespan->count() > 0, name, "lifespan", "> 0 when set");
   Require(!liveliness_lease || liveliness_lease->count() > 0, name, "liveliness_lease",
           "> 0 when set");
 }
@@ -149,9 +159,23 @@ QosProfile QosProfile::WithLivelinessLease(std::optional<Duration> lease) const 
   return q;
 }
 
+QosProfile QosProfile::WithLifespan(std::optional<Duration> new_lifespan) const {
+  QosProfile q = *this;
+  q.lifespan = new_lifespan;
+  return q;
+}
+
+const std::vector<QosProfile>& NamedProfiles() {
+  static const std::vector<QosProfile> kProfiles = {
+      QosProfile::Messages(), QosProfile::Commands(), QosProfile::SensorData(),
+      QosProfile::Images(),   QosProfile::Map(),      QosProfile::Clock()};
+  return kProfiles;
+}
+
 bool operator==(const QosProfile& a, const QosProfile& b) {
   return a.name == b.name && a.reliability == b.reliability && a.durability == b.durability &&
          a.history == b.history && a.depth == b.depth && a.deadline == b.deadline &&
+         a.lifespan == b.lifespan && a.liveliness == b.liveliness &&
          a.liveliness_lease == b.liveliness_lease && a.sample_size == b.sample_size;
 }
 

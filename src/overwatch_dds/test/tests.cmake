@@ -41,7 +41,7 @@ foreach(_vendor fastdds cyclone)
   endforeach()
 endforeach()
 
-set(_unit_tests conversions_test config_files_test generated_types_test qos_test
+set(_unit_tests conversions_test config_files_test generated_types_test qos_test qos_file_test
     vendor_qos_test vendor_test)
 set(_dds_tests discovery_test entity_test image_test peer_test qos_events_test raw_entities_test
     security_test test_idl_exchange_test type_matrix_test)
@@ -62,6 +62,8 @@ overwatch_add_gtest(overwatch_dds_unit_test LABEL unit SOURCES ${_unit_tests}
   LIBS overwatch_dds_unit_fastdds overwatch_dds_unit_cyclone overwatch_dds_test_glue_fastdds
        overwatch_dds_test_glue_cyclone overwatch_dds spdlog::spdlog fastrtps CycloneDDS::ddsc
        tinyxml2::tinyxml2)
+target_compile_definitions(overwatch_dds_unit_test PRIVATE
+  OVERWATCH_QOS_SOURCE_DIR="${OVERWATCH_QOS_SOURCE_DIR}")
 overwatch_add_gtest(overwatch_dds_test LABEL dds SOURCES ${_dds_tests}
   ${TEST_DIR}/test_support.cpp ${TEST_DIR}/peer_process.cpp ${TEST_DIR}/security_test_support.cpp
   LIBS overwatch_dds_test_glue_fastdds overwatch_dds_test_glue_cyclone overwatch_dds

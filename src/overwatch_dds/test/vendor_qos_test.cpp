@@ -94,3 +94,44 @@ TEST(CycloneQos, PolicyIdsMapToNames) {
 
 }  // namespace
 }  // namespace overwatch::dds
+
+namespace overwatch::dds {
+namespace {
+
+// Lifespan and the liveliness kind (QoS-file keys) reach both vendors.
+const QosProfile kLifespanManual = QosProfile::Messages()
+                                       .WithLifespan(std::chrono::milliseconds(750))
+                                       .WithLivelinessLease(std::chrono::seconds(3));
+
+TEST(FastDdsQos, LifespanAndLivelinessKindTranslate) {
+  QosProfile p = kLifespanManual;
+  p.liveliness = LivelinessKind::kManualByTopic;
+  const auto w = fastdds::ToWriterQos(p, true);
+  EXPECT_EQ(w.lifespan().duration, eprosima::fastrtps::Duration_t(0, 750'000'000));
+  EXPECT_EQ(w.liveliness().kind, fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  EXPECT_EQ(w.liveliness().lease_duration, eprosima::fastrtps::Duration_t(3, 0));
+  p.liveliness = LivelinessKind::kManualByParticipant;
+  EXPECT_EQ(fastdds::ToReaderQos(p, true).liveliness().kind,
+            fdds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS);
+  EXPECT_EQ(fastdds::ToReaderQos(QosProfile::Messages(), true).lifespan().duration,
+            eprosima::fastrtps::c_TimeInfinite);
+}
+
+TEST(CycloneQos, LifespanAndLivelinessKindTranslate) {
+  QosProfile p = kLifespanManual;
+  p.liveliness = LivelinessKind::kManualByParticipant;
+  const auto qos = cyclone::ToQos(p);
+  dds_duration_t lifespan = 0;
+  ASSERT_TRUE(dds_qget_lifespan(qos.get(), &lifespan));
+  EXPECT_EQ(lifespan, DDS_MSECS(750));
+  dds_liveliness_kind_t kind{};
+  dds_duration_t lease = 0;
+  ASSERT_TRUE(dds_qget_liveliness(qos.get(), &kind, &lease));
+  EXPECT_EQ(kind, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT);
+  EXPECT_EQ(lease, DDS_SECS(3));
+  ASSERT_TRUE(dds_qget_lifespan(cyclone::ToQos(QosProfile::Clock()).get(), &lifespan));
+  EXPECT_EQ(lifespan, DDS_INFINITY);
+}
+
+}  // namespace
+}  // namespace overwatch::dds

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <iostream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -30,6 +31,7 @@
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -141,13 +143,19 @@ int main(int argc, char** argv) {
   app.add_option("--reply", a.reply, "echo: topic to republish on");
   app.add_option("--count", a.count, "publish/subscribe: messages")->check(CLI::PositiveNumber);
   app.add_option("--timeout", a.timeout_s, "seconds before giving up")->check(CLI::PositiveNumber);
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
   try {
     app.parse(argc, argv);
+    overwatch::log::Init("overwatch_dds_peer", log_level);
     if (a.role == "echo" && a.reply.empty()) throw CLI::ValidationError("--reply", "required");
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "overwatch_dds_peer: " << e.what() << std::endl;
     return overwatch::dds::kSetupExitCode;
+  } catch (const std::invalid_argument& e) {  // --log-level
+    std::cerr << "overwatch_dds_peer: " << e.what() << std::endl;
+    return 2;
   }
 
   const overwatch::dds::StopSignal stop_signal;

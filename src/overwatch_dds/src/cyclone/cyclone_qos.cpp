@@ -32,6 +32,15 @@ dds_history_kind_t ToKind(History h) {
   return DDS_HISTORY_KEEP_LAST;
 }
 
+dds_liveliness_kind_t ToKind(LivelinessKind l) {
+  switch (l) {
+    case LivelinessKind::kAutomatic: return DDS_LIVELINESS_AUTOMATIC;
+    case LivelinessKind::kManualByParticipant: return DDS_LIVELINESS_MANUAL_BY_PARTICIPANT;
+    case LivelinessKind::kManualByTopic: return DDS_LIVELINESS_MANUAL_BY_TOPIC;
+  }
+  return DDS_LIVELINESS_AUTOMATIC;
+}
+
 // Cyclone sizes its buffers per sample on its own: SampleSize needs nothing here, but the
 // switch keeps this function exhaustive when SampleSize grows.
 void ApplySampleSize(SampleSize s, dds_qos_t*) {
@@ -50,7 +59,8 @@ QosPtr ToQos(const QosProfile& p) {
   dds_qset_durability(qos.get(), ToKind(p.durability));
   dds_qset_history(qos.get(), ToKind(p.history), p.depth);
   dds_qset_deadline(qos.get(), ToDuration(p.deadline));
-  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, ToDuration(p.liveliness_lease));
+  dds_qset_lifespan(qos.get(), ToDuration(p.lifespan));
+  dds_qset_liveliness(qos.get(), ToKind(p.liveliness), ToDuration(p.liveliness_lease));
   // XCDR1 only: Cyclone 0.10 would otherwise use XCDR2, which Fast DDS 2.9 cannot read.
   const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
   dds_qset_data_representation(qos.get(), 1, xcdr1);

@@ -38,6 +38,15 @@ fdds::HistoryQosPolicyKind ToKind(History h) {
   return fdds::KEEP_LAST_HISTORY_QOS;
 }
 
+fdds::LivelinessQosPolicyKind ToKind(LivelinessKind l) {
+  switch (l) {
+    case LivelinessKind::kAutomatic: return fdds::AUTOMATIC_LIVELINESS_QOS;
+    case LivelinessKind::kManualByParticipant: return fdds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS;
+    case LivelinessKind::kManualByTopic: return fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+  }
+  return fdds::AUTOMATIC_LIVELINESS_QOS;
+}
+
 fdds::PublishModeQosPolicyKind ToPublishMode(SampleSize s) {
   switch (s) {
     case SampleSize::kSmall: return fdds::SYNCHRONOUS_PUBLISH_MODE;
@@ -55,7 +64,8 @@ void ApplyCommon(const QosProfile& p, bool bounded_type, Qos& qos) {
   qos.history().kind = ToKind(p.history);
   qos.history().depth = p.depth;
   qos.deadline().period = ToDuration(p.deadline);
-  qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  qos.lifespan().duration = ToDuration(p.lifespan);
+  qos.liveliness().kind = ToKind(p.liveliness);
   qos.liveliness().lease_duration = ToDuration(p.liveliness_lease);
   if (p.liveliness_lease) {
     qos.liveliness().announcement_period = ToDuration(*p.liveliness_lease / 3);

@@ -12,13 +12,11 @@
 
 namespace overwatch::dds {
 
-// Ordered as DDS orders them for request/offered: a stronger offer satisfies a weaker request.
+// Ordered as DDS orders them for request/offered (LivelinessKind: qos.hpp).
 enum class DurabilityKind : std::uint8_t { kVolatile, kTransientLocal, kTransient, kPersistent };
-enum class LivelinessKind : std::uint8_t { kAutomatic, kManualByParticipant, kManualByTopic };
 enum class OwnershipKind : std::uint8_t { kShared, kExclusive };
 
 std::string_view to_string(DurabilityKind d);
-std::string_view to_string(LivelinessKind l);
 std::string_view to_string(OwnershipKind o);
 
 struct EndpointQos {

@@ -5,7 +5,12 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "overwatch/dds/effective_qos.hpp"
+#include "overwatch/dds/events.hpp"
+#include "overwatch/dds/qos.hpp"
+#include "overwatch/dds/qos_file.hpp"
 #include "overwatch/dds/security.hpp"
 #include "overwatch/dds/vendor.hpp"
 
@@ -28,13 +33,17 @@ struct ParticipantOptions {
   std::filesystem::path config_file;
   // DDS-Security (default: off, a plain participant). Checked when the participant is made.
   SecurityOptions security;
+  // Overrides of the named QoS profiles for the typed entities of this participant (default:
+  // none, the profiles as the code chose them).
+  QosFile qos;
 
   // Throws std::invalid_argument naming the field and the allowed range.
   void Validate() const;
 
   // vendor from OVERWATCH_DDS (VendorFromEnvironment), config_file from
   // OVERWATCH_DDS_CONFIG when set, security from ROS_SECURITY_* (SecurityOptions::
-  // FromEnvironment). Throws UnknownVendorError, SecurityError.
+  // FromEnvironment), qos from OVERWATCH_QOS_FILE (QosFile::FromEnvironment). Throws
+  // UnknownVendorError, SecurityError, ConfigError (a bad QoS file).
   static ParticipantOptions FromEnvironment(int domain_id, std::string name);
 };
 
@@ -54,6 +63,15 @@ class Participant {
   Vendor vendor() const { return options_.vendor; }
   int domain_id() const { return options_.domain_id; }
   const std::string& name() const { return options_.name; }
+  const QosFile& qos_file() const { return options_.qos; }
+
+  // The QoS a typed entity on `topic` gets: `requested` with the QoS file applied. Recorded
+  // for EffectiveQos(). Thread-safe.
+  QosProfile ResolveQos(const std::string& topic, EntityKind kind,
+                        const QosProfile& requested) const;
+  // Every typed entity created so far (including destroyed ones), in creation order; one entry
+  // per (topic, kind, qos), repeats dropped.
+  std::vector<TopicQos> EffectiveQos() const;
 
   // For Writer<T> / Reader<T>.
   const std::shared_ptr<detail::ParticipantImpl>& impl() const { return impl_; }
@@ -61,6 +79,7 @@ class Participant {
  private:
   ParticipantOptions options_;
   std::shared_ptr<detail::ParticipantImpl> impl_;
+  std::shared_ptr<EffectiveQosLog> qos_log_;
 };
 
 }  // namespace overwatch::dds

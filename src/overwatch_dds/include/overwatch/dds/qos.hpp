@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace overwatch::dds {
 
@@ -15,6 +16,9 @@ using Duration = std::chrono::nanoseconds;
 enum class Reliability : std::uint8_t { kBestEffort, kReliable };
 enum class Durability : std::uint8_t { kVolatile, kTransientLocal };
 enum class History : std::uint8_t { kKeepLast, kKeepAll };
+// Ordered as DDS orders them for request/offered: a stronger offer satisfies a weaker request.
+// Manual kinds: every write asserts the writer's liveliness (no separate assert call is made).
+enum class LivelinessKind : std::uint8_t { kAutomatic, kManualByParticipant, kManualByTopic };
 // kLarge: samples well over one UDP datagram (64 KiB), e.g. 640x480 RGB images; vendors that
 // need it (Fast DDS) send them asynchronously and size their buffers on demand.
 enum class SampleSize : std::uint8_t { kSmall, kLarge };
@@ -40,6 +44,7 @@ enum class QosPolicy : std::uint8_t {
 std::string_view to_string(Reliability r);
 std::string_view to_string(Durability d);
 std::string_view to_string(History h);
+std::string_view to_string(LivelinessKind l);
 std::string_view to_string(SampleSize s);
 std::string_view to_string(QosPolicy p);
 
@@ -53,11 +58,13 @@ struct QosProfile {
   History history = History::kKeepLast;
   std::int32_t depth = 10;                    // samples kept per writer/reader; kKeepLast only
   std::optional<Duration> deadline;           // max period between samples; empty = infinite
-  std::optional<Duration> liveliness_lease;   // automatic liveliness lease; empty = infinite
+  std::optional<Duration> lifespan;           // samples older than this are dropped; empty = infinite
+  LivelinessKind liveliness = LivelinessKind::kAutomatic;
+  std::optional<Duration> liveliness_lease;   // liveliness lease; empty = infinite
   SampleSize sample_size = SampleSize::kSmall;
 
   // Throws std::invalid_argument naming the field and the allowed range: name non-empty,
-  // depth in [1, 10000] for kKeepLast, deadline and liveliness_lease > 0 when set.
+  // depth in [1, 10000] for kKeepLast, deadline, lifespan and liveliness_lease > 0 when set.
   void Validate() const;
 
   // Inter-robot messages: best-effort broadcast, keep-last 10, volatile (the seed's
@@ -83,7 +90,12 @@ struct QosProfile {
   QosProfile WithHistory(History h, std::int32_t depth) const;
   QosProfile WithDeadline(std::optional<Duration> d) const;
   QosProfile WithLivelinessLease(std::optional<Duration> lease) const;
+  QosProfile WithLifespan(std::optional<Duration> lifespan) const;
 };
+
+// The named profiles above, each with its default arguments, in this order: messages,
+// commands, sensor_data, images, map, clock. What a QoS file may name (qos_file.hpp).
+const std::vector<QosProfile>& NamedProfiles();
 
 bool operator==(const QosProfile& a, const QosProfile& b);
 inline bool operator!=(const QosProfile& a, const QosProfile& b) { return !(a == b); }

@@ -23,14 +23,16 @@ class Reader {
  public:
   static constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
 
-  // Throws EntityError, std::invalid_argument for an invalid qos.
+  // Throws EntityError, std::invalid_argument for an invalid qos. The
+  // participant's QoS file (qos_file.hpp) applies to qos.
   Reader(const Participant& participant, std::string topic, const QosProfile& qos,
          EventCallbacks callbacks = {})
       : events_(std::make_unique<EntityEvents>(std::move(topic), EntityKind::kReader,
                                                std::move(callbacks))) {
-    qos.Validate();
+    const QosProfile effective = participant.ResolveQos(events_->topic(), EntityKind::kReader, qos);
+    effective.Validate();
     impl_ = detail::CreateReader<T>(participant.impl(),
-                                    detail::EndpointSpec{events_->topic(), qos, events_.get()});
+                                    detail::EndpointSpec{events_->topic(), effective, events_.get()});
   }
 
   // Removes and returns up to max_samples received samples, oldest first; empty if none.

@@ -19,14 +19,16 @@ class Writer {
 
  public:
   // topic is the DDS topic name, e.g. "rt/r4/cmd_vel" (overwatch/dds/topics.hpp). Throws
-  // EntityError, std::invalid_argument for an invalid qos.
+  // EntityError, std::invalid_argument for an invalid qos. The
+  // participant's QoS file (qos_file.hpp) applies to qos.
   Writer(const Participant& participant, std::string topic, const QosProfile& qos,
          EventCallbacks callbacks = {})
       : events_(std::make_unique<EntityEvents>(std::move(topic), EntityKind::kWriter,
                                                std::move(callbacks))) {
-    qos.Validate();
+    const QosProfile effective = participant.ResolveQos(events_->topic(), EntityKind::kWriter, qos);
+    effective.Validate();
     impl_ = detail::CreateWriter<T>(participant.impl(),
-                                    detail::EndpointSpec{events_->topic(), qos, events_.get()});
+                                    detail::EndpointSpec{events_->topic(), effective, events_.get()});
   }
 
   // Throws InvalidSampleError (nothing sent) or IoError.
