@@ -6,6 +6,8 @@ project(overwatch_bag CXX)
 find_package(overwatch_cmake REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(overwatch_log REQUIRED)  # the tools' logger and --log-level
+find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
@@ -21,12 +23,12 @@ target_link_libraries(overwatch_bag PRIVATE ZLIB::ZLIB PkgConfig::ZSTD PkgConfig
 
 add_executable(overwatch_bag_info tools/overwatch_bag_info.cpp)
 overwatch_target_defaults(overwatch_bag_info)
-target_link_libraries(overwatch_bag_info PRIVATE overwatch_bag)
+target_link_libraries(overwatch_bag_info PRIVATE overwatch_bag overwatch::log CLI11::CLI11)
 
 # The bench (not a test): write/read speed vs memcpy, peak memory.
 add_executable(overwatch_bag_bench tools/overwatch_bag_bench.cpp)
 overwatch_target_defaults(overwatch_bag_bench)
-target_link_libraries(overwatch_bag_bench PRIVATE overwatch_bag)
+target_link_libraries(overwatch_bag_bench PRIVATE overwatch_bag overwatch::log CLI11::CLI11)
 
 install(TARGETS overwatch_bag EXPORT overwatch_bagTargets ARCHIVE DESTINATION lib)
 install(TARGETS overwatch_bag_info overwatch_bag_bench RUNTIME DESTINATION lib/overwatch_bag)

@@ -9,6 +9,8 @@
   <license>Apache-2.0</license>
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
+  <depend>overwatch_log</depend>
+  <depend>libcli11-dev</depend>
   <depend>zlib</depend>
   <depend>libzstd-dev</depend>
   <depend>liblz4-dev</depend>

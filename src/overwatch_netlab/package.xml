@@ -10,6 +10,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
   <depend>overwatch_dds</depend>
+  <depend>overwatch_log</depend>
   <depend>libnetfilter-queue-dev</depend>
   <depend>libcli11-dev</depend>
   <depend>nlohmann-json3-dev</depend>

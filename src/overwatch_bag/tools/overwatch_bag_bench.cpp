@@ -7,11 +7,16 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "overwatch/bag/mcap_reader.hpp"
+#include "overwatch/log/log.hpp"
 #include "overwatch/bag/ros2_bag.hpp"
 
 namespace {
@@ -88,9 +93,21 @@ Row Run(const std::filesystem::path& file, Compression c, const std::vector<Byte
 int main(int argc, char** argv) {
   std::filesystem::path dir = std::filesystem::temp_directory_path();
   double total_mib = 256;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--dir") == 0) dir = argv[i + 1];
-    else if (std::strcmp(argv[i], "--mib") == 0) total_mib = std::stod(argv[i + 1]);
+  std::string log_level;
+  CLI::App app("overwatch_bag_bench: MCAP write and read speed against memcpy");
+  app.add_option("--dir", dir, "where the bench's file is written")->check(CLI::ExistingDirectory);
+  app.add_option("--mib", total_mib, "MiB of frames per run")->check(CLI::Range(1.0, 65536.0));
+  overwatch::log::AddLogLevelOption(app, log_level);
+  try {
+    app.parse(argc, argv);
+    overwatch::log::Init("overwatch_bag_bench", log_level);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_bag_bench: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::invalid_argument& e) {  // --log-level
+    std::cerr << "overwatch_bag_bench: " << e.what() << std::endl;
+    return 2;
   }
   std::mt19937 rng(589);
   std::vector<Bytes> frames;

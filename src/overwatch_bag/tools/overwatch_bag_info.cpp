@@ -1,20 +1,37 @@
 // overwatch_bag_info FILE: prints what is in an MCAP bag (bag_info.hpp). Exit 0; 2 for a file
-// that cannot be read, with one line on stderr naming it.
+// that cannot be read or bad arguments, with one line on stderr naming it.
 #include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "overwatch/bag/bag_info.hpp"
 #include "overwatch/bag/mcap_writer.hpp"
+#include "overwatch/log/log.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: overwatch_bag_info FILE.mcap\n";
+  std::string file;
+  std::string log_level;
+  CLI::App app("overwatch_bag_info: what is in an MCAP bag");
+  app.add_option("file", file, "the bag (.mcap)")->required();
+  overwatch::log::AddLogLevelOption(app, log_level);
+  try {
+    app.parse(argc, argv);
+    overwatch::log::Init("overwatch_bag_info", log_level);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_bag_info: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::invalid_argument& e) {  // --log-level
+    std::cerr << "overwatch_bag_info: " << e.what() << std::endl;
     return 2;
   }
   try {
-    std::cout << overwatch::bag::FormatBagInfo(overwatch::bag::DescribeBagFile(argv[1]));
+    std::cout << overwatch::bag::FormatBagInfo(overwatch::bag::DescribeBagFile(file));
     return 0;
   } catch (const overwatch::bag::McapError& e) {
-    std::cerr << argv[1] << ": " << e.what() << "\n";
+    std::cerr << file << ": " << e.what() << "\n";
   } catch (const overwatch::bag::BagIoError& e) {
     std::cerr << e.what() << "\n";
   }

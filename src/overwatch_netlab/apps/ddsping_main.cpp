@@ -10,6 +10,8 @@
 // Exit codes: 0 every reply came, 1 some did not (or no echo matched), 2 setup failure.
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +23,7 @@
 #include "overwatch/dds/stop_signal.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/netlab/probe_stats.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -51,7 +54,9 @@ bool AwaitReply(dds::Reader<RobotMessage>& reader, std::uint32_t number, Clock::
 }
 
 int Run(const Args& a, const std::atomic<bool>& stop) {
-  const dds::Participant p(dds::ParticipantOptions::FromEnvironment(a.domain, "overwatch_netlab_ddsping"));
+  dds::ParticipantOptions options = dds::ParticipantOptions::FromEnvironment(a.domain, "overwatch_netlab_ddsping");
+  options.qos = {};  // the probe's own QoS is part of what it measures: no OVERWATCH_QOS_FILE
+  const dds::Participant p(options);
   const dds::QosProfile qos = dds::QosProfile::Messages().WithReliability(dds::Reliability::kReliable);
   dds::Writer<RobotMessage> writer(p, a.topic, qos);
   dds::Reader<RobotMessage> reader(p, a.reply, qos);
@@ -98,10 +103,16 @@ int main(int argc, char** argv) {
   app.add_option("--timeout-s", a.timeout_s, "give up after")->check(CLI::Range(0.1, 3600.0));
   app.add_option("--topic", a.topic, "ping topic (the echo's --topic)");
   app.add_option("--reply", a.reply, "reply topic (the echo's --reply)");
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
   try {
     app.parse(argc, argv);
+    overwatch::log::Init("overwatch_netlab_ddsping", log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_netlab_ddsping: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::invalid_argument& e) {  // --log-level
     std::cerr << "overwatch_netlab_ddsping: " << e.what() << std::endl;
     return 2;
   }

@@ -14,10 +14,13 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "overwatch/netlab/lab_layout.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -106,10 +109,16 @@ int main(int argc, char** argv) {
   app.add_option("--link", a.links, "SELECTOR:KEY=VALUE,... override (repeatable)");
   app.add_option("--json", a.json, "write the report's network block here");
   app.add_option("--counters", a.counters, "measured counters to put in the block");
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
   try {
     app.parse(argc, argv);
+    overwatch::log::Init("overwatch_netlab_plan", log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_netlab_plan: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::invalid_argument& e) {  // --log-level
     std::cerr << "overwatch_netlab_plan: " << e.what() << std::endl;
     return 2;
   }

@@ -23,11 +23,14 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "overwatch/netlab/probe_stats.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -160,10 +163,16 @@ int main(int argc, char** argv) {
   source->add_option("--count", a.count, "packets")->check(CLI::Range(1, 10000000));
   source->add_option("--interval-us", a.interval_us, "between packets")->check(CLI::Range(0, 10000000));
   source->add_option("--size", a.size, "UDP payload bytes")->check(CLI::Range(16, 65000));
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
   try {
     app.parse(argc, argv);
+    overwatch::log::Init("overwatch_netlab_probe", log_level);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::invalid_argument& e) {  // --log-level
     std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
     return 2;
   }
