@@ -20,6 +20,7 @@ PACKAGES=(
   zlib1g-dev libzstd-dev liblz4-dev
   openssl libssl-dev
   iptables libnetfilter-queue-dev
+  python3 python3-yaml python3-matplotlib
 )
 # node and npm run the MCAP interop test (npm's @mcap/core, pinned). Some images ship a
 # nodejs that bundles npm; Debian's npm package would conflict with it, so npm (and Debian's

@@ -1,0 +1,124 @@
+"""What a run measures, from the files the run leaves (no node or mission change needed):
+the JSON report (both transports) and, over DDS, each behavior's log (JSON lines:
+`{"t", "sent": {"n", "text", "stamp_ns"}}`, `{"t", "received": {"from", "n", "text"}}`).
+
+- delivery_ratio: distinct (sender, number) pairs received by the companion over the messages
+  it could have received (those sent while it was still logging); in-process: the report's
+  received / (sent x (robots - 1)).
+- latency (sim ms): receipt time at the receiver (its behavior tick) minus the sender's
+  publication time, both on rt/clock; first receipt of each message. Over DDS only: the
+  in-process report does not list its deliveries.
+- duplicates: receipts of a (sender, number) already received.
+- handoff_stalls: WATCH episodes longer than HANDOFF_STALL_S of sim time (a watcher waiting
+  for the hand-off), from the report's state transitions; an episode still open at the end of
+  the run counts when it is already longer.
+"""
+import json
+import math
+
+HANDOFF_STALL_S = 20.0
+
+
+def percentile(values, q):
+    """Linear-interpolated percentile (q in [0, 100]) of a non-empty list; None when empty."""
+    if not values:
+        return None
+    v = sorted(values)
+    pos = (len(v) - 1) * q / 100.0
+    lo, hi = math.floor(pos), math.ceil(pos)
+    return v[lo] + (v[hi] - v[lo]) * (pos - lo)
+
+
+def read_behavior_log(path):
+    """(sent {n: t}, received [(from, n, t)], last t); a truncated last line is ignored."""
+    sent, received, last_t = {}, [], 0.0
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    for i, line in enumerate(lines):
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            if i >= len(lines) - 2:   # a node killed mid-write
+                break
+            raise ValueError(f"{path}: line {i + 1}: not JSON") from None
+        t = float(rec.get("t", 0.0))
+        last_t = max(last_t, t)
+        if "sent" in rec:
+            sent.setdefault(int(rec["sent"]["n"]), t)
+        elif "received" in rec:
+            r = rec["received"]
+            received.append((str(r["from"]), int(r["n"]), t))
+    return sent, received, last_t
+
+
+def message_metrics(logs):
+    """logs: {robot: behavior log path}. Delivery, latencies (sim ms) and duplicates."""
+    parsed = {robot: read_behavior_log(path) for robot, path in logs.items()}
+    latencies, duplicates, expected, delivered = [], 0, 0, 0
+    for receiver, (_, received, last_t) in parsed.items():
+        seen = set()
+        for sender, n, t in received:
+            if (sender, n) in seen:
+                duplicates += 1
+                continue
+            seen.add((sender, n))
+            sent_t = parsed.get(sender, ({}, [], 0))[0].get(n)
+            if sent_t is not None:
+                latencies.append((t - sent_t) * 1000.0)
+        for sender, (sent, _, _) in parsed.items():
+            if sender == receiver:
+                continue
+            could = {n for n, t in sent.items() if t <= last_t}
+            expected += len(could)
+            delivered += len({n for s, n in seen if s == sender and n in could})
+    return {
+        "delivery_ratio": delivered / expected if expected else None,
+        "latencies_ms": latencies,
+        "duplicates": duplicates,
+    }
+
+
+def handoff_stalls(report):
+    """WATCH episodes over HANDOFF_STALL_S, from report["transitions"]."""
+    end = float(report.get("sim_time_s") or 0.0)
+    watch_since, stalls = {}, 0
+    for tr in sorted(report.get("transitions", []), key=lambda x: x["t_s"]):
+        robot = tr["robot"]
+        if robot in watch_since:
+            if tr["t_s"] - watch_since.pop(robot) > HANDOFF_STALL_S:
+                stalls += 1
+        if tr["to"] == "WATCH":
+            watch_since[robot] = tr["t_s"]
+    return stalls + sum(1 for t in watch_since.values() if end - t > HANDOFF_STALL_S)
+
+
+def report_metrics(report):
+    """The outcome keys of a mission report (either transport), flattened for runs.csv."""
+    robots = report.get("robots", {})
+    msgs = report.get("messages", {})
+    sent, received = msgs.get("sent"), msgs.get("received")
+    peers = max(len(robots) - 1, 1)
+    return {
+        "success": bool(report.get("success")),
+        "sim_time_s": report.get("sim_time_s"),
+        "both_moving_s": report.get("both_moving_s"),
+        "bounds_in_cover": report.get("bounds_in_cover"),
+        "bounds_total": report.get("bounds_total"),
+        "collisions": sum(int(r.get("collisions") or 0) for r in robots.values()),
+        "danger_events": report.get("danger_events"),
+        "failures": ";".join(f"{f.get('kind')}:{f.get('robot')}" for f in report.get("failures", [])),
+        "msgs_sent": sent,
+        "msgs_received": received,
+        "delivery_ratio": (received / (sent * peers)) if sent else None,
+        "handoff_stalls": handoff_stalls(report),
+    }
+
+
+def summarize_latencies(latencies):
+    return {
+        "latency_p50_ms": percentile(latencies, 50),
+        "latency_p95_ms": percentile(latencies, 95),
+        "latency_max_ms": max(latencies) if latencies else None,
+    }
