@@ -9,9 +9,10 @@ the JSON report (both transports) and, over DDS, each behavior's log (JSON lines
   publication time, both on rt/clock; first receipt of each message. Over DDS only: the
   in-process report does not list its deliveries.
 - duplicates: receipts of a (sender, number) already received.
-- handoff_stalls: WATCH episodes longer than HANDOFF_STALL_S of sim time (a watcher waiting
-  for the hand-off), from the report's state transitions; an episode still open at the end of
-  the run counts when it is already longer.
+- handoff_stalls: hand-offs for which a watcher waited more than HANDOFF_STALL_S of sim time:
+  from its companion's arrival (the companion enters WATCH or END while it watches) to its own
+  leaving WATCH, from the report's state transitions; a wait still open at the end of the run
+  counts when it is already longer. handoff_wait_max_s: the longest wait.
 """
 import json
 import math
@@ -80,18 +81,28 @@ def message_metrics(logs):
     }
 
 
-def handoff_stalls(report):
-    """WATCH episodes over HANDOFF_STALL_S, from report["transitions"]."""
+def handoff_waits(report):
+    """Every hand-off wait (sim s), from report["transitions"]: a wait starts when a robot
+    arrives (enters WATCH or END) while every other robot is in WATCH, and ends for each of
+    those when it leaves WATCH; one still open at the end of the run lasts until then."""
     end = float(report.get("sim_time_s") or 0.0)
-    watch_since, stalls = {}, 0
+    state, since, waits = {}, {}, []
     for tr in sorted(report.get("transitions", []), key=lambda x: x["t_s"]):
-        robot = tr["robot"]
-        if robot in watch_since:
-            if tr["t_s"] - watch_since.pop(robot) > HANDOFF_STALL_S:
-                stalls += 1
-        if tr["to"] == "WATCH":
-            watch_since[robot] = tr["t_s"]
-    return stalls + sum(1 for t in watch_since.values() if end - t > HANDOFF_STALL_S)
+        robot, t = tr["robot"], float(tr["t_s"])
+        if robot in since and tr["to"] != "WATCH":
+            waits.append(t - since.pop(robot))
+        state[robot] = tr["to"]
+        others = [r for r in state if r != robot]
+        if tr["to"] in ("WATCH", "END") and others and all(state[r] == "WATCH" for r in others):
+            for r in others:
+                since.setdefault(r, t)
+    return waits + [end - t for t in since.values()]
+
+
+def handoff_stalls(report):
+    """(hand-off waits over HANDOFF_STALL_S, the longest wait or None)."""
+    waits = handoff_waits(report)
+    return sum(1 for w in waits if w > HANDOFF_STALL_S), (max(waits) if waits else None)
 
 
 def report_metrics(report):
@@ -100,6 +111,7 @@ def report_metrics(report):
     msgs = report.get("messages", {})
     sent, received = msgs.get("sent"), msgs.get("received")
     peers = max(len(robots) - 1, 1)
+    stalls, longest = handoff_stalls(report)
     return {
         "success": bool(report.get("success")),
         "sim_time_s": report.get("sim_time_s"),
@@ -112,7 +124,8 @@ def report_metrics(report):
         "msgs_sent": sent,
         "msgs_received": received,
         "delivery_ratio": (received / (sent * peers)) if sent else None,
-        "handoff_stalls": handoff_stalls(report),
+        "handoff_stalls": stalls,
+        "handoff_wait_max_s": None if longest is None else round(longest, 3),
     }
 
 

@@ -41,8 +41,11 @@ class Run:
 
     @property
     def run_id(self):
-        return (f"{self.transport}-{self.vendor}-{self.arena}-s{self.seed}-d{_num(self.delay_ms)}"
-                f"-j{_num(self.jitter_ms)}-l{_num(self.loss)}-r{_num(self.rate_kbit)}-q{self.qos}")
+        grid = (f"{self.arena}-s{self.seed}-d{_num(self.delay_ms)}-j{_num(self.jitter_ms)}"
+                f"-l{_num(self.loss)}")
+        if self.transport == "inproc":   # no vendor, QoS or bandwidth
+            return f"inproc-{grid}"
+        return f"dds-{self.vendor}-{grid}-r{_num(self.rate_kbit)}-q{self.qos}"
 
     @property
     def cell(self):

@@ -87,5 +87,5 @@ class Progress:
 
     def end(self):
         self.stop_tick.set()
-        if self.total:
+        if self.total and self.tty:
             self._print(final=True)

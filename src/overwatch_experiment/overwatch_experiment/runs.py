@@ -18,6 +18,15 @@ from . import metrics
 # Exit codes of the children that mean "interrupted": the run leaves no row.
 INTERRUPTED = (130, 143, -signal.SIGINT, -signal.SIGTERM)
 STOP_GRACE_S = 20.0   # launch_sim stops its nodes (8 s) and its lab; then SIGKILL
+TIMED_OUT = "timeout"
+# Wall time a run may take beyond its sim budget: start-up, lab, slow machine.
+TIMEOUT_SLACK_S = 180.0
+
+
+def timeout_s(run):
+    """Wall seconds after which a run is stopped: its max sim time at its pace, plus slack."""
+    pace = run.rtf if run.transport == "dds" else 20.0   # in-process runs go ~50x real time
+    return run.max_sim_time_s / pace + TIMEOUT_SLACK_S
 
 COLUMNS = [
     "run_id", "transport", "vendor", "arena", "seed", "link_delay_ms", "link_jitter_ms",
@@ -25,7 +34,7 @@ COLUMNS = [
     "exit_code", "success", "sim_time_s", "wall_time_s", "both_moving_s", "bounds_in_cover",
     "bounds_total", "collisions", "danger_events", "failures", "behavior_end", "msgs_sent",
     "msgs_received", "delivery_ratio", "latency_p50_ms", "latency_p95_ms", "latency_max_ms",
-    "duplicates", "handoff_stalls", "error",
+    "duplicates", "handoff_stalls", "handoff_wait_max_s", "error",
 ]
 
 
@@ -64,9 +73,15 @@ class Child:
         self.proc = subprocess.Popen(argv, env=env, stdout=self.log, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL, start_new_session=True)
 
-    def wait(self):
+    def wait(self, timeout_s):
+        """The exit code, or TIMED_OUT (the child stopped) when it runs past timeout_s."""
         try:
-            return self.proc.wait()
+            try:
+                return self.proc.wait(timeout=timeout_s)
+            except subprocess.TimeoutExpired:
+                self.stop()
+                self.proc.wait()
+                return TIMED_OUT
         finally:
             self.log.close()
 
@@ -119,7 +134,8 @@ def collect(run, run_dir, exit_code, wall_s, robots):
         with open(report_path, encoding="utf-8") as f:
             report = json.load(f)
     except (OSError, json.JSONDecodeError):
-        row.update(success=False, error=f"no report (exit {exit_code}, see {run_dir}/run.log)")
+        why = "timed out: stopped" if exit_code == TIMED_OUT else f"exit {exit_code}"
+        row.update(success=False, error=f"no report ({why}, see {run_dir}/run.log)")
         return row, latencies
     row.update(metrics.report_metrics(report))
     if run.transport == "dds":

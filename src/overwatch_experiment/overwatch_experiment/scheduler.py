@@ -60,7 +60,7 @@ class Scheduler:
                 return
             child = runs.Child(argv, env, os.path.join(run_dir, "run.log"))
             self.children[slot] = child
-        code = child.wait()
+        code = child.wait(runs.timeout_s(run))
         with self.lock:
             self.children.pop(slot, None)
         wall = time.monotonic() - start

@@ -15,7 +15,7 @@ KEYS = ["transport", "vendor", "arena", "link_delay_ms", "link_jitter_ms", "link
         "link_rate_kbit", "qos"]
 COLUMNS = KEYS + ["runs", "successes", "success_rate", "wilson_lo", "wilson_hi",
                   "median_sim_time_s", "delivery_ratio", "latency_p50_ms", "latency_p95_ms",
-                  "both_moving_max_s", "handoff_stalls", "failures"]
+                  "both_moving_max_s", "handoff_stalls", "handoff_wait_max_s", "failures"]
 
 
 def wilson(successes, n, z=Z95):
@@ -61,6 +61,7 @@ def cells(rows, out_dir):
         lat = [v for r in group for v in read_latencies(out_dir, r["run_id"])]
         moving = [x for x in (_float(r["both_moving_s"]) for r in group) if x is not None]
         stalls = [x for x in (_float(r["handoff_stalls"]) for r in group) if x is not None]
+        waits = [x for x in (_float(r["handoff_wait_max_s"]) for r in group) if x is not None]
         fails = sorted({r["behavior_end"] or r["failures"] or r["error"]
                         for r in group if r not in ok})
         cell = dict(zip(KEYS, key))
@@ -72,6 +73,7 @@ def cells(rows, out_dir):
                     latency_p95_ms=metrics.percentile(lat, 95),
                     both_moving_max_s=max(moving) if moving else None,
                     handoff_stalls=sum(stalls) if stalls else None,
+                    handoff_wait_max_s=max(waits) if waits else None,
                     failures=" ".join(f for f in fails if f))
         out.append(cell)
     return out
@@ -94,12 +96,13 @@ def write(cells_, out_dir, plan_name):
     lines = [f"# Experiment {plan_name}: summary", "",
              "Per cell: success rate with its Wilson 95 % interval, median mission time of the "
              "successful runs (sim s), mean delivery ratio, message latency p50/p95 (sim ms, "
-             "DDS only), worst both_moving_s, hand-off stalls (WATCH > 20 s). Impairment per "
+             "DDS only), worst both_moving_s, hand-off stalls (a watcher waiting > 20 s) and the "
+             "longest hand-off wait. Impairment per "
              "robot link (the in-process run gets the two-link path).", "",
              "| transport | vendor | arena | delay ms | jitter ms | loss | rate kbit | qos | runs "
              "| success | 95 % CI | time s | delivery | p50 ms | p95 ms | both moving s | stalls "
-             "| failures |",
-             "|" + "---|" * 18]
+             "| longest wait s | failures |",
+             "|" + "---|" * 19]
     for c in cells_:
         lines.append("| " + " | ".join([
             c["transport"], c["vendor"], c["arena"], _fmt(_float(c["link_delay_ms"])),
@@ -110,6 +113,7 @@ def write(cells_, out_dir, plan_name):
             _fmt(c["median_sim_time_s"], 4), _fmt(c["delivery_ratio"]),
             _fmt(c["latency_p50_ms"]), _fmt(c["latency_p95_ms"]),
             _fmt(c["both_moving_max_s"]), _fmt(c["handoff_stalls"]),
+            _fmt(c["handoff_wait_max_s"]),
             c["failures"].replace("|", "/")]) + " |")
     with open(os.path.join(out_dir, "summary.md"), "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")

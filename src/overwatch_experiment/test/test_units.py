@@ -133,17 +133,21 @@ class MetricsTest(TempDir):
         with self.assertRaises(ValueError):
             metrics.read_behavior_log(path)
 
-    def test_handoff_stalls_count_long_watches(self):
+    def test_handoff_waits_run_from_the_arrival_to_the_watcher_leaving(self):
+        def tr(t, robot, to):
+            return {"t_s": t, "robot": robot, "from": "", "to": to}
         report = {"sim_time_s": 100.0, "transitions": [
-            {"t_s": 5, "robot": "r4", "from": "START", "to": "WATCH"},
-            {"t_s": 30, "robot": "r4", "from": "WATCH", "to": "BOUND FORWARD"},   # 25 s: stall
-            {"t_s": 6, "robot": "r5", "from": "START", "to": "BOUND FORWARD"},
-            {"t_s": 20, "robot": "r5", "from": "BOUND FORWARD", "to": "WATCH"},
-            {"t_s": 35, "robot": "r5", "from": "WATCH", "to": "BOUND FORWARD"},  # 15 s: fine
-            {"t_s": 50, "robot": "r4", "from": "BOUND FORWARD", "to": "WATCH"}]}  # open, 50 s
-        self.assertEqual(metrics.handoff_stalls(report), 2)
-        report["sim_time_s"] = 60.0
-        self.assertEqual(metrics.handoff_stalls(report), 1)
+            tr(1, "r4", "BOUND FORWARD"), tr(1, "r5", "WATCH"),   # r5 watches r4's bound
+            tr(30, "r4", "WATCH"),                               # r4 arrives: r5's wait starts
+            tr(31, "r5", "BOUND FORWARD"),                       # 1 s
+            tr(40, "r5", "WATCH"),                               # r5 arrives: r4's wait
+            tr(65, "r4", "BOUND FORWARD"),                       # 25 s: a stall
+            tr(70, "r4", "END")]}                                # r5 waits until the end
+        self.assertEqual([round(w, 3) for w in metrics.handoff_waits(report)], [1, 25, 30])
+        self.assertEqual(metrics.handoff_stalls(report), (2, 30))
+        report["sim_time_s"] = 85.0
+        self.assertEqual(metrics.handoff_stalls(report), (1, 25))
+        self.assertEqual(metrics.handoff_stalls({"sim_time_s": 5, "transitions": []}), (0, None))
 
     def test_percentile(self):
         self.assertIsNone(metrics.percentile([], 50))
