@@ -98,16 +98,8 @@ int main(int argc, char** argv) {
   app.add_option("--dir", dir, "where the bench's file is written")->check(CLI::ExistingDirectory);
   app.add_option("--mib", total_mib, "MiB of frames per run")->check(CLI::Range(1.0, 65536.0));
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_bag_bench", log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_bag_bench: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_bag_bench: " << e.what() << std::endl;
-    return 2;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_bag_bench", log_level)) {
+    return *code;
   }
   std::mt19937 rng(589);
   std::vector<Bytes> frames;

@@ -16,16 +16,8 @@ int main(int argc, char** argv) {
   CLI::App app("overwatch_bag_info: what is in an MCAP bag");
   app.add_option("file", file, "the bag (.mcap)")->required();
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_bag_info", log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_bag_info: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_bag_info: " << e.what() << std::endl;
-    return 2;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_bag_info", log_level)) {
+    return *code;
   }
   try {
     std::cout << overwatch::bag::FormatBagInfo(overwatch::bag::DescribeBagFile(file));

@@ -325,17 +325,8 @@ int main(int argc, char** argv) {
   app.add_flag("--reliable", a.reliable, "internal: reliable image sink");
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init(a.role.empty() ? "overwatch_dds_bench" : "overwatch_dds_bench/" + a.role,
-                         log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_dds_bench: " << e.what() << std::endl;
-    return overwatch::dds::kSetupExitCode;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_dds_bench: " << e.what() << std::endl;
-    return overwatch::dds::kSetupExitCode;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_dds_bench", log_level)) {
+    return *code;
   }
 
   const overwatch::dds::StopSignal stop_signal;

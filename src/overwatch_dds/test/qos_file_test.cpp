@@ -95,7 +95,9 @@ TEST(QosFile, ShippedVariantsChangeOnlyWhatTheyName) {
   for (const char* name : {"messages_reliable.yaml", "lease_3s.yaml", "messages_depth1.yaml"}) {
     const QosFile file = QosFile::Load(kQosDir / name);
     for (const QosProfile& p : NamedProfiles()) {
-      if (p.name != "messages") EXPECT_EQ(file.Apply(p), p) << name << " changed " << p.name;
+      if (p.name != "messages") {
+        EXPECT_EQ(file.Apply(p), p) << name << " changed " << p.name;
+      }
     }
   }
 }

@@ -145,17 +145,12 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", a.timeout_s, "seconds before giving up")->check(CLI::PositiveNumber);
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_dds_peer", log_level);
-    if (a.role == "echo" && a.reply.empty()) throw CLI::ValidationError("--reply", "required");
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_dds_peer: " << e.what() << std::endl;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_dds_peer", log_level)) {
+    return *code;
+  }
+  if (a.role == "echo" && a.reply.empty()) {
+    std::cerr << "overwatch_dds_peer: --reply: required" << std::endl;
     return overwatch::dds::kSetupExitCode;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_dds_peer: " << e.what() << std::endl;
-    return 2;
   }
 
   const overwatch::dds::StopSignal stop_signal;

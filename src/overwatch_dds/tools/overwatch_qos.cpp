@@ -36,16 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("file", file, "QoS YAML (default: OVERWATCH_QOS_FILE, else built-ins)");
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_qos", log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_qos: " << e.what() << std::endl;
-    return overwatch::dds::kSetupExitCode;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_qos: " << e.what() << std::endl;
-    return 2;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_qos", log_level)) {
+    return *code;
   }
   try {
     const overwatch::dds::QosFile qos =

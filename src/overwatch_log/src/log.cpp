@@ -58,4 +58,20 @@ void Init(std::string_view node, std::string_view level_text, spdlog::sink_ptr s
   spdlog::set_default_logger(std::move(logger));
 }
 
+std::optional<int> ParseAndInit(CLI::App& app, int argc, const char* const* argv,
+                                std::string_view node, const std::string& level,
+                                std::ostream& err) {
+  try {
+    app.parse(argc, argv);
+    Init(node, level);
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    err << node << ": " << e.what() << std::endl;
+  } catch (const std::invalid_argument& e) {  // the log level
+    err << node << ": " << e.what() << std::endl;
+  }
+  return kBadInputExitCode;
+}
+
 }  // namespace overwatch::log

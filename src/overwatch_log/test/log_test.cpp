@@ -4,6 +4,8 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
@@ -89,6 +91,33 @@ TEST(Log, TheOptionIsParsedByCli11) {
   const char* argv[] = {"prog", "--log-level", "trace"};
   app.parse(3, const_cast<char**>(argv));
   EXPECT_EQ(level, "trace");
+}
+
+// ParseAndInit: go on after a good command line; one line and exit 2 for a bad option or level.
+TEST(Log, ParseAndInitGoesOnOrGivesTheExitCode) {
+  ASSERT_EQ(unsetenv(kLevelEnvVar), 0);
+  struct Case {
+    std::vector<const char*> argv;
+    std::optional<int> code;
+    std::string line;
+  };
+  const std::vector<Case> cases = {
+      {{"prog", "--log-level", "debug"}, std::nullopt, ""},
+      {{"prog"}, std::nullopt, ""},
+      {{"prog", "--log-level", "loud"}, kBadInputExitCode,
+       "prog: --log-level: 'loud' is not a log level (trace, debug, info, warn, error, critical, off)\n"},
+      {{"prog", "--bogus"}, kBadInputExitCode, "prog: The following arguments were not expected: --bogus\n"},
+  };
+  for (const Case& c : cases) {
+    CLI::App app;
+    std::string level;
+    AddLogLevelOption(app, level);
+    std::ostringstream err;
+    EXPECT_EQ(ParseAndInit(app, static_cast<int>(c.argv.size()), c.argv.data(), "prog", level, err),
+              c.code) << c.argv.back();
+    EXPECT_EQ(err.str(), c.line);
+  }
+  EXPECT_EQ(spdlog::default_logger()->level(), spdlog::level::info);  // the last good Init
 }
 
 }  // namespace

@@ -126,19 +126,13 @@ int main(int argc, char** argv) {
   app.add_option("--maxlen", a.maxlen, "packets the kernel queue holds")->check(CLI::Range(1u, 1000000u));
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_netlab_delayer", log_level);
-    if (a.jitter_us > a.delay_us) {
-      throw CLI::ValidationError("--jitter-us", std::to_string(a.jitter_us) + " exceeds --delay-us " +
-                                                    std::to_string(a.delay_us));
-    }
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_netlab_delayer: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_netlab_delayer: " << e.what() << std::endl;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_netlab_delayer",
+                                                     log_level)) {
+    return *code;
+  }
+  if (a.jitter_us > a.delay_us) {
+    std::cerr << "overwatch_netlab_delayer: --jitter-us: " << a.jitter_us << " exceeds --delay-us "
+              << a.delay_us << std::endl;
     return 2;
   }
   try {

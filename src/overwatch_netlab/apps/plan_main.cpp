@@ -111,16 +111,8 @@ int main(int argc, char** argv) {
   app.add_option("--counters", a.counters, "measured counters to put in the block");
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_netlab_plan", log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_netlab_plan: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_netlab_plan: " << e.what() << std::endl;
-    return 2;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_netlab_plan", log_level)) {
+    return *code;
   }
   try {
     return Run(a);

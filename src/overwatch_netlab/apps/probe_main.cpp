@@ -165,16 +165,8 @@ int main(int argc, char** argv) {
   source->add_option("--size", a.size, "UDP payload bytes")->check(CLI::Range(16, 65000));
   std::string log_level;
   overwatch::log::AddLogLevelOption(app, log_level);
-  try {
-    app.parse(argc, argv);
-    overwatch::log::Init("overwatch_netlab_probe", log_level);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::invalid_argument& e) {  // --log-level
-    std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
-    return 2;
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_netlab_probe", log_level)) {
+    return *code;
   }
   RealTime();
   return sink->parsed() ? Sink(a) : Source(a);

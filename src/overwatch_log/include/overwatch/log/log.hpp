@@ -5,6 +5,7 @@
 // on stderr. Libraries log through spdlog's default logger (spdlog::info(...)) and never
 // configure it. The level comes from --log-level (AddLogLevelOption), else the environment
 // variable OVERWATCH_LOG_LEVEL, else info.
+#include <iostream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,5 +37,14 @@ void AddLogLevelOption(CLI::App& app, std::string& level);
 // Throws std::invalid_argument for a bad level. Call once per process, before any thread logs.
 void Init(std::string_view node, std::string_view level_text = {},
           spdlog::sink_ptr sink = nullptr);
+
+// The start of every executable's main: parses app (which has AddLogLevelOption(app, level))
+// and calls Init(node, level). Returns nullopt to go on, else the code main returns: 0 after
+// --help (printed by CLI11), kBadInputExitCode after a bad option or log level, reported on
+// err as one line "<node>: <what>".
+inline constexpr int kBadInputExitCode = 2;
+std::optional<int> ParseAndInit(CLI::App& app, int argc, const char* const* argv,
+                                std::string_view node, const std::string& level,
+                                std::ostream& err = std::cerr);
 
 }  // namespace overwatch::log
