@@ -302,7 +302,12 @@ ow_netns_counters() {
     pkts=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && $0 !~ / -j / { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
     drop=$(echo "$rules" | awk -v c="$chain" 'index($0, c) && / -j DROP/ { gsub(/[\[\]]/, ""); split($1, n, ":"); print n[1] }')
     local line="$robot $way packets=${pkts:-0} dropped=${drop:-0}" log
-    log=$(awk -v r="$robot" -v w="$way" '$2 == r && $3 == w { print $4 }' "$dir/delayers.stopped" 2>/dev/null)
+    # No delayers.stopped when no link has a delay or jitter: no delayer ran (and awk on a
+    # missing file fails, which set -e callers would take for a failed run).
+    log=""
+    if [ -f "$dir/delayers.stopped" ]; then
+      log=$(awk -v r="$robot" -v w="$way" '$2 == r && $3 == w { print $4 }' "$dir/delayers.stopped")
+    fi
     if [ -n "$log" ] && grep -q stopped "$log" 2>/dev/null; then
       local stats q u
       stats=$(grep stopped "$log" | tail -n 1)
