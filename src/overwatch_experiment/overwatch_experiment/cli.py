@@ -105,8 +105,12 @@ def prepare(a):
     root = source_root()
     plan = plan_mod.load(a.plan, root)
     if a.list:
-        for r in plan.runs:
-            print(r.run_id)
+        try:
+            for r in plan.runs:
+                print(r.run_id)
+            sys.stdout.flush()
+        except BrokenPipeError:   # `--list | head`
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return None
     check_tools(plan)
     os.makedirs(a.out, exist_ok=True)
@@ -119,8 +123,8 @@ def prepare(a):
 
 def finish(out_dir, plan, interrupted):
     rows = read_rows(os.path.join(out_dir, "runs.csv"))
-    wanted = {r.run_id for r in plan.runs}
-    rows = [r for r in rows if r["run_id"] in wanted]
+    order = {r.run_id: i for i, r in enumerate(plan.runs)}
+    rows = sorted((r for r in rows if r["run_id"] in order), key=lambda r: order[r["run_id"]])
     cells = summary.cells(rows, out_dir)
     summary.write(cells, out_dir, plan.name)
     if not interrupted and rows:

@@ -6,8 +6,9 @@ the JSON report (both transports) and, over DDS, each behavior's log (JSON lines
   it could have received (those sent while it was still logging); in-process: the report's
   received / (sent x (robots - 1)).
 - latency (sim ms): receipt time at the receiver (its behavior tick) minus the sender's
-  publication time, both on rt/clock; first receipt of each message. Over DDS only: the
-  in-process report does not list its deliveries.
+  publication time, each on its own view of rt/clock; first receipt of each message. Over DDS
+  only: the in-process report does not list its deliveries. Negative when the receiver's clock
+  lags the sender's (rt/clock samples lost at start-up): kept, not hidden.
 - duplicates: receipts of a (sender, number) already received.
 - handoff_stalls: hand-offs for which a watcher waited more than HANDOFF_STALL_S of sim time:
   from its companion's arrival (the companion enters WATCH or END while it watches) to its own
@@ -66,8 +67,8 @@ def message_metrics(logs):
                 continue
             seen.add((sender, n))
             sent_t = parsed.get(sender, ({}, [], 0))[0].get(n)
-            if sent_t is not None:
-                latencies.append((t - sent_t) * 1000.0)
+            if sent_t is not None:   # 1 us: below the logs' resolution, no float noise
+                latencies.append(round((t - sent_t) * 1000.0, 3))
         for sender, (sent, _, _) in parsed.items():
             if sender == receiver:
                 continue
@@ -130,8 +131,10 @@ def report_metrics(report):
 
 
 def summarize_latencies(latencies):
+    def r(x):
+        return None if x is None else round(x, 3)
     return {
-        "latency_p50_ms": percentile(latencies, 50),
-        "latency_p95_ms": percentile(latencies, 95),
-        "latency_max_ms": max(latencies) if latencies else None,
+        "latency_p50_ms": r(percentile(latencies, 50)),
+        "latency_p95_ms": r(percentile(latencies, 95)),
+        "latency_max_ms": r(max(latencies)) if latencies else None,
     }
