@@ -33,6 +33,20 @@ def _label(c):
     return f"{c['transport']}{vendor} {c['arena']}{qos}"
 
 
+def _finish(ax, title, xlabel, ylabel, legend_title):
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(title=legend_title, fontsize=7, title_fontsize=7)
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
 def _grid(n):
     cols = min(n, 3)
     rows = (n + cols - 1) // cols
@@ -55,15 +69,9 @@ def success_vs_loss(cells, path):
             err = [[c["success_rate"] - c["wilson_lo"] for c in line],
                    [c["wilson_hi"] - c["success_rate"] for c in line]]
             ax.errorbar(x, y, yerr=err, marker="o", capsize=3, label=f"{delay:g} ms")
-        ax.set_title(title, fontsize=9)
-        ax.set_xlabel("loss per link (%)")
-        ax.set_ylabel("success rate")
         ax.set_ylim(-0.05, 1.05)
-        ax.grid(alpha=0.3)
-        ax.legend(title="delay per link", fontsize=7, title_fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+        _finish(ax, title, "loss per link (%)", "success rate", "delay per link")
+    _save(fig, path)
 
 
 def mission_time_vs_delay(cells, path):
@@ -76,14 +84,8 @@ def mission_time_vs_delay(cells, path):
             ax.plot([_f(c["link_delay_ms"]) for c in line],
                     [c["median_sim_time_s"] for c in line], marker="o",
                     label=f"{100 * loss:g} %")
-        ax.set_title(title, fontsize=9)
-        ax.set_xlabel("delay per link (ms)")
-        ax.set_ylabel("median mission time (sim s)")
-        ax.grid(alpha=0.3)
-        ax.legend(title="loss per link", fontsize=7, title_fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+        _finish(ax, title, "delay per link (ms)", "median mission time (sim s)", "loss per link")
+    _save(fig, path)
 
 
 def latency_cdf(rows, out_dir, path):
@@ -100,15 +102,10 @@ def latency_cdf(rows, out_dir, path):
             if lat:
                 ax.plot(lat, [(i + 1) / len(lat) for i in range(len(lat))],
                         label=f"{qos} ({len(lat)} msgs)")
-        ax.set_title(f"dds {vendor}: all cells pooled", fontsize=9)
-        ax.set_xlabel("latency, publication to receipt (sim ms)")
-        ax.set_ylabel("fraction of messages")
         ax.set_xscale("symlog", linthresh=100)
-        ax.grid(alpha=0.3)
-        ax.legend(title="QoS variant", fontsize=7, title_fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+        _finish(ax, f"dds {vendor}: all cells pooled", "latency, publication to receipt (sim ms)",
+                "fraction of messages", "QoS variant")
+    _save(fig, path)
 
 
 def inproc_vs_dds(cells, path):
@@ -139,9 +136,7 @@ def inproc_vs_dds(cells, path):
     if not cell_keys:
         ax_s.set_title("no cell ran on both transports", fontsize=9)
     fig.suptitle("in-process channel vs DDS, same cells (delay, loss per link)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    _save(fig, path)
 
 
 def write_all(cells, rows, out_dir):
