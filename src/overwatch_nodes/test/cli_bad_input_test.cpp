@@ -74,6 +74,7 @@ void WriteFixtures(const TempDir& dir) {
   Write(dir / "behavior_garbage.jsonl", tick + "\n\x01\xfe{{not json\n" + tick + "\n");
   Write(dir / "behavior_truncated.jsonl", tick + "\n" + R"({"t":1,"sta)" + "\n" + tick + "\n");
   Write(dir / "behavior_bad_state.jsonl", R"({"t":0,"state":"DANCING","v":0,"w":0})" "\n");
+  Write(dir / "bad_qos.yaml", "profiles:\n  messages:\n    depth: 0\n");
 }
 
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
@@ -116,6 +117,9 @@ const std::string kMap = "@BIN@/overwatch_map_server";
 const std::string kReport = "@BIN@/overwatch_deploy_report";
 const std::map<std::string, std::string> kBogusVendor{{"OVERWATCH_DDS", "bogus"}};
 const std::map<std::string, std::string> kNoConfig{{"OVERWATCH_DDS_CONFIG", "@DIR@/none.xml"}};
+// OVERWATCH_QOS_FILE (docs/dds.md): read by every node's participant options.
+const std::map<std::string, std::string> kBadQos{{"OVERWATCH_QOS_FILE", "@DIR@/bad_qos.yaml"}};
+const std::vector<std::string> kBadQosLine{"@DIR@/bad_qos.yaml", "profiles.messages.depth", ": 0:"};
 
 std::vector<BadInput> WorldCases() {
   const std::string lab = Lab();
@@ -138,6 +142,7 @@ std::vector<BadInput> WorldCases() {
        {"@DIR@/bad_value.yaml", "wall_height", "tall"}},
       {"world_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, nothing},
       {"world_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, nothing},
+      {"world_qos_file_bad", run, kBadQosLine, kBadQos, nothing},
   };
 }
 
@@ -153,6 +158,9 @@ std::vector<BadInput> BridgeCases() {
        {"backend", "bogus"}},
       {"bridge_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"bridge_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+      {"bridge_qos_file_bad", run, kBadQosLine, kBadQos},
+      {"bridge_qos_file_missing", run, {"@DIR@/none_qos.yaml", "cannot be read"},
+       {{"OVERWATCH_QOS_FILE", "@DIR@/none_qos.yaml"}}},
   };
 }
 
@@ -174,6 +182,7 @@ std::vector<BadInput> BehaviorCases() {
        {"companion", "r4"}},
       {"behavior_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, {"@DIR@/b.jsonl"}},
       {"behavior_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, {"@DIR@/b.jsonl"}},
+      {"behavior_qos_file_bad", run, kBadQosLine, kBadQos, {"@DIR@/b.jsonl"}},
   };
 }
 
@@ -193,6 +202,7 @@ std::vector<BadInput> MapServerCases() {
        {"--png", "@DIR@/nodir"}},
       {"map_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"map_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+      {"map_qos_file_bad", run, kBadQosLine, kBadQos},
   };
 }
 
