@@ -55,7 +55,7 @@ target_link_libraries(overwatch_nodes_report PUBLIC overwatch_nodes_world overwa
 
 add_executable(overwatch_deploy_report apps/deploy_report_main.cpp)
 overwatch_target_defaults(overwatch_deploy_report)
-target_link_libraries(overwatch_deploy_report PRIVATE overwatch_nodes_report CLI11::CLI11)
+target_link_libraries(overwatch_deploy_report PRIVATE overwatch_nodes_report overwatch::dds CLI11::CLI11)
 
 # The nodes' DDS-free logic: command watchdog, companion monitor, behavior driver.
 add_library(overwatch_nodes_logic

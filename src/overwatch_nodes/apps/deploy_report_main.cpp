@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli_exit.hpp"
+#include "overwatch/dds/qos_file.hpp"
 #include "overwatch/mission/mission_pictures.hpp"
 #include "overwatch/mission/mission_report.hpp"
 #include "overwatch/nodes/report/deploy_report.hpp"
@@ -62,6 +63,20 @@ void AddNetworkBlock(nlohmann::json& report, const std::string& network_file) {
   if (!network_file.empty()) report["network"] = ReadJson(network_file);
 }
 
+// The QoS of the run's nodes (docs/dds.md): every named profile after OVERWATCH_QOS_FILE, which
+// launch_sim passes to every node and to this report; a key the file leaves out is the code's
+// (and the nodes' options') value. Kept in the report as `deployment.qos`.
+void AddQosBlock(nlohmann::json& report) {
+  const overwatch::dds::QosFile file = overwatch::dds::QosFile::FromEnvironment();
+  nlohmann::json qos{{"file", file.empty() ? nlohmann::json(nullptr) : nlohmann::json(file.path().string())}};
+  for (const overwatch::dds::QosProfile& p : overwatch::dds::NamedProfiles()) {
+    for (const auto& [key, value] : overwatch::dds::QosKeyValues(file.Apply(p))) {
+      qos["profiles"][p.name][key] = value;
+    }
+  }
+  report["deployment"]["qos"] = qos;
+}
+
 int Run(const Args& args) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadArena(args.arena);
   nr::DeployRun run;
@@ -87,6 +102,7 @@ int Run(const Args& args) {
                              "--vendors");
   nlohmann::json report = nr::DeployReportJson(run, outcome, vendors, {{"world", world}});
   AddNetworkBlock(report, args.network);
+  AddQosBlock(report);
   overwatch::mission::WriteReport(args.report, report);
   const auto& r = outcome.result;
   std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
