@@ -21,10 +21,12 @@ using std::chrono::milliseconds;
   if (geteuid() != 0) GTEST_SKIP() << "needs root (network namespaces, iptables, tc)"
 
 std::unique_ptr<Child> LaunchSimNetns(const TempDir& dir, int domain, const std::string& vendors,
-                                      std::vector<std::string> link_options) {
+                                      std::vector<std::string> link_options,
+                                      const std::string& qos_file = "") {
   const char* path = std::getenv("PATH");
-  const std::map<std::string, std::string> env{
+  std::map<std::string, std::string> env{
       {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")}};
+  if (!qos_file.empty()) env["OVERWATCH_QOS_FILE"] = qos_file;  // every node's QoS (docs/dds.md)
   std::vector<std::string> argv{
       "/bin/bash", SourceRoot() + "/deploy/launch_sim.sh", "--arena", Lab(), "--seed", "1",
       "--vendor", vendors, "--domain", std::to_string(domain), "--out-dir", dir / "out",
@@ -97,8 +99,10 @@ std::string AwaitRunningLab(Child& launch, int domain) {
 // The lab mission with 200 ms and 20 % loss on every robot link (so 400 ms and 36 % robot to
 // robot). Checks the lab: it applied what was asked (loss measured on every link direction), the
 // report records it, nothing is left. Returns the report (empty if none).
-nlohmann::json LossyLabMission(const TempDir& dir, int domain, const std::string& vendors) {
-  auto launch = LaunchSimNetns(dir, domain, vendors, {"--link-delay-ms", "200", "--link-loss", "0.2"});
+nlohmann::json LossyLabMission(const TempDir& dir, int domain, const std::string& vendors,
+                               const std::string& qos_file = "") {
+  auto launch = LaunchSimNetns(dir, domain, vendors, {"--link-delay-ms", "200", "--link-loss", "0.2"},
+                               qos_file);
   const std::optional<int> code = launch->WaitExit(milliseconds(1500 * 1000));
   EXPECT_TRUE(code.has_value()) << launch->Log();
   const std::string tag = LabTag(launch->Log());
@@ -144,15 +148,20 @@ TEST(E2eNetns, LabMissionWith200MsAnd20PercentLossSucceedsOnCyclone) {
   ExpectMissionDone(LossyLabMission(dir, 207, "r4=cyclonedds,r5=cyclonedds"));
 }
 
-// Fails today with a robot on Fast DDS: a Fast DDS reader of the companion's line loses the
-// writer's liveliness (1 s lease) and its behavior ends COMPANION_LOST: both on Fast DDS within
-// 2 s of the start, r4 Fast DDS / r5 Cyclone after about a minute of sim time (measured in
-// docs/network.md). Run with --gtest_also_run_disabled_tests; the QoS-file work is to fix it.
-TEST(E2eNetns, DISABLED_LabMissionWith200MsAnd20PercentLossSucceedsWithFastDds) {
+// With a robot on Fast DDS and the built-in 1 s liveliness lease this fails: a Fast DDS reader
+// of the companion's line loses the writer's liveliness and its behavior ends COMPANION_LOST
+// (0 of 4 runs per pairing, docs/experiments.md). With the 3 s lease of config/qos/lease_3s.yaml,
+// given to every node by OVERWATCH_QOS_FILE, 4 of 4 succeeded; the report names the file.
+TEST(E2eNetns, LabMissionWith200MsAnd20PercentLossSucceedsWithFastDdsAnd3sLease) {
   SKIP_UNLESS_ROOT();
   TempDir dir;
   ShmJanitor janitor;
-  ExpectMissionDone(LossyLabMission(dir, 207, "r4=fastdds,r5=cyclonedds"));
+  const std::string lease3 = SourceRoot() + "/config/qos/lease_3s.yaml";
+  const nlohmann::json r = LossyLabMission(dir, 207, "r4=fastdds,r5=cyclonedds", lease3);
+  ExpectMissionDone(r);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r.at("deployment").at("qos").at("file"), lease3);
+  EXPECT_EQ(r.at("deployment").at("qos").at("profiles").at("messages").at("liveliness_lease"), "3s");
 }
 
 // Signals a running lab run (SIGINT to its process group, as Ctrl-C; or to the launcher alone)
