@@ -106,7 +106,7 @@ TEST(Log, ParseAndInitGoesOnOrGivesTheExitCode) {
       {{"prog"}, std::nullopt, ""},
       {{"prog", "--log-level", "loud"}, kBadInputExitCode,
        "prog: --log-level: 'loud' is not a log level (trace, debug, info, warn, error, critical, off)\n"},
-      {{"prog", "--bogus"}, kBadInputExitCode, "prog: The following arguments were not expected: --bogus\n"},
+      {{"prog", "--bogus"}, kBadInputExitCode, "prog: The following argument was not expected: --bogus\n"},
   };
   for (const Case& c : cases) {
     CLI::App app;
