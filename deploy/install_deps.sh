@@ -21,6 +21,7 @@ PACKAGES=(
   openssl libssl-dev
   iptables libnetfilter-queue-dev
   clang-14 libclang-rt-14-dev
+  python3 python3-yaml python3-matplotlib
 )
 # node and npm run the MCAP interop test (npm's @mcap/core, pinned). Some images ship a
 # nodejs that bundles npm; Debian's npm package would conflict with it, so npm (and Debian's

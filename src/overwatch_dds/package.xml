@@ -13,10 +13,13 @@
   <depend>overwatch_msgs</depend>
   <depend>overwatch_robot</depend>
   <depend>overwatch_core</depend>
+  <depend>overwatch_log</depend>
   <depend>libfastrtps-dev</depend>
   <depend>cyclonedds-dev</depend>
   <depend>libspdlog-dev</depend>
+  <depend>yaml-cpp</depend>
   <depend>libcli11-dev</depend>
+  <depend>nlohmann-json3-dev</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
   <test_depend>gtest</test_depend>

@@ -9,6 +9,7 @@ find_package(overwatch_log REQUIRED)
 find_package(overwatch_sim REQUIRED)
 find_package(overwatch_mission REQUIRED)
 find_package(overwatch_nodes REQUIRED)
+find_package(overwatch_dds REQUIRED)  # the report's deployment.qos (QosFile, NamedProfiles)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -20,7 +21,7 @@ target_link_libraries(overwatch_report PUBLIC overwatch::nodes_logs overwatch::m
 
 add_executable(overwatch_deploy_report apps/deploy_report_main.cpp)
 overwatch_target_defaults(overwatch_deploy_report)
-target_link_libraries(overwatch_deploy_report PRIVATE overwatch_report overwatch::log CLI11::CLI11)
+target_link_libraries(overwatch_deploy_report PRIVATE overwatch_report overwatch::log overwatch::dds CLI11::CLI11)
 install(TARGETS overwatch_deploy_report RUNTIME DESTINATION bin)
 
 include(CTest)

@@ -13,6 +13,7 @@
   <depend>overwatch_sim</depend>
   <depend>overwatch_mission</depend>
   <depend>overwatch_nodes</depend>
+  <depend>overwatch_dds</depend>
   <depend>libcli11-dev</depend>
   <depend>nlohmann-json3-dev</depend>
   <test_depend>gtest</test_depend>

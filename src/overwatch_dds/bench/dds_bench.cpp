@@ -20,6 +20,8 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +30,7 @@
 #include "dds_roles.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/stop_signal.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -320,7 +323,11 @@ int main(int argc, char** argv) {
   app.add_option("--impl", a.impl, "internal: echo over dds | raw")->check(CLI::IsMember({"dds", "raw"}));
   app.add_option("--domain", a.domain, "internal: the child's domain");
   app.add_flag("--reliable", a.reliable, "internal: reliable image sink");
-  CLI11_PARSE(app, argc, argv);
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_dds_bench", log_level)) {
+    return *code;
+  }
 
   const overwatch::dds::StopSignal stop_signal;
   const std::atomic<bool>& stop = stop_signal.flag();

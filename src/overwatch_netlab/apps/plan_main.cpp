@@ -14,10 +14,13 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "overwatch/netlab/lab_layout.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -106,12 +109,10 @@ int main(int argc, char** argv) {
   app.add_option("--link", a.links, "SELECTOR:KEY=VALUE,... override (repeatable)");
   app.add_option("--json", a.json, "write the report's network block here");
   app.add_option("--counters", a.counters, "measured counters to put in the block");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_netlab_plan: " << e.what() << std::endl;
-    return 2;
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_netlab_plan", log_level)) {
+    return *code;
   }
   try {
     return Run(a);

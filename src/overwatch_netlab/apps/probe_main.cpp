@@ -23,11 +23,14 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "overwatch/netlab/probe_stats.hpp"
+#include "overwatch/log/log.hpp"
 
 namespace {
 
@@ -160,12 +163,10 @@ int main(int argc, char** argv) {
   source->add_option("--count", a.count, "packets")->check(CLI::Range(1, 10000000));
   source->add_option("--interval-us", a.interval_us, "between packets")->check(CLI::Range(0, 10000000));
   source->add_option("--size", a.size, "UDP payload bytes")->check(CLI::Range(16, 65000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "overwatch_netlab_probe: " << e.what() << std::endl;
-    return 2;
+  std::string log_level;
+  overwatch::log::AddLogLevelOption(app, log_level);
+  if (const auto code = overwatch::log::ParseAndInit(app, argc, argv, "overwatch_netlab_probe", log_level)) {
+    return *code;
   }
   RealTime();
   return sink->parsed() ? Sink(a) : Source(a);

@@ -76,6 +76,7 @@ void WriteFixtures(const TempDir& dir) {
   Write(dir / "bad_robot_type.yaml", robot_with("width_px: 320", "width_px: wide"));
   Write(dir / "bad_robot_side.yaml", robot_with("side: rear}", "side: top}"));
   Write(dir / "bad_robot_speed.yaml", robot_with("max_speed_mps: 0.5", "max_speed_mps: -0.5"));
+  Write(dir / "bad_qos.yaml", "profiles:\n  messages:\n    depth: 0\n");
 }
 
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
@@ -117,6 +118,9 @@ const std::string kBehavior = "@BIN@/overwatch_behavior";
 const std::string kMap = "@BIN@/overwatch_map_server";
 const std::map<std::string, std::string> kBogusVendor{{"OVERWATCH_DDS", "bogus"}};
 const std::map<std::string, std::string> kNoConfig{{"OVERWATCH_DDS_CONFIG", "@DIR@/none.xml"}};
+// OVERWATCH_QOS_FILE (docs/dds.md): read by every node's participant options.
+const std::map<std::string, std::string> kBadQos{{"OVERWATCH_QOS_FILE", "@DIR@/bad_qos.yaml"}};
+const std::vector<std::string> kBadQosLine{"@DIR@/bad_qos.yaml", "profiles.messages.depth", ": 0:"};
 
 std::vector<BadInput> WorldCases() {
   const std::string lab = Lab();
@@ -151,6 +155,7 @@ std::vector<BadInput> WorldCases() {
        {{"OVERWATCH_LOG_LEVEL", "shout"}}, nothing},
       {"world_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, nothing},
       {"world_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, nothing},
+      {"world_qos_file_bad", run, kBadQosLine, kBadQos, nothing},
   };
 }
 
@@ -179,6 +184,9 @@ std::vector<BadInput> BridgeCases() {
        {"--log-level", "loud"}},
       {"bridge_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"bridge_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+      {"bridge_qos_file_bad", run, kBadQosLine, kBadQos},
+      {"bridge_qos_file_missing", run, {"@DIR@/none_qos.yaml", "cannot be read"},
+       {{"OVERWATCH_QOS_FILE", "@DIR@/none_qos.yaml"}}},
   };
 }
 
@@ -208,6 +216,7 @@ std::vector<BadInput> BehaviorCases() {
        {{"OVERWATCH_LOG_LEVEL", "shout"}}, {"@DIR@/b.jsonl"}},
       {"behavior_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor, {"@DIR@/b.jsonl"}},
       {"behavior_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig, {"@DIR@/b.jsonl"}},
+      {"behavior_qos_file_bad", run, kBadQosLine, kBadQos, {"@DIR@/b.jsonl"}},
   };
 }
 
@@ -235,6 +244,7 @@ std::vector<BadInput> MapServerCases() {
        {"--log-level", "loud"}},
       {"map_dds_bogus", run, {"OVERWATCH_DDS", "bogus"}, kBogusVendor},
       {"map_dds_config_missing", run, {"@DIR@/none.xml"}, kNoConfig},
+      {"map_qos_file_bad", run, kBadQosLine, kBadQos},
   };
 }
 
