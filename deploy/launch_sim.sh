@@ -147,7 +147,7 @@ n_robots=$(echo $robots | wc -w)
 ow_enclave /world
 ow_start world "$out_dir/world.log" "${in_base[@]+"${in_base[@]}"}" overwatch_world --arena "$arena" --seed "$seed" \
   --rtf "$rtf" --domain "$domain" --socket-dir "$run_dir" --truth-log "$out_dir/truth.csv" \
-  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots)) "${robot_args[@]}"
+  --summary "$out_dir/world_summary.json" --wait-readers $((2 * n_robots)) --start-timeout 120 "${robot_args[@]}"
 for r in $robots; do
   ow_wait_for_file "$run_dir/$r.sock" 20 "$(ow_pid world)" || {
     echo "launch_sim: the world did not start (see $out_dir/world.log):" >&2

@@ -1,5 +1,5 @@
 // The impairment a lab link applies, measured with UDP probes across real namespaces: one-way
-// delay (median within 1 ms of the request), loss (within 3 points at 1,000 packets), jitter and
+// delay (median within 1 ms of the request), loss (within 2 points at 10,000 packets), jitter and
 // packet order, rate, per direction, and sim time scaled to wall time by --rtf.
 #include "lab_support.hpp"
 
@@ -46,16 +46,20 @@ TEST(LinkMeasured, RobotToRobotCrossesTheSendersUpAndTheReceiversDown) {
   EXPECT_LT(Median(back), 1.0) << back.dump();
 }
 
-TEST(LinkMeasured, LossEachWayWithinThreePointsAtAThousandPackets) {
+// The loss is the kernel's random draw (iptables statistic), which cannot be seeded. At 1,000
+// packets the standard error at 35 % is 1.5 points, so "within 3 points" would fail about one
+// run in twenty by chance alone; at 10,000 it is 0.48 points, and 2 points is over 4 of them:
+// a stricter claim than 3 points at 1,000 that fails only when the loss applied is wrong.
+TEST(LinkMeasured, LossEachWayWithinTwoPointsAtTenThousandPackets) {
   SKIP_UNLESS_ROOT();
   Lab lab({"--robots", "r4", "--link", "r4.up:loss=0.2", "--link", "r4.down:loss=0.35"});
   ASSERT_TRUE(lab.ok()) << lab.error();
-  const nlohmann::json up = Probe(lab, "r4", "base", 1000, 500);
-  const nlohmann::json down = Probe(lab, "base", "r4", 1000, 500);
+  const nlohmann::json up = Probe(lab, "r4", "base", 10000, 200);
+  const nlohmann::json down = Probe(lab, "base", "r4", 10000, 200);
   ASSERT_FALSE(up.empty());
   ASSERT_FALSE(down.empty());
-  EXPECT_NEAR(up.at("loss").get<double>(), 0.20, 0.03) << up.dump();
-  EXPECT_NEAR(down.at("loss").get<double>(), 0.35, 0.03) << down.dump();
+  EXPECT_NEAR(up.at("loss").get<double>(), 0.20, 0.02) << up.dump();
+  EXPECT_NEAR(down.at("loss").get<double>(), 0.35, 0.02) << down.dump();
   EXPECT_EQ(up.at("duplicates"), 0);
   ::testing::Test::RecordProperty("up_loss", std::to_string(up.at("loss").get<double>()));
   ::testing::Test::RecordProperty("down_loss", std::to_string(down.at("loss").get<double>()));

@@ -3,11 +3,12 @@
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //                   [--robot-config FILE] [--log-level L]
 //   overwatch_world --arena FILE --list-robots | --print-extent
-//                   [--wait-readers N]
+//                   [--wait-readers N] [--start-timeout S]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
-// connected and rt/clock has --wait-readers readers (unless --no-wait). Every robot is built
-// from --robot-config (default: the installed ATRV-Jr).
+// connected and rt/clock has --wait-readers readers (unless --no-wait); if that takes more than
+// --start-timeout wall seconds (default 0: forever; launch_sim passes 120), it exits 1 naming
+// what is missing. Every robot is built from --robot-config (default: the installed ATRV-Jr).
 // Logs through overwatch_log as node "world" (--log-level, else OVERWATCH_LOG_LEVEL); bad input
 // is one line "overwatch_world: ..." on stderr and exit code 2.
 // Exit codes: 0 clean stop, 1 runtime failure, 2 bad input or setup failure.
@@ -15,10 +16,13 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/conversions.hpp"
@@ -51,6 +55,7 @@ struct Args {
   bool print_extent = false;
   int domain = 0;
   int wait_readers = 0;
+  double start_timeout_s = 0;  // wall seconds the start gate may stay shut; 0: forever
   std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   nw::WorldLoopOptions loop;
@@ -96,8 +101,27 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   nw::WorldLoopHooks hooks;
   hooks.clock = [&](std::int64_t t) { clock.Write(overwatch::dds::ToClock(t)); };
   if (!args.no_wait) {
-    hooks.ready = [&] {
-      return server.all_connected() && clock.events().counts().matched >= args.wait_readers;
+    // A node that never comes (a refused secure handshake, a bridge that died at start) must
+    // not hold the run forever: past --start-timeout the world ends with one line saying who
+    // is missing (exit 1), and the launcher stops the rest.
+    const auto gate_opened = std::chrono::steady_clock::now();
+    hooks.ready = [&, gate_opened] {
+      const int matched = clock.events().counts().matched;
+      if (server.all_connected() && matched >= args.wait_readers) return true;
+      const double waited_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - gate_opened).count();
+      if (args.start_timeout_s > 0 && waited_s > args.start_timeout_s) {
+        std::string missing;
+        for (const std::string& name : world.robot_names()) {
+          if (!server.connected(name)) missing += (missing.empty() ? "" : ",") + name;
+        }
+        throw std::runtime_error(
+            "not started after " + std::to_string(static_cast<int>(args.start_timeout_s)) +
+            " s (--start-timeout): bridges not connected: " +
+            (missing.empty() ? std::string("none") : missing) + "; rt/clock has " +
+            std::to_string(matched) + " of " + std::to_string(args.wait_readers) + " readers");
+      }
+      return false;
     };
   }
   hooks.truth = [&](double t, const std::string& robot, const overwatch::sim::GroundTruth& g) {
@@ -141,6 +165,11 @@ int main(int argc, char** argv) {
   app.add_option("--wait-readers", args.wait_readers,
                  "also hold sim time until rt/clock has this many readers")
       ->check(CLI::Range(0, 100));
+  app.add_option("--start-timeout", args.start_timeout_s,
+                 "wall seconds to wait for every bridge and clock reader before giving up "
+                 "(exit 1); 0: wait forever")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);

@@ -111,6 +111,28 @@ TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
   ExpectOneLineAndExitCode2(GetParam(), dir);
 }
 
+// Not bad input but a start that never completes (no bridge ever connects, as when a secure
+// handshake is refused): past --start-timeout the world ends by itself, exit 1, naming who is
+// missing, instead of holding sim time at 0 forever.
+TEST(WorldStart, NoBridgeWithinTheStartTimeoutEndsTheWorldWithExit1NamingTheMissing) {
+  TempDir dir;
+  const char* path = std::getenv("PATH");
+  const std::map<std::string, std::string> env{
+      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
+      {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
+  Child child({std::string(OVERWATCH_NODES_BIN_DIR) + "/overwatch_world", "--arena", Lab(),
+               "--domain", "228", "--socket-dir", (dir / "sock").string(), "--wait-readers", "4",
+               "--start-timeout", "1"},
+              env, dir / "output.log", /*own_group=*/true);
+  const std::optional<int> code = child.WaitExit(milliseconds(15000));
+  const std::string out = child.Log();
+  ASSERT_TRUE(code.has_value()) << "still waiting after 15 s:\n" << out;
+  EXPECT_EQ(*code, 1) << out;
+  EXPECT_NE(out.find("not started after 1 s"), std::string::npos) << out;
+  EXPECT_NE(out.find("bridges not connected: r4,r5"), std::string::npos) << out;
+  EXPECT_NE(out.find("rt/clock has 0 of 4 readers"), std::string::npos) << out;
+}
+
 // Shorthands for the tables.
 const std::string kWorld = "@BIN@/overwatch_world";
 const std::string kBridge = "@BIN@/overwatch_bridge";
@@ -136,6 +158,8 @@ std::vector<BadInput> WorldCases() {
       {"world_rtf_minus_1", {kWorld, "--arena", lab, "--rtf", "-1"}, {"rtf", "-1"}},
       {"world_rtf_nan", {kWorld, "--arena", lab, "--rtf", "nan"}, {"rtf", "nan"}},
       {"world_rtf_text", {kWorld, "--arena", lab, "--rtf", "fast"}, {"--rtf", "fast"}},
+      {"world_start_timeout_negative", {kWorld, "--arena", lab, "--start-timeout", "-1"},
+       {"--start-timeout", "-1"}},
       {"world_arena_missing", {kWorld, "--arena", "@DIR@/none.yaml"}, {"@DIR@/none.yaml"}},
       {"world_arena_bad_key", {kWorld, "--arena", "@DIR@/bad_key.yaml"},
        {"@DIR@/bad_key.yaml", "wal_height"}},
