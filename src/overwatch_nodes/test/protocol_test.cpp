@@ -176,14 +176,14 @@ TEST(Protocol, MutatedFramesDecodeAndEncodeBackOrAreRefusedWithAWireError) {
     Put(e, value);
     return e.Take();
   };
-  sonar::SonarRing ring{};
-  for (int i = 0; i < sonar::kNumSonars; ++i) ring[i] = 0.5 + i;
+  robot::SonarRing ring{};
+  for (int i = 0; i < robot::kNumSonars; ++i) ring[i] = 0.5 + i;
   ring[2] = std::numeric_limits<double>::infinity();
-  behavior::CameraFrame frame;
+  robot::CameraFrame frame;
   frame.rgb = cv::Mat(3, 4, CV_8UC3, cv::Scalar(10, 20, 30));
   frame.stamp_ns = 123;
   frame.pan_rad = 0.5;
-  behavior::LadarScan scan{-1.5, 0.01, 8.0, {1.0f, 2.5f, std::numeric_limits<float>::infinity()}};
+  robot::LadarScan scan{-1.5, 0.01, 8.0, {1.0f, 2.5f, std::numeric_limits<float>::infinity()}};
   const Truth truth{{2.0, 3.0, -1.0}, {0.5, 0.1}, 12.5, 3};
   const Odometry2D odometry{{1.25, -3.5, 0.75}, {0.4, -0.2}};
   int accepted = 0;
