@@ -50,13 +50,20 @@ overwatch_fuzz_library(fuzz_protocol
   SOURCES ${PKG}/overwatch_core/src/protocol/robot_message.cpp
   INCLUDES ${PKG}/overwatch_core/include)
 
+# The bottom packages everything above builds on: option and config errors, YAML fields, and
+# the robot interface's config loader (the simulator's robots come from config/robots/).
+file(GLOB FUZZ_UTIL_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_util/src/*.cpp)
+file(GLOB FUZZ_ROBOT_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_robot/src/*.cpp)
+overwatch_fuzz_library(fuzz_robot
+  SOURCES ${FUZZ_UTIL_SOURCES} ${FUZZ_ROBOT_SOURCES}
+  INCLUDES ${PKG}/overwatch_util/include ${PKG}/overwatch_robot/include
+  LIBS opencv_core Eigen3::Eigen yaml-cpp)
+
 file(GLOB FUZZ_SIM_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_sim/src/*.cpp)
 overwatch_fuzz_library(fuzz_sim
   SOURCES ${FUZZ_SIM_SOURCES}
-          ${PKG}/overwatch_core/src/util/require.cpp
-          ${PKG}/overwatch_core/src/sonar/sonar_layout.cpp
   INCLUDES ${PKG}/overwatch_core/include ${PKG}/overwatch_sim/include ${PKG}/overwatch_sim/src
-  LIBS opencv_core opencv_imgproc Eigen3::Eigen yaml-cpp)
+  LIBS fuzz_robot opencv_core opencv_imgproc Eigen3::Eigen yaml-cpp)
 
 overwatch_fuzz_library(fuzz_world_ipc
   SOURCES ${PKG}/overwatch_nodes/src/world/wire.cpp
@@ -87,7 +94,7 @@ file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_core/src/map/*.cp
 overwatch_fuzz_library(fuzz_core
   SOURCES ${FUZZ_CORE_SOURCES}
   INCLUDES ${PKG}/overwatch_core/include
-  LIBS opencv_core opencv_imgproc Eigen3::Eigen)
+  LIBS fuzz_robot opencv_core opencv_imgproc Eigen3::Eigen)
 file(GLOB FUZZ_CONVERSIONS_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_dds/src/conversions_*.cpp)
 overwatch_fuzz_library(fuzz_dds_conversions
   SOURCES ${FUZZ_CONVERSIONS_SOURCES}
@@ -118,7 +125,8 @@ overwatch_fuzz_support(fuzz_check SOURCES support/fuzz_check.cpp)
 overwatch_fuzz_support(fuzz_yaml_mutator SOURCES support/yaml_mutator.cpp LIBS yaml-cpp)
 overwatch_fuzz_support(fuzz_sim_checks SOURCES support/sim_checks.cpp LIBS fuzz_check fuzz_sim)
 target_compile_definitions(fuzz_sim_checks PRIVATE
-  OVERWATCH_FUZZ_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas")
+  OVERWATCH_FUZZ_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas"
+  OVERWATCH_FUZZ_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots")
 overwatch_fuzz_support(fuzz_mcap_checks SOURCES support/mcap_checks.cpp LIBS fuzz_check fuzz_bag)
 overwatch_fuzz_support(fuzz_dds_checks SOURCES support/dds_core_checks.cpp
   LIBS fuzz_check fuzz_dds_conversions)

@@ -94,7 +94,7 @@ void CheckToCore(const msgs::OccupancyGrid& grid) {
 
 void CheckToCore(const msgs::LaserScan& scan) {
   CheckStamp(scan.header.stamp);
-  const behavior::LadarScan core = dds::ToCore(scan);
+  const robot::LadarScan core = dds::ToCore(scan);
   OW_FUZZ_CHECK(Same(core.angle_min_rad, scan.angle_min) &&
                     Same(core.angle_increment_rad, scan.angle_increment) &&
                     Same(core.range_max_m, scan.range_max) &&
@@ -107,7 +107,7 @@ void CheckToCore(const msgs::LaserScan& scan) {
 
 void CheckToCore(const msgs::SonarRing& ring) {
   CheckStamp(ring.header.stamp);
-  const sonar::SonarRing core = dds::ToCore(ring);
+  const robot::SonarRing core = dds::ToCore(ring);
   for (std::size_t i = 0; i < core.size(); ++i) {
     OW_FUZZ_CHECK(Same(core[i], ring.ranges[i]), "sonar " + std::to_string(i));
   }

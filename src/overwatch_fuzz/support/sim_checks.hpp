@@ -4,12 +4,17 @@
 #include <string>
 
 #include "fuzz_check.hpp"
+#include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/world.hpp"
 
 namespace overwatch::fuzz {
 
 // config/arenas/lab.yaml, loaded once.
 const sim::Arena& Lab();
+
+// config/robots/atrv_jr.yaml, loaded once, with 64x48 cameras: the frame's size does not change
+// the geometry, and speed does matter.
+const robot::RobotConfig& SmallCameraRobot();
 
 // A loader's keyed error (sim::ArenaError, sim::SimOptionsError): one line
 // "<source>: <key>: <problem>", with the file, key and problem it names not empty.
@@ -22,7 +27,8 @@ void ExpectKeyedError(const KeyedError& e, const std::string& source, const char
 
 // Every robot drives forward and turns for 0.3 s with both cameras panned; then sonar, LADAR,
 // compass, odometry, ground truth and (when render is true) both cameras are read and checked:
-// sonar in [kMinRangeM, kMaxRangeM] or +inf; LADAR beams as configured (none when disabled),
+// sonar in the robot config's [min_range_m, max_range_m] or +inf; LADAR beams as configured
+// (none when not fitted),
 // never NaN; frames of the configured size, CV_8UC3; poses finite.
 void DriveAndSense(sim::World& world, bool render);
 

@@ -21,13 +21,6 @@ using namespace overwatch;
 
 const char* const kSource = "fuzz.yaml";
 
-sim::SimOptions SmallCameras() {
-  sim::SimOptions o;
-  o.camera.width_px = 64;  // the frame's size does not change the geometry; speed does matter
-  o.camera.height_px = 48;
-  return o;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -48,10 +41,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::Fail(std::string("an accepted arena fails ValidateArena: ") + e.what());
   }
 
-  const sim::SimOptions options = SmallCameras();
-  const bool camera_above_walls = options.camera.mount_height_m >= arena.wall_height_m;
+  const robot::RobotConfig& robot = fuzz::SmallCameraRobot();
+  const bool camera_above_walls = robot.camera.mount_height_m >= arena.wall_height_m;
   try {
-    sim::World world(arena, options, 1);
+    sim::World world(arena, sim::SimOptions{}, robot, 1);
     OW_FUZZ_CHECK(!camera_above_walls, "the World accepts wall_height " +
                                            std::to_string(arena.wall_height_m) +
                                            " at or below the camera");

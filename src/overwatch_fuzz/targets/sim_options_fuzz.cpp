@@ -42,9 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::Fail(std::string("accepted options fail Validate(): ") + e.what());
   }
   try {
-    sim::World world(fuzz::Lab(), options, 1);
-    const bool render = options.camera.width_px * options.camera.height_px <= 640 * 480;
-    fuzz::DriveAndSense(world, render);
+    sim::World world(fuzz::Lab(), options, fuzz::SmallCameraRobot(), 1);
+    fuzz::DriveAndSense(world, true);
   } catch (const std::invalid_argument& e) {
     fuzz::ExpectOneLine(e, "World");
   }

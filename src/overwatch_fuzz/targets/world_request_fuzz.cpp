@@ -16,6 +16,7 @@
 #include "overwatch/nodes/world/protocol.hpp"
 #include "overwatch/nodes/world/world_dispatch.hpp"
 #include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/simulated_robot.hpp"
 #include "overwatch/sim/world.hpp"
 #include "sim_checks.hpp"
 
@@ -92,10 +93,9 @@ void CheckResponse(const wire::Bytes& request, const wire::Bytes& response) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  sim::SimOptions options;
-  options.camera.width_px = 64;  // the frame's size is not what is being tested
-  options.camera.height_px = 48;
-  sim::World world(fuzz::Lab(), options, 1);
+  // 64x48 cameras: the frame's size is not what is being tested.
+  sim::World world(fuzz::Lab(), sim::SimOptions{}, fuzz::SmallCameraRobot(), 1);
+  sim::SimulatedRobot r4(world, "r4");
   std::size_t at = 0;
   while (at < size) {
     std::size_t n = size - at;
@@ -105,7 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const wire::Bytes request(data + at, data + at + n);
     at += n;
-    CheckResponse(request, Dispatch(world, "r4", request));
+    CheckResponse(request, Dispatch(r4, request));
     world.Step(0.05);
   }
   return 0;

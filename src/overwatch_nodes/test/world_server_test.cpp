@@ -173,16 +173,17 @@ TEST(WorldDispatch, MalformedRequestsGetBadRequestNotACrash) {
 
 // Found by the world_request fuzz target: HELLO did not check for the end of the request.
 TEST(WorldDispatch, AHelloWithTrailingBytesIsABadRequest) {
-  sim::World world(TwoRobotRoom(), sim::SimOptions{}, 1);
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
+  sim::SimulatedRobot r4(world, "r4");
   wire::Encoder hello;
   hello.U8(static_cast<std::uint8_t>(Op::kHello));
   hello.U32(kProtocolVersion);
   wire::Bytes request = hello.Take();
-  const wire::Bytes good = Dispatch(world, "r4", request);
+  const wire::Bytes good = Dispatch(r4, request);
   wire::Decoder ok(good);
   EXPECT_EQ(GetResponseHeader(ok).status, Status::kOk);
   request.push_back(0x11);
-  const wire::Bytes bad = Dispatch(world, "r4", request);
+  const wire::Bytes bad = Dispatch(r4, request);
   wire::Decoder d(bad);
   EXPECT_EQ(GetResponseHeader(d).status, Status::kBadRequest);
 }
