@@ -120,10 +120,10 @@ TEST(WorldStart, NoBridgeWithinTheStartTimeoutEndsTheWorldWithExit1NamingTheMiss
   const std::map<std::string, std::string> env{
       {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
       {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
-  Child child({std::string(OVERWATCH_NODES_BIN_DIR) + "/overwatch_world", "--arena", Lab(),
-               "--domain", "228", "--socket-dir", (dir / "sock").string(), "--wait-readers", "4",
-               "--start-timeout", "1"},
-              env, dir / "output.log", /*own_group=*/true);
+  const std::vector<std::string> argv{std::string(OVERWATCH_NODES_BIN_DIR) + "/overwatch_world",
+                                      "--arena", Lab(), "--domain", "228", "--socket-dir",
+                                      dir / "sock", "--wait-readers", "4", "--start-timeout", "1"};
+  Child child(argv, env, dir / "output.log", /*own_group=*/true);
   const std::optional<int> code = child.WaitExit(milliseconds(15000));
   const std::string out = child.Log();
   ASSERT_TRUE(code.has_value()) << "still waiting after 15 s:\n" << out;
