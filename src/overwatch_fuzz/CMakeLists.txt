@@ -58,6 +58,8 @@ overwatch_fuzz_library(fuzz_robot
   SOURCES ${FUZZ_UTIL_SOURCES} ${FUZZ_ROBOT_SOURCES}
   INCLUDES ${PKG}/overwatch_util/include ${PKG}/overwatch_robot/include
   LIBS opencv_core Eigen3::Eigen yaml-cpp)
+target_compile_definitions(fuzz_robot PRIVATE
+  OVERWATCH_ROBOT_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots")
 
 file(GLOB FUZZ_SIM_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_sim/src/*.cpp)
 overwatch_fuzz_library(fuzz_sim
