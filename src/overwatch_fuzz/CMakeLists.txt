@@ -132,6 +132,8 @@ target_compile_definitions(fuzz_sim_checks PRIVATE
 overwatch_fuzz_support(fuzz_mcap_checks SOURCES support/mcap_checks.cpp LIBS fuzz_check fuzz_bag)
 overwatch_fuzz_support(fuzz_dds_checks SOURCES support/dds_core_checks.cpp
   LIBS fuzz_check fuzz_dds_conversions)
+target_compile_definitions(fuzz_dds_checks PRIVATE
+  OVERWATCH_FUZZ_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots")
 
 # Replays run under the same limits as the fuzzing runs (docs/fuzzing.md); a property failure
 # aborts, a sanitizer report exits non-zero: either fails the CTest test.

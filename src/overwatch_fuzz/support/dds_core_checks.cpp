@@ -9,6 +9,7 @@
 #include "overwatch/core/map/shared_map.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/dds/conversions.hpp"
+#include "overwatch/robot/robot_config.hpp"
 
 namespace overwatch::fuzz {
 namespace {
@@ -25,9 +26,13 @@ void CheckStamp(const msgs::Time& t) {
   }
 }
 
-// The core's consumer of reports, with a small grid (the footprints are clipped to it).
+// The core's consumer of reports, with a small grid (the footprints are clipped to it) and the
+// shipped robot's sonar ring (config/robots/atrv_jr.yaml), as the map server builds it.
 map::SharedMap SmallMap() {
+  static const robot::RobotConfig robot =
+      robot::LoadRobotConfig(OVERWATCH_FUZZ_ROBOTS_DIR "/atrv_jr.yaml");
   map::SharedMapOptions o;
+  o.sonar = map::SonarModel::Of(robot.sonar);
   o.grid.width_cells = 80;
   o.grid.height_cells = 80;
   o.grid.resolution_m = 0.25;
