@@ -79,8 +79,12 @@ TEST(LinkMeasured, JitterSpreadsDelaysReorderingOnlyWhenAsked) {
   const nlohmann::json reorder = Probe(lab, "r4", "base", 500, 2000);
   ASSERT_FALSE(reorder.empty());
   EXPECT_NEAR(Median(reorder), 20.0, 1.0) << reorder.dump();
+  // Delays are drawn in [10, 30] ms. A packet is never released early, so the minimum is a
+  // hard bound. The maximum is not: it includes how late the loaded host ran the delayer
+  // (36.8 ms once, with CI's tests in parallel). So the upper bound is on p95, which is 29 ms for
+  // the draw, plus 2 ms for the host.
   EXPECT_GE(reorder.at("delay_ms").at("min").get<double>(), 9.5);
-  EXPECT_LE(reorder.at("delay_ms").at("max").get<double>(), 32.0);
+  EXPECT_LE(reorder.at("delay_ms").at("p95").get<double>(), 31.0) << reorder.dump();
   EXPECT_GT(reorder.at("reordered").get<int>(), 0);
   // Keep order: never overtaken; never faster than the smallest delay; delays only grow.
   const nlohmann::json keep = Probe(lab, "r5", "base", 500, 2000);
