@@ -115,11 +115,10 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
         for (const std::string& name : world.robot_names()) {
           if (!server.connected(name)) missing += (missing.empty() ? "" : ",") + name;
         }
-        throw std::runtime_error(
-            "not started after " + std::to_string(static_cast<int>(args.start_timeout_s)) +
-            " s (--start-timeout): bridges not connected: " +
-            (missing.empty() ? std::string("none") : missing) + "; rt/clock has " +
-            std::to_string(matched) + " of " + std::to_string(args.wait_readers) + " readers");
+        throw std::runtime_error(fmt::format(
+            "not started after {:g} s (--start-timeout): bridges not connected: {}; rt/clock has "
+            "{} of {} readers",
+            args.start_timeout_s, missing.empty() ? "none" : missing, matched, args.wait_readers));
       }
       return false;
     };
