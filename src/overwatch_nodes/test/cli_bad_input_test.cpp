@@ -82,13 +82,18 @@ void WriteFixtures(const TempDir& dir) {
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 // Runs case c with the fixtures in dir: exit code 2, exactly one line, naming what it expects.
+// The environment every node of these tests runs in: the build's executables first on PATH,
+// Fast DDS with its built-in defaults (no config file).
+std::map<std::string, std::string> NodeEnvironment() {
+  const char* path = std::getenv("PATH");
+  return {{"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
+          {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
+}
+
 void ExpectOneLineAndExitCode2(const BadInput& c, const TempDir& dir) {
   std::vector<std::string> argv;
   for (const std::string& a : c.argv) argv.push_back(Expand(a, dir));
-  const char* path = std::getenv("PATH");
-  std::map<std::string, std::string> env{
-      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
-      {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
+  std::map<std::string, std::string> env = NodeEnvironment();
   for (const auto& [k, v] : c.env) env[k] = Expand(v, dir);
   Child child(argv, env, dir / "output.log", /*own_group=*/true);
   const std::optional<int> code = child.WaitExit(milliseconds(10000));
@@ -116,14 +121,10 @@ TEST_P(CliBadInput, OneLineNamingTheInputAndExitCode2) {
 // missing, instead of holding sim time at 0 forever.
 TEST(WorldStart, NoBridgeWithinTheStartTimeoutEndsTheWorldWithExit1NamingTheMissing) {
   TempDir dir;
-  const char* path = std::getenv("PATH");
-  const std::map<std::string, std::string> env{
-      {"PATH", std::string(OVERWATCH_NODES_BIN_DIR) + ":" + (path ? path : "/usr/bin:/bin")},
-      {"OVERWATCH_DDS", "fastdds"}, {"OVERWATCH_DDS_CONFIG", ""}};
   const std::vector<std::string> argv{std::string(OVERWATCH_NODES_BIN_DIR) + "/overwatch_world",
                                       "--arena", Lab(), "--domain", "228", "--socket-dir",
                                       dir / "sock", "--wait-readers", "4", "--start-timeout", "1"};
-  Child child(argv, env, dir / "output.log", /*own_group=*/true);
+  Child child(argv, NodeEnvironment(), dir / "output.log", /*own_group=*/true);
   const std::optional<int> code = child.WaitExit(milliseconds(15000));
   const std::string out = child.Log();
   ASSERT_TRUE(code.has_value()) << "still waiting after 15 s:\n" << out;
