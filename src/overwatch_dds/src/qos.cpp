@@ -132,6 +132,10 @@ QosProfile QosProfile::Map() {
   return q;
 }
 
+QosProfile QosProfile::CoverSightings() {
+  return Make("cover", Reliability::kBestEffort, Durability::kVolatile, 100);
+}
+
 QosProfile QosProfile::Clock() {
   return Make("clock", Reliability::kBestEffort, Durability::kVolatile, 1);
 }
@@ -176,7 +180,8 @@ QosProfile QosProfile::WithLifespan(std::optional<Duration> new_lifespan) const 
 const std::vector<QosProfile>& NamedProfiles() {
   static const std::vector<QosProfile> kProfiles = {
       QosProfile::Messages(), QosProfile::Commands(), QosProfile::SensorData(),
-      QosProfile::Images(),   QosProfile::Map(),      QosProfile::Clock()};
+      QosProfile::Images(),   QosProfile::Map(),      QosProfile::Clock(),
+      QosProfile::CoverSightings()};
   return kProfiles;
 }
 

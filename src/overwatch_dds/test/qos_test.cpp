@@ -31,7 +31,12 @@ TEST(QosProfile, NamedProfilesHaveTheDocumentedSettings) {
   EXPECT_EQ(map.durability, Durability::kTransientLocal);
 
   EXPECT_EQ(QosProfile::Clock().depth, 1);
-  for (const auto& p : {messages, commands, sensors, QosProfile::Images(), map, QosProfile::Clock()}) {
+  const QosProfile cover = QosProfile::CoverSightings();
+  EXPECT_EQ(cover.reliability, Reliability::kBestEffort);
+  EXPECT_EQ(cover.durability, Durability::kVolatile);
+  EXPECT_EQ(cover.depth, 100);
+  for (const auto& p : {messages, commands, sensors, QosProfile::Images(), map, QosProfile::Clock(),
+                        cover}) {
     EXPECT_NO_THROW(p.Validate()) << p.name;
   }
 }

@@ -18,6 +18,7 @@ behavior::BehaviorOptions Briefing(const RobotSetup& setup) {
     options.endpoint_radius_m =
         behavior::TeamEndpointRadius(setup.mission->endpoint_radius_m, setup.companions.size() + 1);
     options.robot = setup.mission->robots.For(setup.name);
+    options.share_cover = setup.mission->share_cover;
   }
   return options;
 }

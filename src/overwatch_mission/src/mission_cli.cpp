@@ -46,6 +46,9 @@ void AddChannelOptions(CLI::App& cmd, MissionCliArgs& args) {
   cmd.add_option("--msg-loss", o.channel.loss_probability, "probability that a message is lost")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd.add_option("--msg-seed", o.channel_seed, "seed of loss and jitter (default: from --seed)");
+  cmd.add_option("--share-cover", args.share_cover,
+                 "robots share cover sightings and choose cover from the team's (issue 12)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd.add_option("--drop-message", args.drop_messages,
                  "drop the K-th message published (1-based, all robots; repeatable)")
       ->check(CLI::PositiveNumber);
@@ -126,6 +129,10 @@ MissionOptions ResolveOptions(const MissionCliArgs& args) {
   options.channel.jitter_s = args.msg_jitter_ms / 1000.0;
   options.realtime_factor = args.realtime ? 1.0 : 0.0;
   options.write_frames = !args.no_frames;
+  if (args.share_cover != "on" && args.share_cover != "off") {
+    throw std::invalid_argument("--share-cover: '" + args.share_cover + "' is not on or off");
+  }
+  options.share_cover = args.share_cover == "on";
   options.Validate();
   return options;
 }

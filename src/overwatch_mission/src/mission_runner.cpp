@@ -35,6 +35,14 @@ ChannelOptions SeededChannel(const MissionOptions& options, std::uint64_t seed) 
   return channel;
 }
 
+// The cover sightings' channel: the same delay, jitter and loss, its own random stream (so that
+// sharing on or off never shifts the message channel's losses).
+ChannelOptions CoverChannelOptions(const MissionOptions& options, std::uint64_t seed) {
+  ChannelOptions channel = SeededChannel(options, seed);
+  channel.seed = DeriveSeed(channel.seed ^ 0xC0BE5ull);
+  return channel;
+}
+
 }  // namespace
 
 MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& options,
@@ -43,6 +51,7 @@ MissionRunner::MissionRunner(const sim::Arena& arena, const MissionOptions& opti
       options_(options),
       seed_(seed),
       channel_(RobotNames(arena), SeededChannel(options, seed)),
+      cover_channel_(RobotNames(arena), CoverChannelOptions(options, seed)),
       metrics_(RobotNames(arena), arena.cover, options.metrics),
       physics_(options.rates.physics_hz),
       behavior_(options.rates.behavior_hz),
@@ -134,7 +143,10 @@ void MissionRunner::StepBehaviors() {
   // Every inbox is collected before any robot steps, so that with zero delay each robot hears
   // the other's messages on the next behavior tick whatever the arena order.
   const double t_s = time_s();
-  for (auto& robot : robots_) robot.pending.inbox = channel_.Receive(robot.name, now_ns_);
+  for (auto& robot : robots_) {
+    robot.pending.inbox = channel_.Receive(robot.name, now_ns_);
+    robot.pending.cover_inbox = cover_channel_.Receive(robot.name, now_ns_);
+  }
   for (std::size_t index = 0; index < robots_.size(); ++index) {
     Robot& robot = robots_[index];
     if (Silenced(robot)) {
@@ -153,6 +165,9 @@ void MissionRunner::StepBehaviors() {
     for (const auto& message : out.outbox) {
       channel_.Publish(robot.name, message, now_ns_);
       metrics_.OnPublish(t_s, message);
+    }
+    for (const auto& sighting : out.cover_outbox) {
+      cover_channel_.Publish(robot.name, sighting, now_ns_);
     }
     const bool changed = out.state != robot.last.state;
     metrics_.OnBehavior(t_s, robot.name, out, robot.body->Truth().pose);

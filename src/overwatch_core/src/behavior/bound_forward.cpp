@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "overwatch/core/behavior/cover_sighting.hpp"
+#include "overwatch/core/behavior/team_cover.hpp"
 #include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/core/behavior/eyes.hpp"
 #include "overwatch/core/vision/bearing.hpp"
@@ -18,27 +19,9 @@ constexpr double kRefineMaxShiftM = 0.5;     // ...its goal moves less than this
 constexpr double kRefineMaxTurnCos = 0.966;  // ...and its direction turns by less than 15 degrees
 constexpr double kRefineMaxTurnRadps = 0.3;
 
-// Column where the endpoint estimate falls in a frame (may lie outside the image).
-double PredictedBeaconX(const FrameRecord& frame, const WorldModel& world,
-                        const robot::CameraConfig& calibration) {
-  if (frame.beacon) return frame.beacon->x_px;
-  const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
-  if (!endpoint) return 0.5 * frame.rgb.cols;
-  const Eigen::Vector2d d = *endpoint - frame.pose.position;
-  const double angle = vision::AngleDifference(std::atan2(d.y(), d.x()), frame.pose.yaw_rad);
-  vision::CameraModel model;
-  model.width_px = frame.rgb.cols;
-  model.hfov_rad = calibration.hfov_rad;
-  return vision::AngleToPixel(std::clamp(angle, -1.5, 1.5), model);
-}
-
-std::vector<WallSegment> WallsIn(const FrameRecord& frame, const WorldModel& world,
-                                 const robot::CameraConfig& calibration) {
+std::vector<WallSegment> WallsOf(const std::vector<CoverPiece>& pieces) {
   std::vector<WallSegment> walls;
-  const double beacon_x = PredictedBeaconX(frame, world, calibration);
-  for (const CoverPiece& piece : FindCoverPieces(frame.rgb, frame.pose, calibration, beacon_x)) {
-    walls.push_back({piece.near_end, piece.far_end});
-  }
+  for (const CoverPiece& piece : pieces) walls.push_back({piece.near_end, piece.far_end});
   return walls;
 }
 
@@ -102,8 +85,8 @@ std::optional<EndSpot> BoundForward::TeamEndSpot(const WorldModel& world) const 
                        options_.endpoint_radius_m);
 }
 
-BoundForward::BoundForward(const BehaviorOptions& options)
-    : options_(options), search_(options.robot.camera) {}
+BoundForward::BoundForward(const BehaviorOptions& options, TeamCover* team)
+    : options_(options), team_(team), search_(options.robot.camera) {}
 
 void BoundForward::Start(const BoundRequest& request, const WorldModel& world) {
   request_ = request;
@@ -180,8 +163,11 @@ void BoundForward::CollectScan(const WorldModel& world) {
       continue;
     }
     done = true;
-    const std::vector<WallSegment> seen = WallsIn(*world.frame(camera), world, options_.robot.camera);
+    const FrameRecord& frame = *world.frame(camera);
+    const std::vector<CoverPiece> pieces = PiecesInFrame(frame, world, options_.robot.camera);
+    const std::vector<WallSegment> seen = WallsOf(pieces);
     walls_.insert(walls_.end(), seen.begin(), seen.end());
+    if (team_) team_->Own(pieces, frame);
   }
 }
 
@@ -192,7 +178,12 @@ void BoundForward::FinishScan(const WorldModel& world) {
     for (const WorldModel::TeammateFix& mate : world.TeammatePositions()) {
       teammates.push_back(mate.position);
     }
-    cover_ = ChooseCover(walls_, world.pose().position(), *endpoint, teammates,
+    std::vector<WallSegment> walls = walls_;
+    if (team_ && team_->enabled()) {
+      const std::vector<WallSegment> shared = TeamWalls(team_->segments(), *endpoint);
+      walls.insert(walls.end(), shared.begin(), shared.end());
+    }
+    cover_ = ChooseCover(walls, world.pose().position(), *endpoint, teammates,
                          CoverChoiceOptions::From(options_));
   }
   Enter(cover_ ? BoundPhase::kToWall : BoundPhase::kToWaypoint, world);
@@ -204,7 +195,7 @@ void BoundForward::RefineCover(const WorldModel& world) {
       std::abs(world.velocity().angular_radps) > kRefineMaxTurnRadps) {
     return;
   }
-  for (const WallSegment& wall : WallsIn(*frame, world, options_.robot.camera)) {
+  for (const WallSegment& wall : WallsOf(PiecesInFrame(*frame, world, options_.robot.camera))) {
     const bool close = world.DistanceTo(wall.near) < kRefineMaxRangeM;
     const bool same = (wall.near - cover_->wall.near).norm() < kRefineMatchM;
     if (!close || !same) continue;

@@ -37,7 +37,8 @@ BoundingBehavior::BoundingBehavior(const BehaviorOptions& options)
       messenger_(options_.robot_name, options_.teammates, options_.messages),
       coordinator_(options_.robot_name, options_.teammates, options_.start_tie_tolerance_m),
       search_(options_.robot.camera),
-      bound_(options_),
+      team_cover_(options_),
+      bound_(options_, &team_cover_),
       eyes_(options_.robot.camera) {}
 
 bool BoundingBehavior::danger_active() const {
@@ -46,6 +47,7 @@ bool BoundingBehavior::danger_active() const {
 
 Outputs BoundingBehavior::Step(const Inputs& inputs) {
   world_.Update(inputs);
+  team_cover_.Receive(inputs.cover_inbox);
   HandleMessages(inputs);
   SyncRole();
   Outputs out;
@@ -65,6 +67,7 @@ Outputs BoundingBehavior::Step(const Inputs& inputs) {
   }
   Announce();
   messenger_.Flush(world_.now_ns(), out.outbox);
+  out.cover_outbox = team_cover_.TakeOutbox();
   out.state = state_;
   out.state_changed = state_ != reported_state_;
   reported_state_ = state_;
@@ -212,6 +215,7 @@ void BoundingBehavior::Settle(Outputs& out) {
 }
 
 void BoundingBehavior::StepWatch(Outputs& out) {
+  team_cover_.Watch(world_, options_.robot.camera);
   const WatchOutput watch = eyes_.Step(world_);
   out.pan_cmd_rad = watch.pan_rad;
   out.want_frames = watch.want_frames;

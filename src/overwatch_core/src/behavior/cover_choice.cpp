@@ -129,4 +129,14 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
   return best;
 }
 
+std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segments,
+                                   const Eigen::Vector2d& endpoint) {
+  std::vector<WallSegment> walls;
+  for (const map::CoverSegment& s : segments) {
+    const bool a_nearer = (s.a - endpoint).norm() <= (s.b - endpoint).norm();
+    walls.push_back(a_nearer ? WallSegment{s.a, s.b} : WallSegment{s.b, s.a});
+  }
+  return walls;
+}
+
 }  // namespace overwatch::behavior

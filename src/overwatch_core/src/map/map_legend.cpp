@@ -35,10 +35,11 @@ cv::Scalar Grey(int level) { return cv::Scalar(level, level, level); }
 
 cv::Mat AddMapLegend(const cv::Mat& map_rgb, const OccupancyGrid& grid,
                      const std::vector<RobotTrack>& tracks, int pixels_per_cell,
-                     const std::string& caption) {
+                     const std::string& caption, bool cover) {
   if (map_rgb.type() != CV_8UC3) throw std::invalid_argument("AddMapLegend: map_rgb must be CV_8UC3");
   if (pixels_per_cell < 1) throw std::invalid_argument("AddMapLegend: pixels_per_cell must be >= 1");
-  const int rows = static_cast<int>(tracks.size()) + 7;  // robots, 3 shades, scale, caption
+  // robots, 3 shades, scale, caption (+ 2 cover rows)
+  const int rows = static_cast<int>(tracks.size()) + 7 + (cover ? 2 : 0);
   const int height = std::max(map_rgb.rows, 2 * kMargin + rows * kLine);
   cv::Mat out(height, map_rgb.cols + kPanelWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   map_rgb.copyTo(out(cv::Rect(0, 0, map_rgb.cols, map_rgb.rows)));
@@ -52,6 +53,10 @@ cv::Mat AddMapLegend(const cv::Mat& map_rgb, const OccupancyGrid& grid,
   Swatch(out, x0, row++, cv::Scalar(kUnknownRgb[0], kUnknownRgb[1], kUnknownRgb[2]), "unknown");
   Swatch(out, x0, row++, Grey(255), "free");
   Swatch(out, x0, row++, Grey(0), "occupied");
+  if (cover) {
+    Swatch(out, x0, row++, cv::Scalar(kCoverRgb[0], kCoverRgb[1], kCoverRgb[2]), "cover (fused)");
+    Text(out, "o  end cut: wall goes on", {x0 + 2, kMargin + (row++) * kLine + 12});
+  }
   // 1 m at the map's scale.
   const int metre_px =
       std::max(1, static_cast<int>(std::lround(pixels_per_cell / grid.options().resolution_m)));

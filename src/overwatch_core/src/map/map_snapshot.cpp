@@ -1,5 +1,6 @@
 #include "overwatch/core/map/map_snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -115,6 +116,23 @@ cv::Mat RenderSnapshot(const OccupancyGrid& grid, const std::vector<RobotTrack>&
 
 cv::Mat RenderSnapshot(const SharedMap& map, const SnapshotOptions& options) {
   return RenderSnapshot(map.grid(), map.tracks(), options);
+}
+
+void DrawCoverSegments(cv::Mat& rgb, const OccupancyGrid& grid,
+                       const std::vector<CoverSegment>& segments, int ppc) {
+  const double metre_px = ppc / grid.options().resolution_m;
+  const int width = std::max(2, static_cast<int>(std::lround(0.12 * metre_px)));
+  const cv::Scalar fill(kCoverRgb[0], kCoverRgb[1], kCoverRgb[2]);
+  const cv::Scalar ink(0, 0, 0);
+  for (const CoverSegment& s : segments) {
+    const cv::Point a = ToImage(grid, ppc, s.a.x(), s.a.y());
+    const cv::Point b = ToImage(grid, ppc, s.b.x(), s.b.y());
+    cv::line(rgb, a, b, ink, width + 2, cv::LINE_AA, kShift);
+    cv::line(rgb, a, b, fill, width, cv::LINE_AA, kShift);
+    const int r = static_cast<int>(std::lround((width + 2) * kFixedOne));
+    if (s.a_cut) cv::circle(rgb, a, r, ink, 1, cv::LINE_AA, kShift);
+    if (s.b_cut) cv::circle(rgb, b, r, ink, 1, cv::LINE_AA, kShift);
+  }
 }
 
 void WriteSnapshotPng(const std::string& path, const cv::Mat& rgb) {

@@ -33,6 +33,23 @@ double ColourDistance(const cv::Mat& rgb, cv::Point px, cv::Vec3b colour) {
   return cv::norm(cv::Vec3d(p[0], p[1], p[2]) - cv::Vec3d(colour[0], colour[1], colour[2]));
 }
 
+TEST(DrawCoverSegments, DrawsTheSegmentInCoverColourAndNothingElsewhere) {
+  const SharedMap map(SmallMap());  // 4 m x 3 m at 0.1 m, 2 px per cell
+  cv::Mat rgb = RenderSnapshot(map);
+  CoverSegment s;
+  s.a = {1.0, 1.5};
+  s.b = {3.0, 1.5};
+  s.b_cut = true;
+  DrawCoverSegments(rgb, map.grid(), {s}, 2);
+  // World (2.0, 1.5) is image column 40, row 30 at 20 px per metre.
+  EXPECT_LT(ColourDistance(rgb, {40, 30}, kCoverRgb), 30);
+  EXPECT_LT(ColourDistance(rgb, {40, 10}, kUnknownRgb), 1);  // 1 m away: untouched
+  const cv::Mat with_key = AddMapLegend(rgb, map.grid(), map.tracks(), 2, "", true);
+  const cv::Mat without = AddMapLegend(rgb, map.grid(), map.tracks(), 2, "");
+  EXPECT_EQ(with_key.cols, without.cols);
+  EXPECT_GE(with_key.rows, without.rows);
+}
+
 TEST(RenderSnapshot, EmptyMapIsUnknownColourAtTheRequestedScale) {
   const SharedMap map(SmallMap());
   SnapshotOptions options;

@@ -95,6 +95,10 @@ struct QosProfile {
   static QosProfile Map();
   // Sim time: best-effort, keep-last 1, volatile (as ROS 2's /clock).
   static QosProfile Clock();
+  // Cover sightings (rt/map/cover): best-effort like the messages, volatile, keep-last 100: a
+  // cover scan sends up to 12 at once per robot, and a keyless topic's readers keep one history
+  // for all writers, so 10 would drop part of a team's burst between two reads.
+  static QosProfile CoverSightings();
 
   QosProfile WithReliability(Reliability r) const;
   QosProfile WithDurability(Durability d) const;
@@ -105,7 +109,7 @@ struct QosProfile {
 };
 
 // The named profiles above, each with its default arguments, in this order: messages,
-// commands, sensor_data, images, map, clock. What a QoS file may name (qos_file.hpp).
+// commands, sensor_data, images, map, clock, cover. What a QoS file may name (qos_file.hpp).
 const std::vector<QosProfile>& NamedProfiles();
 
 bool operator==(const QosProfile& a, const QosProfile& b);

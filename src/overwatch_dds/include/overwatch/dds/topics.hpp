@@ -28,6 +28,8 @@ std::string Message(std::string_view robot);                        // RobotMess
 inline constexpr std::string_view kMap = "rt/map";                  // nav_msgs/OccupancyGrid
 inline constexpr std::string_view kMapPositions = "rt/map/position";   // PositionReport
 inline constexpr std::string_view kMapObstacles = "rt/map/obstacles";  // ObstacleReport
+inline constexpr std::string_view kMapCover = "rt/map/cover";          // CoverSighting
+inline constexpr std::string_view kMapCoverSegments = "rt/map/cover_segments";  // CoverSegments
 inline constexpr std::string_view kClock = "rt/clock";              // rosgraph_msgs/Clock
 
 }  // namespace overwatch::dds::topics

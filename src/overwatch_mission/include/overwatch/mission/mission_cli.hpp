@@ -29,6 +29,7 @@ struct MissionCliArgs {
   std::vector<std::uint64_t> drop_messages;  // 1-based message numbers to drop (all lines)
   double msg_delay_ms = 0;
   double msg_jitter_ms = 0;
+  std::string share_cover = "off";    // --share-cover on|off: MissionOptions::share_cover
   MissionOptions options;             // rates, times, channel: filled by the option parser
 };
 

@@ -31,6 +31,10 @@ struct MissionOptions {
   double realtime_factor = 0.0;
   double progress_every_s = 1.0;    // sim seconds between progress callbacks; (0, 3600]
   bool write_frames = true;         // with an out dir: annotated frames at state changes too
+  // Robots share cover sightings (issue 12 §2) on a channel of their own with the options of
+  // `channel`; every robot is briefed with it (BehaviorOptions::share_cover). Off by default
+  // (see there).
+  bool share_cover = false;
   MetricsOptions metrics;
   ChannelOptions channel;           // channel.seed is ignored: see channel_seed
   // Seeds the channel's loss and jitter; empty: derived from the mission seed.

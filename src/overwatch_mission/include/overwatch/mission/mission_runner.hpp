@@ -52,6 +52,7 @@ class MissionRunner {
 
   // Install drop hooks here before Run for lost-message experiments.
   MessageChannel& channel() { return channel_; }
+  CoverChannel& cover_channel() { return cover_channel_; }
   void SetProgress(ProgressFn fn) { progress_ = std::move(fn); }
   // Test hook, a teammate lost: from sim time at_s on, `robot` is frozen (zero command), its
   // behavior is no longer stepped, so it sends nothing more; each teammate is told it is lost
@@ -105,6 +106,7 @@ class MissionRunner {
   std::unique_ptr<sim::World> world_;
   std::vector<Robot> robots_;
   MessageChannel channel_;
+  CoverChannel cover_channel_;  // teammates' cover sightings (rt/map/cover in the deployment)
   MissionMetrics metrics_;
   std::unique_ptr<MissionPictures> pictures_;
   util::Periodic physics_, behavior_, sonar_, odometry_, camera_;

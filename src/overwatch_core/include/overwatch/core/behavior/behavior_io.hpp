@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "overwatch/core/map/cover_fusion.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/robot/pose.hpp"
 #include "overwatch/robot/sensors.hpp"
@@ -30,6 +31,7 @@ struct Inputs {
   std::array<std::optional<robot::CameraFrame>, robot::kNumCameras> frames;
   std::optional<robot::LadarScan> ladar;
   std::vector<protocol::RobotMessage> inbox;  // teammates' messages, in order per sender
+  std::vector<map::CoverSighting> cover_inbox;  // teammates' cover sightings (rt/map/cover)
   // Teammates found gone since the previous Step (DDS liveliness lost; in process, the
   // runner's silencing hook). Names not in the team are ignored.
   std::vector<std::string> lost_teammates;
@@ -40,6 +42,7 @@ struct Outputs {
   Twist2D cmd_vel;                                // body frame
   std::array<double, robot::kNumCameras> pan_cmd_rad{};  // absolute pan targets, + = left
   std::vector<protocol::RobotMessage> outbox;     // to publish on this robot's line
+  std::vector<map::CoverSighting> cover_outbox;   // this robot's new cover sightings, to share
   // Which cameras the behavior wants frames from at the next camera tick (the seed's GetImage
   // period: a runner may skip rendering or converting frames nobody reads).
   std::array<bool, robot::kNumCameras> want_frames{true, true};

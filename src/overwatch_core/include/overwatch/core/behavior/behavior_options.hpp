@@ -46,6 +46,10 @@ struct BehaviorOptions {
   double max_bound_m = 6.0;            // longest bound: the watcher still sees the mover (docs)
   double scan_pan_offset_rad = 0.40;   // the two cameras look this far either side of the beacon
   double start_tie_tolerance_m = 0.5;  // START ranges closer than this are a tie (name decides)
+  // Share cover sightings with the team and choose cover from the team's (team_cover.hpp).
+  // Off by default: measured on trio, lab and corridor it lowers the share of bounds ending in
+  // cover (docs/mapping.md "Shared cover"), so it stays an experiment until that is fixed.
+  bool share_cover = false;
 
   // Timing.
   double stopped_hold_s = 0.3;      // measured still this long before WATCHING is sent

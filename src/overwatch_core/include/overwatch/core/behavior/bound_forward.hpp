@@ -26,6 +26,8 @@
 
 namespace overwatch::behavior {
 
+class TeamCover;
+
 enum class BoundPhase : std::uint8_t {
   kIntoOpen,
   kSearch,
@@ -69,7 +71,9 @@ class BoundForward {
   static constexpr double kRelocateM = 1.5;
   static constexpr int kMaxRecoveries = 3;
 
-  explicit BoundForward(const BehaviorOptions& options);
+  // team: the team's shared cover (not owned, may be null: no sharing); the scan's pieces go to
+  // it, and its fused segments are candidates for the next cover with the scan's own.
+  explicit BoundForward(const BehaviorOptions& options, TeamCover* team = nullptr);
 
   void Start(const BoundRequest& request, const WorldModel& world);
   BoundStep Step(const DriveContext& ctx);
@@ -97,6 +101,7 @@ class BoundForward {
   std::array<double, robot::kNumCameras> Pans(const WorldModel& world) const;
 
   BehaviorOptions options_;
+  TeamCover* team_;
   BoundRequest request_;
   BoundPhase phase_ = BoundPhase::kFinished;
   BoundOutcome outcome_ = BoundOutcome::kRunning;

@@ -15,6 +15,7 @@
 #include "overwatch/core/behavior/coordinator.hpp"
 #include "overwatch/core/behavior/eyes.hpp"
 #include "overwatch/core/behavior/messenger.hpp"
+#include "overwatch/core/behavior/team_cover.hpp"
 #include "overwatch/core/behavior/watch_eyes.hpp"
 #include "overwatch/core/behavior/world_model.hpp"
 
@@ -36,6 +37,7 @@ class BoundingBehavior {
   const std::optional<CoverGoal>& cover() const { return bound_.cover(); }
   bool danger_active() const;
   const Messenger& messenger() const { return messenger_; }
+  const TeamCover& team_cover() const { return team_cover_; }
 
  private:
   // After a bound: hold still, then hand off (or end).
@@ -61,6 +63,7 @@ class BoundingBehavior {
   Messenger messenger_;
   Coordinator coordinator_;
   BeaconSearch search_;
+  TeamCover team_cover_;  // before bound_, which points to it
   BoundForward bound_;
   WatchEyes eyes_;
   State state_ = State::kStart;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
+#include "overwatch/core/map/cover_fusion.hpp"
 
 namespace overwatch::behavior {
 
@@ -54,6 +55,12 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
                                      const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
                                      const std::vector<Eigen::Vector2d>& teammates,
                                      const CoverChoiceOptions& options);
+
+// The team's fused cover segments (map frame, which is this robot's odometry frame up to drift)
+// as walls for ChooseCover: near is the end nearer the endpoint. Segments seen by teammates
+// count like the robot's own scan, so cover beyond its cameras' view can be chosen.
+std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segments,
+                                   const Eigen::Vector2d& endpoint);
 
 // True when segments [a0, a1] and [b0, b1] cross.
 bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,

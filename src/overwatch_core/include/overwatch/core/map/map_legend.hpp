@@ -15,10 +15,11 @@ namespace overwatch::map {
 // Returns a new image: map_rgb unchanged on the left, the key panel (white, 220 px wide, at
 // least as tall as the key) on the right; the result is max(map height, key height) tall.
 // tracks: in SharedMap::tracks() order, so that names get the colours RenderSnapshot used.
-// caption: one short line (e.g. "sim 42.0 s"), may be empty.
+// caption: one short line (e.g. "sim 42.0 s"), may be empty. cover: add the key of
+// DrawCoverSegments (map_snapshot.hpp).
 // Throws std::invalid_argument if map_rgb is not CV_8UC3 or pixels_per_cell < 1.
 cv::Mat AddMapLegend(const cv::Mat& map_rgb, const OccupancyGrid& grid,
                      const std::vector<RobotTrack>& tracks, int pixels_per_cell,
-                     const std::string& caption);
+                     const std::string& caption, bool cover = false);
 
 }  // namespace overwatch::map

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "overwatch/core/map/cover_fusion.hpp"
 #include "overwatch/core/map/occupancy_grid.hpp"
 #include "overwatch/core/map/shared_map.hpp"
 
@@ -36,6 +37,13 @@ cv::Vec3b TrackColour(std::size_t robot_index);
 cv::Mat RenderSnapshot(const OccupancyGrid& grid, const std::vector<RobotTrack>& tracks,
                        const SnapshotOptions& options = {});
 cv::Mat RenderSnapshot(const SharedMap& map, const SnapshotOptions& options = {});
+
+// Fused cover (cover_fusion.hpp) over a RenderSnapshot image of `grid` drawn at
+// pixels_per_cell: each segment a thick kCoverRgb line outlined in black, a cut end marked by
+// an open circle. Segments outside the grid are clipped.
+inline const cv::Vec3b kCoverRgb{255, 200, 0};
+void DrawCoverSegments(cv::Mat& rgb, const OccupancyGrid& grid,
+                       const std::vector<CoverSegment>& segments, int pixels_per_cell);
 
 // Raised when a snapshot cannot be written; what() names the path.
 class SnapshotWriteError : public std::runtime_error {
