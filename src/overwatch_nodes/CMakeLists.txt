@@ -72,6 +72,8 @@ target_link_libraries(overwatch_nodes_logic PUBLIC overwatch_nodes_logs)
 add_library(overwatch_nodes_dds
   src/bridge/bridge_node.cpp
   src/behavior/behavior_node.cpp
+  src/behavior/cover_link.cpp
+  src/map/cover_wire.cpp
   src/map/map_inputs.cpp
   src/map/map_server_node.cpp)
 overwatch_target_defaults(overwatch_nodes_dds)
@@ -116,6 +118,10 @@ if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_logs_test LABEL unit
     SOURCES test/behavior_log_test.cpp
     LIBS overwatch_nodes_logs)
+  # CoverLink and the cover wire conversions with real participants of both vendors, domains 70-71.
+  overwatch_add_gtest(overwatch_nodes_cover_link_test LABEL dds
+    SOURCES test/cover_link_test.cpp
+    LIBS overwatch_nodes_dds)
   overwatch_add_gtest(overwatch_nodes_logic_test LABEL unit
     SOURCES test/node_logic_test.cpp test/resume_guard_test.cpp
     LIBS overwatch_nodes_logic)
@@ -190,7 +196,8 @@ if(BUILD_TESTING)
     endif()
   endfunction()
   overwatch_nodes_e2e(overwatch_nodes_e2e_test e2e "" test/e2e_mission_test.cpp
-                      test/e2e_map_server_test.cpp test/e2e_secure_test.cpp)
+                      test/e2e_map_server_test.cpp test/e2e_map_cover_test.cpp
+                      test/e2e_secure_test.cpp)
   overwatch_nodes_e2e(overwatch_nodes_e2e_host_test e2e e2e_host test/e2e_bridge_test.cpp
                       test/e2e_companion_test.cpp test/e2e_launch_test.cpp
                       test/e2e_faults_test.cpp)

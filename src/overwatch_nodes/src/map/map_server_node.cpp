@@ -9,6 +9,7 @@
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/topics.hpp"
+#include "overwatch/nodes/map/cover_wire.hpp"
 #include "overwatch/nodes/map/map_inputs.hpp"
 
 namespace overwatch::nodes {
@@ -27,6 +28,7 @@ const MapServerOptions& Validated(const MapServerOptions& options) {
 
 void MapServerOptions::Validate() const {
   map.Validate();
+  cover.Validate();
   if (robots.empty() || static_cast<int>(robots.size()) > map.max_robots) {
     throw std::invalid_argument("map server robots: " + std::to_string(robots.size()) +
                                 " given, allowed 1 to " + std::to_string(map.max_robots));
@@ -46,6 +48,9 @@ MapServerNode::MapServerNode(const dds::Participant& participant, const MapServe
       map_(options.map),
       positions_(participant, std::string(topics::kMapPositions), QosProfile::SensorData()),
       grid_(participant, std::string(topics::kMap), QosProfile::Map()),
+      cover_(options.cover),
+      sightings_(participant, std::string(topics::kMapCover), QosProfile::CoverSightings()),
+      segments_(participant, std::string(topics::kMapCoverSegments), QosProfile::Map()),
       next_publish_(Clock::now()),
       next_png_(Clock::now() + options.png_period) {
   for (const std::string& name : options_.robots) {
@@ -63,6 +68,17 @@ void MapServerNode::Count(const std::string& kind, map::ReportOutcome outcome) {
   ++counts_.outcomes[kind + " " + std::string(map::to_string(outcome))];
 }
 
+bool MapServerNode::TakeCover() {
+  bool fused = false;
+  for (const msgs::CoverSighting& m : sightings_.Take()) {
+    const std::optional<map::CoverSighting> s = ToCoverSighting(m);
+    const map::CoverOutcome outcome = s ? cover_.Add(*s) : map::CoverOutcome::kInvalid;
+    ++counts_.outcomes["cover " + std::string(map::to_string(outcome))];
+    fused = fused || outcome == map::CoverOutcome::kFused;
+  }
+  return fused;
+}
+
 void MapServerNode::Spin(std::chrono::milliseconds wait) {
   positions_.WaitForData(wait);
   for (const msgs::PositionReport& p : positions_.Take()) {
@@ -78,6 +94,7 @@ void MapServerNode::Spin(std::chrono::milliseconds wait) {
       Count("ladar", map_.Add(ToLadarReport(r.name, scan)));
     }
   }
+  if (TakeCover()) PublishCover();
   const auto now = Clock::now();
   if (now >= next_publish_) {
     PublishGrid();
@@ -99,6 +116,10 @@ void MapServerNode::PublishGrid() {
                                       dds::MakeHeader(latest_stamp_ns_, "map")));
 }
 
+void MapServerNode::PublishCover() {
+  segments_.Write(ToCoverSegmentsMsg(cover_.Segments(), latest_stamp_ns_));
+}
+
 void MapServerNode::WriteSnapshot() {
   if (options_.png_path.empty()) return;
   const map::SnapshotOptions snapshot;
@@ -106,9 +127,10 @@ void MapServerNode::WriteSnapshot() {
   std::snprintf(caption, sizeof caption, "sim %.1f s", static_cast<double>(latest_stamp_ns_) * 1e-9);
   // Written beside the target and renamed over it: a reader never sees half a PNG.
   const std::string partial = options_.png_path + ".part.png";
-  map::WriteSnapshotPng(partial,
-                        map::AddMapLegend(map::RenderSnapshot(map_, snapshot), map_.grid(),
-                                          map_.tracks(), snapshot.pixels_per_cell, caption));
+  cv::Mat picture = map::RenderSnapshot(map_, snapshot);
+  map::DrawCoverSegments(picture, map_.grid(), cover_.Segments(), snapshot.pixels_per_cell);
+  map::WriteSnapshotPng(partial, map::AddMapLegend(picture, map_.grid(), map_.tracks(),
+                                                   snapshot.pixels_per_cell, caption, true));
   std::error_code ec;
   std::filesystem::rename(partial, options_.png_path, ec);
   if (ec) {

@@ -4,6 +4,9 @@
 // overwatch::map::SharedMap into a log-odds occupancy grid, published on rt/map with the `map`
 // QoS (reliable, transient-local: a late joiner gets the latest grid) and written as a PNG
 // snapshot (grid + tracks) periodically and on request.
+// Cover (issue 12 §2): robots' sightings on rt/map/cover (any robot name: the fusion does not
+// need a track) fused by map::CoverFusion; the segments are published on rt/map/cover_segments
+// with the `map` QoS after every Spin that fused a new sighting, and drawn on the snapshot.
 //
 // Reports are fused in arrival order; obstacle data is placed at the robot's latest position.
 #include <chrono>
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "overwatch/core/map/cover_fusion.hpp"
 #include "overwatch/core/map/shared_map.hpp"
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
@@ -22,6 +26,7 @@ namespace overwatch::nodes {
 struct MapServerOptions {
   std::vector<std::string> robots;        // 1 to map.max_robots names
   map::SharedMapOptions map;
+  map::CoverFusionOptions cover;
   std::chrono::milliseconds publish_period{1000};  // wall time between rt/map samples
   std::chrono::milliseconds png_period{10000};     // wall time between snapshots
   std::string png_path;                   // empty: no snapshots
@@ -43,10 +48,12 @@ class MapServerNode {
   // publishes and snapshots when due.
   void Spin(std::chrono::milliseconds wait);
   void PublishGrid();
+  void PublishCover();
   // Throws map::SnapshotWriteError.
   void WriteSnapshot();
 
   const map::SharedMap& map() const { return map_; }
+  const map::CoverFusion& cover() const { return cover_; }
   const MapServerCounts& counts() const { return counts_; }
 
  private:
@@ -56,11 +63,16 @@ class MapServerNode {
     std::unique_ptr<dds::Reader<msgs::LaserScan>> scan;
   };
   void Count(const std::string& kind, map::ReportOutcome outcome);
+  // Fuses the cover sightings that arrived; true if any was fused.
+  bool TakeCover();
 
   MapServerOptions options_;
   map::SharedMap map_;
   dds::Reader<msgs::PositionReport> positions_;
   dds::Writer<msgs::OccupancyGrid> grid_;
+  map::CoverFusion cover_;
+  dds::Reader<msgs::CoverSighting> sightings_;
+  dds::Writer<msgs::CoverSegments> segments_;
   std::vector<Robot> robots_;
   MapServerCounts counts_;
   std::int64_t latest_stamp_ns_ = 0;  // newest position report: the grid's stamp

@@ -1,0 +1,49 @@
+#include "overwatch/nodes/behavior/cover_link.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "overwatch/dds/topics.hpp"
+#include "overwatch/nodes/map/cover_wire.hpp"
+
+namespace overwatch::nodes {
+namespace {
+
+namespace topics = dds::topics;
+using dds::QosProfile;
+
+const std::string& ValidRobot(const std::string& robot) {
+  if (!topics::IsValidRobotName(robot)) {
+    throw std::invalid_argument("cover link: '" + robot + "' is not a valid robot name");
+  }
+  return robot;
+}
+
+}  // namespace
+
+CoverLink::CoverLink(const dds::Participant& participant, std::string robot)
+    : robot_(ValidRobot(robot)),
+      writer_(participant, std::string(topics::kMapCover), QosProfile::CoverSightings()),
+      reader_(participant, std::string(topics::kMapCover), QosProfile::CoverSightings()),
+      segments_(participant, std::string(topics::kMapCoverSegments), QosProfile::Map()) {}
+
+void CoverLink::Publish(const std::vector<map::CoverSighting>& sightings) {
+  for (const map::CoverSighting& s : sightings) writer_.Write(ToCoverSightingMsg(s));
+}
+
+std::vector<map::CoverSighting> CoverLink::TakeTeammates() {
+  std::vector<map::CoverSighting> out;
+  for (const msgs::CoverSighting& m : reader_.Take()) {
+    std::optional<map::CoverSighting> s = ToCoverSighting(m);
+    if (s && s->robot != robot_) out.push_back(std::move(*s));
+  }
+  return out;
+}
+
+std::optional<std::vector<map::CoverSegment>> CoverLink::TakeSegments() {
+  std::vector<msgs::CoverSegments> samples = segments_.Take();
+  if (samples.empty()) return std::nullopt;
+  return ToCoverSegments(samples.back());
+}
+
+}  // namespace overwatch::nodes

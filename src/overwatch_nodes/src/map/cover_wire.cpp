@@ -1,0 +1,76 @@
+#include "overwatch/nodes/map/cover_wire.hpp"
+
+#include <algorithm>
+
+#include "overwatch/dds/conversions.hpp"
+
+namespace overwatch::nodes {
+
+msgs::CoverSighting ToCoverSightingMsg(const map::CoverSighting& s) {
+  msgs::CoverSighting m;
+  m.header = dds::MakeHeader(s.stamp_ns, "map");
+  m.robot = s.robot;
+  m.ax = s.a.x();
+  m.ay = s.a.y();
+  m.bx = s.b.x();
+  m.by = s.b.y();
+  m.a_cut = s.a_cut;
+  m.b_cut = s.b_cut;
+  m.range = s.range_m;
+  return m;
+}
+
+std::optional<map::CoverSighting> ToCoverSighting(const msgs::CoverSighting& m) {
+  map::CoverSighting s;
+  s.robot = m.robot;
+  s.stamp_ns = dds::ToNanoseconds(m.header.stamp);
+  s.a = {m.ax, m.ay};
+  s.b = {m.bx, m.by};
+  s.a_cut = m.a_cut;
+  s.b_cut = m.b_cut;
+  s.range_m = m.range;
+  if (map::Check(s, map::CoverFusionOptions{}) == map::CoverOutcome::kInvalid) return std::nullopt;
+  return s;
+}
+
+msgs::CoverSegments ToCoverSegmentsMsg(const std::vector<map::CoverSegment>& segments,
+                                       std::int64_t stamp_ns) {
+  msgs::CoverSegments m;
+  m.header = dds::MakeHeader(stamp_ns, "map");
+  const std::size_t n = std::min(segments.size(), msgs::CoverSegments::kSegmentsMaxSize);
+  for (std::size_t i = 0; i < n; ++i) {
+    const map::CoverSegment& s = segments[i];
+    msgs::CoverSegment w;
+    w.ax = s.a.x();
+    w.ay = s.a.y();
+    w.bx = s.b.x();
+    w.by = s.b.y();
+    w.a_cut = s.a_cut;
+    w.b_cut = s.b_cut;
+    w.sigma = s.sigma_m;
+    w.sightings = static_cast<std::uint32_t>(s.sightings);
+    const std::size_t robots = std::min(s.robots.size(), msgs::CoverSegment::kRobotsMaxSize);
+    w.robots.assign(s.robots.begin(), s.robots.begin() + static_cast<std::ptrdiff_t>(robots));
+    m.segments.push_back(std::move(w));
+  }
+  return m;
+}
+
+std::vector<map::CoverSegment> ToCoverSegments(const msgs::CoverSegments& m) {
+  std::vector<map::CoverSegment> out;
+  for (const msgs::CoverSegment& w : m.segments) {
+    map::CoverSegment s;
+    s.a = {w.ax, w.ay};
+    s.b = {w.bx, w.by};
+    s.a_cut = w.a_cut;
+    s.b_cut = w.b_cut;
+    s.sigma_m = w.sigma;
+    s.sightings = static_cast<int>(w.sightings);
+    s.robots = w.robots;
+    s.newest_ns = dds::ToNanoseconds(m.header.stamp);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace overwatch::nodes
