@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian packages, builds every package, runs every test (the Release build, then
-# the ASan+UBSan build of overwatch_core, then the replay of the fuzz corpora in the clang
-# libFuzzer+ASan+UBSan build of overwatch_fuzz), and ends with "N passed, N failed".
+# Installs the Debian packages, builds every package, runs every test (the Release build; then
+# the ASan+UBSan build of overwatch_core and the replay of the fuzz corpora in the clang
+# libFuzzer+ASan+UBSan build of overwatch_fuzz, both built while the Release tests run), and
+# ends with "N passed, N failed".
 # Exit code: 0 only when every test passed.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -10,35 +11,53 @@ overwatch_build
 
 status=0
 
-# build_and_test NAME SELECTOR PACKAGE CMAKE_ARGS...: builds PACKAGE (SELECTOR is --packages-up-to
-# or --packages-select) into build-NAME/install-NAME, over the Release install sourced above, and
-# runs PACKAGE's tests. A failure sets status=1 (a failed build prints its last lines).
-# Logs: /tmp/overwatch_NAME_build.log and /tmp/overwatch_NAME_test.log.
-build_and_test() {
+# build_variant NAME SELECTOR PACKAGE CMAKE_ARGS...: builds PACKAGE (SELECTOR is --packages-up-to
+# or --packages-select) into build-NAME/install-NAME, over the Release install sourced above.
+# Returns non-zero on failure, after printing the build's last lines.
+# test_variant NAME PACKAGE: runs PACKAGE's tests in that build; returns non-zero on a failure.
+# Logs: /tmp/overwatch_NAME_build.log and /tmp/overwatch_NAME_test.log; colcon's own under
+# log-variants/ (not log/: the Release tests write there at the same time).
+build_variant() {
   local name=$1 selector=$2 package=$3; shift 3
-  colcon build --base-paths src --build-base "build-$name" --install-base "install-$name" \
+  colcon --log-base log-variants build --base-paths src --build-base "build-$name" --install-base "install-$name" \
     "$selector" "$package" --cmake-args "$@" \
-    >"/tmp/overwatch_${name}_build.log" 2>&1 || { tail -n 40 "/tmp/overwatch_${name}_build.log"; status=1; }
-  colcon test --base-paths src --build-base "build-$name" --install-base "install-$name" \
-    --packages-select "$package" --return-code-on-test-failure --ctest-args -j2 \
-    >"/tmp/overwatch_${name}_test.log" 2>&1 || status=1
+    >"/tmp/overwatch_${name}_build.log" 2>&1 || { tail -n 40 "/tmp/overwatch_${name}_build.log"; return 1; }
 }
+test_variant() {
+  local name=$1 package=$2
+  colcon --log-base log-variants test --base-paths src --build-base "build-$name" --install-base "install-$name" \
+    --packages-select "$package" --return-code-on-test-failure --ctest-args -j2 \
+    >"/tmp/overwatch_${name}_test.log" 2>&1
+}
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1  # only the sanitized builds read them
+
+# The sanitizer and fuzz builds take about 8 minutes of CPU. They run in the background at the
+# lowest CPU priority while the Release tests run: those spend most of their wall time in DDS
+# missions paced at a real-time factor, which leave a core mostly idle, and a nice-19 build
+# only takes what the tests leave (CFS weight 15 against 1024).
+echo "== sanitizer (ASan+UBSan, overwatch_core) and fuzz (clang, overwatch_fuzz) builds, in the background at nice 19"
+(
+  renice -n 19 -p "$BASHPID" >/dev/null
+  rc=0
+  build_variant asan --packages-up-to overwatch_core \
+    -DOVERWATCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DOVERWATCH_BUILD_BENCHMARKS=OFF || rc=1
+  build_variant fuzz --packages-select overwatch_fuzz \
+    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 || rc=1
+  exit "$rc"
+) &
+variants_pid=$!
 
 echo "== colcon test (Release)"
 colcon test --base-paths src tests --return-code-on-test-failure --ctest-args -j2 \
   >/tmp/overwatch_test.log 2>&1 || status=1
 
-echo "== sanitizer build (ASan+UBSan) of overwatch_core"
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-build_and_test asan --packages-up-to overwatch_core \
-  -DOVERWATCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DOVERWATCH_BUILD_BENCHMARKS=OFF
+echo "== waiting for the sanitizer and fuzz builds"
+wait "$variants_pid" || status=1
+echo "== sanitizer tests (overwatch_core and below)"
+test_variant asan overwatch_core || status=1
+echo "== fuzz corpus replay (overwatch_fuzz)"
+test_variant fuzz overwatch_fuzz || status=1
 
-echo "== fuzz build (clang, libFuzzer, ASan+UBSan) of overwatch_fuzz: corpus replay"
-# Its own tree (docs/fuzzing.md); the underlay is the Release install sourced above.
-build_and_test fuzz --packages-select overwatch_fuzz \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
-
-# One summary over all builds: colcon test-result reads the CTest/JUnit results.
 summarize() {
   colcon test-result --test-result-base "$1" --all 2>/dev/null | grep -E '^Summary:' || true
 }
