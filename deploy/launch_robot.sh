@@ -4,11 +4,13 @@
 # with --netns LAB, inside the robot's namespace of network lab LAB (made by launch_sim.sh
 # --netns or deploy/netns.sh up) with that lab's config (docs/network.md).
 #
-#   deploy/launch_robot.sh ROBOT [--companion NAME] [--vendor fastdds|cyclonedds] [--domain N]
+#   deploy/launch_robot.sh ROBOT --team NAME[,NAME...] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
 #                          [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
 #                          [--netns LAB]
 #
+# --team: the other robots of the team (1 to 4 names; the behavior checks them); --companion NAME
+# is the same as --team NAME (a pair).
 # --robot-config: the robot's calibration for its bridge and behavior (default: the installed
 # ATRV-Jr).
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
@@ -20,7 +22,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -29,14 +31,14 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
   exit 2
 fi
 shift
-companion="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
+team="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
 world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
   fi
   case "$1" in
-    --companion) companion="$2"; shift 2 ;;
+    --team|--companion) team="$2"; shift 2 ;;
     --vendor) vendor="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --backend) backend="$2"; shift 2 ;;
@@ -53,6 +55,19 @@ done
 [[ "$robot" =~ ^[A-Za-z][A-Za-z0-9_]{0,31}$ ]] || {
   echo "launch_robot: robot name '$robot' must be a letter then up to 31 letters, digits or _" >&2
   exit 2; }
+# --team, checked here as the behavior checks it, before anything starts.
+IFS=, read -r -a team_names <<< "$team,"  # the trailing comma keeps an empty last item
+[ -n "$team" ] && [ "${#team_names[@]}" -ge 1 ] && [ "${#team_names[@]}" -le 4 ] || {
+  echo "launch_robot: --team '$team': 1 to 4 teammates (a team is 2 to 5 robots)" >&2; exit 2; }
+declare -A seen_mate=()
+for mate in "${team_names[@]}"; do
+  why=""
+  [[ "$mate" =~ ^[a-z][a-z0-9_]{0,15}$ ]] || why="not a robot name ([a-z][a-z0-9_]{0,15})"
+  [ -z "$why" ] && [ "$mate" = "$robot" ] && why="is the robot itself"
+  [ -z "$why" ] && [ -n "${seen_mate[$mate]:-}" ] && why="named twice"
+  [ -z "$why" ] || { echo "launch_robot: --team '$team': '$mate' $why" >&2; exit 2; }
+  seen_mate[$mate]=1
+done
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || {
   echo "launch_robot: --domain '$domain' must be an integer in [0, 232]" >&2; exit 2; }
 [ -z "$robot_config" ] || [ -f "$robot_config" ] || {
@@ -96,7 +111,7 @@ ow_start bridge "$out_dir/${robot}_bridge.log" "${in_ns[@]+"${in_ns[@]}"}" \
   --domain "$domain" "${robot_args[@]}"
 behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_behavior.jsonl"
                "${robot_args[@]}")
-[ -n "$companion" ] && behavior_args+=(--companion "$companion")
+[ -n "$team" ] && behavior_args+=(--team "$team")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
 ow_enclave "/$robot/behavior"
 ow_start behavior "$out_dir/${robot}_behavior.log" "${in_ns[@]+"${in_ns[@]}"}" overwatch_behavior \

@@ -167,16 +167,17 @@ ow_start map_server "$out_dir/map_server.log" "${in_base[@]+"${in_base[@]}"}" ov
   --domain "$domain" --robots "$robots_csv" --extent "$extent" --png "$out_dir/map.png" \
   "${robot_args[@]}"
 
+# Every robot of the arena, each told the rest of the team (--team: the others, in file order).
 for r in $robots; do
-  companion=""
+  team=""
   for o in $robots; do
-    if [ "$o" != "$r" ]; then companion="$o"; break; fi
+    [ "$o" != "$r" ] && team+="${team:+,}$o"
   done
   ow_vendor_env "${vendor_of[$r]}"
   robot_netns=()
   [ "$netns" -eq 1 ] && robot_netns=(--netns "$OW_NETNS_TAG")
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
-    --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
+    --team "$team" --vendor "${vendor_of[$r]}" --domain "$domain" \
     --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
     "${robot_netns[@]+"${robot_netns[@]}"}" "${robot_args[@]}"
   robot_pids+=("$(ow_pid "robot_$r")")

@@ -57,11 +57,12 @@ add_library(overwatch_nodes_world
 overwatch_target_defaults(overwatch_nodes_world)
 target_link_libraries(overwatch_nodes_world PUBLIC overwatch_nodes_logs overwatch::sim)
 
-# The nodes' DDS-free logic: command watchdog, companion monitor, command heartbeat, behavior
-# driver.
+# The nodes' DDS-free logic: command watchdog, companion and team monitors, resume guard, command
+# heartbeat, behavior driver.
 add_library(overwatch_nodes_logic
   src/bridge/command_watchdog.cpp
   src/behavior/companion_monitor.cpp
+  src/behavior/team_monitor.cpp
   src/behavior/command_heartbeat.cpp
   src/behavior/resume_guard.cpp
   src/behavior/behavior_driver.cpp)
@@ -155,9 +156,11 @@ if(BUILD_TESTING)
                        PROPERTIES TIMEOUT 120 LABELS integration)
 
   # DDS end to end: real processes on loopback, each test on its own domain id (220-229; the
-  # fault tests of e2e_faults_test.cpp 50-54) and its own temporary directory. Two executables:
-  # - overwatch_nodes_e2e_test: whole missions whose processes all end cleanly; they run side by
-  #   side under ctest -j2 (a mission at rtf 2 needs under half a core);
+  # fault tests of e2e_faults_test.cpp 50-54; the team tests of e2e_team_test.cpp 40-42) and its
+  # own temporary directory. Two executables:
+  # - overwatch_nodes_e2e_test: whole missions whose processes all end cleanly, or whose killed
+  #   processes are all on Cyclone DDS (no shared memory left behind: e2e_team_test's kill
+  #   cases); they run side by side under ctest -j2 (a mission at rtf 2 needs under half a core);
   # - overwatch_nodes_e2e_host_test: tests that kill processes or check Fast DDS shared-memory
   #   leftovers: one at a time among themselves (RESOURCE_LOCK e2e_host), since one test's killed
   #   process leaves shared memory that another's leftover check would see; they may overlap a
@@ -190,7 +193,8 @@ if(BUILD_TESTING)
     endif()
   endfunction()
   overwatch_nodes_e2e(overwatch_nodes_e2e_test e2e "" test/e2e_mission_test.cpp
-                      test/e2e_map_server_test.cpp test/e2e_secure_test.cpp)
+                      test/e2e_map_server_test.cpp test/e2e_secure_test.cpp
+                      test/e2e_team_test.cpp)
   overwatch_nodes_e2e(overwatch_nodes_e2e_host_test e2e e2e_host test/e2e_bridge_test.cpp
                       test/e2e_companion_test.cpp test/e2e_launch_test.cpp
                       test/e2e_faults_test.cpp)

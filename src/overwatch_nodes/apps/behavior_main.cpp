@@ -1,20 +1,24 @@
 // overwatch_behavior: one robot's bounding-overwatch behavior (the same as `overwatch
 // mission` runs) fed from DDS, on the sim clock from rt/clock.
-//   overwatch_behavior --robot r4 [--companion r5] [--domain N] [--log FILE.jsonl]
+//   overwatch_behavior --robot r4 --team r5[,r6...] [--domain N] [--log FILE.jsonl]
 //                      [--robot-config FILE] [--max-sim-time S] [--linger S] [--use-ladar]
 //                      [--lease-ms N] [--companion-timeout S] [--companion-silence S]
 //                      [--log-level L]
+// --team: the other robots of the team (1 to 4 robot names, distinct, not --robot); one message
+// reader each. --companion NAME is the same as --team NAME (a pair), kept for the pair's
+// scripts and tests; give one of the two.
 // --robot-config: this robot's calibration (default: the installed ATRV-Jr).
 // Logs through overwatch_log as node "<robot>/behavior" (--log-level, else OVERWATCH_LOG_LEVEL);
 // bad input is one line "overwatch_behavior: ..." on stderr and exit code 2.
 // Vendor: OVERWATCH_DDS, config: OVERWATCH_DDS_CONFIG.
-// Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 companion lost
+// Exit codes: 0 mission done, 1 timed out, 2 bad input or setup failure, 3 every teammate lost
 // (robot stopped), 4 clock lost (robot stopped), 5 stopped by SIGINT/SIGTERM.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "overwatch/nodes/cli_exit.hpp"
@@ -35,6 +39,8 @@ struct Args {
   nodes::BehaviorDdsOptions dds;
   int domain = 0;
   int lease_ms = 1000;
+  std::string team;       // "r5,r6" as given
+  std::string companion;  // --companion: a team of one
   std::string log;
   std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
@@ -52,6 +58,16 @@ int ExitCode(EndReason reason) {
   return 1;
 }
 
+// "r5,r6" -> {r5, r6}; empty items kept (Validate refuses them by name).
+std::vector<std::string> SplitTeam(const std::string& csv) {
+  std::vector<std::string> out;
+  std::stringstream in(csv);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  if (!csv.empty() && csv.back() == ',') out.emplace_back();
+  return out;
+}
+
 int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   nodes::BehaviorDriver driver(args.behavior,
                                nodes::MakeMissionController(args.behavior, args.config));
@@ -61,8 +77,7 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
   std::optional<nodes::report::BehaviorLogWriter> log;
   if (!args.log.empty()) log.emplace(args.log);
   nodes::BehaviorNode node(participant, driver, log ? &*log : nullptr, args.dds);
-  spdlog::info("{} (companion {}) on {}, domain {}", args.behavior.robot,
-               args.behavior.companion.empty() ? "none" : args.behavior.companion,
+  spdlog::info("{} (team {}) on {}, domain {}", args.behavior.robot, args.team,
                to_string(participant.vendor()), args.domain);
   std::optional<EndReason> end;
   while (!end) {
@@ -74,8 +89,8 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
     }
     end = node.Spin(std::chrono::milliseconds(5));
   }
-  spdlog::info("{} ended at t={} s: {} (companion {}); {}", args.behavior.robot, node.now_s(),
-               to_string(*end), to_string(driver.companion()), nodes::CpuUsageFields());
+  spdlog::info("{} ended at t={} s: {} (teammates {}); {}", args.behavior.robot, node.now_s(),
+               to_string(*end), driver.team().Summary(), nodes::CpuUsageFields());
   return ExitCode(*end);
 }
 
@@ -86,7 +101,9 @@ int main(int argc, char** argv) {
   Args args;
   CLI::App app{"overwatch_behavior: the bounding-overwatch behavior of one robot, over DDS"};
   app.add_option("--robot", args.behavior.robot, "this robot, e.g. r4")->required();
-  app.add_option("--companion", args.behavior.companion, "the other robot, e.g. r5");
+  auto* team = app.add_option("--team", args.team, "the teammates, e.g. r5,r6 (1 to 4)");
+  app.add_option("--companion", args.companion, "the other robot of a pair: --team NAME")
+      ->excludes(team);
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--log", args.log, "write the behavior log (JSON lines) here");
@@ -106,10 +123,11 @@ int main(int argc, char** argv) {
   overwatch::log::AddLogLevelOption(app, args.log_level);
   try {
     app.parse(argc, argv);
-    if (args.behavior.companion == args.behavior.robot) {
-      throw std::invalid_argument("--companion '" + args.behavior.companion +
-                                  "': must differ from --robot '" + args.behavior.robot + "'");
+    if (args.team.empty() && args.companion.empty()) {
+      throw std::invalid_argument("--team: required (or --companion NAME for a pair)");
     }
+    if (!args.companion.empty()) args.team = args.companion;
+    args.behavior.team = SplitTeam(args.team);
     args.behavior.Validate();
     args.dds.liveliness_lease = std::chrono::milliseconds(args.lease_ms);
     args.config = overwatch::robot::LoadRobotConfig(args.robot_config);

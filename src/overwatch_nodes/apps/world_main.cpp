@@ -75,16 +75,8 @@ void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunS
 
 int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadTeamArena(args.arena);
-  // The behavior node knows one companion (--companion): teams of 3 to 5 run in process only
-  // (overwatch mission) until it takes --team. Refused here, the deployment's one arena reader,
-  // so that launch_sim (through --list-robots) and a hand launch both stop at once.
-  if (arena.robots.size() != 2) {
-    throw overwatch::util::ConfigError(
-        args.arena, "robots",
-        std::to_string(arena.robots.size()) +
-            " robots: the DDS deployment runs teams of 2 so far (teams of 3 to 5: overwatch "
-            "mission)");
-  }
+  // LoadTeamArena enforces the team rules (2 to 5 robots, names): the deployment's one arena
+  // reader, so that launch_sim (through --list-robots) and a hand launch both stop at once.
   const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(args.robot_config);
   if (args.list_robots) {
     for (std::size_t i = 0; i < arena.robots.size(); ++i) {

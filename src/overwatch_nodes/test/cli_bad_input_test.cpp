@@ -65,6 +65,15 @@ void WriteFixtures(const TempDir& dir) {
   bad_value.replace(bad_value.find("wall_height: 1.0"), 16, "wall_height: tall");
   Write(dir / "bad_key.yaml", bad_key);
   Write(dir / "bad_value.yaml", bad_value);
+  // Teams out of the 2-5 rule: the squad with a sixth robot, the lab with one robot left.
+  std::string six = ReadAll(std::string(OVERWATCH_SOURCE_ROOT) + "/config/arenas/squad.yaml");
+  const std::string robots_key = "robots:\n";
+  six.insert(six.find(robots_key) + robots_key.size(), "  r9: [0.8, 0.8, 0]\n");
+  Write(dir / "team_of_6.yaml", six);
+  std::string one = lab;
+  const std::size_t r5 = one.find("\n  r5:");
+  one.erase(r5, one.find('\n', r5 + 1) - r5);
+  Write(dir / "team_of_1.yaml", one);
   std::string robot = ReadAll(std::string(OVERWATCH_SOURCE_ROOT) + "/config/robots/atrv_jr.yaml");
   auto robot_with = [&robot](const std::string& from, const std::string& to) {
     std::string text = robot;
@@ -162,9 +171,11 @@ std::vector<BadInput> WorldCases() {
       {"world_start_timeout_negative", {kWorld, "--arena", lab, "--start-timeout", "-1"},
        {"--start-timeout", "-1"}},
       {"world_arena_missing", {kWorld, "--arena", "@DIR@/none.yaml"}, {"@DIR@/none.yaml"}},
-      // A team of 3 is a valid arena, but not for the DDS deployment yet (docs/arenas.md).
-      {"world_arena_team_of_3", {kWorld, "--arena", "@SRC@/config/arenas/trio.yaml"},
-       {"trio.yaml", "robots", "3 robots"}},
+      // A team is 2 to 5 robots (docs/arenas.md); the DDS deployment runs all of them.
+      {"world_arena_team_of_6", {kWorld, "--arena", "@DIR@/team_of_6.yaml"},
+       {"team_of_6.yaml", "robots", "got 6"}},
+      {"world_arena_team_of_1", {kWorld, "--arena", "@DIR@/team_of_1.yaml"},
+       {"team_of_1.yaml", "robots", "got 1"}},
       {"world_arena_bad_key", {kWorld, "--arena", "@DIR@/bad_key.yaml"},
        {"@DIR@/bad_key.yaml", "wal_height"}},
       {"world_arena_bad_value", {kWorld, "--arena", "@DIR@/bad_value.yaml"},
@@ -239,7 +250,20 @@ std::vector<BadInput> BehaviorCases() {
       {"behavior_companion_silence_nan", with({"--companion-silence", "nan"}),
        {"companion_silence_s", "nan"}},
       {"behavior_companion_is_robot", {kBehavior, "--robot", "r4", "--companion", "r4"},
-       {"companion", "r4"}},
+       {"team", "'r4' is the robot itself"}},
+      {"behavior_team_missing", {kBehavior, "--robot", "r4"}, {"--team", "required"}},
+      {"behavior_team_has_robot", {kBehavior, "--robot", "r4", "--team", "r5,r4"},
+       {"team 'r5,r4'", "'r4' is the robot itself"}},
+      {"behavior_team_duplicate", {kBehavior, "--robot", "r4", "--team", "r5,r6,r5"},
+       {"team 'r5,r6,r5'", "'r5' named twice"}},
+      {"behavior_team_bad_name", {kBehavior, "--robot", "r4", "--team", "r5,R6"},
+       {"team 'r5,R6'", "'R6'", "not a robot name"}},
+      {"behavior_team_empty_item", {kBehavior, "--robot", "r4", "--team", "r5,,r6"},
+       {"team 'r5,,r6'", "''", "not a robot name"}},
+      {"behavior_team_of_6", {kBehavior, "--robot", "r4", "--team", "r1,r2,r3,r5,r6"},
+       {"team 'r1,r2,r3,r5,r6'", "1 to 4", "got 5"}},
+      {"behavior_team_and_companion",
+       {kBehavior, "--robot", "r4", "--team", "r5", "--companion", "r6"}, {"--companion", "--team"}},
       {"behavior_robot_config_missing", with({"--robot-config", "@DIR@/none.yaml"}),
        {"@DIR@/none.yaml"}},
       {"behavior_robot_config_bad_value", with({"--robot-config", "@DIR@/bad_robot.yaml"}),
@@ -297,9 +321,8 @@ std::vector<BadInput> LaunchCases() {
       {"launch_sim_vendor_bogus", LaunchSim({"--vendor", "r4=bogus"}), {"bogus"}},
       {"launch_sim_vendor_robot_not_in_arena", LaunchSim({"--vendor", "r9=fastdds"}),
        {"--vendor", "r9"}},
-      {"launch_sim_arena_team_of_5",
-       LaunchSim({"--arena", "@SRC@/config/arenas/squad.yaml"}),
-       {"squad.yaml", "robots", "5 robots"}},
+      {"launch_sim_arena_team_of_6", LaunchSim({"--arena", "@DIR@/team_of_6.yaml"}),
+       {"team_of_6.yaml", "robots", "got 6"}},
       {"launch_sim_arena_missing", LaunchSim({"--arena", "@DIR@/none.yaml"}),
        {"--arena", "@DIR@/none.yaml"}},
       {"launch_sim_robot_config_missing", LaunchSim({"--robot-config", "@DIR@/none.yaml"}),
@@ -310,11 +333,11 @@ std::vector<BadInput> LaunchCases() {
        LaunchSim({"--robot-config", "@DIR@/bad_robot_type.yaml"}),
        {"@DIR@/bad_robot_type.yaml", "camera.width_px", "wide"}},
       {"launch_robot_robot_config_missing",
-       {"/bin/bash", kLaunchRobot, "r4", "--robot-config", "@DIR@/none.yaml", "--domain", "228",
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--robot-config", "@DIR@/none.yaml", "--domain", "228",
         "--out-dir", "@DIR@/out"},
        {"--robot-config", "@DIR@/none.yaml"}},
       {"launch_robot_vendor_bogus",
-       {"/bin/bash", kLaunchRobot, "r4", "--vendor", "bogus", "--domain", "228", "--out-dir",
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--vendor", "bogus", "--domain", "228", "--out-dir",
         "@DIR@/out"},
        {"bogus"}},
   };
@@ -329,6 +352,17 @@ std::vector<BadInput> LaunchArgCases() {
       {"launch_robot_no_robot", {"/bin/bash", kLaunchRobot}, {"ROBOT"}},
       {"launch_robot_option_without_value", {"/bin/bash", kLaunchRobot, "r4", "--vendor"},
        {"--vendor"}},
+      {"launch_robot_team_missing", {"/bin/bash", kLaunchRobot, "r4", "--domain", "228"},
+       {"--team ''", "1 to 4"}},
+      {"launch_robot_team_has_robot", {"/bin/bash", kLaunchRobot, "r4", "--team", "r5,r4"},
+       {"--team 'r5,r4'", "'r4' is the robot itself"}},
+      {"launch_robot_team_duplicate", {"/bin/bash", kLaunchRobot, "r4", "--team", "r5,r5"},
+       {"--team 'r5,r5'", "'r5' named twice"}},
+      {"launch_robot_team_bad_name", {"/bin/bash", kLaunchRobot, "r4", "--team", "r5,R6"},
+       {"--team 'r5,R6'", "'R6'", "not a robot name"}},
+      {"launch_robot_team_of_6",
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r1,r2,r3,r5,r6"},
+       {"--team 'r1,r2,r3,r5,r6'", "1 to 4"}},
   };
 }
 
@@ -427,7 +461,7 @@ std::vector<BadInput> SecurityCases() {
       {"launch_sim_secure_robot_not_in_keystore", LaunchSim({"--secure", "@DIR@/ks_expired"}),
        {"@DIR@/ks_expired", "no enclave /r5/bridge"}},
       {"launch_robot_secure_not_a_keystore",
-       {"/bin/bash", kLaunchRobot, "r4", "--secure", "@DIR@/none", "--domain", "228",
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--secure", "@DIR@/none", "--domain", "228",
         "--out-dir", "@DIR@/out"},
        {"--secure", "@DIR@/none"}},
   };
@@ -464,7 +498,7 @@ std::vector<BadInput> NetnsCases() {
       {"launch_sim_link_option_without_value", LaunchSim({"--netns", "--link-delay-ms"}),
        {"--link-delay-ms"}},
       {"launch_robot_netns_no_such_lab",
-       {"/bin/bash", kLaunchRobot, "r4", "--netns", "nolab", "--domain", "228", "--out-dir",
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--netns", "nolab", "--domain", "228", "--out-dir",
         "@DIR@/out"},
        {"--netns"}},
   };

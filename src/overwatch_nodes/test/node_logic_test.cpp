@@ -6,6 +6,8 @@
 #include "overwatch/nodes/behavior/behavior_driver.hpp"
 #include "overwatch/nodes/behavior/command_heartbeat.hpp"
 #include "overwatch/nodes/behavior/companion_monitor.hpp"
+#include "overwatch/nodes/behavior/resume_guard.hpp"
+#include "overwatch/nodes/behavior/team_monitor.hpp"
 #include "overwatch/nodes/bridge/command_watchdog.hpp"
 
 namespace overwatch::nodes {
@@ -33,8 +35,16 @@ TEST(CommandWatchdog, StopsOnceAfterTheDeadlineAndRearmsOnACommand) {
 // The node repeats its last commands every 100 ms while the clock is live, a stop once no clock
 // sample came for 500 ms (a robot cut off from sim time must not drive on blind), and its
 // commands again when the clock is back.
+ResumeGuardOptions Hold() {
+  ResumeGuardOptions o;
+  o.settle_ns = 500 * kMs;
+  o.deadline_ns = 3000 * kMs;
+  return o;
+}
+
 TEST(CommandHeartbeat, RepeatsTheLastCommandsOnlyWhileTheClockIsLive) {
-  CommandHeartbeat h(100 * kMs, 500 * kMs, 1000 * kMs);
+  const ResumeGuard guard(Hold(), {"r5"});
+  CommandHeartbeat h(100 * kMs, 500 * kMs, 1000 * kMs, guard);
   EXPECT_EQ(h.Due(1000 * kMs), Repeat::kNothing);  // no clock yet: nothing commanded
   h.OnClockSample(1000 * kMs);
   h.OnPublished(1000 * kMs);
@@ -56,37 +66,41 @@ TEST(CommandHeartbeat, RepeatsTheLastCommandsOnlyWhileTheClockIsLive) {
 }
 
 // A node whose loop did not run for more than the gap (1 s: frozen, starved) holds the robot
-// stopped from the moment it runs again until it is told to end the hold, and then until a tick
-// has published new commands: the commands from before the gap are never repeated. Short gaps
-// hold nothing.
-TEST(CommandHeartbeat, HoldsTheRobotStoppedAfterTheNodeItselfWasNotRunning) {
-  CommandHeartbeat h(100 * kMs, 500 * kMs, 1000 * kMs);
+// stopped from the moment it runs again for as long as its ResumeGuard holds (the guard owns the
+// hold; the heartbeat only asks it), and then until a tick has published new commands: the
+// commands from before the gap are never repeated. Short gaps hold nothing.
+TEST(CommandHeartbeat, HoldsTheRobotStoppedWhileTheResumeGuardHolds) {
+  ResumeGuard guard(Hold(), {"r5"});
+  CommandHeartbeat h(100 * kMs, 500 * kMs, 1000 * kMs, guard);
   EXPECT_FALSE(h.OnLoop(0));
   h.OnClockSample(0);
   h.OnPublished(0);
   for (std::int64_t t = 5; t <= 1000; t += 5) EXPECT_FALSE(h.OnLoop(t * kMs));
-  EXPECT_FALSE(h.holding());
   // Frozen 3 s, just after publishing: the clock samples that waited in the reader come in with
   // the first run, and the stop is due at once.
   h.OnPublished(1000 * kMs);
-  EXPECT_TRUE(h.OnLoop(4000 * kMs));
+  ASSERT_TRUE(h.OnLoop(4000 * kMs));
+  guard.Start(4000 * kMs);  // what the node does on a gap
   h.OnClockSample(4000 * kMs);
-  EXPECT_TRUE(h.holding());
   EXPECT_EQ(h.Due(4000 * kMs), Repeat::kStop);
   h.OnPublished(4000 * kMs);
-  EXPECT_FALSE(h.OnLoop(4005 * kMs));  // running again: no new hold, the old one lasts
-  h.OnClockSample(9900 * kMs);
-  EXPECT_TRUE(h.holding());
-  EXPECT_EQ(h.Due(9950 * kMs), Repeat::kStop);  // however long: until ended
-  h.OnPublished(9950 * kMs);
-  h.EndHold();
-  EXPECT_FALSE(h.holding());
-  EXPECT_EQ(h.Due(10050 * kMs), Repeat::kStop);  // no tick yet: the old commands stay unsaid
+  EXPECT_FALSE(h.OnLoop(4005 * kMs));  // running again: no new gap, the hold lasts
+  h.OnClockSample(6900 * kMs);
+  EXPECT_EQ(h.Due(6950 * kMs), Repeat::kStop);  // however long: until the guard ends it
+  h.OnPublished(6950 * kMs);
+  ASSERT_EQ(guard.Poll(7000 * kMs, {{"r5", CompanionStatus::kAlive}}), ResumeVerdict::kPresumeLost);
+  EXPECT_EQ(h.Due(7050 * kMs), Repeat::kStop);  // no tick yet: the old commands stay unsaid
   h.OnTick();
-  h.OnPublished(10060 * kMs);
-  EXPECT_EQ(h.Due(10160 * kMs), Repeat::kLastCommands);
-  EXPECT_TRUE(h.OnLoop(11200 * kMs));  // a second gap holds again
-  EXPECT_TRUE(h.holding());
+  h.OnPublished(7060 * kMs);
+  EXPECT_EQ(h.Due(7160 * kMs), Repeat::kLastCommands);
+  // A second gap: a stop at once; while the guard holds, even a tick's commands are not
+  // repeated (the node does not tick then; the heartbeat does not rely on it).
+  ASSERT_TRUE(h.OnLoop(8200 * kMs));
+  guard.Start(8200 * kMs);
+  EXPECT_EQ(h.Due(8200 * kMs), Repeat::kStop);
+  h.OnPublished(8200 * kMs);
+  h.OnTick();
+  EXPECT_EQ(h.Due(8300 * kMs), Repeat::kStop);
 }
 
 protocol::RobotMessage Msg(const std::string& text, std::uint32_t n) {
@@ -163,6 +177,51 @@ TEST(CompanionMonitor, NeverSeenOrSilentTooLongIsLost) {
   EXPECT_EQ(presumed.status(), CompanionStatus::kLost);
 }
 
+// Each teammate judged on its own line: one lost is reported once (a leaving is final, even if
+// its line comes back); all_done once every teammate finished or is lost; all_lost only when
+// every one is lost.
+TEST(TeamMonitor, JudgesEachTeammateOnItsOwnAndReportsALossOnce) {
+  TeamMonitor t({"r5", "r6"}, 10000 * kMs, 5000 * kMs);
+  t.OnTime(0);
+  t.OnLiveliness("r5", 1);
+  t.OnLiveliness("r6", 1);
+  t.OnLiveliness("r7", 0);  // a stranger: ignored
+  EXPECT_EQ(t.status("r5"), CompanionStatus::kAlive);
+  EXPECT_TRUE(t.TakeNewlyLost().empty());
+  t.OnLiveliness("r6", 0);
+  EXPECT_EQ(t.status("r5"), CompanionStatus::kAlive);
+  EXPECT_EQ(t.status("r6"), CompanionStatus::kLost);
+  EXPECT_EQ(t.TakeNewlyLost(), std::vector<std::string>{"r6"});
+  EXPECT_TRUE(t.TakeNewlyLost().empty());
+  EXPECT_FALSE(t.all_done());
+  EXPECT_FALSE(t.all_lost());
+  EXPECT_EQ(t.Summary(), "r5 ALIVE, r6 LOST");
+  t.OnLiveliness("r6", 1);  // restarted: alive again, but not reported a second time
+  t.OnLiveliness("r6", 0);
+  EXPECT_TRUE(t.TakeNewlyLost().empty());
+  // r5 silent 5 s after its first message: lost by silence, at that OnTime.
+  t.OnMessage("r5", Msg("WATCHING 2 r4", 1));
+  t.OnTime(1000 * kMs);
+  t.OnTime(5999 * kMs);
+  EXPECT_TRUE(t.TakeNewlyLost().empty());
+  t.OnTime(6000 * kMs);
+  EXPECT_EQ(t.TakeNewlyLost(), std::vector<std::string>{"r5"});
+  EXPECT_TRUE(t.all_lost());
+  EXPECT_TRUE(t.all_done());
+  const TeamStatus st = t.statuses();
+  EXPECT_EQ(st.at("r5"), CompanionStatus::kLost);
+
+  TeamMonitor f({"r5", "r6"}, 10000 * kMs, 5000 * kMs);
+  f.OnMessage("r5", Msg("STOPPED 4 r6", 1));
+  f.OnLiveliness("r6", 1);
+  f.OnPresumedLost("r6");  // alive but said nothing yet: nothing to be stale about
+  EXPECT_FALSE(f.all_done());
+  f.OnMessage("r6", Msg("MOVING 4", 1));
+  f.OnPresumedLost("r6");
+  EXPECT_TRUE(f.all_done());
+  EXPECT_FALSE(f.all_lost());  // one finished: not alone
+}
+
 // A controller that reports a fixed state sequence, one per tick, and records its inputs.
 class Scripted : public behavior::Controller {
  public:
@@ -186,7 +245,7 @@ class Scripted : public behavior::Controller {
 BehaviorNodeOptions Options() {
   BehaviorNodeOptions o;
   o.robot = "r4";
-  o.companion = "r5";
+  o.team = {"r5"};
   o.linger_s = 1.0;
   o.max_sim_time_s = 100;
   return o;
@@ -198,8 +257,8 @@ TEST(BehaviorDriver, TicksAtTheBehaviorRateWithWhatArrivedSinceTheLastTick) {
   EXPECT_TRUE(d.Step(0).outputs.has_value());  // t = 0 is a tick
   d.OnCompass(0.5);
   d.OnCompass(0.7);
-  d.OnCompanionMessage(Msg("MOVING 1", 1));
-  d.OnCompanionMessage(Msg("BEARING 10", 2));
+  d.OnTeammateMessage("r5", Msg("MOVING 1", 1));
+  d.OnTeammateMessage("r5", Msg("BEARING 10", 2));
   EXPECT_FALSE(d.Step(10 * kMs).outputs.has_value());
   EXPECT_FALSE(d.Step(49 * kMs).outputs.has_value());
   ASSERT_TRUE(d.Step(50 * kMs).outputs.has_value());  // 20 Hz
@@ -229,11 +288,11 @@ TEST(BehaviorDriver, EndsWhenBothAreDoneAfterLingering) {
   std::vector<behavior::Inputs> seen;
   BehaviorDriver d(Options(), std::make_unique<Scripted>(
                                   std::vector<State>{State::kBoundForward, State::kEnd}, &seen));
-  d.OnCompanionLiveliness(1);
+  d.OnTeammateLiveliness("r5", 1);
   d.Step(0);
   EXPECT_FALSE(d.Step(50 * kMs).end);  // END, companion still working
   EXPECT_FALSE(d.Step(2000 * kMs).end);
-  d.OnCompanionMessage(Msg("STOPPED", 9));
+  d.OnTeammateMessage("r5", Msg("STOPPED", 9));
   EXPECT_FALSE(d.Step(2050 * kMs).end);  // linger starts
   EXPECT_FALSE(d.Step(3000 * kMs).end);
   const DriverStep last = d.Step(3050 * kMs);
@@ -245,9 +304,9 @@ TEST(BehaviorDriver, EndsWhenBothAreDoneAfterLingering) {
 TEST(BehaviorDriver, ALostCompanionBeforeEndStopsTheRobot) {
   std::vector<behavior::Inputs> seen;
   BehaviorDriver d(Options(), std::make_unique<Scripted>(std::vector<State>{State::kWatch}, &seen));
-  d.OnCompanionLiveliness(1);
+  d.OnTeammateLiveliness("r5", 1);
   EXPECT_FALSE(d.Step(0).end);
-  d.OnCompanionLiveliness(0);
+  d.OnTeammateLiveliness("r5", 0);
   const DriverStep s = d.Step(50 * kMs);
   ASSERT_TRUE(s.end);
   EXPECT_EQ(*s.end, EndReason::kCompanionLost);
@@ -256,15 +315,15 @@ TEST(BehaviorDriver, ALostCompanionBeforeEndStopsTheRobot) {
 TEST(BehaviorDriver, ALostCompanionAfterEndIsAFinish) {
   std::vector<behavior::Inputs> seen;
   BehaviorDriver d(Options(), std::make_unique<Scripted>(std::vector<State>{State::kEnd}, &seen));
-  d.OnCompanionLiveliness(1);
+  d.OnTeammateLiveliness("r5", 1);
   d.Step(0);
-  d.OnCompanionLiveliness(0);
+  d.OnTeammateLiveliness("r5", 0);
   EXPECT_FALSE(d.Step(50 * kMs).end);
   EXPECT_EQ(*d.Step(1050 * kMs).end, EndReason::kMissionDone);
 }
 
 // A companion that exited before this robot ever saw it: the survivor ends COMPANION_LOST after
-// companion_timeout_s instead of standing until TIMED_OUT; with no companion nothing is lost.
+// companion_timeout_s instead of standing until TIMED_OUT.
 TEST(BehaviorDriver, ACompanionNeverSeenIsLostAfterTheTimeout) {
   std::vector<behavior::Inputs> seen;
   BehaviorNodeOptions o = Options();
@@ -275,24 +334,69 @@ TEST(BehaviorDriver, ACompanionNeverSeenIsLostAfterTheTimeout) {
   const DriverStep s = d.Step(11000 * kMs);
   ASSERT_TRUE(s.end);
   EXPECT_EQ(*s.end, EndReason::kCompanionLost);
-
-  o.companion.clear();
-  BehaviorDriver alone(o, std::make_unique<Scripted>(std::vector<State>{State::kStart}, &seen));
-  EXPECT_FALSE(alone.Step(1000 * kMs).end);
-  EXPECT_FALSE(alone.Step(50000 * kMs).end);
 }
 
 // After a freeze with no fresh evidence the node presumes its companion lost: the next step ends.
 TEST(BehaviorDriver, APresumedLostCompanionEndsTheRobot) {
   std::vector<behavior::Inputs> seen;
   BehaviorDriver d(Options(), std::make_unique<Scripted>(std::vector<State>{State::kWatch}, &seen));
-  d.OnCompanionLiveliness(1);
-  d.OnCompanionMessage(Msg("WATCHING 1", 1));
+  d.OnTeammateLiveliness("r5", 1);
+  d.OnTeammateMessage("r5", Msg("WATCHING 1", 1));
   EXPECT_FALSE(d.Step(0).end);
-  d.OnCompanionPresumedLost();
+  d.OnTeammatePresumedLost("r5");
   const DriverStep s = d.Step(50 * kMs);
   ASSERT_TRUE(s.end);
   EXPECT_EQ(*s.end, EndReason::kCompanionLost);
+}
+
+BehaviorNodeOptions Trio() {
+  BehaviorNodeOptions o = Options();
+  o.team = {"r5", "r6"};
+  return o;
+}
+
+// A trio: r6 lost mid-mission is handed to the behavior once (Inputs::lost_teammates) and the
+// robot goes on; r5 lost too leaves it alone: COMPANION_LOST. Messages come from each line.
+TEST(BehaviorDriver, ATrioGoesOnWithOneTeammateLostAndStopsWhenAlone) {
+  std::vector<behavior::Inputs> seen;
+  BehaviorDriver d(Trio(), std::make_unique<Scripted>(std::vector<State>{State::kWatch}, &seen));
+  d.OnTeammateLiveliness("r5", 1);
+  d.OnTeammateLiveliness("r6", 1);
+  d.OnTeammateMessage("r5", Msg("WATCHING 1 r6", 1));
+  d.OnTeammateMessage("r6", protocol::MakeMessage("r6", "DANGER", 0, 1));
+  d.OnTeammateMessage("r7", Msg("MOVING 9", 1));  // not a teammate's line
+  EXPECT_FALSE(d.Step(0).end);
+  ASSERT_EQ(seen.back().inbox.size(), 2u);
+  EXPECT_EQ(seen.back().inbox[1].text, "DANGER");
+  d.OnTeammateLiveliness("r6", 0);
+  EXPECT_FALSE(d.Step(50 * kMs).end);
+  EXPECT_EQ(seen.back().lost_teammates, std::vector<std::string>{"r6"});
+  EXPECT_FALSE(d.Step(100 * kMs).end);
+  EXPECT_TRUE(seen.back().lost_teammates.empty());  // once
+  d.OnTeammateLiveliness("r5", 0);
+  const DriverStep s = d.Step(150 * kMs);
+  ASSERT_TRUE(s.end);
+  EXPECT_EQ(*s.end, EndReason::kCompanionLost);
+  EXPECT_EQ(seen.back().lost_teammates, std::vector<std::string>{"r5"});
+}
+
+// A trio where one teammate finished and the other was lost: not alone (the behavior finishes
+// solo), and done once in END.
+TEST(BehaviorDriver, ATrioWithOneFinishedAndOneLostFinishes) {
+  std::vector<behavior::Inputs> seen;
+  BehaviorDriver d(Trio(), std::make_unique<Scripted>(
+                               std::vector<State>{State::kWatch, State::kWatch, State::kEnd}, &seen));
+  d.OnTeammateLiveliness("r5", 1);
+  d.OnTeammateLiveliness("r6", 1);
+  d.OnTeammateMessage("r5", Msg("STOPPED 3 r6", 1));
+  EXPECT_FALSE(d.Step(0).end);
+  d.OnTeammateLiveliness("r6", 0);
+  EXPECT_FALSE(d.Step(50 * kMs).end);
+  EXPECT_FALSE(d.Step(100 * kMs).end);  // END
+  EXPECT_FALSE(d.Step(1050 * kMs).end);
+  const DriverStep s = d.Step(1100 * kMs);
+  ASSERT_TRUE(s.end);
+  EXPECT_EQ(*s.end, EndReason::kMissionDone);
 }
 
 TEST(BehaviorDriver, TimesOut) {
@@ -306,9 +410,6 @@ TEST(BehaviorDriver, TimesOut) {
 
 TEST(BehaviorNodeOptions, RejectsBadFieldsByName) {
   BehaviorNodeOptions o = Options();
-  o.companion = "r4";
-  EXPECT_THROW(o.Validate(), std::invalid_argument);
-  o = Options();
   o.behavior_hz = 0;
   try {
     o.Validate();
@@ -316,6 +417,29 @@ TEST(BehaviorNodeOptions, RejectsBadFieldsByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("behavior_hz"), std::string::npos);
   }
+  // The team: 1 to 4 robot names, distinct, not the robot itself; the robot a robot name.
+  for (const auto& [team, why] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{}, "1 to 4"},
+           {{"r5", "r6", "r7", "r8", "r9"}, "1 to 4"},
+           {{"r5", "r5"}, "'r5' named twice"},
+           {{"r5", "r4"}, "'r4' is the robot itself"},
+           {{"R5"}, "'R5' not a robot name"},
+           {{"r5", ""}, "'' not a robot name"}}) {
+    o = Options();
+    o.team = team;
+    try {
+      o.Validate();
+      ADD_FAILURE() << why;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("behavior team"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  }
+  o = Options();
+  o.team = {"r5", "r6", "r7", "r8"};
+  EXPECT_NO_THROW(o.Validate());
+  o.robot = "4r";
+  EXPECT_THROW(o.Validate(), std::invalid_argument);
   for (auto [field, value] : {std::pair<const char*, double>{"companion_timeout_s", 0.5},
                               {"companion_timeout_s", std::nan("")},
                               {"companion_silence_s", 1.0},

@@ -1,8 +1,10 @@
 #include "overwatch/nodes/behavior/behavior_driver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "overwatch/core/protocol/robot_message.hpp"
 
 namespace overwatch::nodes {
 namespace {
@@ -23,8 +25,28 @@ const BehaviorNodeOptions& Validated(const BehaviorNodeOptions& options) {
 }  // namespace
 
 void BehaviorNodeOptions::Validate() const {
-  if (robot.empty()) throw std::invalid_argument("behavior robot: must not be empty");
-  if (companion == robot) throw std::invalid_argument("behavior companion: must differ from robot");
+  if (!protocol::IsRobotName(robot)) {
+    throw std::invalid_argument("behavior robot '" + robot +
+                                "': not a robot name ([a-z][a-z0-9_]{0,15})");
+  }
+  std::string list;
+  for (const std::string& mate : team) list += (list.empty() ? "" : ",") + mate;
+  if (team.empty() || team.size() > 4) {
+    throw std::invalid_argument("behavior team '" + list + "': 1 to 4 teammates (a team is 2 to 5 robots), got " +
+                                std::to_string(team.size()));
+  }
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    const std::string& mate = team[i];
+    const std::string why = !protocol::IsRobotName(mate) ? "not a robot name ([a-z][a-z0-9_]{0,15})"
+                            : mate == robot              ? "is the robot itself"
+                            : std::find(team.begin(), team.begin() + static_cast<long>(i), mate) !=
+                                    team.begin() + static_cast<long>(i)
+                                ? "named twice"
+                                : "";
+    if (!why.empty()) {
+      throw std::invalid_argument("behavior team '" + list + "': '" + mate + "' " + why);
+    }
+  }
   RequireIn("behavior_hz", behavior_hz, 1.0, 1000.0, false);
   RequireIn("max_sim_time_s", max_sim_time_s, 0.0, 86400.0, true);
   RequireIn("linger_s", linger_s, 0.0, 60.0, false);
@@ -37,8 +59,8 @@ BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
     : options_(Validated(options)),
       controller_(std::move(controller)),
       tick_(options.behavior_hz),
-      companion_(static_cast<std::int64_t>(options.companion_timeout_s * 1e9),
-                 static_cast<std::int64_t>(options.companion_silence_s * 1e9)) {
+      team_(options.team, static_cast<std::int64_t>(options.companion_timeout_s * 1e9),
+            static_cast<std::int64_t>(options.companion_silence_s * 1e9)) {
   if (!controller_) throw std::invalid_argument("behavior controller: must not be null");
 }
 
@@ -51,17 +73,20 @@ void BehaviorDriver::OnLadar(robot::LadarScan scan) {
   if (options_.use_ladar) pending_.ladar = std::move(scan);
 }
 
-void BehaviorDriver::OnCompanionMessage(const protocol::RobotMessage& message) {
-  companion_.OnMessage(message);
+void BehaviorDriver::OnTeammateMessage(std::string_view teammate,
+                                       const protocol::RobotMessage& message) {
+  if (std::find(options_.team.begin(), options_.team.end(), teammate) == options_.team.end()) return;
+  team_.OnMessage(teammate, message);
   pending_.inbox.push_back(message);
+}
+
+void BehaviorDriver::HandLostToBehavior() {
+  for (std::string& name : team_.TakeNewlyLost()) pending_.lost_teammates.push_back(std::move(name));
 }
 
 std::optional<report::EndReason> BehaviorDriver::EndDue(std::int64_t now_ns) {
   const double t_s = static_cast<double>(now_ns) * 1e-9;
-  const CompanionStatus c = companion_.status();
-  const bool companion_done = options_.companion.empty() || c == CompanionStatus::kFinished ||
-                              c == CompanionStatus::kLost;
-  if (last_.state == behavior::State::kEnd && companion_done) {
+  if (last_.state == behavior::State::kEnd && team_.all_done()) {
     if (!done_since_ns_) done_since_ns_ = now_ns;
     if (static_cast<double>(now_ns - *done_since_ns_) * 1e-9 >= options_.linger_s) {
       return report::EndReason::kMissionDone;
@@ -69,8 +94,7 @@ std::optional<report::EndReason> BehaviorDriver::EndDue(std::int64_t now_ns) {
     return std::nullopt;
   }
   done_since_ns_.reset();
-  if (!options_.companion.empty() && c == CompanionStatus::kLost &&
-      last_.state != behavior::State::kEnd) {
+  if (team_.all_lost() && last_.state != behavior::State::kEnd) {
     return report::EndReason::kCompanionLost;
   }
   if (t_s >= options_.max_sim_time_s) return report::EndReason::kTimedOut;
@@ -80,6 +104,7 @@ std::optional<report::EndReason> BehaviorDriver::EndDue(std::int64_t now_ns) {
 DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   DriverStep step;
   if (ended_) return step;
+  HandLostToBehavior();  // lost by liveliness or presumption since the last step
   if (tick_.Due(now_ns)) {
     pending_.now_ns = now_ns;
     last_ = controller_->Step(pending_);
@@ -87,7 +112,8 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
     tick_.Done(now_ns);
     step.outputs = last_;
   }
-  if (!options_.companion.empty()) companion_.OnTime(now_ns);
+  team_.OnTime(now_ns);
+  HandLostToBehavior();  // lost by silence: at the next tick
   step.end = EndDue(now_ns);
   ended_ = step.end.has_value();
   return step;
@@ -98,7 +124,7 @@ std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOp
   options.Validate();
   behavior::BehaviorOptions briefing;  // the defaults `overwatch mission` briefs with
   briefing.robot_name = options.robot;
-  briefing.teammates = {options.companion};
+  briefing.teammates = options.team;
   briefing.robot = config;
   return behavior::MakeBoundingController(briefing);
 }

@@ -23,22 +23,21 @@ topics::CameraSide Side(int camera) {
   return camera == 0 ? topics::CameraSide::kLeft : topics::CameraSide::kRight;
 }
 
-ResumeGuardOptions ResumeOptions(const BehaviorDdsOptions& o, bool has_companion) {
+ResumeGuardOptions ResumeOptions(const BehaviorDdsOptions& o) {
   const std::int64_t lease_ns = std::chrono::nanoseconds(o.liveliness_lease).count();
   ResumeGuardOptions r;
   r.settle_ns = lease_ns / 2;
   r.deadline_ns = lease_ns * std::max(1, o.resume_deadline_leases);
-  r.has_companion = has_companion;
   return r;
 }
 
-std::string_view HoldEnd(ResumeVerdict v, CompanionStatus companion) {
-  if (v == ResumeVerdict::kPresumeLost) return "no fresh word from the companion: presumed lost";
-  switch (companion) {
-    case CompanionStatus::kLost: return "the companion is lost";
-    case CompanionStatus::kFinished: return "the companion finished";
-    default: return "fresh evidence (a companion message or the clock after the resume)";
+std::string HoldEnd(ResumeVerdict v, const ResumeGuard& guard, const TeamMonitor& team) {
+  if (v == ResumeVerdict::kPresumeLost) {
+    std::string names;
+    for (const std::string& n : guard.presumed_lost()) names += (names.empty() ? "" : ",") + n;
+    return "no fresh word from " + names + ": presumed lost (teammates: " + team.Summary() + ")";
   }
+  return "fresh evidence about every teammate (" + team.Summary() + ")";
 }
 
 QosProfile MessageQos(std::chrono::milliseconds lease) {
@@ -70,14 +69,15 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
       message_(participant, topics::Message(robot_), MessageQos(options.liveliness_lease)),
       started_(Clock::now()),
       last_clock_(started_),
+      resume_(ResumeOptions(options), driver.options().team),
       heartbeat_(std::chrono::nanoseconds(options.heartbeat).count(),
                  std::chrono::nanoseconds(options.clock_stale).count(),
-                 std::chrono::nanoseconds(options.liveliness_lease).count()),
-      resume_(ResumeOptions(options, !driver.options().companion.empty())) {
-  if (!driver.options().companion.empty()) {
+                 std::chrono::nanoseconds(options.liveliness_lease).count(), resume_) {
+  for (const std::string& mate : driver.options().team) {
     // Requests the lease: only then do the vendors report the writers' liveliness.
-    companion_ = std::make_unique<dds::Reader<msgs::RobotMessage>>(
-        participant, topics::Message(driver.options().companion), MessageQos(options.liveliness_lease));
+    teammates_.push_back({mate, std::make_unique<dds::Reader<msgs::RobotMessage>>(
+                                    participant, topics::Message(mate),
+                                    MessageQos(options.liveliness_lease))});
   }
   for (int c = 0; c < robot::kNumCameras; ++c) {
     cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
@@ -139,13 +139,14 @@ void BehaviorNode::TakeSensors() {
 }
 
 void BehaviorNode::TakeMessages() {
-  if (!companion_) return;
-  driver_.OnCompanionLiveliness(companion_->events().counts().alive_writers);
-  for (const msgs::RobotMessage& m : companion_->Take()) {
-    const protocol::RobotMessage message = dds::ToCore(m);
-    driver_.OnCompanionMessage(message);
-    resume_.OnCompanionMessage(message.stamp_ns);
-    if (log_) log_->Received(now_s(), message);
+  for (Teammate& mate : teammates_) {
+    driver_.OnTeammateLiveliness(mate.name, mate.line->events().counts().alive_writers);
+    for (const msgs::RobotMessage& m : mate.line->Take()) {
+      const protocol::RobotMessage message = dds::ToCore(m);
+      driver_.OnTeammateMessage(mate.name, message);
+      resume_.OnMessage(mate.name, message.stamp_ns);
+      if (log_) log_->Received(now_s(), message);
+    }
   }
 }
 
@@ -167,19 +168,19 @@ void BehaviorNode::CheckRunning() {
   if (heartbeat_.OnLoop(wall_ns)) {
     resume_.Start(wall_ns);
     spdlog::warn("{}: t={:.2f} s this node did not run for over {} ms: holding the robot stopped "
-                 "until there is fresh word of the companion (what it knew is that old)", robot_,
+                 "until there is fresh word of every teammate (what it knew is that old)", robot_,
                  now_s(), options_.liveliness_lease.count());
   }
 }
 
 void BehaviorNode::CheckResume() {
-  const CompanionStatus companion = driver_.companion();
-  const ResumeVerdict v = resume_.Poll(WallNs(), companion);
+  const ResumeVerdict v = resume_.Poll(WallNs(), driver_.team().statuses());
   if (v != ResumeVerdict::kResume && v != ResumeVerdict::kPresumeLost) return;
-  if (v == ResumeVerdict::kPresumeLost) driver_.OnCompanionPresumedLost();
-  heartbeat_.EndHold();
+  if (v == ResumeVerdict::kPresumeLost) {
+    for (const std::string& mate : resume_.presumed_lost()) driver_.OnTeammatePresumedLost(mate);
+  }
   spdlog::warn("{}: t={:.2f} s hold ended after {} ms: {}", robot_, now_s(),
-               resume_.last_hold_ns() / 1000000, HoldEnd(v, companion));
+               resume_.last_hold_ns() / 1000000, HoldEnd(v, resume_, driver_.team()));
 }
 
 void BehaviorNode::Heartbeat() {
@@ -236,7 +237,7 @@ std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wa
   CheckRunning();  // frozen while waiting or taking: no tick on what came before
   CheckResume();
   std::optional<report::EndReason> end = ClockLost();
-  if (advanced && !end && !heartbeat_.holding()) {
+  if (advanced && !end && !resume_.holding()) {
     const DriverStep step = driver_.Step(*now_ns_);
     if (step.outputs) {
       behavior::Outputs out = *step.outputs;

@@ -5,13 +5,17 @@
 
 namespace overwatch::nodes {
 
-ResumeGuard::ResumeGuard(const ResumeGuardOptions& options) : options_(options) {
+ResumeGuard::ResumeGuard(const ResumeGuardOptions& options, std::vector<std::string> teammates)
+    : options_(options) {
   assert(options.settle_ns > 0 && options.deadline_ns > options.settle_ns);
+  for (std::string& name : teammates) mates_.push_back({std::move(name)});
 }
 
 void ResumeGuard::Start(std::int64_t wall_ns) {
   holding_ = true;
-  fixed_ = has_clock_ = has_message_ = false;
+  fixed_ = has_clock_ = false;
+  for (Mate& m : mates_) m.has_message = false;
+  presumed_lost_.clear();
   start_ns_ = wall_ns;
 }
 
@@ -22,10 +26,13 @@ void ResumeGuard::OnClock(std::int64_t sim_ns, std::int64_t wall_ns) {
   fixed_ = wall_ns - start_ns_ >= options_.settle_ns;
 }
 
-void ResumeGuard::OnCompanionMessage(std::int64_t stamp_ns) {
+void ResumeGuard::OnMessage(std::string_view teammate, std::int64_t stamp_ns) {
   if (!holding_) return;
-  newest_stamp_ns_ = has_message_ ? std::max(newest_stamp_ns_, stamp_ns) : stamp_ns;
-  has_message_ = true;
+  for (Mate& m : mates_) {
+    if (m.name != teammate) continue;
+    m.newest_stamp_ns = m.has_message ? std::max(m.newest_stamp_ns, stamp_ns) : stamp_ns;
+    m.has_message = true;
+  }
 }
 
 ResumeVerdict ResumeGuard::End(std::int64_t wall_ns, ResumeVerdict verdict) {
@@ -34,17 +41,31 @@ ResumeVerdict ResumeGuard::End(std::int64_t wall_ns, ResumeVerdict verdict) {
   return verdict;
 }
 
-ResumeVerdict ResumeGuard::Poll(std::int64_t wall_ns, CompanionStatus companion) {
+bool ResumeGuard::Resolved(const Mate& mate, const TeamStatus& team) const {
+  const auto it = team.find(mate.name);
+  return it != team.end() &&
+         (it->second == CompanionStatus::kLost || it->second == CompanionStatus::kFinished);
+}
+
+bool ResumeGuard::Fresh(const Mate& mate, const TeamStatus& team) const {
+  return Resolved(mate, team) || (fixed_ && mate.has_message && mate.newest_stamp_ns >= threshold_ns_);
+}
+
+ResumeVerdict ResumeGuard::Poll(std::int64_t wall_ns, const TeamStatus& team) {
   if (!holding_) return ResumeVerdict::kNotHolding;
-  if (options_.has_companion &&
-      (companion == CompanionStatus::kLost || companion == CompanionStatus::kFinished)) {
+  const auto resolved = [&](const Mate& m) { return Resolved(m, team); };
+  const auto fresh = [&](const Mate& m) { return Fresh(m, team); };
+  if (!mates_.empty() && std::all_of(mates_.begin(), mates_.end(), resolved)) {
     return End(wall_ns, ResumeVerdict::kResume);
   }
-  const bool fresh = fixed_ && (!options_.has_companion ||
-                                (has_message_ && newest_stamp_ns_ >= threshold_ns_));
-  if (fresh) return End(wall_ns, ResumeVerdict::kResume);
-  if (wall_ns - start_ns_ >= options_.deadline_ns) return End(wall_ns, ResumeVerdict::kPresumeLost);
-  return ResumeVerdict::kHold;
+  if (fixed_ && std::all_of(mates_.begin(), mates_.end(), fresh)) {
+    return End(wall_ns, ResumeVerdict::kResume);
+  }
+  if (wall_ns - start_ns_ < options_.deadline_ns) return ResumeVerdict::kHold;
+  for (const Mate& m : mates_) {
+    if (!fresh(m)) presumed_lost_.push_back(m.name);
+  }
+  return End(wall_ns, ResumeVerdict::kPresumeLost);
 }
 
 }  // namespace overwatch::nodes

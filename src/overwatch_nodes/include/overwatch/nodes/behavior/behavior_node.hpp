@@ -3,7 +3,8 @@
 //
 //   subscribes  rt/clock; rt/<r>/sonar, compass, odom, scan (sensor_data);
 //               rt/<r>/camera/{left,right}/image_raw (images) + .../pan_tilt/state;
-//               rt/<companion>/message (messages, requesting the liveliness lease)
+//               rt/<teammate>/message for every teammate (messages, requesting the
+//               liveliness lease; one reader per teammate, each judged on its own)
 //   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
 //               rt/<r>/message (messages, offering the same liveliness lease)
 // Commands are published at every behavior tick and repeated at least every
@@ -11,19 +12,21 @@
 // node is gone or stuck; repeated only while the clock is live: with no clock sample for
 // clock_stale, a stop is repeated instead; and after the node itself did not run for longer than
 // the liveliness lease (frozen, starved), it skips its ticks and repeats a stop (CommandHeartbeat)
-// until it has fresh evidence about its companion or, after resume_deadline_leases leases, it
-// presumes the companion lost (ResumeGuard, with settle = half a lease). A frame's pan angle is
-// the pan-tilt state with the frame's stamp.
+// until it has fresh evidence about every teammate or, after resume_deadline_leases leases, it
+// presumes those without lost (ResumeGuard, which owns the hold, with settle = half a lease). A
+// frame's pan angle is the pan-tilt state with the frame's stamp.
 // Contract for outside writers on a robot's line (tools, injectors): they must offer an
 // automatic liveliness lease of at most liveliness_lease, or they do not match (incompatible
 // QoS, liveliness). Requesting no lease instead is no way out: neither Fast DDS nor Cyclone
-// then reports the writers' liveliness, and the companion's loss would go unseen (measured).
-// A matched outside writer that stays alive masks the companion's loss until it leaves.
+// then reports the writers' liveliness, and a teammate's loss would go unseen (measured).
+// A matched outside writer that stays alive masks that teammate's loss until it leaves.
 #include <array>
 #include <chrono>
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
@@ -36,7 +39,7 @@
 namespace overwatch::nodes {
 
 struct BehaviorDdsOptions {
-  std::chrono::milliseconds liveliness_lease{1000};  // companion considered gone after this
+  std::chrono::milliseconds liveliness_lease{1000};  // a teammate considered gone after this
   std::chrono::milliseconds heartbeat{100};          // command re-publish period, wall time
   std::chrono::milliseconds clock_stale{500};        // no clock sample this long: repeat a stop
   std::chrono::seconds clock_timeout{10};            // no clock sample this long (after the
@@ -59,6 +62,10 @@ class BehaviorNode {
   double now_s() const { return now_ns_ ? static_cast<double>(*now_ns_) * 1e-9 : 0.0; }
 
  private:
+  struct Teammate {
+    std::string name;
+    std::unique_ptr<dds::Reader<msgs::RobotMessage>> line;
+  };
   struct Camera {
     std::unique_ptr<dds::Reader<msgs::Image>> image;
     std::unique_ptr<dds::Reader<msgs::PanTiltState>> state;
@@ -85,15 +92,15 @@ class BehaviorNode {
   dds::Reader<msgs::CompassHeading> compass_;
   dds::Reader<msgs::Odometry> odometry_;
   dds::Reader<msgs::LaserScan> scan_;
-  std::unique_ptr<dds::Reader<msgs::RobotMessage>> companion_;
+  std::vector<Teammate> teammates_;
   dds::Writer<msgs::Twist> cmd_vel_;
   dds::Writer<msgs::RobotMessage> message_;
   std::array<Camera, robot::kNumCameras> cameras_;
   std::optional<std::int64_t> now_ns_;
   behavior::State state_ = behavior::State::kStart;
   std::chrono::steady_clock::time_point started_, last_clock_;
+  ResumeGuard resume_;         // owns the freeze hold; before heartbeat_, which asks it
   CommandHeartbeat heartbeat_;
-  ResumeGuard resume_;
   bool holding_ = false;  // the clock is stale and a stop is being repeated
 };
 
