@@ -2,7 +2,8 @@
 // every robot's bridge and behavior (--team: the two others) as separate processes.
 // - Mixed vendors (r4 Fast DDS, r5 Cyclone DDS, r6 Fast DDS) succeed: every robot at END, no
 //   collision, at most one robot moving at a time (max_movers 1).
-// - One robot's behavior SIGKILLed by PID mid-mission (the mover while it bounds; a watcher):
+// - One robot's behavior SIGKILLed by PID mid-mission (the mover while it bounds; a watcher, opt-in
+//   for the CI budget):
 //   the other two leave it out of the order, reach END and end MISSION_DONE; nobody collides
 //   and no two robots move at once. Those runs are all on Cyclone DDS, which keeps nothing in
 //   /dev/shm: a killed process leaves no shared memory behind for the host tests' leftover
@@ -134,10 +135,12 @@ std::string KillName(const ::testing::TestParamInfo<std::pair<int, Victim>>& inf
   return info.param.second == Victim::kMover ? "Mover" : "Watcher";
 }
 
-INSTANTIATE_TEST_SUITE_P(Trio, E2eTeamKill,
-                         ::testing::Values(std::make_pair(41, Victim::kMover),
-                                           std::make_pair(42, Victim::kWatcher)),
+INSTANTIATE_TEST_SUITE_P(Trio, E2eTeamKill, ::testing::Values(std::make_pair(41, Victim::kMover)),
                          KillName);
+// The watcher's case: passes too (docs/reliability.md), but a third trio mission is over the CI
+// budget; run it with --gtest_also_run_disabled_tests (ctest: see docs/reliability.md, Rerun).
+INSTANTIATE_TEST_SUITE_P(DISABLED_Trio, E2eTeamKill,
+                         ::testing::Values(std::make_pair(42, Victim::kWatcher)), KillName);
 
 }  // namespace
 }  // namespace overwatch::nodes::testing

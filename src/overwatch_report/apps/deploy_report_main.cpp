@@ -114,7 +114,8 @@ int Run(const Args& args) {
   const auto& r = outcome.result;
   std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
             << r.arena << " seed " << r.seed << ": sim " << r.sim_time_s << " s, wall "
-            << r.wall_time_s << " s, both_moving_s " << r.both_moving_s << ", messages "
+            << r.wall_time_s << " s, both_moving_s " << r.both_moving_s << ", max_movers "
+            << r.max_movers << ", messages "
             << r.messages.sent << " sent / " << r.messages.received << " received\n";
   for (const auto& f : r.failures) std::cout << "  failure: " << f.detail << '\n';
   return r.success ? 0 : 1;

@@ -132,7 +132,9 @@ TEST(DeployReport, OverlappingMotionIsCounted) {
   for (TruthRow& row : run.truth) {
     if (row.robot == "r5" && row.t_s > 3 && row.t_s <= 5) row.truth.velocity.linear_mps = 0.5;
   }
-  EXPECT_DOUBLE_EQ(Replay(run).result.both_moving_s, 2.0);  // samples at 3.5 .. 5.0
+  const DeployOutcome out = Replay(run);
+  EXPECT_DOUBLE_EQ(out.result.both_moving_s, 2.0);  // samples at 3.5 .. 5.0
+  EXPECT_EQ(out.result.max_movers, 2);               // from the same ground truth
 }
 
 TEST(DeployReport, ASurvivorThatStoppedFailsAndSaysWhy) {
@@ -154,7 +156,7 @@ TEST(DeployReport, ASurvivorThatStoppedFailsAndSaysWhy) {
   EXPECT_EQ(json["deployment"]["vendors"]["r5"], "cyclonedds");
   EXPECT_EQ(json["deployment"]["world"]["lost_s"], 0);
   for (const char* key : {"arena", "seed", "success", "sim_time_s", "wall_time_s", "robots",
-                          "both_moving_s", "bounds_in_cover", "bounds_total", "danger_events",
+                          "both_moving_s", "max_movers", "bounds_in_cover", "bounds_total", "danger_events",
                           "messages"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
