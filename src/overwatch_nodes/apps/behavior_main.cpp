@@ -112,10 +112,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-sim-time", args.behavior.max_sim_time_s, "give up at this sim time");
   app.add_option("--linger", args.behavior.linger_s, "sim seconds in END before ending");
   app.add_option("--companion-timeout", args.behavior.companion_timeout_s,
-                 "sim seconds for the companion to be seen at all, else it is lost")
+                 "sim seconds for each teammate to be seen at all, else it is lost")
       ->check(CLI::Range(1.0, 86400.0));
   app.add_option("--companion-silence", args.behavior.companion_silence_s,
-                 "sim seconds without a message from the companion before it is lost")
+                 "sim seconds without a message from a teammate before it is lost")
       ->check(CLI::Range(2.0, 3600.0));
   app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
   app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")

@@ -263,7 +263,8 @@ std::vector<BadInput> BehaviorCases() {
       {"behavior_team_of_6", {kBehavior, "--robot", "r4", "--team", "r1,r2,r3,r5,r6"},
        {"team 'r1,r2,r3,r5,r6'", "1 to 4", "got 5"}},
       {"behavior_team_and_companion",
-       {kBehavior, "--robot", "r4", "--team", "r5", "--companion", "r6"}, {"--companion", "--team"}},
+       {kBehavior, "--robot", "r4", "--team", "r5", "--companion", "r6"},
+       {"--companion", "--team"}},
       {"behavior_robot_config_missing", with({"--robot-config", "@DIR@/none.yaml"}),
        {"@DIR@/none.yaml"}},
       {"behavior_robot_config_bad_value", with({"--robot-config", "@DIR@/bad_robot.yaml"}),
@@ -333,12 +334,12 @@ std::vector<BadInput> LaunchCases() {
        LaunchSim({"--robot-config", "@DIR@/bad_robot_type.yaml"}),
        {"@DIR@/bad_robot_type.yaml", "camera.width_px", "wide"}},
       {"launch_robot_robot_config_missing",
-       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--robot-config", "@DIR@/none.yaml", "--domain", "228",
-        "--out-dir", "@DIR@/out"},
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--robot-config", "@DIR@/none.yaml",
+        "--domain", "228", "--out-dir", "@DIR@/out"},
        {"--robot-config", "@DIR@/none.yaml"}},
       {"launch_robot_vendor_bogus",
-       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--vendor", "bogus", "--domain", "228", "--out-dir",
-        "@DIR@/out"},
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--vendor", "bogus", "--domain", "228",
+        "--out-dir", "@DIR@/out"},
        {"bogus"}},
   };
 }
@@ -461,8 +462,8 @@ std::vector<BadInput> SecurityCases() {
       {"launch_sim_secure_robot_not_in_keystore", LaunchSim({"--secure", "@DIR@/ks_expired"}),
        {"@DIR@/ks_expired", "no enclave /r5/bridge"}},
       {"launch_robot_secure_not_a_keystore",
-       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--secure", "@DIR@/none", "--domain", "228",
-        "--out-dir", "@DIR@/out"},
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--secure", "@DIR@/none", "--domain",
+        "228", "--out-dir", "@DIR@/out"},
        {"--secure", "@DIR@/none"}},
   };
   cases.insert(cases.end(), more.begin(), more.end());
@@ -498,8 +499,8 @@ std::vector<BadInput> NetnsCases() {
       {"launch_sim_link_option_without_value", LaunchSim({"--netns", "--link-delay-ms"}),
        {"--link-delay-ms"}},
       {"launch_robot_netns_no_such_lab",
-       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--netns", "nolab", "--domain", "228", "--out-dir",
-        "@DIR@/out"},
+       {"/bin/bash", kLaunchRobot, "r4", "--team", "r5", "--netns", "nolab", "--domain", "228",
+        "--out-dir", "@DIR@/out"},
        {"--netns"}},
   };
 }

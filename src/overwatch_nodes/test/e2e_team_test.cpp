@@ -37,7 +37,8 @@ pid_t BehaviorPid(int domain, const std::string& robot) {
   const std::string wanted = std::string("--robot") + '\0' + robot + '\0';
   for (const pid_t pid : NodesOnDomain(domain)) {
     std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
-    const std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string cmdline((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
     if (cmdline.find("overwatch_behavior") != std::string::npos &&
         cmdline.find(wanted) != std::string::npos) {
       return pid;

@@ -384,8 +384,8 @@ TEST(BehaviorDriver, ATrioGoesOnWithOneTeammateLostAndStopsWhenAlone) {
 // solo), and done once in END.
 TEST(BehaviorDriver, ATrioWithOneFinishedAndOneLostFinishes) {
   std::vector<behavior::Inputs> seen;
-  BehaviorDriver d(Trio(), std::make_unique<Scripted>(
-                               std::vector<State>{State::kWatch, State::kWatch, State::kEnd}, &seen));
+  const std::vector<State> states{State::kWatch, State::kWatch, State::kEnd};
+  BehaviorDriver d(Trio(), std::make_unique<Scripted>(states, &seen));
   d.OnTeammateLiveliness("r5", 1);
   d.OnTeammateLiveliness("r6", 1);
   d.OnTeammateMessage("r5", Msg("STOPPED 3 r6", 1));

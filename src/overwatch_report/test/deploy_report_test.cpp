@@ -156,8 +156,8 @@ TEST(DeployReport, ASurvivorThatStoppedFailsAndSaysWhy) {
   EXPECT_EQ(json["deployment"]["vendors"]["r5"], "cyclonedds");
   EXPECT_EQ(json["deployment"]["world"]["lost_s"], 0);
   for (const char* key : {"arena", "seed", "success", "sim_time_s", "wall_time_s", "robots",
-                          "both_moving_s", "max_movers", "bounds_in_cover", "bounds_total", "danger_events",
-                          "messages"}) {
+                          "both_moving_s", "max_movers", "bounds_in_cover", "bounds_total",
+                          "danger_events", "messages"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_TRUE(json["robots"]["r4"].contains("final_state"));

@@ -32,7 +32,8 @@ void BehaviorNodeOptions::Validate() const {
   std::string list;
   for (const std::string& mate : team) list += (list.empty() ? "" : ",") + mate;
   if (team.empty() || team.size() > 4) {
-    throw std::invalid_argument("behavior team '" + list + "': 1 to 4 teammates (a team is 2 to 5 robots), got " +
+    throw std::invalid_argument("behavior team '" + list +
+                                "': 1 to 4 teammates (a team is 2 to 5 robots), got " +
                                 std::to_string(team.size()));
   }
   for (std::size_t i = 0; i < team.size(); ++i) {
@@ -75,13 +76,16 @@ void BehaviorDriver::OnLadar(robot::LadarScan scan) {
 
 void BehaviorDriver::OnTeammateMessage(std::string_view teammate,
                                        const protocol::RobotMessage& message) {
-  if (std::find(options_.team.begin(), options_.team.end(), teammate) == options_.team.end()) return;
+  const auto& team = options_.team;
+  if (std::find(team.begin(), team.end(), teammate) == team.end()) return;
   team_.OnMessage(teammate, message);
   pending_.inbox.push_back(message);
 }
 
 void BehaviorDriver::HandLostToBehavior() {
-  for (std::string& name : team_.TakeNewlyLost()) pending_.lost_teammates.push_back(std::move(name));
+  for (std::string& name : team_.TakeNewlyLost()) {
+    pending_.lost_teammates.push_back(std::move(name));
+  }
 }
 
 std::optional<report::EndReason> BehaviorDriver::EndDue(std::int64_t now_ns) {

@@ -24,7 +24,8 @@ bool CommandHeartbeat::OnLoop(std::int64_t now_ns) {
 
 Repeat CommandHeartbeat::Due(std::int64_t now_ns) const {
   if (!has_clock_ || now_ns - published_ns_ < period_ns_) return Repeat::kNothing;
-  return clock_stale(now_ns) || hold_.holding() || commands_old_ ? Repeat::kStop : Repeat::kLastCommands;
+  const bool stop = clock_stale(now_ns) || hold_.holding() || commands_old_;
+  return stop ? Repeat::kStop : Repeat::kLastCommands;
 }
 
 }  // namespace overwatch::nodes

@@ -48,7 +48,8 @@ bool ResumeGuard::Resolved(const Mate& mate, const TeamStatus& team) const {
 }
 
 bool ResumeGuard::Fresh(const Mate& mate, const TeamStatus& team) const {
-  return Resolved(mate, team) || (fixed_ && mate.has_message && mate.newest_stamp_ns >= threshold_ns_);
+  return Resolved(mate, team) ||
+         (fixed_ && mate.has_message && mate.newest_stamp_ns >= threshold_ns_);
 }
 
 ResumeVerdict ResumeGuard::Poll(std::int64_t wall_ns, const TeamStatus& team) {

@@ -60,9 +60,8 @@ bool TeamMonitor::all_done() const {
 }
 
 bool TeamMonitor::all_lost() const {
-  return !monitors_.empty() &&
-         std::all_of(monitors_.begin(), monitors_.end(),
-                     [](const CompanionMonitor& m) { return m.status() == CompanionStatus::kLost; });
+  const auto lost = [](const CompanionMonitor& m) { return m.status() == CompanionStatus::kLost; };
+  return !monitors_.empty() && std::all_of(monitors_.begin(), monitors_.end(), lost);
 }
 
 std::string TeamMonitor::Summary() const {

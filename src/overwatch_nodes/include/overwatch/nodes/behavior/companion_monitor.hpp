@@ -1,5 +1,6 @@
 #pragma once
-// What a behavior node knows about its companion's behavior, from DDS liveliness of the
+// What a behavior node knows about one teammate's behavior (TeamMonitor keeps one per teammate;
+// "companion" below is that teammate), from DDS liveliness of the
 // companion's message writer, from the companion's messages and from how long ago it heard
 // from it (sim time, passed in by OnTime):
 //
