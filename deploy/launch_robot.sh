@@ -52,8 +52,8 @@ while [ $# -gt 0 ]; do
     *) echo "launch_robot: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
-[[ "$robot" =~ ^[A-Za-z][A-Za-z0-9_]{0,31}$ ]] || {
-  echo "launch_robot: robot name '$robot' must be a letter then up to 31 letters, digits or _" >&2
+[[ "$robot" =~ ^[a-z][a-z0-9_]{0,15}$ ]] || {
+  echo "launch_robot: robot name '$robot': not a robot name ([a-z][a-z0-9_]{0,15}, as arenas name them)" >&2
   exit 2; }
 # --team, checked here as the behavior checks it, before anything starts.
 IFS=, read -r -a team_names <<< "$team,"  # the trailing comma keeps an empty last item

@@ -353,6 +353,8 @@ std::vector<BadInput> LaunchArgCases() {
       {"launch_robot_no_robot", {"/bin/bash", kLaunchRobot}, {"ROBOT"}},
       {"launch_robot_option_without_value", {"/bin/bash", kLaunchRobot, "r4", "--vendor"},
        {"--vendor"}},
+      {"launch_robot_bad_robot_name", {"/bin/bash", kLaunchRobot, "R4", "--team", "r5"},
+       {"robot name 'R4'", "not a robot name"}},
       {"launch_robot_team_missing", {"/bin/bash", kLaunchRobot, "r4", "--domain", "228"},
        {"--team ''", "1 to 4"}},
       {"launch_robot_team_has_robot", {"/bin/bash", kLaunchRobot, "r4", "--team", "r5,r4"},
