@@ -9,6 +9,7 @@ project(overwatch_idlgen C CXX)
 #   src/model.*, naming.*, emit*.cpp   the type model and the emitters (model -> text, tested)
 find_package(overwatch_cmake REQUIRED)
 find_package(CycloneDDS REQUIRED)  # CycloneDDS::idl, libidl
+find_package(OpenSSL REQUIRED)  # emit_typehash.cpp: the SHA-256 of the ROS 2 type hashes
 
 # The plugin runs inside idlc: no sanitizers (overwatch_target_defaults), only the warnings.
 function(overwatch_idlgen_defaults target)
@@ -18,10 +19,11 @@ function(overwatch_idlgen_defaults target)
 endfunction()
 
 add_library(overwatch_idlgen_emitters STATIC src/model.cpp src/naming.cpp src/emit.cpp
-  src/emit_mirrors.cpp src/emit_ros2msg.cpp src/emit_samples.cpp src/emit_fastdds.cpp
+  src/emit_mirrors.cpp src/emit_ros2msg.cpp src/emit_typehash.cpp src/emit_samples.cpp src/emit_fastdds.cpp
   src/emit_cyclone.cpp)
 overwatch_idlgen_defaults(overwatch_idlgen_emitters)
 target_include_directories(overwatch_idlgen_emitters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(overwatch_idlgen_emitters PRIVATE OpenSSL::Crypto)
 
 add_library(overwatch_idlgen_plugin MODULE src/idl_walk.c src/sink.cpp)
 add_library(overwatch_idlgen::plugin ALIAS overwatch_idlgen_plugin)

@@ -31,6 +31,13 @@ std::string TopicTypesHeaderText(const Model& model, const Naming& naming);
 std::string Ros2MsgDefinition(const Model& model, const Struct& s);
 std::string Ros2MsgHeaderText(const Model& model, const Naming& naming);
 
+// REP-2011 type hash of s as ROS 2 Iron/Jazzy compute it (rosidl_generator_type_description):
+// the one-line JSON of s's type description and of every struct it uses (sorted by ROS name,
+// default values left out), and "RIHS01_" + its SHA-256 in lowercase hex (71 characters).
+// Names must be [A-Za-z0-9_/] (Validate refuses others), so the JSON needs no escaping.
+std::string Ros2TypeDescriptionJson(const Model& model, const Struct& s);
+std::string Ros2TypeHash(const Model& model, const Struct& s);  // throws std::runtime_error
+
 std::string SamplesHeaderText(const Model& model, const Naming& naming);
 std::string SamplesSourceText(const Model& model, const Naming& naming);
 

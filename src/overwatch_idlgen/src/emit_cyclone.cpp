@@ -131,11 +131,14 @@ std::string FromWireSignature(const Naming& naming, const Struct& s) {
          "& out)";
 }
 
-std::string BindingText(const Naming& naming, const Struct& s) {
+std::string BindingText(const Model& model, const Naming& naming, const Struct& s) {
   const std::string mirror = naming.Mirror(s);
   const std::string wire = CycloneType(s.ScopedName());
   std::string out = "template <>\nstruct Binding<" + mirror + "> {\n";
   out += "  using Wire = " + wire + ";\n";
+  if (s.topic) {
+    out += "  static constexpr const char* kRos2TypeHash = \"" + Ros2TypeHash(model, s) + "\";\n";
+  }
   if (s.topic) {
     out += "  static const dds_topic_descriptor_t& Descriptor() { return " + wire + "_desc; }\n";
   }
@@ -161,7 +164,7 @@ std::string CycloneGlueHeaderText(const Model& model, const Naming& naming) {
     out += ToWireSignature(naming, s) + ";\n" + FromWireSignature(naming, s) + ";\n";
   }
   out += "\n";
-  for (const Struct& s : model.structs) out += BindingText(naming, s);
+  for (const Struct& s : model.structs) out += BindingText(model, naming, s);
   out += "}  // namespace overwatch::dds::cyclone\n";
   return out;
 }

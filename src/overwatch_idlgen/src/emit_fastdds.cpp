@@ -83,10 +83,13 @@ std::string FromWireSignature(const Naming& naming, const Struct& s) {
          "& out)";
 }
 
-std::string BindingText(const Naming& naming, const Struct& s) {
+std::string BindingText(const Model& model, const Naming& naming, const Struct& s) {
   const std::string mirror = naming.Mirror(s);
   std::string out = "template <>\nstruct Binding<" + mirror + "> {\n";
   out += "  using Wire = " + FastDdsType(s.ScopedName()) + ";\n";
+  if (s.topic) {
+    out += "  static constexpr const char* kRos2TypeHash = \"" + Ros2TypeHash(model, s) + "\";\n";
+  }
   if (s.topic) out += "  using PubSub = " + FastDdsType(s.ScopedName()) + "PubSubType;\n";
   out += "  static void ToWire(const " + mirror + "& in, Wire& out) {\n"
          "    ::overwatch::dds::fastdds::ToWire(in, out);\n  }\n";
@@ -114,7 +117,7 @@ std::string FastDdsGlueHeaderText(const Model& model, const Naming& naming) {
     out += ToWireSignature(naming, s) + ";\n" + FromWireSignature(naming, s) + ";\n";
   }
   out += "\n";
-  for (const Struct& s : model.structs) out += BindingText(naming, s);
+  for (const Struct& s : model.structs) out += BindingText(model, naming, s);
   out += "}  // namespace overwatch::dds::fastdds\n";
   return out;
 }

@@ -90,7 +90,8 @@ std::string Ros2MsgHeaderText(const Model& model, const Naming& naming) {
   std::string out = GeneratedBanner("every IDL file") +
                     "// Ros2Msg<T>: the ROS 2 type name of T (\"pkg/msg/Name\") and its .msg\n"
                     "// definition with its dependencies, as rosbag2 records it (schema encoding\n"
-                    "// \"ros2msg\").\n#pragma once\n#include <string_view>\n\n#include \"" +
+                    "// \"ros2msg\"), and its REP-2011 type hash (\"RIHS01_<sha256>\", as ROS 2\n"
+                    "// Jazzy computes it; endpoints announce it in USER_DATA).\n#pragma once\n#include <string_view>\n\n#include \"" +
                     naming.IncludeDir() + "/all.hpp\"\n\nnamespace " + naming.Namespace() +
                     " {\n\ntemplate <class T>\nstruct Ros2Msg;\n";
   for (const Struct& s : model.structs) {
@@ -98,7 +99,9 @@ std::string Ros2MsgHeaderText(const Model& model, const Naming& naming) {
     out += "  static constexpr std::string_view kName = \"" + s.package + "/msg/" + s.name +
            "\";\n";
     out += "  static constexpr std::string_view kDefinition = R\"ros2msg(" +
-           Ros2MsgDefinition(model, s) + ")ros2msg\";\n};\n";
+           Ros2MsgDefinition(model, s) + ")ros2msg\";\n";
+    out += "  static constexpr std::string_view kTypeHash = \"" + Ros2TypeHash(model, s) +
+           "\";\n};\n";
   }
   out += "\n}  // namespace " + naming.Namespace() + "\n";
   return out;
