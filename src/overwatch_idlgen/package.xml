@@ -11,6 +11,7 @@
   <buildtool_depend>cmake</buildtool_depend>
   <build_depend>overwatch_cmake</build_depend>
   <depend>cyclonedds-dev</depend>
+  <depend>libssl-dev</depend>
   <exec_depend>cyclonedds-tools</exec_depend>
   <exec_depend>fastddsgen</exec_depend>
   <test_depend>gtest</test_depend>

@@ -6,6 +6,7 @@
 
 #include "overwatch/dds/detail/backend.hpp"
 #include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds::detail {
 
@@ -16,7 +17,7 @@ GraphPublisher::GraphPublisher(const Participant& participant, RosNodeName node,
       node_(std::move(node)),
       layout_(layout),
       writer_(participant, kRosDiscoveryTopic, kParticipantEntitiesInfoType,
-              RosDiscoveryWriterQos()) {
+              RosDiscoveryWriterQos(), {}, kParticipantEntitiesInfoTypeHash) {
   Publish();
   registry_->SetObserver([this] { Publish(); });
 }

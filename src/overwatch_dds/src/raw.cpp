@@ -2,16 +2,23 @@
 #include "overwatch/dds/raw.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "overwatch/dds/errors.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds {
 
 namespace {
 
-void CheckNames(const std::string& topic, const std::string& type_name) {
+void CheckNames(const std::string& topic, const std::string& type_name,
+                const std::string& type_hash) {
   if (topic.empty()) throw std::invalid_argument("raw entity: empty topic name");
   if (type_name.empty()) throw std::invalid_argument("raw entity on " + topic + ": empty type name");
+  if (!type_hash.empty() && !IsRihs01(type_hash)) {
+    throw std::invalid_argument("raw entity on " + topic + ": type hash \"" + type_hash +
+                                "\" is not RIHS01_ and 64 lowercase hex digits");
+  }
 }
 
 std::unique_ptr<detail::RawWriterImpl> CreateRawWriter(const detail::ParticipantPtr& p,
@@ -35,14 +42,15 @@ std::unique_ptr<detail::RawReaderImpl> CreateRawReader(const detail::Participant
 }  // namespace
 
 RawWriter::RawWriter(const Participant& participant, std::string topic, std::string type_name,
-                     const QosProfile& qos, EventCallbacks callbacks)
+                     const QosProfile& qos, EventCallbacks callbacks, std::string type_hash)
     : events_(std::make_unique<EntityEvents>(std::move(topic), EntityKind::kWriter,
                                              std::move(callbacks))),
       type_name_(std::move(type_name)) {
-  CheckNames(events_->topic(), type_name_);
+  CheckNames(events_->topic(), type_name_, type_hash);
   qos.Validate();
   impl_ = CreateRawWriter(participant.impl(),
-                          {detail::EndpointSpec{events_->topic(), qos, events_.get()}, type_name_});
+                          {detail::EndpointSpec{events_->topic(), qos, events_.get()}, type_name_,
+                           std::move(type_hash)});
 }
 
 void RawWriter::Write(const std::uint8_t* data, std::size_t size) {
@@ -62,14 +70,15 @@ bool RawWriter::WaitForReaders(int count, Duration timeout) const {
 }
 
 RawReader::RawReader(const Participant& participant, std::string topic, std::string type_name,
-                     const QosProfile& qos, EventCallbacks callbacks)
+                     const QosProfile& qos, EventCallbacks callbacks, std::string type_hash)
     : events_(std::make_unique<EntityEvents>(std::move(topic), EntityKind::kReader,
                                              std::move(callbacks))),
       type_name_(std::move(type_name)) {
-  CheckNames(events_->topic(), type_name_);
+  CheckNames(events_->topic(), type_name_, type_hash);
   qos.Validate();
   impl_ = CreateRawReader(participant.impl(),
-                          {detail::EndpointSpec{events_->topic(), qos, events_.get()}, type_name_});
+                          {detail::EndpointSpec{events_->topic(), qos, events_.get()}, type_name_,
+                           std::move(type_hash)});
 }
 
 std::vector<RawSample> RawReader::Take(std::size_t max_samples) {

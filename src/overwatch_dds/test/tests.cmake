@@ -45,7 +45,7 @@ set(_unit_tests conversions_test config_files_test generated_types_test qos_test
     ros_graph_test
     vendor_qos_test vendor_test)
 set(_dds_tests discovery_test entity_test image_test peer_test qos_events_test raw_entities_test
-    node_graph_test security_test test_idl_exchange_test type_matrix_test)
+    node_graph_test security_test test_idl_exchange_test type_hash_test type_matrix_test)
 list(TRANSFORM _unit_tests PREPEND ${TEST_DIR}/)
 list(TRANSFORM _unit_tests APPEND .cpp)
 list(TRANSFORM _dds_tests PREPEND ${TEST_DIR}/)
@@ -59,7 +59,7 @@ foreach(_t IN LISTS _all_tests)
 endforeach()
 
 overwatch_add_gtest(overwatch_dds_unit_test LABEL unit SOURCES ${_unit_tests}
-  ${TEST_DIR}/endpoint_qos_unit.cpp ${TEST_DIR}/test_support.cpp
+  ${TEST_DIR}/endpoint_qos_unit.cpp ${TEST_DIR}/type_hash_unit.cpp ${TEST_DIR}/test_support.cpp
   LIBS overwatch_dds_unit_fastdds overwatch_dds_unit_cyclone overwatch_dds_test_glue_fastdds
        overwatch_dds_test_glue_cyclone overwatch_dds spdlog::spdlog fastrtps CycloneDDS::ddsc
        tinyxml2::tinyxml2)

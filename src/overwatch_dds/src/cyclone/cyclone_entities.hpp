@@ -14,6 +14,7 @@
 #include "cyclone_listeners.hpp"
 #include "cyclone_participant.hpp"
 #include "cyclone_qos.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds::cyclone {
 
@@ -33,7 +34,7 @@ class CycloneWriter : public detail::WriterImpl<T> {
   CycloneWriter(std::shared_ptr<CycloneParticipant> participant, const detail::EndpointSpec& spec)
       : participant_(std::move(participant)), topic_(spec.topic) {
     const dds_entity_t topic = participant_->GetTopic(spec.topic, Binding<T>::Descriptor());
-    const QosPtr qos = ToQos(spec.qos);
+    const QosPtr qos = ToQos(spec.qos, TypeHashUserData(Binding<T>::kRos2TypeHash));
     const ListenerPtr listener = MakeWriterListener(*spec.events);
     writer_ = Check(dds_create_writer(participant_->handle(), topic, qos.get(), listener.get()),
                     Operation::kCreate, "Cyclone DDS writer on " + spec.topic);
@@ -91,7 +92,7 @@ class CycloneReader : public detail::ReaderImpl<T> {
   CycloneReader(std::shared_ptr<CycloneParticipant> participant, const detail::EndpointSpec& spec)
       : participant_(std::move(participant)), topic_(spec.topic) {
     const dds_entity_t topic = participant_->GetTopic(spec.topic, Binding<T>::Descriptor());
-    const QosPtr qos = ToQos(spec.qos);
+    const QosPtr qos = ToQos(spec.qos, TypeHashUserData(Binding<T>::kRos2TypeHash));
     const ListenerPtr listener = MakeReaderListener(*spec.events);
     reader_ = Check(dds_create_reader(participant_->handle(), topic, qos.get(), listener.get()),
                     Operation::kCreate, "Cyclone DDS reader on " + spec.topic);

@@ -52,7 +52,7 @@ void ApplySampleSize(SampleSize s, dds_qos_t*) {
 
 }  // namespace
 
-QosPtr ToQos(const QosProfile& p) {
+QosPtr ToQos(const QosProfile& p, const std::vector<std::uint8_t>& user_data) {
   QosPtr qos(dds_create_qos());
   // Max blocking time of a reliable write when the history is full (Fast DDS's default).
   dds_qset_reliability(qos.get(), ToKind(p.reliability), DDS_MSECS(100));
@@ -65,6 +65,7 @@ QosPtr ToQos(const QosProfile& p) {
   const dds_data_representation_id_t xcdr1[] = {DDS_DATA_REPRESENTATION_XCDR1};
   dds_qset_data_representation(qos.get(), 1, xcdr1);
   ApplySampleSize(p.sample_size, qos.get());
+  if (!user_data.empty()) dds_qset_userdata(qos.get(), user_data.data(), user_data.size());
   return qos;
 }
 

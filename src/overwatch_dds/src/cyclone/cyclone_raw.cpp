@@ -12,6 +12,7 @@
 #include "cyclone_qos.hpp"
 #include "cyclone_raw_sertype.hpp"
 #include "overwatch/dds/detail/raw_backend.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds::cyclone {
 
@@ -52,7 +53,7 @@ class CycloneRawWriter : public detail::RawWriterImpl {
  public:
   CycloneRawWriter(std::shared_ptr<CycloneParticipant> participant, const detail::RawEndpointSpec& spec)
       : participant_(std::move(participant)), topic_(*participant_, spec), name_(spec.endpoint.topic) {
-    const QosPtr qos = ToQos(spec.endpoint.qos);
+    const QosPtr qos = ToQos(spec.endpoint.qos, TypeHashUserData(spec.type_hash));
     const ListenerPtr listener = MakeWriterListener(*spec.endpoint.events);
     writer_ = Check(dds_create_writer(participant_->handle(), topic_.handle(), qos.get(), listener.get()),
                     Operation::kCreate, "Cyclone DDS raw writer on " + name_);
@@ -80,7 +81,7 @@ class CycloneRawReader : public detail::RawReaderImpl {
  public:
   CycloneRawReader(std::shared_ptr<CycloneParticipant> participant, const detail::RawEndpointSpec& spec)
       : participant_(std::move(participant)), topic_(*participant_, spec), name_(spec.endpoint.topic) {
-    const QosPtr qos = ToQos(spec.endpoint.qos);
+    const QosPtr qos = ToQos(spec.endpoint.qos, TypeHashUserData(spec.type_hash));
     const ListenerPtr listener = MakeReaderListener(*spec.endpoint.events);
     reader_ = Check(dds_create_reader(participant_->handle(), topic_.handle(), qos.get(), listener.get()),
                     Operation::kCreate, "Cyclone DDS raw reader on " + name_);

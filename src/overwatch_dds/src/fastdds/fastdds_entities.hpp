@@ -18,6 +18,7 @@
 #include "fastdds_listeners.hpp"
 #include "fastdds_participant.hpp"
 #include "fastdds_qos.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds::fastdds {
 
@@ -52,7 +53,7 @@ class FastWriter : public detail::WriterImpl<T> {
       : participant_(std::move(participant)), listener_(*spec.events) {
     fdds::Topic* topic = TopicFor<T>(*participant_, spec.topic);
     writer_ = CheckCreated(participant_->publisher()->create_datawriter(
-                               topic, ToWriterQos(spec.qos, IsBounded<T>()), &listener_,
+                               topic, ToWriterQos(spec.qos, IsBounded<T>(), TypeHashUserData(Binding<T>::kRos2TypeHash)), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS writer on " + spec.topic);
     registration_.emplace(participant_->entities(),
@@ -89,7 +90,7 @@ class FastReader : public detail::ReaderImpl<T> {
       : participant_(std::move(participant)), listener_(*spec.events) {
     fdds::Topic* topic = TopicFor<T>(*participant_, spec.topic);
     reader_ = CheckCreated(participant_->subscriber()->create_datareader(
-                               topic, ToReaderQos(spec.qos, IsBounded<T>()), &listener_,
+                               topic, ToReaderQos(spec.qos, IsBounded<T>(), TypeHashUserData(Binding<T>::kRos2TypeHash)), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS reader on " + spec.topic);
     registration_.emplace(participant_->entities(),

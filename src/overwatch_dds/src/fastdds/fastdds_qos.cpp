@@ -58,7 +58,9 @@ fdds::PublishModeQosPolicyKind ToPublishMode(SampleSize s) {
 // The policies both entity kinds share. Data sharing is off (user data goes through the
 // configured transports); XCDR1 is the only representation (Cyclone interop, @final types).
 template <class Qos>
-void ApplyCommon(const QosProfile& p, bool bounded_type, Qos& qos) {
+void ApplyCommon(const QosProfile& p, bool bounded_type, const std::vector<std::uint8_t>& user_data,
+                 Qos& qos) {
+  if (!user_data.empty()) qos.user_data().data_vec(user_data);
   qos.reliability().kind = ToKind(p.reliability);
   qos.durability().kind = ToKind(p.durability);
   qos.history().kind = ToKind(p.history);
@@ -78,17 +80,19 @@ void ApplyCommon(const QosProfile& p, bool bounded_type, Qos& qos) {
 
 }  // namespace
 
-fdds::DataWriterQos ToWriterQos(const QosProfile& profile, bool bounded_type) {
+fdds::DataWriterQos ToWriterQos(const QosProfile& profile, bool bounded_type,
+                                const std::vector<std::uint8_t>& user_data) {
   fdds::DataWriterQos qos = fdds::DATAWRITER_QOS_DEFAULT;
-  ApplyCommon(profile, bounded_type, qos);
+  ApplyCommon(profile, bounded_type, user_data, qos);
   qos.publish_mode().kind = ToPublishMode(profile.sample_size);
   qos.representation().m_value = {fdds::XCDR_DATA_REPRESENTATION};
   return qos;
 }
 
-fdds::DataReaderQos ToReaderQos(const QosProfile& profile, bool bounded_type) {
+fdds::DataReaderQos ToReaderQos(const QosProfile& profile, bool bounded_type,
+                                const std::vector<std::uint8_t>& user_data) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
-  ApplyCommon(profile, bounded_type, qos);
+  ApplyCommon(profile, bounded_type, user_data, qos);
   qos.type_consistency().representation.m_value = {fdds::XCDR_DATA_REPRESENTATION};
   return qos;
 }

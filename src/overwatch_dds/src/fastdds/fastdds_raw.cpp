@@ -17,6 +17,7 @@
 #include "fastdds_participant.hpp"
 #include "fastdds_qos.hpp"
 #include "overwatch/dds/detail/raw_backend.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::dds::fastdds {
 
@@ -91,7 +92,7 @@ class FastRawWriter : public detail::RawWriterImpl {
       : participant_(std::move(participant)), listener_(*spec.endpoint.events) {
     fdds::Topic* topic = RawTopic(*participant_, spec);
     writer_ = CheckCreated(participant_->publisher()->create_datawriter(
-                               topic, ToWriterQos(spec.endpoint.qos, false), &listener_,
+                               topic, ToWriterQos(spec.endpoint.qos, false, TypeHashUserData(spec.type_hash)), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS raw writer on " + spec.endpoint.topic);
     registration_.emplace(participant_->entities(),
@@ -126,7 +127,7 @@ class FastRawReader : public detail::RawReaderImpl {
       : participant_(std::move(participant)), listener_(*spec.endpoint.events) {
     fdds::Topic* topic = RawTopic(*participant_, spec);
     reader_ = CheckCreated(participant_->subscriber()->create_datareader(
-                               topic, ToReaderQos(spec.endpoint.qos, false), &listener_,
+                               topic, ToReaderQos(spec.endpoint.qos, false, TypeHashUserData(spec.type_hash)), &listener_,
                                fdds::StatusMask::all()),
                            "Fast DDS raw reader on " + spec.endpoint.topic);
     registration_.emplace(participant_->entities(),

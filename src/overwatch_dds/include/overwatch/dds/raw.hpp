@@ -25,10 +25,12 @@ namespace overwatch::dds {
 
 class RawWriter {
  public:
-  // type_name as on the wire, e.g. "geometry_msgs::msg::dds_::Twist_". Throws EntityError,
-  // std::invalid_argument for an invalid qos or an empty topic or type name.
+  // type_name as on the wire, e.g. "geometry_msgs::msg::dds_::Twist_". type_hash: the ROS 2
+  // type hash to announce in USER_DATA ("RIHS01_...", type_hash.hpp), or empty for none.
+  // Throws EntityError, std::invalid_argument for an invalid qos, an empty topic or type name
+  // or a type_hash that is neither empty nor RIHS01.
   RawWriter(const Participant& participant, std::string topic, std::string type_name,
-            const QosProfile& qos, EventCallbacks callbacks = {});
+            const QosProfile& qos, EventCallbacks callbacks = {}, std::string type_hash = {});
 
   // data: CDR with its encapsulation header (at least 4 bytes; the header's first byte 0 and
   // second byte 0 or 1, i.e. CDR big or little endian: what XCDR1 @final types use). Throws
@@ -51,9 +53,9 @@ class RawReader {
  public:
   static constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
 
-  // Throws EntityError, std::invalid_argument.
+  // As RawWriter's. Throws EntityError, std::invalid_argument.
   RawReader(const Participant& participant, std::string topic, std::string type_name,
-            const QosProfile& qos, EventCallbacks callbacks = {});
+            const QosProfile& qos, EventCallbacks callbacks = {}, std::string type_hash = {});
 
   // Removes and returns up to max_samples received samples, oldest first. Throws IoError.
   std::vector<RawSample> Take(std::size_t max_samples = kAll);

@@ -24,6 +24,7 @@ namespace overwatch::dds::detail {
 struct RawEndpointSpec {
   EndpointSpec endpoint;
   std::string type_name;
+  std::string type_hash;  // "RIHS01_..." (type_hash.hpp) or empty: none announced
 };
 
 class RawWriterImpl {
