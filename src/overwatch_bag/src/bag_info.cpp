@@ -59,9 +59,7 @@ BagInfo DescribeBag(const McapReader& reader, std::string file) {
     if (const auto c = stats.channel_message_counts.find(id); c != stats.channel_message_counts.end()) {
       t.message_count = c->second;
     }
-    if (const auto q = channel.metadata.find(kOfferedQosKey); q != channel.metadata.end()) {
-      t.offered_qos_profiles = q->second;
-    }
+    t.offered_qos_profiles = OfferedQosYamlOf(reader, channel);  // late writers' too
     info.topics.push_back(std::move(t));
   }
   std::sort(info.topics.begin(), info.topics.end(),

@@ -38,7 +38,18 @@ ChannelId Ros2BagWriter::AddTopic(const std::string& ros_topic, const std::strin
   const ChannelId id = writer_.AddChannel(ros_topic, kCdrEncoding, schema->second, metadata);
   topics_.emplace(ros_topic, id);
   sequence_[id] = 0;
+  offers_[id] = Offers{ros_topic, offered, false};
   return id;
+}
+
+void Ros2BagWriter::AddOfferedQos(ChannelId channel, const RecordedQos& offered) {
+  const auto it = offers_.find(channel);
+  if (it == offers_.end()) {
+    throw std::invalid_argument("channel " + std::to_string(channel) + " is not a topic of " +
+                                writer_.file().string());
+  }
+  it->second.profiles.push_back(offered);
+  it->second.grew = true;
 }
 
 void Ros2BagWriter::Write(ChannelId channel, Timestamp log_time, Timestamp publish_time,
@@ -49,6 +60,11 @@ void Ros2BagWriter::Write(ChannelId channel, Timestamp log_time, Timestamp publi
 void Ros2BagWriter::Close() {
   if (closed_) return;
   closed_ = true;
+  StringMap late;
+  for (const auto& [id, o] : offers_) {
+    if (o.grew) late[o.topic] = OfferedQosProfilesYaml(o.profiles);
+  }
+  if (!late.empty()) writer_.AddMetadata(Metadata{kOfferedQosMetadataName, late});
   writer_.Close();
 }
 

@@ -115,5 +115,38 @@ TEST(Ros2BagWriter, WritesRosbag2sRecords) {
   EXPECT_THROW(writer.AddTopic("/a", "std_msgs/msg/Empty", "", {}), std::invalid_argument);
 }
 
+// A writer that joins a recorded topic later: the channel keeps the first offers (MCAP channel
+// records are immutable), the "offered_qos_profiles" record has every writer's of that topic.
+TEST(Ros2BagWriter, LateWritersOffersGoIntoTheOfferedQosRecord) {
+  TempDir dir;
+  RecordedQos first;
+  RecordedQos late;
+  late.reliability = RecordedQos::Reliability::kBestEffort;
+  late.deadline_ns = 250'000'000;
+  {
+    Ros2BagWriter writer(dir / "late.mcap", McapWriterOptions{});
+    const ChannelId grown = writer.AddTopic("/a", "std_msgs/msg/Empty", "", {first});
+    writer.AddTopic("/b", "std_msgs/msg/Empty", "", {first});
+    writer.AddOfferedQos(grown, late);
+    EXPECT_THROW(writer.AddOfferedQos(99, late), std::invalid_argument);
+    writer.Close();
+  }
+  const McapReader reader = McapReader::Open(dir / "late.mcap");
+  for (const auto& [id, channel] : reader.channels()) {
+    EXPECT_EQ(ParseOfferedQosProfiles(channel.metadata.at(kOfferedQosKey)),
+              std::vector<RecordedQos>{first});
+    const auto all = ParseOfferedQosProfiles(OfferedQosYamlOf(reader, channel));
+    if (channel.topic == "/a") {
+      EXPECT_EQ(all, (std::vector<RecordedQos>{first, late}));
+    } else {
+      EXPECT_EQ(all, std::vector<RecordedQos>{first});
+    }
+  }
+  const auto metadata = reader.ReadMetadata();
+  ASSERT_EQ(metadata.size(), 2u);
+  EXPECT_EQ(metadata[1].name, kOfferedQosMetadataName);
+  EXPECT_EQ(metadata[1].metadata.size(), 1u);  // only the topic that grew
+}
+
 }  // namespace
 }  // namespace overwatch::bag::test

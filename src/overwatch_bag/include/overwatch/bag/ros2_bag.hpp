@@ -5,6 +5,7 @@
 // ("/r4/cmd_vel"), message encoding "cdr" (the sample as on the wire, with its 4-byte
 // encapsulation header), metadata "offered_qos_profiles" (YAML, below) and "topic_type_hash";
 // a Metadata record "rosbag2" with key "ROS_DISTRO". No DDS dependency: names are strings.
+// Writers that join a topic after its channel was written: see Ros2BagWriter::AddOfferedQos.
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -24,6 +25,9 @@ inline constexpr const char* kOfferedQosKey = "offered_qos_profiles";
 inline constexpr const char* kTypeHashKey = "topic_type_hash";
 inline constexpr const char* kRosbag2MetadataName = "rosbag2";
 inline constexpr const char* kRosDistroKey = "ROS_DISTRO";
+// The Metadata record of every writer's offer of the topics that writers joined late: key the
+// ROS topic name, value the offered_qos_profiles YAML of all of them (AddOfferedQos).
+inline constexpr const char* kOfferedQosMetadataName = "offered_qos_profiles";
 
 // "rt/r4/cmd_vel" -> "/r4/cmd_vel"; a name without the "rt/" prefix is not a ROS topic and is
 // returned unchanged. DdsTopicName is the inverse ("/r4/cmd_vel" -> "rt/r4/cmd_vel").
@@ -60,6 +64,13 @@ std::string OfferedQosProfilesYaml(const std::vector<RecordedQos>& profiles);
 // std::invalid_argument naming the key and the value.
 std::vector<RecordedQos> ParseOfferedQosProfiles(const std::string& yaml);
 
+class McapReader;
+struct Channel;
+// The offered_qos_profiles YAML of every writer of channel's topic: the one of the
+// "offered_qos_profiles" Metadata record when the topic is in it (writers that joined late),
+// else the channel's; empty when neither has one. Throws BagIoError (reading the metadata).
+std::string OfferedQosYamlOf(const McapReader& reader, const Channel& channel);
+
 class Ros2BagWriter {
  public:
   // options.profile is set to "ros2"; the "rosbag2" metadata record is written at once (so a
@@ -73,6 +84,12 @@ class Ros2BagWriter {
   ChannelId AddTopic(const std::string& ros_topic, const std::string& ros_type,
                      const std::string& msg_definition, const std::vector<RecordedQos>& offered,
                      const std::string& type_hash = "");
+  // A writer of channel's topic discovered after AddTopic: its offer joins the topic's list. An
+  // MCAP channel record cannot change once written (every copy must be identical), so the
+  // channel keeps the offers known at AddTopic, and Close writes the complete lists of the
+  // topics that grew into the "offered_qos_profiles" Metadata record (OfferedQosYamlOf reads
+  // either). Throws std::invalid_argument for an unknown channel.
+  void AddOfferedQos(ChannelId channel, const RecordedQos& offered);
   // cdr: the serialized sample with its encapsulation header. Sequence numbers are per channel.
   void Write(ChannelId channel, Timestamp log_time, Timestamp publish_time,
              const std::uint8_t* cdr, std::size_t size);
@@ -87,6 +104,12 @@ class Ros2BagWriter {
   std::map<std::string, SchemaId> schemas_;   // by type
   std::map<std::string, ChannelId> topics_;
   std::map<ChannelId, std::uint32_t> sequence_;
+  struct Offers {
+    std::string topic;
+    std::vector<RecordedQos> profiles;
+    bool grew = false;  // a writer joined after AddTopic
+  };
+  std::map<ChannelId, Offers> offers_;
   bool closed_ = false;
 };
 
