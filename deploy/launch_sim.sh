@@ -7,7 +7,7 @@
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
 #                        [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
-#                        [--record FILE.mcap]
+#                        [--record FILE.mcap [--record-exclude REGEX]]
 #                        [--netns [--link-delay-ms D] [--link-jitter-ms J] [--link-loss P]
 #                         [--link-rate-kbit R] [--link ROBOT[.up|.down]:KEY=VALUE,...]...]
 #
@@ -19,17 +19,19 @@
 # --secure: DDS-Security on every process, each with its enclave of KEYSTORE
 # (deploy/keystore.sh; docs/security.md).
 # --record: `overwatch bag record --all` into FILE.mcap (must not exist) from before the first
-# node starts until the mission is over (docs/bags.md).
+# node starts until the mission is over (docs/bags.md); --record-exclude leaves out the topics
+# whose ROS name REGEX matches (`bag record --exclude`, e.g. 'image' for the camera frames).
 # Exit codes: 0 mission succeeded, 1 failed, 2 bad input, 130/143 interrupted.
 set -euo pipefail
 OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
 domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 robot_config="" secure="" netns=0 link_args=() record=""
+record_exclude=""
 while [ $# -gt 0 ]; do
   if [ "$1" = --netns ]; then netns=1; shift; continue; fi
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
@@ -47,6 +49,7 @@ while [ $# -gt 0 ]; do
     --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
     --record) record="$2"; shift 2 ;;
+    --record-exclude) record_exclude="$2"; shift 2 ;;
     --link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
       link_args+=("$1=$2"); shift 2 ;;  # one word: a value may start with '-'
 
@@ -73,6 +76,8 @@ fi
 ow_use_install || exit 2
 if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
 if [ -n "$record" ]; then ow_record_check "$record" || exit 2; fi
+if [ -n "$record_exclude" ] && [ -z "$record" ]; then
+  echo "launch_sim: --record-exclude needs --record" >&2; exit 2; fi
 
 # The arena's robots, in file order (the world prints them and exits; it validates the arena
 # and the robot config).
@@ -148,7 +153,7 @@ if [ "$netns" -eq 1 ]; then
   OVERWATCH_DDS_CONFIG=$(ow_netns_config "$OW_NETNS_TAG" base "$OVERWATCH_DDS"); export OVERWATCH_DDS_CONFIG
 fi
 if [ -n "$record" ]; then
-  ow_record_start "$record" "$out_dir/recorder.log" "$domain" "${in_base[@]+"${in_base[@]}"}" || {
+  OW_RECORD_EXCLUDE="$record_exclude" ow_record_start "$record" "$out_dir/recorder.log" "$domain" "${in_base[@]+"${in_base[@]}"}" || {
     finish; exit 1; }
 fi
 # Sim time starts once every bridge is connected and every bridge and behavior reads rt/clock.

@@ -150,6 +150,7 @@ ow_enclave() {
 # recorded into (exists, no directory); ow_record_start FILE LOG DOMAIN [PREFIX...] starts
 # `overwatch bag record --all` (under PREFIX, e.g. `ip netns exec NS`) as process "recorder"
 # and waits until its participant is up (10 s), so that it sees every node from its start.
+# OW_RECORD_EXCLUDE (if set): a regex of ROS topic names left out (`bag record --exclude`).
 ow_record_check() {
   if [ -e "$1" ]; then echo "${OW_SELF:-launch}: --record '$1': exists (not overwritten)" >&2; return 2; fi
   if [ ! -d "$(dirname "$1")" ]; then
@@ -160,7 +161,10 @@ ow_record_check() {
 ow_record_start() {
   local file="$1" log="$2" domain="$3" waited=0
   shift 3
-  ow_start recorder "$log" "$@" env ROS_DOMAIN_ID="$domain" overwatch bag record --all -o "$file"
+  local exclude=()
+  [ -n "${OW_RECORD_EXCLUDE:-}" ] && exclude=(--exclude "$OW_RECORD_EXCLUDE")
+  ow_start recorder "$log" "$@" env ROS_DOMAIN_ID="$domain" overwatch bag record --all -o "$file" \
+    "${exclude[@]+"${exclude[@]}"}"
   while ! grep -q 'recording into' "$log" 2>/dev/null; do
     if ! ow_alive "$(ow_pid recorder)" || [ "$waited" -ge 100 ]; then
       echo "${OW_SELF:-launch}: the recorder did not start (see $log):" >&2; tail -n 3 "$log" >&2
@@ -169,5 +173,5 @@ ow_record_start() {
     sleep 0.1  # polling the recorder's log for its start line, 10 s at most
     waited=$((waited + 1))
   done
-  echo "${OW_SELF:-launch}: recording every topic into $file"
+  echo "${OW_SELF:-launch}: recording every topic${OW_RECORD_EXCLUDE:+ but /$OW_RECORD_EXCLUDE/} into $file"
 }

@@ -36,9 +36,9 @@ SampleBag SampleTopics() {
   sensors.reliability = RecordedQos::Reliability::kBestEffort;
   SampleBag bag;
   bag.topics = {
-      {"/r4/cmd_vel", "geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n", {commands}},
-      {"/r4/sonar", "overwatch_msgs/msg/SonarRing", "float32[] ranges_m\n", {sensors}},
-      {"/r5/cmd_vel", "geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n", {commands, commands}},
+      {"/r4/cmd_vel", "geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n", {commands}, ""},
+      {"/r4/sonar", "overwatch_msgs/msg/SonarRing", "float32[] ranges_m\n", {sensors}, ""},
+      {"/r5/cmd_vel", "geometry_msgs/msg/Twist", "Vector3 linear\nVector3 angular\n", {commands, commands}, ""},
   };
   return bag;
 }
@@ -140,7 +140,7 @@ std::string ExpectedJson(const SampleBag& bag, const std::string& compression,
     out << (i ? "," : "") << "{\"topic\":" << Quoted(t.topic) << ",\"type\":" << Quoted(t.type)
         << ",\"schema_encoding\":\"ros2msg\",\"schema_text\":" << Quoted(t.definition)
         << ",\"message_encoding\":\"cdr\",\"metadata\":{\"offered_qos_profiles\":"
-        << Quoted(OfferedQosProfilesYaml(t.qos)) << ",\"topic_type_hash\":\"\"}}";
+        << Quoted(OfferedQosProfilesYaml(t.qos)) << ",\"topic_type_hash\":" << Quoted(t.type_hash) << "}}";
   }
   out << "],\"messages\":[";
   for (std::size_t i = 0; i < bag.messages.size(); ++i) {

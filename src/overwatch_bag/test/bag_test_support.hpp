@@ -31,6 +31,7 @@ struct SampleTopic {
   std::string type;
   std::string definition;
   std::vector<RecordedQos> qos;
+  std::string type_hash;  // the channel's topic_type_hash ("" when none)
 };
 
 struct WrittenMessage {

@@ -16,6 +16,7 @@
 #include "overwatch/bag/mcap_writer.hpp"
 #include "overwatch/dds/errors.hpp"
 #include "overwatch/dds/raw.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::cli {
 
@@ -73,17 +74,25 @@ std::map<bag::ChannelId, Track> OpenTracks(const Context& c, const BagPlayOption
     const auto dds_topic = DdsTopicName(channel.topic);
     if (!dds_topic) throw UsageError("bag play: " + where + ": not a valid ROS 2 topic name");
     std::vector<bag::RecordedQos> recorded;
-    const auto qos = channel.metadata.find(bag::kOfferedQosKey);
-    if (qos != channel.metadata.end()) {
+    const std::string qos = bag::OfferedQosYamlOf(reader, channel);  // late writers' too
+    if (!qos.empty()) {
       try {
-        recorded = bag::ParseOfferedQosProfiles(qos->second);
+        recorded = bag::ParseOfferedQosProfiles(qos);
       } catch (const std::invalid_argument& e) {
         throw UsageError("bag play: " + where + ": " + bag::kOfferedQosKey + ": " + e.what());
       }
     }
     const dds::QosProfile profile = PlaybackQos(recorded, largest[id] > kLargeSampleBytes);
-    Track t{channel.topic, std::make_unique<dds::RawWriter>(participant, *dds_topic,
-                                                           bag::DdsTypeName(schema->second.name), profile)};
+    // The type hash the bag recorded, else ours for a type of the IDL.
+    std::string type_hash(Ros2TypeHash(schema->second.name).value_or(""));
+    const auto recorded_hash = channel.metadata.find(bag::kTypeHashKey);
+    if (recorded_hash != channel.metadata.end() && dds::IsRihs01(recorded_hash->second)) {
+      type_hash = recorded_hash->second;
+    }
+    Track t{channel.topic,
+            std::make_unique<dds::RawWriter>(participant, *dds_topic,
+                                             bag::DdsTypeName(schema->second.name), profile,
+                                             dds::EventCallbacks{}, type_hash)};
     *c.err << "bag play: " << channel.topic << " (" << schema->second.name << ", "
            << dds::Describe(dds::EndpointQos::From(profile)) << ")\n";
     tracks.emplace(id, std::move(t));

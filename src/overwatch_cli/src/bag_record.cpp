@@ -11,6 +11,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <regex>
 #include <set>
 
 #include "bag_types.hpp"
@@ -19,6 +21,7 @@
 #include "overwatch/bag/bag_info.hpp"
 #include "overwatch/dds/discovery.hpp"
 #include "overwatch/dds/raw.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::cli {
 
@@ -54,6 +57,7 @@ struct Subscription {
   bool has_header = false;
   std::unique_ptr<dds::RawReader> reader;
   std::uint64_t count = 0;
+  std::set<dds::Guid> writers;  // whose offers the bag has
 };
 
 bag::Compression ParseCompression(const std::string& name) {
@@ -67,6 +71,16 @@ std::int64_t WallNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
+}
+
+std::optional<std::regex> ExcludeRegex(const std::string& exclude) {
+  if (exclude.empty()) return std::nullopt;
+  try {
+    return std::regex(exclude, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw UsageError("bag record: --exclude \"" + exclude + "\": not a regular expression (" +
+                     e.what() + ")");
+  }
 }
 
 void CheckOptions(const BagRecordOptions& o, std::set<std::string>& wanted) {
@@ -101,6 +115,7 @@ double CpuSeconds() {
 void BagRecord(const Context& c, const BagRecordOptions& o) {
   std::set<std::string> wanted;
   CheckOptions(o, wanted);
+  const std::optional<std::regex> exclude = ExcludeRegex(o.exclude);
   bag::McapWriterOptions mcap;
   mcap.compression = ParseCompression(o.compression);
   bag::Ros2BagWriter writer(o.output, mcap, std::string(dds::to_string(c.participant.ros_distro)));
@@ -112,13 +127,23 @@ void BagRecord(const Context& c, const BagRecordOptions& o) {
   Doorbell doorbell;
   std::map<std::string, std::unique_ptr<Subscription>> subs;  // by DDS topic
 
-  // Subscribes to every wanted topic that has writers now and no reader yet.
+  // Subscribes to every wanted topic that has writers now and no reader yet; adds the offers of
+  // writers that joined a subscribed topic later (Ros2BagWriter::AddOfferedQos).
   auto subscribe_new = [&] {
     const dds::DiscoverySnapshot snap = discovery.Snapshot();
     std::map<std::string, std::vector<const dds::EndpointInfo*>> by_topic;
     for (const dds::EndpointInfo& w : snap.writers) {
-      if (subs.count(w.topic) != 0) continue;
-      const bool want = o.all ? RosTopicName(w.topic).has_value() : wanted.count(w.topic) != 0;
+      if (const auto sub = subs.find(w.topic); sub != subs.end()) {
+        if (sub->second->writers.insert(w.guid).second) {
+          writer.AddOfferedQos(sub->second->channel, ToRecordedQos(w.qos));
+          *c.err << "bag record: " << bag::RosTopicName(w.topic) << ": a writer joined ("
+                 << dds::Describe(w.qos) << ")\n";
+        }
+        continue;
+      }
+      const auto ros_name = RosTopicName(w.topic);
+      bool want = o.all ? ros_name.has_value() : wanted.count(w.topic) != 0;
+      if (want && exclude && ros_name) want = !std::regex_search(*ros_name, *exclude);
       if (want) by_topic[w.topic].push_back(&w);
     }
     for (const auto& [topic, writers] : by_topic) {
@@ -135,13 +160,17 @@ void BagRecord(const Context& c, const BagRecordOptions& o) {
                << " is not in the IDL: recorded with an empty schema\n";
       }
       auto sub = std::make_unique<Subscription>();
+      for (const dds::EndpointInfo* w : writers) sub->writers.insert(w->guid);
       sub->has_header = definition && StartsWithHeader(*definition);
+      // The hash the writers announce (rosbag2 records it so), else ours for a type of the IDL.
+      std::string type_hash(Ros2TypeHash(ros_type).value_or(""));
+      if (const auto announced = dds::TypeHashOf(writers.front()->user_data)) type_hash = *announced;
       sub->channel = writer.AddTopic(bag::RosTopicName(topic), ros_type,
-                                     std::string(definition.value_or("")), recorded);
+                                     std::string(definition.value_or("")), recorded, type_hash);
       dds::EventCallbacks callbacks;
       callbacks.on_data = [&doorbell] { doorbell.Ring(); };
       sub->reader = std::make_unique<dds::RawReader>(participant, topic, writers.front()->type_name,
-                                                     RecorderQos(offered), callbacks);
+                                                     RecorderQos(offered), callbacks, type_hash);
       *c.err << "bag record: subscribed to " << bag::RosTopicName(topic) << " (" << ros_type
              << ", " << dds::Describe(offered.front()) << ")\n";
       subs.emplace(topic, std::move(sub));

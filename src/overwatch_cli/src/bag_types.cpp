@@ -14,10 +14,16 @@ namespace {
 
 using Rq = bag::RecordedQos;
 
-#define OVERWATCH_CLI_ROS2MSG_ENTRY(T) \
-  std::pair<std::string_view, std::string_view>{::overwatch::msgs::Ros2Msg<T>::kName, \
-                                                ::overwatch::msgs::Ros2Msg<T>::kDefinition},
-constexpr std::array kDefinitions{OVERWATCH_MSGS_FOR_EACH_STRUCT(OVERWATCH_CLI_ROS2MSG_ENTRY)};
+struct Ros2Type {
+  std::string_view name;
+  std::string_view definition;
+  std::string_view type_hash;
+};
+
+#define OVERWATCH_CLI_ROS2MSG_ENTRY(T)                                                          \
+  Ros2Type{::overwatch::msgs::Ros2Msg<T>::kName, ::overwatch::msgs::Ros2Msg<T>::kDefinition, \
+           ::overwatch::msgs::Ros2Msg<T>::kTypeHash},
+constexpr std::array kTypes{OVERWATCH_MSGS_FOR_EACH_STRUCT(OVERWATCH_CLI_ROS2MSG_ENTRY)};
 #undef OVERWATCH_CLI_ROS2MSG_ENTRY
 
 std::uint64_t Ns(dds::Duration d) { return static_cast<std::uint64_t>(d.count()); }
@@ -38,8 +44,15 @@ std::optional<dds::Duration> Shortest(const std::vector<Rq>& qos,
 }  // namespace
 
 std::optional<std::string_view> Ros2Definition(std::string_view ros_type) {
-  for (const auto& [name, definition] : kDefinitions) {
-    if (name == ros_type) return definition;
+  for (const Ros2Type& t : kTypes) {
+    if (t.name == ros_type) return t.definition;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string_view> Ros2TypeHash(std::string_view ros_type) {
+  for (const Ros2Type& t : kTypes) {
+    if (t.name == ros_type) return t.type_hash;
   }
   return std::nullopt;
 }

@@ -18,6 +18,8 @@ namespace overwatch::cli {
 // The .msg definition (dependencies included) of a ROS 2 type ("geometry_msgs/msg/Twist") of
 // the IDL; nullopt for a type the IDL does not have.
 std::optional<std::string_view> Ros2Definition(std::string_view ros_type);
+// Its REP-2011 type hash ("RIHS01_..."), as ROS 2 Jazzy computes it; nullopt likewise.
+std::optional<std::string_view> Ros2TypeHash(std::string_view ros_type);
 
 // A discovered writer's offer, in rmw's terms. History and depth are kUnknown / 0 when the
 // vendor does not announce them; lifespan is not in discovery (infinite).

@@ -64,6 +64,9 @@ struct BagRecordOptions {
   std::string output;               // FILE.mcap; must not exist
   bool all = false;                 // every ROS 2 topic, as it appears
   std::vector<std::string> topics;  // or these
+  // ECMAScript regex: a topic whose ROS name it matches anywhere (regex_search, as rosbag2's
+  // --exclude-regex) is not recorded; empty: none excluded.
+  std::string exclude;
   double duration_s = 0;            // 0: until interrupted
   std::string compression = "zstd";
   double progress_s = 5;  // period of the progress line

@@ -57,7 +57,7 @@ const dds::EndpointInfo* GraphView::Endpoint(const dds::Guid& guid) const {
 GraphObserver::GraphObserver(const dds::ParticipantOptions& options)
     : participant_(WithoutNode(options)),
       graph_(participant_, dds::kRosDiscoveryTopic, dds::kParticipantEntitiesInfoType,
-             dds::RosDiscoveryReaderQos()),
+             dds::RosDiscoveryReaderQos(), {}, dds::kParticipantEntitiesInfoTypeHash),
       discovery_(WithoutNode(options)) {}
 
 void GraphObserver::Drain() {

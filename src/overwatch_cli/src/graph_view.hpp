@@ -10,6 +10,7 @@
 #include "overwatch/dds/discovery.hpp"
 #include "overwatch/dds/raw.hpp"
 #include "overwatch/dds/ros_graph.hpp"
+#include "overwatch/dds/type_hash.hpp"
 
 namespace overwatch::cli {
 

@@ -88,6 +88,8 @@ int RunRosCli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     r->add_option("-o,--output", record.output, "FILE.mcap (must not exist)")->required();
     r->add_flag("-a,--all", record.all, "every ROS 2 topic, including ones that appear later");
     r->add_option("topics", record.topics, "topics to record");
+    r->add_option("-x,--exclude", record.exclude,
+                  "REGEX: leave out the topics whose ROS name it matches (e.g. image)");
     r->add_option("--duration", record.duration_s, "seconds, then stop (default: until Ctrl-C)")
         ->check(CLI::Range(0.0, 1e7));
     r->add_option("--compression", record.compression, "none, zstd (default) or lz4");

@@ -46,6 +46,8 @@ void PrintEndpoint(std::ostream& out, const GraphView& view, const dds::Endpoint
   out << "Node name: " << (node ? node->name : "_NODE_NAME_UNKNOWN_") << "\n"
       << "Node namespace: " << (node ? node->ns : "_NODE_NAMESPACE_UNKNOWN_") << "\n"
       << "Topic type: " << RosTypeName(e.type_name) << "\n"
+      // As ros2cli: the REP-2011 hash from the endpoint's USER_DATA, INVALID when it sent none.
+      << "Topic type hash: " << dds::TypeHashOf(e.user_data).value_or("INVALID") << "\n"
       << "Endpoint type: " << (e.kind == dds::EntityKind::kWriter ? "PUBLISHER" : "SUBSCRIPTION")
       << "\n"
       << "GID: " << e.guid.ToString() << "\n"

@@ -1,7 +1,8 @@
 // `bag record` and `bag play` as processes, against real participants of both vendors
 // (domains 60 and 61):
 // - a Cyclone DDS recorder started with --all before any writer exists records the topics of
-//   a Fast DDS and a Cyclone DDS participant as they appear (late joiners); SIGINT closes the
+//   a Fast DDS and a Cyclone DDS participant as they appear (late joiners), and the offer of a
+//   writer that joins a topic it already records (offered_qos_profiles lists both); SIGINT closes the
 //   bag: every sample is there, byte for byte as a raw reader received it, with the offered QoS,
 //   the generated ros2msg schema, publish time = header stamp; npm's @mcap/core (an independent
 //   implementation) reads every record, CRC, index and message of it;
@@ -117,6 +118,12 @@ Published PublishMission(const Child& recorder) {
       << recorder.Log();
   EXPECT_TRUE(sonar_raw.WaitForWriters(1, milliseconds(10000)));
   EXPECT_TRUE(sonar.WaitForReaders(2, milliseconds(10000)));
+  // A second sonar writer, on the other vendor with its own offer (a 2 s deadline), joins the
+  // topic after the recorder took it up; it writes nothing (the counts below stay exact).
+  const dds::Writer<msgs::SonarRing> late_sonar(fast, dds::topics::Sonar("r1"),
+                                                reliable.WithDeadline(std::chrono::seconds(2)));
+  EXPECT_TRUE(WaitUntil([&] { return LogHas(recorder, "/r1/sonar: a writer joined"); }, milliseconds(10000)))
+      << recorder.Log();
   Published out;
   robot::SonarRing ranges;
   ranges.fill(std::nan(""));
@@ -180,12 +187,24 @@ TEST(CliBag, RecordsLateJoinersOfBothVendorsAndPlaysTheBagIntoAMapServer) {
     EXPECT_EQ(ch.message_encoding, "cdr");
     EXPECT_EQ(reader.statistics().channel_message_counts.at(ch.id), static_cast<std::uint64_t>(kRounds)) << topic;
     const auto qos = bag::ParseOfferedQosProfiles(ch.metadata.at(bag::kOfferedQosKey));
-    ASSERT_EQ(qos.size(), 1u) << topic;
+    ASSERT_EQ(qos.size(), 1u) << topic;  // the offers known when the channel was written
+    // Every writer's offer: the late sonar writer's too (in the offered_qos_profiles record).
+    const auto all = bag::ParseOfferedQosProfiles(bag::OfferedQosYamlOf(reader, ch));
+    ASSERT_EQ(all.size(), topic == "/r1/sonar" ? 2u : 1u) << topic;
+    EXPECT_EQ(all[0], qos[0]) << topic;
+    if (topic == "/r1/sonar") {
+      EXPECT_EQ(all[0].deadline_ns, std::nullopt);  // the first writer's: Cyclone's, no deadline
+      EXPECT_EQ(all[1].deadline_ns, std::optional<std::uint64_t>(2'000'000'000));  // Fast DDS's
+      EXPECT_EQ(all[1].reliability, bag::RecordedQos::Reliability::kReliable);
+    }
     EXPECT_EQ(qos[0].reliability, bag::RecordedQos::Reliability::kReliable) << topic;
     if (topic == "/r1/cmd_vel") {
       EXPECT_EQ(qos[0].deadline_ns, std::optional<std::uint64_t>(500'000'000));
     }
-    expected.topics.push_back({topic, type, std::string(schema.data.begin(), schema.data.end()), qos});
+    // The hash the writers announced in USER_DATA: the generated one, Jazzy's value for Twist.
+    EXPECT_EQ(ch.metadata.at(bag::kTypeHashKey), *Ros2TypeHash(type)) << topic;
+    expected.topics.push_back(
+        {topic, type, std::string(schema.data.begin(), schema.data.end()), qos, std::string(*Ros2TypeHash(type))});
   }
   expected.messages = bag::test::ReadAll(reader);
   std::vector<std::int64_t> sonar_publish;

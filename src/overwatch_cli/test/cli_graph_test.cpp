@@ -118,6 +118,11 @@ TEST(CliGraph, BothVendorsSeeEachOthersNodesTopicsAndRates) {
     EXPECT_TRUE(Has(r.out, "Node name: bridge\nNode namespace: /r4\n")) << r.out;
     EXPECT_TRUE(Has(r.out, "Vendor: Eclipse Cyclone DDS")) << r.out;
     EXPECT_TRUE(Has(r.out, "policy reliability")) << r.out;
+    // Each endpoint's REP-2011 hash from its USER_DATA: Jazzy's published Twist value, twice.
+    const std::string hashed = "Topic type: geometry_msgs/msg/Twist\nTopic type hash: "
+                               "RIHS01_9c45bf16fe0983d80e3cfe750d6835843d265a9a6c46bd2e609fcddde6fb8d2a\n";
+    EXPECT_NE(r.out.find(hashed), r.out.rfind(hashed)) << r.out;
+    EXPECT_TRUE(Has(r.out, hashed)) << r.out;
 
     r = Cli(v, {"topic", "hz", "/clock", "--duration", "2.5"});
     EXPECT_EQ(r.code, 0) << r.err;

@@ -1,11 +1,13 @@
 // A recorded mission (issue 15): the whole lab mission through deploy/launch_sim.sh --record
 // (r4 on Fast DDS, r5 on Cyclone DDS, domain 63), the nodes of overwatch_nodes and the recorder
-// `overwatch bag record --all` of this build. The mission succeeds as E2eMission's do, and the
-// bag holds every node's topics (clock, each robot's sensors, cameras, commands and message
-// line, the map server's topics) with the generated ros2msg schemas, counts that agree with the
-// sensor rates over the report's sim time, log times in order; npm's @mcap/core (an independent
-// implementation) reads every record, CRC and index of it and every message, the same as ours
-// (compared by SHA-256: the camera frames are ~99 % of ~600 MiB of samples).
+// `overwatch bag record --all --exclude image_raw` of this build (the camera frames would be
+// ~99 % of ~600 MiB and most of the test's time). The mission succeeds as E2eMission's do, and
+// the bag holds every other topic of every node (clock, each robot's sensors, pan-tilt states,
+// commands and message line, the map server's topics) and no camera frame, with the generated
+// ros2msg schemas and type hashes, counts that agree with the sensor rates over the report's
+// sim time, log times in order; npm's @mcap/core (an independent implementation) reads every
+// record, CRC and index of it and every message, the same as ours (compared by SHA-256). This
+// is CI's mixed-vendor lab mission: E2eMission runs only the single-vendor ones.
 #include <gtest/gtest.h>
 #include <openssl/sha.h>
 
@@ -43,8 +45,6 @@ std::map<std::string, double> ExpectedTopics() {
     t[r + "/compass"] = 20;
     t[r + "/sonar"] = 10;
     t[r + "/scan"] = 5;
-    t[r + "/camera/left/image_raw"] = 10;
-    t[r + "/camera/right/image_raw"] = 10;
     t[r + "/camera/left/pan_tilt/state"] = 10;
     t[r + "/camera/right/pan_tilt/state"] = 10;
   }
@@ -57,21 +57,17 @@ bag::Bytes Sha256(const bag::Bytes& data) {
   return out;
 }
 
-// DISABLED until the lead decides on the CI budget: the bag checks cost ~45 s beyond the
-// mission (validate.cjs ~32 s on the 606 MiB bag: its data-section CRC and reading every
-// message), over the ~15 s allowed. Run it with --gtest_also_run_disabled_tests. Enabled, it
-// replaces E2eMission's Mixed case (the same mission, recorded).
-TEST(CliMissionBag, DISABLED_LaunchSimRecordsTheWholeMissionAndMcapCoreReadsEveryMessage) {
+TEST(CliMissionBag, LaunchSimRecordsTheWholeMissionAndMcapCoreReadsEveryMessage) {
   TempDir dir;
   nodes::testing::ShmJanitor janitor;
   // launch_sim runs `overwatch bag record`: this build's tool, under that name.
   fs::create_directories(dir / "bin");
   fs::create_symlink(OVERWATCH_CLI_TOOL, dir / "bin/overwatch");
   const std::string file = dir / "mission.mcap";
-  auto launch = nodes::testing::LaunchSim(dir, kDomain, kVendors, {"--record", file}, dir / "bin");
+  auto launch = nodes::testing::LaunchSim(dir, kDomain, kVendors, {"--record", file, "--record-exclude", "image_raw"}, dir / "bin");
   // (launch_sim's report step runs overwatch_deploy_report from PATH: the sourced install.)
   ASSERT_NO_FATAL_FAILURE(nodes::testing::ExpectSuccessfulMission(dir, *launch, kVendors));
-  EXPECT_NE(launch->Log().find("recording every topic into " + file), std::string::npos) << launch->Log();
+  EXPECT_NE(launch->Log().find("recording every topic but /image_raw/ into " + file), std::string::npos) << launch->Log();
   const double sim_s = nodes::testing::Report(dir).at("sim_time_s").get<double>();
   ASSERT_GT(sim_s, 10.0);
 
@@ -92,12 +88,14 @@ TEST(CliMissionBag, DISABLED_LaunchSimRecordsTheWholeMissionAndMcapCoreReadsEver
     EXPECT_EQ(ch->message_encoding, "cdr") << topic;
     const auto qos = bag::ParseOfferedQosProfiles(ch->metadata.at(bag::kOfferedQosKey));
     EXPECT_FALSE(qos.empty()) << topic;
-    expected.topics.push_back({topic, schema.name, text, qos});
+    EXPECT_EQ(ch->metadata.at(bag::kTypeHashKey), Ros2TypeHash(schema.name).value_or("?")) << topic;
+    EXPECT_EQ(topic.find("image_raw"), std::string::npos) << topic << ": excluded, yet recorded";
+    expected.topics.push_back({topic, schema.name, text, qos, ch->metadata.at(bag::kTypeHashKey)});
   }
   const std::map<std::string, std::string> types{
       {"/clock", "rosgraph_msgs/msg/Clock"},           {"/map", "nav_msgs/msg/OccupancyGrid"},
       {"/r4/cmd_vel", "geometry_msgs/msg/Twist"},      {"/r5/odom", "nav_msgs/msg/Odometry"},
-      {"/r4/camera/left/image_raw", "sensor_msgs/msg/Image"}, {"/r5/scan", "sensor_msgs/msg/LaserScan"}};
+      {"/r5/scan", "sensor_msgs/msg/LaserScan"}};
   for (const auto& [topic, type] : types) {
     ASSERT_EQ(by_topic.count(topic), 1u) << topic;
     EXPECT_EQ(reader.schemas().at(by_topic[topic]->schema_id).name, type) << topic;
@@ -128,17 +126,14 @@ TEST(CliMissionBag, DISABLED_LaunchSimRecordsTheWholeMissionAndMcapCoreReadsEver
   // Our reader: every message, log times in order; kept as SHA-256 for @mcap/core's check.
   auto cursor = reader.Messages();
   bag::Timestamp last = 0;
-  std::uint64_t image_bytes = 0;
   while (auto view = cursor.Next()) {
     EXPECT_GE(view->message.log_time, last);
     last = view->message.log_time;
-    if (view->channel->topic.find("image_raw") != std::string::npos) image_bytes += view->message.data.size();
     expected.messages.push_back({view->channel->topic, view->message.log_time, view->message.publish_time,
                                  view->message.sequence, Sha256(view->message.data)});
   }
   EXPECT_EQ(expected.messages.size(), reader.statistics().message_count);
   ::testing::Test::RecordProperty("messages", std::to_string(expected.messages.size()));
-  ::testing::Test::RecordProperty("image_mib", std::to_string(image_bytes >> 20));
   ::testing::Test::RecordProperty("bag_mib", std::to_string(fs::file_size(file) >> 20));
 
   std::ofstream(dir / "expected.json") << bag::test::ExpectedJson(expected, "zstd", "jazzy",

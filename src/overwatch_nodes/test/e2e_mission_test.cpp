@@ -29,14 +29,15 @@ TEST_P(E2eMission, LabSucceeds) {
 }
 
 std::string CaseName(const ::testing::TestParamInfo<std::pair<int, std::string>>& info) {
-  const char* names[] = {"BothFastDds", "BothCyclone", "Mixed"};
+  const char* names[] = {"BothFastDds", "BothCyclone"};
   return names[info.index];
 }
 
+// The mixed lab mission (r4 on Fast DDS, r5 on Cyclone DDS) is covered by the recorded-mission
+// test, overwatch_cli's CliMissionBag (domain 63): the same launch_sim run, recorded and checked.
 INSTANTIATE_TEST_SUITE_P(Vendors, E2eMission,
                          ::testing::Values(std::make_pair(220, "r4=fastdds,r5=fastdds"),
-                                           std::make_pair(221, "r4=cyclonedds,r5=cyclonedds"),
-                                           std::make_pair(222, "r4=fastdds,r5=cyclonedds")),
+                                           std::make_pair(221, "r4=cyclonedds,r5=cyclonedds")),
                          CaseName);
 
 // Texts an outside participant puts on r5's line; each must parse as UNKNOWN.
