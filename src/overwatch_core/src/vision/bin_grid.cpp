@@ -32,6 +32,11 @@ void BinGrid::AddCounts(int band_begin, const std::uint16_t* count,
   BinSums* row = &sums_[static_cast<std::size_t>(band_begin / bin_.height * cols_)];
   for (int c = 0; c < cols_; ++c) {
     const int x_end = std::min(image_.width, (c + 1) * bin_.width);
+    // Most bins of a band count nothing (moving pixels, candidates): one OR over the counts
+    // (which vectorizes) skips them. row_sum[x] is 0 wherever count[x] is.
+    std::uint16_t any = 0;
+    for (int x = c * bin_.width; x < x_end; ++x) any = static_cast<std::uint16_t>(any | count[x]);
+    if (any == 0) continue;
     std::int64_t n = 0, sum_x = 0, sum_dy = 0;
     for (int x = c * bin_.width; x < x_end; ++x) {
       n += count[x];

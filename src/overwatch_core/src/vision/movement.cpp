@@ -65,33 +65,51 @@ void MovementOptions::Validate() const {
 
 namespace detail {
 
-MovementEstimate EstimateMovement(const cv::Mat& previous, const cv::Mat& current,
-                                  const MovementOptions& options, MovementScratch& s) {
-  const cv::Size size = current.size();
-  const int bin = ScalePx(options.bin_px, size);
-  s.bins.Reset(size, cv::Size(bin, bin));
-  const auto width = static_cast<std::size_t>(size.width);
-  s.distance.resize(width);
-  s.moving.resize(width);
-  s.row_sum.resize(width);
+void MovementStream::Begin(cv::Size image, const MovementOptions& options) {
+  image_ = image;
+  bin_ = ScalePx(options.bin_px, image);
+  bins_.Reset(image, cv::Size(bin_, bin_));
+  const auto width = static_cast<std::size_t>(image.width);
+  distance_.resize(width);
+  moving_.resize(width);
+  row_sum_.resize(width);
   // D > T  <=>  D^2 > T^2  <=>  D^2 > floor(T^2) for the integer D^2.
-  const auto threshold_sq =
+  threshold_sq_ =
       static_cast<std::int32_t>(std::floor(options.moving_distance * options.moving_distance));
-  const DistanceColumns columns{s.distance.data(), s.moving.data(), s.row_sum.data()};
-  for (int y = 0; y < size.height;) {
-    const Band band = BandFrom(y, bin, size.height);
-    std::fill(s.distance.begin(), s.distance.end(), 0.0f);
-    std::fill(s.moving.begin(), s.moving.end(), std::uint16_t{0});
-    std::fill(s.row_sum.begin(), s.row_sum.end(), std::uint16_t{0});
-    for (; y < band.end; ++y) {
-      AccumulateDistanceRow(previous.ptr<std::uint8_t>(y), current.ptr<std::uint8_t>(y),
-                            size.width, threshold_sq, static_cast<std::uint16_t>(y - band.begin),
-                            columns);
-    }
-    s.bins.AddCounts(band.begin, s.moving.data(), s.row_sum.data());
-    s.bins.AddValues(band.begin, s.distance.data());
+  band_ = Band{};  // empty: the first row starts a band
+}
+
+void MovementStream::FoldBand() {
+  bins_.AddCounts(band_.begin, moving_.data(), row_sum_.data());
+  bins_.AddValues(band_.begin, distance_.data());
+}
+
+void MovementStream::AddRow(const std::uint8_t* previous, const std::uint8_t* current, int y) {
+  if (y >= band_.end) {
+    if (band_.end > band_.begin) FoldBand();
+    band_ = BandFrom(y, bin_, image_.height);
+    std::fill(distance_.begin(), distance_.end(), 0.0f);
+    std::fill(moving_.begin(), moving_.end(), std::uint16_t{0});
+    std::fill(row_sum_.begin(), row_sum_.end(), std::uint16_t{0});
   }
-  return EstimateFromBins(s.bins, options, size);
+  const DistanceColumns columns{distance_.data(), moving_.data(), row_sum_.data()};
+  AccumulateDistanceRow(previous, current, image_.width, threshold_sq_,
+                        static_cast<std::uint16_t>(y - band_.begin), columns);
+}
+
+MovementEstimate MovementStream::End(const MovementOptions& options) {
+  if (band_.end > band_.begin) FoldBand();
+  band_ = Band{};
+  return EstimateFromBins(bins_, options, image_);
+}
+
+MovementEstimate EstimateMovement(const cv::Mat& previous, const cv::Mat& current,
+                                  const MovementOptions& options, MovementStream& stream) {
+  stream.Begin(current.size(), options);
+  for (int y = 0; y < current.rows; ++y) {
+    stream.AddRow(previous.ptr<std::uint8_t>(y), current.ptr<std::uint8_t>(y), y);
+  }
+  return stream.End(options);
 }
 
 }  // namespace detail
@@ -100,7 +118,7 @@ MovementEstimate LookForMovement(const cv::Mat& previous, const cv::Mat& current
                                  const MovementOptions& options) {
   RequireFramePair(previous, current);
   options.Validate();
-  thread_local detail::MovementScratch scratch;  // reused from call to call
+  thread_local detail::MovementStream scratch;  // reused from call to call
   return detail::EstimateMovement(previous, current, options, scratch);
 }
 

@@ -51,10 +51,14 @@ class WallCellStream {
   Band band_;
 };
 
+class MovementStream;
+
 // Labels rgb into labels (CV_8UC1, reallocated when needed), feeding the non-null streams
-// (which the caller has begun, and ends afterwards).
+// (which the caller has begun, and ends afterwards). With `previous` (same size and type as rgb)
+// each row pair also goes to `movement`, right after the row is labelled.
 void ClassifyFrame(const cv::Mat& rgb, const ColorRules& rules, cv::Mat& labels,
-                   CheckerCellStream* checker, WallCellStream* wall);
+                   CheckerCellStream* checker, WallCellStream* wall,
+                   const cv::Mat* previous = nullptr, MovementStream* movement = nullptr);
 
 struct WayPointScratch {
   CheckerCellStream checker;
@@ -69,15 +73,29 @@ struct WayPointScratch {
 WayPointEstimate EstimateWayPoint(const cv::Mat& labels, const WayPointOptions& options,
                                   WayPointScratch& scratch, cv::Mat* candidates = nullptr);
 
-struct MovementScratch {
-  std::vector<float> distance;
-  std::vector<std::uint16_t> moving;
-  std::vector<std::uint16_t> row_sum;
-  BinGrid bins;
+// Equation (1) per bin between two frames, one row pair at a time (LookForMovement).
+class MovementStream {
+ public:
+  void Begin(cv::Size image, const MovementOptions& options);
+  // Adds row y of both frames (3 * width bytes each); rows come in increasing order from 0.
+  void AddRow(const std::uint8_t* previous, const std::uint8_t* current, int y);
+  MovementEstimate End(const MovementOptions& options);  // folds the last band
+
+ private:
+  void FoldBand();
+  cv::Size image_;
+  int bin_ = 1;
+  std::int32_t threshold_sq_ = 0;
+  Band band_;
+  std::vector<float> distance_;
+  std::vector<std::uint16_t> moving_;
+  std::vector<std::uint16_t> row_sum_;
+  BinGrid bins_;
 };
 
+// LookForMovement on whole frames through `stream`.
 MovementEstimate EstimateMovement(const cv::Mat& previous, const cv::Mat& current,
-                                  const MovementOptions& options, MovementScratch& scratch);
+                                  const MovementOptions& options, MovementStream& stream);
 
 // Rethrows Validate()'s std::invalid_argument of a nested options struct with `prefix` in front,
 // e.g. "WayPointOptions.color: ColorOptions.min_value = 0: must be in [1, 255]".

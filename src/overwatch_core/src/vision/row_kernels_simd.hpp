@@ -192,14 +192,22 @@ int AccumulateDistanceRowPrefix(const std::uint8_t* previous, const std::uint8_t
   const v_int32 t2 = vx_setall_s32(threshold_sq);
   const v_int16 row = vx_setall_s16(static_cast<std::int16_t>(row_in_band));
   int x = 0;
+  // |previous - current| is taken per byte on the interleaved rows, so only the differences
+  // are deinterleaved (one deinterleave per vector of pixels instead of one per frame). They
+  // go through a stack buffer, stored and reloaded at the same offsets (store forwarding).
+  alignas(64) std::uint8_t diff[3 * kLanes];
   for (; x <= width - kLanes; x += kLanes) {
-    v_uint8 pr, pg, pb, cr, cg, cb;
-    v_load_deinterleave(previous + 3 * x, pr, pg, pb);
-    v_load_deinterleave(current + 3 * x, cr, cg, cb);
+    for (int k = 0; k < 3; ++k) {
+      const int offset = 3 * x + k * kLanes;
+      v_store_aligned(diff + k * kLanes,
+                      v_absdiff(vx_load(previous + offset), vx_load(current + offset)));
+    }
+    v_uint8 dr, dg, db;
+    v_load_deinterleave(diff, dr, dg, db);
     v_uint16 r0, r1, g0, g1, b0, b1;
-    v_expand(v_absdiff(pr, cr), r0, r1);
-    v_expand(v_absdiff(pg, cg), g0, g1);
-    v_expand(v_absdiff(pb, cb), b0, b1);
+    v_expand(dr, r0, r1);
+    v_expand(dg, g0, g1);
+    v_expand(db, b0, b1);
     AccumulateLanes(v_reinterpret_as_s16(r0), v_reinterpret_as_s16(g0),
                     v_reinterpret_as_s16(b0), x, t2, row, out);
     AccumulateLanes(v_reinterpret_as_s16(r1), v_reinterpret_as_s16(g1),
