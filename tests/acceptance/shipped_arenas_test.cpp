@@ -30,51 +30,14 @@ TEST_P(ShippedArena, SucceedsWithTheOverwatchInvariantAndCover) {
   }
 }
 
-// squad (5 robots) is not reliable yet. Since main's issue-11 changes (cover choice, recovery)
-// were merged, 5 of seeds 1-10 time out with the last robot (or two) unable to park: the END
-// spots chosen nearest to each arrival leave gaps too narrow for a body, and the span of the
-// arc (70 degrees either side) has no clear spot left for the fifth (docs/behavior.md, "END
-// spots", known defect). SquadInvariant asserts the invariant (max_movers 1) in all ten;
-// SquadSucceeds, the issue's target, is disabled until the END spots are fixed.
-std::vector<std::string> FullyCheckedArenas() {
-  std::vector<std::string> files;
-  for (const auto& file : ShippedArenaFiles()) {
-    if (ArenaStem(file) != "squad") files.push_back(file);
-  }
-  return files;
-}
-
+// Every shipped arena, squad (5 robots) included: its END slots (docs/behavior.md "END slots")
+// let the fifth robot park too.
 INSTANTIATE_TEST_SUITE_P(
     Seeds1To10, ShippedArena,
-    ::testing::Combine(::testing::ValuesIn(FullyCheckedArenas()), ::testing::Range(1, 11)),
+    ::testing::Combine(::testing::ValuesIn(ShippedArenaFiles()), ::testing::Range(1, 11)),
     [](const ::testing::TestParamInfo<ShippedArena::ParamType>& info) {
       return ArenaStem(std::get<0>(info.param)) + "_seed" + std::to_string(std::get<1>(info.param));
     });
-
-class SquadInvariant : public ::testing::TestWithParam<int> {};
-
-sim::Arena Squad() {
-  return sim::LoadTeamArena(std::string(OVERWATCH_ARENAS_DIR) + "/squad.yaml");
-}
-
-TEST_P(SquadInvariant, OneRobotMovesAtATime) {
-  const mission::MissionResult r = RunMission(Squad(), static_cast<std::uint64_t>(GetParam()));
-  const std::string why = Describe(r);
-  EXPECT_EQ(r.both_moving_s, 0.0) << why;
-  EXPECT_EQ(r.max_movers, 1) << why;
-}
-
-INSTANTIATE_TEST_SUITE_P(Seeds1To10, SquadInvariant, ::testing::Range(1, 11));
-
-// Known defect (see above): seeds 1, 3, 5, 6 and 9 time out at the END spots.
-TEST(SquadSucceeds, DISABLED_Seeds1To10WithoutCollision) {
-  for (int seed = 1; seed <= 10; ++seed) {
-    const mission::MissionResult r = RunMission(Squad(), static_cast<std::uint64_t>(seed));
-    const std::string why = Describe(r);
-    EXPECT_TRUE(r.success) << why;
-    for (const auto& robot : r.robots) EXPECT_EQ(robot.collisions, 0) << robot.name << "\n" << why;
-  }
-}
 
 TEST(ShippedArenas, IncludeLabCorridorOpenTrioAndSquad) {
   std::set<std::string> stems;

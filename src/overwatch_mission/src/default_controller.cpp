@@ -7,7 +7,8 @@
 namespace overwatch::mission {
 namespace {
 
-// The briefing a robot gets: its name, its teammates, the endpoint radius and its own
+// The briefing a robot gets: its name, its teammates, the endpoint radius, the direction the
+// beacon faces (which wall it hangs on: a team's END slots are anchored on it) and its own
 // calibration (its robot config). Nothing else about the arena (the beacon and cover it must
 // find itself).
 behavior::BehaviorOptions Briefing(const RobotSetup& setup) {
@@ -19,6 +20,7 @@ behavior::BehaviorOptions Briefing(const RobotSetup& setup) {
         behavior::TeamEndpointRadius(setup.mission->endpoint_radius_m, setup.companions.size() + 1);
     options.robot = setup.mission->robots.For(setup.name);
   }
+  if (setup.arena) options.beacon_facing_rad = setup.arena->endpoint.facing_rad;
   return options;
 }
 

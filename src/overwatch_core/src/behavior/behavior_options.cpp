@@ -43,6 +43,7 @@ void BehaviorOptions::Validate() const {
   InRange(endpoint_radius_m, 0.5, 10.0, "endpoint_radius_m");
   InRange(end_range_m, 0.3, 10.0, "end_range_m");
   InRange(end_lateral_m, 0.0, end_range_m, "end_lateral_m");
+  if (beacon_facing_rad) InRange(*beacon_facing_rad, -7.0, 7.0, "beacon_facing_rad");
   InRange(normal_speed_mps, 0.05, 2.0, "normal_speed_mps");
   InRange(danger_speed_mps, normal_speed_mps, 3.0, "danger_speed_mps");
   InRange(danger_hold_s, 0.5, 120.0, "danger_hold_s");

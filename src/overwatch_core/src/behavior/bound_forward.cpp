@@ -98,8 +98,15 @@ std::optional<EndSpot> BoundForward::TeamEndSpot(const WorldModel& world) const 
   for (const WorldModel::TeammateFix& mate : world.TeammatePositions()) {
     teammates.push_back(mate.position);
   }
-  return ChooseEndSpot(world.pose().position(), *world.endpoint(), teammates,
-                       options_.endpoint_radius_m);
+  const Eigen::Vector2d self = world.pose().position();
+  EndGeometry geometry;
+  geometry.team_size = request_.team_size;
+  geometry.radius_m = options_.endpoint_radius_m;
+  geometry.body_radius_m = options_.robot.base.radius_m;
+  geometry.facing_rad = options_.beacon_facing_rad && world.has_compass()
+                            ? world.ToOdom(*options_.beacon_facing_rad)
+                            : FacingFromTeam(self, *world.endpoint(), teammates);
+  return ChooseEndSpot(self, *world.endpoint(), teammates, geometry);
 }
 
 BoundForward::BoundForward(const BehaviorOptions& options)

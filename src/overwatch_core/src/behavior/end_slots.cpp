@@ -4,9 +4,39 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 namespace overwatch::behavior {
+namespace {
+
+Eigen::Vector2d Ray(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
+
+double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Nearest teammate to the point (+inf without any).
+double Room(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& mates) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& mate : mates) nearest = std::min(nearest, (p - mate).norm());
+  return nearest;
+}
+
+// Nearest teammate to the way self -> staging -> slot.
+double PathRoom(const Eigen::Vector2d& self, const Eigen::Vector2d& staging,
+                const Eigen::Vector2d& slot, const std::vector<Eigen::Vector2d>& mates) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& mate : mates) {
+    nearest = std::min(
+        {nearest, DistanceToSegment(mate, self, staging), DistanceToSegment(mate, staging, slot)});
+  }
+  return nearest;
+}
+
+}  // namespace
 
 double TeamEndpointRadius(double base_m, std::size_t team_size) {
   assert(team_size >= 2);
@@ -14,40 +44,73 @@ double TeamEndpointRadius(double base_m, std::size_t team_size) {
 }
 
 Eigen::Vector2d EndSpot::At(const Eigen::Vector2d& endpoint) const {
-  return endpoint + arc_m * Eigen::Vector2d(std::cos(angle_rad), std::sin(angle_rad));
+  return endpoint + arc_m * Ray(angle_rad);
+}
+
+Eigen::Vector2d EndSpot::StagingAt(const Eigen::Vector2d& endpoint) const {
+  return endpoint + (arc_m + approach_m) * Ray(angle_rad);
+}
+
+std::vector<EndSpot> EndSlots(const EndGeometry& g) {
+  const double arc = std::max(g.radius_m - kArcMarginM, 2.0 * g.body_radius_m);
+  // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane.
+  const double wall_ratio = std::min(1.0, (g.body_radius_m + kWallGapM) / arc);
+  const double half_fan = std::min(kMaxFanRad, std::acos(wall_ratio));
+  std::vector<EndSpot> slots;
+  const std::size_t n = std::max<std::size_t>(g.team_size, 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u =
+        n == 1 ? 0.0 : -1.0 + 2.0 * static_cast<double>(k) / static_cast<double>(n - 1);
+    slots.push_back({g.facing_rad + u * half_fan, arc, kApproachM});
+  }
+  return slots;
 }
 
 EndSpot ChooseEndSpot(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
-                      const std::vector<Eigen::Vector2d>& teammates, double radius_m) {
-  const double arc = std::max(0.3, radius_m - kArcMarginM);
-  // The open side of the beacon: toward the team (all of it came from there).
+                      const std::vector<Eigen::Vector2d>& teammates, const EndGeometry& g) {
+  const double clearance = 2.0 * g.body_radius_m + kBodyGapM;
+  std::vector<Eigen::Vector2d> parked;
+  for (const Eigen::Vector2d& mate : teammates) {
+    if ((mate - endpoint).norm() <= g.radius_m + kParkedMarginM) parked.push_back(mate);
+  }
+  const std::vector<EndSpot> slots = EndSlots(g);
+  const EndSpot* best_clear = nullptr;
+  double best_length = std::numeric_limits<double>::infinity();
+  const EndSpot* best_free = nullptr;
+  double best_path_room = -1;
+  const EndSpot* roomiest = &slots.front();
+  double roomiest_room = -1;
+  for (const EndSpot& slot : slots) {
+    const Eigen::Vector2d at = slot.At(endpoint);
+    const Eigen::Vector2d staging = slot.StagingAt(endpoint);
+    const double room = Room(at, parked);
+    if (room > roomiest_room) {
+      roomiest = &slot;
+      roomiest_room = room;
+    }
+    if (room < clearance) continue;
+    const double path_room = PathRoom(self, staging, at, parked);
+    const double length = (staging - self).norm() + (at - staging).norm();
+    if (path_room >= clearance && length < best_length) {
+      best_clear = &slot;
+      best_length = length;
+    }
+    if (path_room > best_path_room) {
+      best_free = &slot;
+      best_path_room = path_room;
+    }
+  }
+  if (best_clear) return *best_clear;
+  if (best_free) return *best_free;
+  return *roomiest;
+}
+
+double FacingFromTeam(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
+                      const std::vector<Eigen::Vector2d>& teammates) {
   Eigen::Vector2d team = self;
   for (const Eigen::Vector2d& mate : teammates) team += mate;
   const Eigen::Vector2d back = team / static_cast<double>(teammates.size() + 1) - endpoint;
-  const double base = back.norm() > 1e-6 ? std::atan2(back.y(), back.x()) : 0.0;
-  const auto clearance = [&](const Eigen::Vector2d& p) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector2d& mate : teammates) nearest = std::min(nearest, (p - mate).norm());
-    return nearest;
-  };
-  std::optional<EndSpot> nearest_clear;
-  EndSpot roomiest{base, arc};
-  double roomiest_clearance = clearance(roomiest.At(endpoint));
-  const int steps = static_cast<int>(std::floor(kMaxAngleRad / kAngleStepRad + 1e-9));
-  for (int k = -steps; k <= steps; ++k) {
-    const EndSpot spot{base + k * kAngleStepRad, arc};
-    const Eigen::Vector2d at = spot.At(endpoint);
-    const double room = clearance(at);
-    if (room >= kClearanceM &&
-        (!nearest_clear || (at - self).norm() < (nearest_clear->At(endpoint) - self).norm())) {
-      nearest_clear = spot;
-    }
-    if (room > roomiest_clearance) {
-      roomiest = spot;
-      roomiest_clearance = room;
-    }
-  }
-  return nearest_clear.value_or(roomiest);
+  return back.norm() > 1e-6 ? std::atan2(back.y(), back.x()) : 0.0;
 }
 
 }  // namespace overwatch::behavior

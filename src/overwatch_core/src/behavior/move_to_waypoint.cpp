@@ -16,6 +16,8 @@ constexpr double kAimSectorHalfRad = 0.7;
 constexpr double kCornerClearM = 0.7;  // beams within 35 degrees of ahead
 constexpr double kFlankClearM = 0.4;   // beams within 63 degrees of ahead
 constexpr double kStopMarginM = 0.3;   // stopped by sonar this far inside the radius: END
+constexpr double kStagedM = 0.4;       // an END spot's staging point is reached this close...
+constexpr double kOnRayRad = 0.35;     // ...or once within 20 degrees of the spot's ray
 
 }  // namespace
 
@@ -25,6 +27,11 @@ void MoveToWaypoint::Start(WayPointSide side, const WorldModel& world,
                            std::optional<EndSpot> spot) {
   side_ = side;
   spot_ = spot;
+  staged_ = false;
+  // The spot's direction is kept absolute: odometry's heading drifts while the robot drives in
+  // (tens of degrees over a long approach), the compass does not.
+  spot_compass_rad_.reset();
+  if (spot && world.has_compass()) spot_compass_rad_ = world.ToAbsolute(spot->angle_rad);
   phase_ = Phase::kSeek;
   sidesteps_ = 0;
   start_ns_ = world.now_ns();
@@ -34,7 +41,7 @@ void MoveToWaypoint::Start(WayPointSide side, const WorldModel& world,
 
 Eigen::Vector2d MoveToWaypoint::AimPoint(const DriveContext& ctx,
                                          const Eigen::Vector2d& endpoint) const {
-  if (spot_) return spot_->At(endpoint);
+  if (spot_) return staged_ ? spot_->At(endpoint) : spot_->StagingAt(endpoint);
   const Eigen::Vector2d toward = (endpoint - ctx.world.pose().position()).normalized();
   // Beacon kept on the left: pass it on its right-hand side, seen from the robot.
   const Eigen::Vector2d right(toward.y(), -toward.x());
@@ -47,6 +54,7 @@ RoutineStep MoveToWaypoint::Step(const DriveContext& ctx) {
   if (ElapsedS(start_ns_, world.now_ns()) > timeout_s_) return {{}, RoutineStatus::kFailed};
   const std::optional<Eigen::Vector2d> endpoint = world.endpoint();
   if (!endpoint) return {{}, RoutineStatus::kFailed};
+  if (spot_ && spot_compass_rad_) spot_->angle_rad = world.ToOdom(*spot_compass_rad_);
   if (phase_ != Phase::kSeek) return Sidestep(ctx);
   return Seek(ctx, *endpoint);
 }
@@ -58,6 +66,7 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
   const double to_go = spot_ ? world.DistanceTo(spot_->At(endpoint)) - kSpotReachedM
                              : range - ctx.options.EndRange();
   if (to_go <= 0) return {{}, RoutineStatus::kDone};
+  if (spot_ && !staged_) staged_ = Staged(world, endpoint);
   const double ahead = world.sonar().ahead_m();
   if (ahead <= ctx.options.safe_distance_m) {
     if (range <= ctx.options.endpoint_radius_m - kStopMarginM) return {{}, RoutineStatus::kDone};
@@ -74,6 +83,18 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
       std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.safe_distance_m, ctx),
                 ctx.options.approach_gain_per_s * to_go + 0.05});
   return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
+}
+
+bool MoveToWaypoint::Staged(const WorldModel& world, const Eigen::Vector2d& endpoint) const {
+  const Eigen::Vector2d self = world.pose().position();
+  if ((self - spot_->StagingAt(endpoint)).norm() <= kStagedM) return true;
+  // Already on the last leg: between the staging point and the spot, near the spot's ray.
+  const Eigen::Vector2d from_spot = self - spot_->At(endpoint);
+  const Eigen::Vector2d ray(std::cos(spot_->angle_rad), std::sin(spot_->angle_rad));
+  const double along = from_spot.dot(ray);
+  const double across = std::abs(from_spot.x() * ray.y() - from_spot.y() * ray.x());
+  return along <= spot_->approach_m + kStagedM &&
+         std::atan2(across, std::max(along, 1e-6)) <= kOnRayRad;
 }
 
 bool MoveToWaypoint::FrontClear(const WorldModel& world) {

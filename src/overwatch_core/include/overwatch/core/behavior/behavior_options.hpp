@@ -3,6 +3,7 @@
 // sensors or the seed (ARL-MR-589), never from a particular arena: see docs/behavior.md.
 // The robot's calibration is not a tunable: it comes from its robot config (`robot`).
 // Units: metres, seconds, radians.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct BehaviorOptions {
   double end_range_m = 1.0;        // stop short of the beacon at this range (at most 2/3 of
                                    // endpoint_radius_m is used: see EndRange())
   double end_lateral_m = 0.6;      // final stop this far beside the beacon line, so two fit
+  // The direction the beacon panel faces (its outward normal), absolute (compass frame), when
+  // the briefing gives it: a team of 3+ anchors its END slots on it (end_slots.hpp). Without
+  // it the slots are anchored on the team's side of the beacon (less exact: docs/behavior.md).
+  std::optional<double> beacon_facing_rad;
 
   // Driving (seed: NormalForwardSpeed 0.3 m/s; DANGER raises it).
   double normal_speed_mps = 0.3;

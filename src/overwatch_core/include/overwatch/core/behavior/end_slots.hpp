@@ -3,43 +3,67 @@
 // radius without blocking the others (a pair keeps MoveToWaypoint's side-by-side stop, see
 // ApproachSide). docs/behavior.md, "END slots".
 //
-// The radius grows with the team: TeamEndpointRadius. Five 0.8 m robots do not fit in the
-// seed's 1.5 m half-disc in front of the beacon's wall with room to spare, so each robot beyond
-// two adds kRadiusPerRobotM. The spots lie on an arc of radius (team radius - kArcMarginM)
-// around the beacon, on a grid of kAngleStepRad out to kMaxAngleRad either side of the
-// direction from the beacon to the team's centroid (its open side; a spot further round would
-// be too close to the wall the beacon hangs on). Only one robot moves at a time, so the
-// teammates' reported positions are where they stay while this one parks: of the spots at least
-// kClearanceM from every teammate, the one nearest to this robot is taken (the shortest way in),
-// or, when none is that clear, the spot farthest from them.
+// The slots are a fixed set, one per robot, that every robot computes identically from facts it
+// shares with its team: the team size, the team's endpoint radius, the robots' body radius and
+// the direction the beacon faces (the mission briefing's, absolute: the compass frame), never
+// from where teammates happened to stop. They lie on an arc of radius (team radius -
+// kArcMarginM) around the beacon, evenly spread over the widest fan either side of the facing
+// direction whose slots stay kWallGapM clear of the beacon's wall (and within kMaxFanRad).
+// Each is reached radially: first its staging point, kApproachM further out on the same ray,
+// then straight in, so that the last leg never crosses a neighbouring slot.
+//
+// Which slot a robot takes: only one robot moves at a time, so the teammates' reported positions
+// near the beacon are where they stay while this one parks. Of the slots no parked teammate
+// occupies (none within a body clearance), the one whose approach (self -> staging -> slot) keeps
+// a body clearance from every parked teammate and is shortest; failing that, the free slot whose
+// approach is roomiest; failing that, the slot farthest from every parked teammate.
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace overwatch::behavior {
 
 inline constexpr double kRadiusPerRobotM = 0.3;
-inline constexpr double kArcMarginM = 0.6;
-inline constexpr double kClearanceM = 1.0;  // centre to centre: two 0.8 m bodies, 0.2 m apart
-inline constexpr double kAngleStepRad = 0.0436;  // 2.5 degrees
-inline constexpr double kMaxAngleRad = 1.2217;   // 70 degrees
+inline constexpr double kArcMarginM = 0.6;     // slot arc inside the radius: reach + range error
+inline constexpr double kWallGapM = 0.2;       // slot body to the beacon's wall plane
+inline constexpr double kBodyGapM = 0.2;       // between two parked bodies
+inline constexpr double kApproachM = 1.0;      // staging point beyond the slot, on its ray
+inline constexpr double kMaxFanRad = 1.4;      // 80 degrees either side of the facing direction
+inline constexpr double kParkedMarginM = 0.6;  // teammates this far beyond the radius: parked
 
 // The success radius of a team: base_m for 2 robots (the seed's), plus kRadiusPerRobotM for each
 // robot beyond two. Precondition: team_size >= 2.
 double TeamEndpointRadius(double base_m, std::size_t team_size);
 
 // A spot relative to the beacon, so that it follows the endpoint estimate as it improves on
-// the way in: arc_m from it in direction angle_rad (the frame of the positions it was chosen in).
+// the way in: arc_m from it in direction angle_rad (the frame of the positions it was chosen in),
+// reached from approach_m further out on the same ray.
 struct EndSpot {
   double angle_rad = 0;
   double arc_m = 0;
+  double approach_m = 0;
   Eigen::Vector2d At(const Eigen::Vector2d& endpoint) const;
+  Eigen::Vector2d StagingAt(const Eigen::Vector2d& endpoint) const;
 };
 
-// The END spot of a robot at `self` arriving at `endpoint` with teammates at `teammates` (all in
-// one frame); radius_m is the team's endpoint radius (TeamEndpointRadius).
+// What every robot of the team shares about the end: all of it equal on every robot.
+struct EndGeometry {
+  std::size_t team_size = 3;
+  double radius_m = 0;       // the team's endpoint radius (TeamEndpointRadius)
+  double body_radius_m = 0;  // the robots' collision circle
+  double facing_rad = 0;     // the beacon panel's outward normal, in the frame of the positions
+};
+
+// The team's slots, in order across the fan (team_size of them).
+std::vector<EndSpot> EndSlots(const EndGeometry& geometry);
+
+// The slot a robot at `self` takes at `endpoint` with teammates at `teammates` (all in one frame).
 EndSpot ChooseEndSpot(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
-                      const std::vector<Eigen::Vector2d>& teammates, double radius_m);
+                      const std::vector<Eigen::Vector2d>& teammates, const EndGeometry& geometry);
+
+// Without a briefed facing: the direction from the endpoint toward the team's centroid (its open
+// side, as all of it came from there). Not shared exactly: each robot's estimates differ.
+double FacingFromTeam(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
+                      const std::vector<Eigen::Vector2d>& teammates);
 
 }  // namespace overwatch::behavior

@@ -24,8 +24,9 @@ class MoveToWaypoint {
  public:
   static constexpr int kMaxSidesteps = 6;
 
-  // spot: a team's END spot (end_slots.hpp): aim there instead of beside the beacon, and be
-  // done within kSpotReachedM of it.
+  // spot: a team's END spot (end_slots.hpp): aim at its staging point, then (staged: reached, or
+  // already on the spot's ray inside it) at the spot itself instead of beside the beacon; done
+  // within kSpotReachedM of it.
   void Start(WayPointSide side, const WorldModel& world, std::optional<EndSpot> spot = std::nullopt);
   static constexpr double kSpotReachedM = 0.2;
   RoutineStep Step(const DriveContext& ctx);
@@ -38,10 +39,13 @@ class MoveToWaypoint {
   // The sonar sees something within a metre in the direction of the aim point.
   bool AimBlocked(const DriveContext& ctx) const;
   static bool FrontClear(const WorldModel& world);
+  bool Staged(const WorldModel& world, const Eigen::Vector2d& endpoint) const;
   Eigen::Vector2d AimPoint(const DriveContext& ctx, const Eigen::Vector2d& endpoint) const;
 
   WayPointSide side_ = WayPointSide::kLeft;
   std::optional<EndSpot> spot_;
+  std::optional<double> spot_compass_rad_;  // spot_'s direction from the beacon, absolute
+  bool staged_ = false;  // the staging point of spot_ is behind: aim at the spot
   Phase phase_ = Phase::kSeek;
   int sidesteps_ = 0;
   double sidestep_turn_sign_ = 1;
