@@ -104,5 +104,20 @@ TEST(BackOff, DoesNotReverseIntoAWallBehind) {
   EXPECT_GT(rig.min_clearance_m, 0.42);
 }
 
+// Trio seed 2: the end of a wall lies behind the robot's back left corner, 0.3 m beside its
+// centre line: backing straight 0.5 m would clip it with the body, yet the rear sector's
+// minimum stays above the clearance (the wall runs away from the rear beams). It does not
+// reverse into it (fails without FreeBehind: clearance 0.30 m).
+TEST(BackOff, DoesNotBackIntoAWallEndBesideItsBackCorner) {
+  TestScene scene;
+  scene.walls.push_back({{-0.55, 0.3}, {-0.55, 3.0}, false});
+  RoutineRig rig(scene, Pose2D{0, 0, 0});
+  BackOff back_off;
+  back_off.Start(rig.model, PathCorridorM(rig.options));
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return back_off.Step(c); }, 20),
+            RoutineStatus::kDone);
+  EXPECT_GT(rig.min_clearance_m, 0.40);
+}
+
 }  // namespace
 }  // namespace overwatch::behavior
