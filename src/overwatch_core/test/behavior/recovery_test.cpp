@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "overwatch/core/behavior/motion.hpp"
 #include "overwatch/core/behavior/recovery.hpp"
@@ -93,15 +94,22 @@ TEST(BackOff, ReversesThenTurnsAwayFromTheBlock) {
   EXPECT_NEAR(rig.world.pose().yaw_rad, -BackOff::kTurnRad, 0.1);
 }
 
-TEST(BackOff, DoesNotReverseIntoAWallBehind) {
+// Backs off from the origin among `walls`; the closest the body came to them (-1: not done).
+double BackOffClearance(const std::vector<TestWall>& walls) {
   TestScene scene;
-  scene.walls.push_back({{-0.85, -2.0}, {-0.85, 2.0}, false});
+  scene.walls = walls;
   RoutineRig rig(scene, Pose2D{0, 0, 0});
   BackOff back_off;
   back_off.Start(rig.model, PathCorridorM(rig.options));
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return back_off.Step(c); }, 20),
-            RoutineStatus::kDone);
-  EXPECT_GT(rig.min_clearance_m, 0.42);
+  if (rig.Run([&](const DriveContext& c) { return back_off.Step(c); }, 20) !=
+      RoutineStatus::kDone) {
+    return -1;
+  }
+  return rig.min_clearance_m;
+}
+
+TEST(BackOff, DoesNotReverseIntoAWallBehind) {
+  EXPECT_GT(BackOffClearance({{{-0.85, -2.0}, {-0.85, 2.0}, false}}), 0.42);
 }
 
 // Trio seed 2: the end of a wall lies behind the robot's back left corner, 0.3 m beside its
@@ -109,14 +117,7 @@ TEST(BackOff, DoesNotReverseIntoAWallBehind) {
 // minimum stays above the clearance (the wall runs away from the rear beams). It does not
 // reverse into it (fails without FreeBehind: clearance 0.30 m).
 TEST(BackOff, DoesNotBackIntoAWallEndBesideItsBackCorner) {
-  TestScene scene;
-  scene.walls.push_back({{-0.55, 0.3}, {-0.55, 3.0}, false});
-  RoutineRig rig(scene, Pose2D{0, 0, 0});
-  BackOff back_off;
-  back_off.Start(rig.model, PathCorridorM(rig.options));
-  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return back_off.Step(c); }, 20),
-            RoutineStatus::kDone);
-  EXPECT_GT(rig.min_clearance_m, 0.40);
+  EXPECT_GT(BackOffClearance({{{-0.55, 0.3}, {-0.55, 3.0}, false}}), 0.40);
 }
 
 }  // namespace
