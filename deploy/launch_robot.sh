@@ -7,10 +7,13 @@
 #   deploy/launch_robot.sh ROBOT --team NAME[,NAME...] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
 #                          [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
-#                          [--netns LAB]
+#                          [--netns LAB] [--beacon-facing-deg DEG]
 #
 # --team: the other robots of the team (1 to 4 names; the behavior checks them); --companion NAME
 # is the same as --team NAME (a pair).
+# --beacon-facing-deg: the compass direction the beacon faces (launch_sim takes it from the
+# arena: `overwatch_world --arena FILE --print-beacon-facing`); a team of 3 or more anchors its
+# END slots on it (docs/behavior.md, "END slots").
 # --robot-config: the robot's calibration for its bridge and behavior (default: the installed
 # ATRV-Jr).
 # Runs until the behavior ends (its exit code is this script's), or until SIGINT/SIGTERM, which
@@ -22,7 +25,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -32,7 +35,7 @@ if [ -z "$robot" ] || [[ "$robot" == -* ]]; then
 fi
 shift
 team="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
-world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns=""
+world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns="" beacon_facing=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -45,6 +48,7 @@ while [ $# -gt 0 ]; do
     --world-socket) world_socket="$2"; shift 2 ;;
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
+    --beacon-facing-deg) beacon_facing="$2"; shift 2 ;;
     --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
     --netns) netns="$2"; shift 2 ;;
@@ -113,6 +117,7 @@ behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_beha
                "${robot_args[@]}")
 [ -n "$team" ] && behavior_args+=(--team "$team")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
+[ -n "$beacon_facing" ] && behavior_args+=(--beacon-facing-deg "$beacon_facing")
 ow_enclave "/$robot/behavior"
 ow_start behavior "$out_dir/${robot}_behavior.log" "${in_ns[@]+"${in_ns[@]}"}" overwatch_behavior \
   "${behavior_args[@]}"

@@ -118,6 +118,14 @@ int main(int argc, char** argv) {
                  "sim seconds without a message from a teammate before it is lost")
       ->check(CLI::Range(2.0, 3600.0));
   app.add_flag("--use-ladar", args.behavior.use_ladar, "feed LADAR scans to the behavior");
+  app.add_option("--endpoint-radius", args.behavior.endpoint_radius_m,
+                 "a pair's endpoint radius, metres (a team of N gets 0.3 m more per robot over 2)")
+      ->check(CLI::Range(0.5, 10.0))
+      ->capture_default_str();
+  app.add_option("--beacon-facing-deg", args.behavior.beacon_facing_deg,
+                 "compass direction the beacon faces, degrees (launch_sim takes it from the "
+                 "arena); anchors a team's END slots")
+      ->check(CLI::Range(-360.0, 360.0));
   app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")
       ->check(CLI::Range(100, 60000));
   overwatch::log::AddLogLevelOption(app, args.log_level);

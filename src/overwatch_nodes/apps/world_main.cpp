@@ -2,7 +2,7 @@
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //                   [--robot-config FILE] [--log-level L]
-//   overwatch_world --arena FILE --list-robots | --print-extent
+//   overwatch_world --arena FILE --list-robots | --print-extent | --print-beacon-facing
 //                   [--wait-readers N] [--start-timeout S]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
@@ -17,6 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -54,6 +55,7 @@ struct Args {
   bool no_wait = false;
   bool list_robots = false;
   bool print_extent = false;
+  bool print_beacon_facing = false;
   int domain = 0;
   int wait_readers = 0;
   double start_timeout_s = 0;  // wall seconds the start gate may stay shut; 0: forever
@@ -83,6 +85,10 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
       std::cout << (i ? " " : "") << arena.robots[i].name;
     }
     std::cout << '\n';
+    return 0;
+  }
+  if (args.print_beacon_facing) {  // the behaviors' briefing: their END slots are anchored on it
+    std::cout << arena.endpoint.facing_rad * 180.0 / M_PI << '\n';
     return 0;
   }
   if (args.print_extent) {  // the room with a 1 m margin, for the map server's --extent
@@ -162,6 +168,8 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
   app.add_flag("--print-extent", args.print_extent,
                "print the room with a 1 m margin as X0,Y0,X1,Y1 and exit");
+  app.add_flag("--print-beacon-facing", args.print_beacon_facing,
+               "print the compass direction the beacon faces, degrees, and exit");
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--wait-readers", args.wait_readers,

@@ -15,6 +15,7 @@
 #include <map>
 #include <sstream>
 
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/log/log.hpp"
 #include "overwatch/dds/qos_file.hpp"
@@ -87,7 +88,9 @@ int Run(const Args& args) {
   rp::DeployRun run;
   run.arena = &arena;
   run.seed = args.seed;
-  run.options.endpoint_radius_m = args.endpoint_radius_m;
+  // The radius the behaviors were briefed with, and judged by: a pair's, grown for a team.
+  run.options.endpoint_radius_m =
+      overwatch::behavior::TeamEndpointRadius(args.endpoint_radius_m, arena.robots.size());
   run.truth = nr::ReadTruthLog(args.truth_log);
   for (const auto& [robot, path] : Pairs(args.behavior_logs, "--behavior-log")) {
     run.behaviors[robot] = nr::ReadBehaviorLog(path);
@@ -100,7 +103,7 @@ int Run(const Args& args) {
   rp::DeployOutcome outcome = rp::Replay(run);
   if (!args.out_dir.empty()) {
     overwatch::mission::MissionPictures pictures(args.out_dir, arena, false);
-    outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, args.endpoint_radius_m);
+    outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, run.options.endpoint_radius_m);
   }
   const auto vendors = Pairs(args.vendors.empty() ? std::vector<std::string>{}
                                                   : std::vector<std::string>{args.vendors},
@@ -135,7 +138,8 @@ int main(int argc, char** argv) {
   app.add_option("--network", args.network, "the run's network block (JSON, from launch_sim)");
   app.add_option("--report", args.report, "JSON report to write")->required();
   app.add_option("--out-dir", args.out_dir, "where arena.png goes");
-  app.add_option("--endpoint-radius", args.endpoint_radius_m, "metres")
+  app.add_option("--endpoint-radius", args.endpoint_radius_m,
+                 "a pair's endpoint radius, metres (a team of N: 0.3 m more per robot over 2)")
       ->check(CLI::Range(0.01, 20.0));
   overwatch::log::AddLogLevelOption(app, args.log_level);
   try {

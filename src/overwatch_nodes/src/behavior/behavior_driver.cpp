@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 
 namespace overwatch::nodes {
@@ -53,6 +54,8 @@ void BehaviorNodeOptions::Validate() const {
   RequireIn("linger_s", linger_s, 0.0, 60.0, false);
   RequireIn("companion_timeout_s", companion_timeout_s, 1.0, 86400.0, false);
   RequireIn("companion_silence_s", companion_silence_s, 2.0, 3600.0, false);
+  RequireIn("endpoint_radius_m", endpoint_radius_m, 0.5, 10.0, false);
+  if (beacon_facing_deg) RequireIn("beacon_facing_deg", *beacon_facing_deg, -360.0, 360.0, false);
 }
 
 BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
@@ -130,6 +133,11 @@ std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOp
   briefing.robot_name = options.robot;
   briefing.teammates = options.team;
   briefing.robot = config;
+  briefing.endpoint_radius_m = behavior::TeamEndpointRadius(options.endpoint_radius_m,
+                                                            options.team.size() + 1);
+  if (options.beacon_facing_deg) {
+    briefing.beacon_facing_rad = *options.beacon_facing_deg * M_PI / 180.0;
+  }
   return behavior::MakeBoundingController(briefing);
 }
 

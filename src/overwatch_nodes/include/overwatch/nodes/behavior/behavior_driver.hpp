@@ -44,6 +44,11 @@ struct BehaviorNodeOptions {
                                       // be seen at all, else it is lost; [1, 86400]
   double companion_silence_s = 30.0;  // sim seconds without a message from a seen teammate
                                       // (it re-announces every 1 s) before it is lost; [2, 3600]
+  // The briefing `overwatch mission` gives from the arena: the endpoint radius of a pair (a team
+  // gets behavior::TeamEndpointRadius of it; [0.5, 10]) and the compass direction the beacon
+  // faces, in degrees ([-360, 360]; unset: END slots are anchored on the team's start instead).
+  double endpoint_radius_m = 1.5;
+  std::optional<double> beacon_facing_deg;
   // Throws std::invalid_argument naming the field and its allowed range.
   void Validate() const;
 };
