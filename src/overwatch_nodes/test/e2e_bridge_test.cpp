@@ -2,6 +2,7 @@
 // when the bridge's socket closes), and a bridge whose commands stop arriving stops the base.
 #include <cmath>
 #include <cstdio>
+#include <regex>
 
 #include "e2e_common.hpp"
 #include "overwatch/dds/conversions.hpp"
@@ -80,8 +81,12 @@ TEST(E2eBridge, KilledBridgeStopsItsRobotWithinOneSecond) {
   EXPECT_LE(*stopped_at - sim_at_kill, 1.0) << "killed at sim " << sim_at_kill;
   std::printf("[ figures  ] killed at sim %.2f s, at rest at sim %.2f s: %.2f s\n", sim_at_kill,
               *stopped_at, *stopped_at - sim_at_kill);
-  EXPECT_NE(rig.world().Log().find("r4: bridge closed its connection; robot stopped"),
-            std::string::npos);
+  // The world drops the bridge on EOF ("bridge closed its connection") or, when the kill cut a
+  // frame short, on the socket error (e.g. a reset); either way it names r4 and stops it.
+  const std::regex dropped(R"(r4: [^\n]*; robot stopped)");
+  EXPECT_TRUE(WaitUntil([&] { return std::regex_search(rig.world().Log(), dropped); },
+                        milliseconds(5000)))
+      << rig.world().Log();
 }
 
 TEST(E2eBridge, CommandsThatStopArrivingStopTheBase) {
