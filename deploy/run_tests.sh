@@ -31,7 +31,7 @@ test_variant() {
 }
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1  # only the sanitized builds read them
 
-# The sanitizer and fuzz builds take about 8 minutes of CPU. They run in the background at the
+# The sanitizer and fuzz builds take about 6 minutes of CPU. They run in the background at the
 # lowest CPU priority while the Release tests run: those spend most of their wall time in DDS
 # missions paced at a real-time factor, which leave a core mostly idle, and a nice-19 build
 # only takes what the tests leave (CFS weight 15 against 1024).
@@ -39,7 +39,9 @@ echo "== sanitizer (ASan+UBSan, overwatch_core) and fuzz (clang, overwatch_fuzz)
 (
   renice -n 19 -p "$BASHPID" >/dev/null
   rc=0
-  build_variant asan --packages-up-to overwatch_core \
+  # overwatch_core alone, over the Release util, log and robot libraries (as the fuzz build
+  # is): only its tests run here, and instrumented code checks every access it makes.
+  build_variant asan --packages-select overwatch_core \
     -DOVERWATCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DOVERWATCH_BUILD_BENCHMARKS=OFF || rc=1
   build_variant fuzz --packages-select overwatch_fuzz \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 || rc=1
@@ -53,7 +55,7 @@ colcon test --base-paths src tests --return-code-on-test-failure --ctest-args -j
 
 echo "== waiting for the sanitizer and fuzz builds"
 wait "$variants_pid" || status=1
-echo "== sanitizer tests (overwatch_core and below)"
+echo "== sanitizer tests (overwatch_core)"
 test_variant asan overwatch_core || status=1
 echo "== fuzz corpus replay (overwatch_fuzz)"
 test_variant fuzz overwatch_fuzz || status=1

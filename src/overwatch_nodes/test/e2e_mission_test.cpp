@@ -29,15 +29,20 @@ TEST_P(E2eMission, LabSucceeds) {
 }
 
 std::string CaseName(const ::testing::TestParamInfo<std::pair<int, std::string>>& info) {
-  const char* names[] = {"BothFastDds", "BothCyclone"};
-  return names[info.index];
+  return info.param.second == "r4=fastdds,r5=fastdds" ? "BothFastDds" : "BothCyclone";
 }
 
+// The default deployment (launch_sim.sh on its defaults: Fast DDS, loopback) runs in CI.
 // The mixed lab mission (r4 on Fast DDS, r5 on Cyclone DDS) is covered by the recorded-mission
 // test, overwatch_cli's CliMissionBag (domain 63): the same launch_sim run, recorded and checked.
 INSTANTIATE_TEST_SUITE_P(Vendors, E2eMission,
-                         ::testing::Values(std::make_pair(220, "r4=fastdds,r5=fastdds"),
-                                           std::make_pair(221, "r4=cyclonedds,r5=cyclonedds")),
+                         ::testing::Values(std::make_pair(220, "r4=fastdds,r5=fastdds")), CaseName);
+// All on Cyclone DDS: passes, but whole Cyclone lab missions already run in CI
+// (E2eSecure.../Cyclone, E2eNetns...OnCyclone, and the trio kill test), so it is opt-in for CI's
+// time budget: overwatch_nodes_e2e_test --gtest_also_run_disabled_tests
+// --gtest_filter='DISABLED_Vendors/*'.
+INSTANTIATE_TEST_SUITE_P(DISABLED_Vendors, E2eMission,
+                         ::testing::Values(std::make_pair(221, "r4=cyclonedds,r5=cyclonedds")),
                          CaseName);
 
 // Texts an outside participant puts on r5's line; each must parse as UNKNOWN.
