@@ -374,10 +374,13 @@ TEST(BehaviorDriver, ATrioGoesOnWithOneTeammateLostAndStopsWhenAlone) {
   EXPECT_FALSE(d.Step(100 * kMs).end);
   EXPECT_TRUE(seen.back().lost_teammates.empty());  // once
   d.OnTeammateLiveliness("r5", 0);
+  const std::size_t ticks = seen.size();
   const DriverStep s = d.Step(150 * kMs);
   ASSERT_TRUE(s.end);
   EXPECT_EQ(*s.end, EndReason::kCompanionLost);
-  EXPECT_EQ(seen.back().lost_teammates, std::vector<std::string>{"r5"});
+  // Alone: it ends before the controller ticks again, so no command from the old picture.
+  EXPECT_EQ(seen.size(), ticks);
+  EXPECT_FALSE(s.outputs);
 }
 
 // A trio where one teammate finished and the other was lost: not alone (the behavior finishes

@@ -112,6 +112,13 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   DriverStep step;
   if (ended_) return step;
   HandLostToBehavior();  // lost by liveliness or presumption since the last step
+  if (team_.all_lost() && last_.state != behavior::State::kEnd) {
+    // Alone now: end before the controller ticks again, so that no command computed on the
+    // team's old picture is published (after a freeze, DDS may report the loss first).
+    step.end = report::EndReason::kCompanionLost;
+    ended_ = true;
+    return step;
+  }
   if (tick_.Due(now_ns)) {
     pending_.now_ns = now_ns;
     last_ = controller_->Step(pending_);
