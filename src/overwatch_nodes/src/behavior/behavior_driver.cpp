@@ -101,7 +101,7 @@ std::optional<report::EndReason> BehaviorDriver::EndDue(std::int64_t now_ns) {
     return std::nullopt;
   }
   done_since_ns_.reset();
-  if (team_.all_lost() && last_.state != behavior::State::kEnd) {
+  if (Alone()) {
     return report::EndReason::kCompanionLost;
   }
   if (t_s >= options_.max_sim_time_s) return report::EndReason::kTimedOut;
@@ -112,7 +112,7 @@ DriverStep BehaviorDriver::Step(std::int64_t now_ns) {
   DriverStep step;
   if (ended_) return step;
   HandLostToBehavior();  // lost by liveliness or presumption since the last step
-  if (team_.all_lost() && last_.state != behavior::State::kEnd) {
+  if (Alone()) {
     // Alone now: end before the controller ticks again, so that no command computed on the
     // team's old picture is published (after a freeze, DDS may report the loss first).
     step.end = report::EndReason::kCompanionLost;

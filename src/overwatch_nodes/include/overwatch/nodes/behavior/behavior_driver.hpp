@@ -91,6 +91,8 @@ class BehaviorDriver {
  private:
   std::optional<report::EndReason> EndDue(std::int64_t now_ns);
   void HandLostToBehavior();  // newly lost teammates into the next tick's inputs
+  // Every teammate lost and this robot not in END: it ends COMPANION_LOST.
+  bool Alone() const { return team_.all_lost() && last_.state != behavior::State::kEnd; }
 
   BehaviorNodeOptions options_;
   std::unique_ptr<behavior::Controller> controller_;
