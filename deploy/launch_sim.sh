@@ -7,7 +7,7 @@
 #   deploy/launch_sim.sh [--arena FILE] [--seed N] [--vendor r4=fastdds,r5=cyclonedds]
 #                        [--report FILE.json] [--out-dir DIR] [--rtf X] [--domain N]
 #                        [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
-#                        [--record FILE.mcap]
+#                        [--record FILE.mcap [--record-exclude REGEX]] [--share-cover on|off]
 #                        [--netns [--link-delay-ms D] [--link-jitter-ms J] [--link-loss P]
 #                         [--link-rate-kbit R] [--link ROBOT[.up|.down]:KEY=VALUE,...]...]
 #
@@ -18,18 +18,22 @@
 # state; map.png: the map server's grid). Ctrl-C stops everything by PID and cleans up.
 # --secure: DDS-Security on every process, each with its enclave of KEYSTORE
 # (deploy/keystore.sh; docs/security.md).
+# --share-cover: every robot shares its cover sightings on rt/map/cover (issue 12 §2; default
+# off, as `overwatch mission`); the report records it (deployment.share_cover).
 # --record: `overwatch bag record --all` into FILE.mcap (must not exist) from before the first
-# node starts until the mission is over (docs/bags.md).
+# node starts until the mission is over (docs/bags.md); --record-exclude leaves out the topics
+# whose ROS name REGEX matches (`bag record --exclude`, e.g. 'image' for the camera frames).
 # Exit codes: 0 mission succeeded, 1 failed, 2 bad input, 130/143 interrupted.
 set -euo pipefail
 OW_SELF=launch_sim
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$HERE/lib_launch.sh"
 
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 
 arena="$OW_ROOT/config/arenas/lab.yaml" seed=1 vendors="" report="" out_dir="" rtf=1
 domain="${ROS_DOMAIN_ID:-0}" max_sim_time=900 robot_config="" secure="" netns=0 link_args=() record=""
+record_exclude="" share_cover=off
 while [ $# -gt 0 ]; do
   if [ "$1" = --netns ]; then netns=1; shift; continue; fi
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
@@ -47,6 +51,8 @@ while [ $# -gt 0 ]; do
     --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
     --record) record="$2"; shift 2 ;;
+    --record-exclude) record_exclude="$2"; shift 2 ;;
+    --share-cover) share_cover="$2"; shift 2 ;;
     --link-delay-ms|--link-jitter-ms|--link-loss|--link-rate-kbit|--link)
       link_args+=("$1=$2"); shift 2 ;;  # one word: a value may start with '-'
 
@@ -54,6 +60,10 @@ while [ $# -gt 0 ]; do
     *) echo "launch_sim: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
+case "$share_cover" in
+  on|off) ;;
+  *) echo "launch_sim: --share-cover '$share_cover': expected on or off" >&2; exit 2 ;;
+esac
 [ -f "$arena" ] || { echo "launch_sim: --arena '$arena': no such file" >&2; exit 2; }
 [ -z "$robot_config" ] || [ -f "$robot_config" ] || {
   echo "launch_sim: --robot-config '$robot_config': no such file" >&2; exit 2; }
@@ -73,11 +83,14 @@ fi
 ow_use_install || exit 2
 if [ -n "$secure" ]; then ow_secure "$secure" || exit 2; fi
 if [ -n "$record" ]; then ow_record_check "$record" || exit 2; fi
+if [ -n "$record_exclude" ] && [ -z "$record" ]; then
+  echo "launch_sim: --record-exclude needs --record" >&2; exit 2; fi
 
 # The arena's robots, in file order (the world prints them and exits; it validates the arena
 # and the robot config).
 robots=$(overwatch_world --arena "$arena" "${robot_args[@]}" --list-robots) || exit 2
 extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
+facing=$(overwatch_world --arena "$arena" --print-beacon-facing) || exit 2  # the behaviors' briefing
 # --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
 declare -A vendor_of=()
 for r in $robots; do vendor_of[$r]=fastdds; done
@@ -148,7 +161,7 @@ if [ "$netns" -eq 1 ]; then
   OVERWATCH_DDS_CONFIG=$(ow_netns_config "$OW_NETNS_TAG" base "$OVERWATCH_DDS"); export OVERWATCH_DDS_CONFIG
 fi
 if [ -n "$record" ]; then
-  ow_record_start "$record" "$out_dir/recorder.log" "$domain" "${in_base[@]+"${in_base[@]}"}" || {
+  OW_RECORD_EXCLUDE="$record_exclude" ow_record_start "$record" "$out_dir/recorder.log" "$domain" "${in_base[@]+"${in_base[@]}"}" || {
     finish; exit 1; }
 fi
 # Sim time starts once every bridge is connected and every bridge and behavior reads rt/clock.
@@ -167,17 +180,19 @@ ow_start map_server "$out_dir/map_server.log" "${in_base[@]+"${in_base[@]}"}" ov
   --domain "$domain" --robots "$robots_csv" --extent "$extent" --png "$out_dir/map.png" \
   "${robot_args[@]}"
 
+# Every robot of the arena, each told the rest of the team (--team: the others, in file order).
 for r in $robots; do
-  companion=""
+  team=""
   for o in $robots; do
-    if [ "$o" != "$r" ]; then companion="$o"; break; fi
+    [ "$o" != "$r" ] && team+="${team:+,}$o"
   done
   ow_vendor_env "${vendor_of[$r]}"
   robot_netns=()
   [ "$netns" -eq 1 ] && robot_netns=(--netns "$OW_NETNS_TAG")
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
-    --companion "$companion" --vendor "${vendor_of[$r]}" --domain "$domain" \
+    --team "$team" --vendor "${vendor_of[$r]}" --domain "$domain" \
     --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
+    --beacon-facing-deg "$facing" --share-cover "$share_cover" \
     "${robot_netns[@]+"${robot_netns[@]}"}" "${robot_args[@]}"
   robot_pids+=("$(ow_pid "robot_$r")")
   echo "launch_sim: $r on ${vendor_of[$r]}"
@@ -237,7 +252,8 @@ done
 rc=0
 overwatch_deploy_report --arena "$arena" --seed "$seed" --truth-log "$out_dir/truth.csv" \
   --world-summary "$out_dir/world_summary.json" "${behavior_logs[@]}" --vendors "$vendor_list" \
-  --network "$network_json" --report "$report" --out-dir "$out_dir" || rc=$?
+  --network "$network_json" --share-cover "$share_cover" --report "$report" \
+  --out-dir "$out_dir" || rc=$?
 echo "launch_sim: report $report; pictures $out_dir/arena.png, $out_dir/map.png"
 [ "$lab_failed" -eq 1 ] && rc=1
 exit "$rc"

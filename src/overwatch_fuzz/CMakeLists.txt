@@ -130,8 +130,13 @@ target_compile_definitions(fuzz_sim_checks PRIVATE
   OVERWATCH_FUZZ_ARENAS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/arenas"
   OVERWATCH_FUZZ_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots")
 overwatch_fuzz_support(fuzz_mcap_checks SOURCES support/mcap_checks.cpp LIBS fuzz_check fuzz_bag)
+# The cover topics' one decoder (overwatch_nodes' cover wire), instrumented as the code under test.
+overwatch_fuzz_library(fuzz_cover_wire
+  SOURCES ${PKG}/overwatch_nodes/src/map/cover_wire.cpp
+  INCLUDES ${PKG}/overwatch_nodes/include
+  LIBS fuzz_dds_conversions)
 overwatch_fuzz_support(fuzz_dds_checks SOURCES support/dds_core_checks.cpp
-  LIBS fuzz_check fuzz_dds_conversions)
+  support/dds_cover_checks.cpp LIBS fuzz_check fuzz_dds_conversions fuzz_cover_wire)
 target_compile_definitions(fuzz_dds_checks PRIVATE
   OVERWATCH_FUZZ_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/robots")
 

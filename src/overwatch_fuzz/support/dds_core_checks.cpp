@@ -17,15 +17,6 @@ namespace {
 // The same number, NaN included (a conversion must not invent or lose a NaN).
 bool Same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
-// ToTime(ToNanoseconds(t)) is t for every stamp a sender could have made (nanosec < 1e9).
-void CheckStamp(const msgs::Time& t) {
-  const std::int64_t ns = dds::ToNanoseconds(t);
-  if (t.nanosec < 1'000'000'000u) {
-    const msgs::Time back = dds::ToTime(ns);
-    OW_FUZZ_CHECK(back == t, std::to_string(t.sec) + " s " + std::to_string(t.nanosec) + " ns");
-  }
-}
-
 // The core's consumer of reports, with a small grid (the footprints are clipped to it) and the
 // shipped robot's sonar ring (config/robots/atrv_jr.yaml), as the map server builds it.
 map::SharedMap SmallMap() {

@@ -6,6 +6,8 @@
 // converted (lying image or grid sizes, an unknown source or sensor), otherwise a core value
 // that says what the message says (sizes, pixels, cells, ranges bit for bit, NaN included).
 // Topic types without a core conversion (PanTilt*, CompassHeading) get only the stamp check.
+// The cover topics (dds_cover_checks.cpp) go through overwatch_nodes' cover wire
+// (nodes/map/cover_wire.hpp), the one decoder the map server and the behavior nodes share.
 #include "overwatch/msgs/all.hpp"
 
 namespace overwatch::fuzz {
@@ -23,5 +25,10 @@ void CheckToCore(const msgs::Clock& clock);
 void CheckToCore(const msgs::CompassHeading& heading);
 void CheckToCore(const msgs::PanTiltCommand& command);
 void CheckToCore(const msgs::PanTiltState& state);
+void CheckToCore(const msgs::CoverSighting& sighting);
+void CheckToCore(const msgs::CoverSegments& segments);
+
+// ToTime(ToNanoseconds(t)) is t for every stamp a sender could have made (nanosec < 1e9).
+void CheckStamp(const msgs::Time& t);
 
 }  // namespace overwatch::fuzz

@@ -2,7 +2,7 @@
 //   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //                   [--robot-config FILE] [--log-level L]
-//   overwatch_world --arena FILE --list-robots | --print-extent
+//   overwatch_world --arena FILE --list-robots | --print-extent | --print-beacon-facing
 //                   [--wait-readers N] [--start-timeout S]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
@@ -17,6 +17,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -54,6 +55,7 @@ struct Args {
   bool no_wait = false;
   bool list_robots = false;
   bool print_extent = false;
+  bool print_beacon_facing = false;
   int domain = 0;
   int wait_readers = 0;
   double start_timeout_s = 0;  // wall seconds the start gate may stay shut; 0: forever
@@ -75,22 +77,18 @@ void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunS
 
 int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   const overwatch::sim::Arena arena = overwatch::sim::LoadTeamArena(args.arena);
-  // The behavior node knows one companion (--companion): teams of 3 to 5 run in process only
-  // (overwatch mission) until it takes --team. Refused here, the deployment's one arena reader,
-  // so that launch_sim (through --list-robots) and a hand launch both stop at once.
-  if (arena.robots.size() != 2) {
-    throw overwatch::util::ConfigError(
-        args.arena, "robots",
-        std::to_string(arena.robots.size()) +
-            " robots: the DDS deployment runs teams of 2 so far (teams of 3 to 5: overwatch "
-            "mission)");
-  }
+  // LoadTeamArena enforces the team rules (2 to 5 robots, names): the deployment's one arena
+  // reader, so that launch_sim (through --list-robots) and a hand launch both stop at once.
   const overwatch::robot::RobotConfig robot = overwatch::robot::LoadRobotConfig(args.robot_config);
   if (args.list_robots) {
     for (std::size_t i = 0; i < arena.robots.size(); ++i) {
       std::cout << (i ? " " : "") << arena.robots[i].name;
     }
     std::cout << '\n';
+    return 0;
+  }
+  if (args.print_beacon_facing) {  // the behaviors' briefing: their END slots are anchored on it
+    std::cout << arena.endpoint.facing_rad * 180.0 / M_PI << '\n';
     return 0;
   }
   if (args.print_extent) {  // the room with a 1 m margin, for the map server's --extent
@@ -170,6 +168,8 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", args.list_robots, "print the arena's robot names and exit");
   app.add_flag("--print-extent", args.print_extent,
                "print the room with a 1 m margin as X0,Y0,X1,Y1 and exit");
+  app.add_flag("--print-beacon-facing", args.print_beacon_facing,
+               "print the compass direction the beacon faces, degrees, and exit");
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--wait-readers", args.wait_readers,

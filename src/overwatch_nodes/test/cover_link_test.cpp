@@ -1,4 +1,4 @@
-// CoverLink with real participants of both vendors on loopback (domains 70-73): a robot's
+// CoverLink with real participants of both vendors on loopback (domains 70-71): a robot's
 // sightings reach a teammate (not itself), the wire keeps every field, and a late-joining link
 // gets the map server's last fused set from the writer's history (transient local).
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ std::vector<map::CoverSighting> Exchange(CoverLink& from, CoverLink& self, Cover
     from.Publish({Sighting("r1", 4.0)});
     self.Publish({Sighting("r2", 9.0)});  // its own: never handed back to r2
     to.reader().WaitForData(milliseconds(100));
-    std::vector<map::CoverSighting> got = to.TakeTeammates();
+    std::vector<map::CoverSighting> got = to.TakeOthers();
     if (!got.empty()) return got;
   }
   return {};
@@ -68,6 +68,23 @@ TEST_P(CoverLinkTest, TeammatesGetSightingsAndALateJoinerGetsTheFusedSet) {
     EXPECT_TRUE(s.a_cut);
     EXPECT_FALSE(s.b_cut);
     EXPECT_EQ(s.range_m, 3.25);
+  }
+
+  EXPECT_GT(r2.counts().received, 0u);
+
+  // A defective sample from the wire is dropped and counted by reason, never handed out.
+  {
+    msgs::CoverSighting nan = ToCoverSightingMsg(Sighting("r1", 4.0));
+    nan.ay = std::nan("");
+    dds::Writer<msgs::CoverSighting> raw(sender, std::string(dds::topics::kMapCover),
+                                         dds::QosProfile::CoverSightings());
+    const auto until = steady_clock::now() + std::chrono::seconds(10);
+    while (r2.counts().defective() == 0 && steady_clock::now() < until) {
+      raw.Write(nan);
+      r2.reader().WaitForData(milliseconds(100));
+      for (const map::CoverSighting& s : r2.TakeOthers()) EXPECT_TRUE(std::isfinite(s.a.y()));
+    }
+    EXPECT_GT(r2.counts().defects.at("non-finite value"), 0u);
   }
 
   // The map server's writer (on the sender's vendor) publishes once; a link made afterwards on
@@ -102,16 +119,54 @@ INSTANTIATE_TEST_SUITE_P(BothVendors, CoverLinkTest,
                          ::testing::Values(Case{dds::Vendor::kFastDds, dds::Vendor::kCycloneDds, 70},
                                            Case{dds::Vendor::kCycloneDds, dds::Vendor::kFastDds, 71}));
 
-TEST(CoverWire, InvalidSightingsFromTheWireAreDropped) {
-  msgs::CoverSighting m = ToCoverSightingMsg(Sighting("r1", 0));
-  ASSERT_TRUE(ToCoverSighting(m));
-  m.range = 0;
-  EXPECT_FALSE(ToCoverSighting(m));
-  m = ToCoverSightingMsg(Sighting("r1", 0));
-  m.ax = std::nan("");
-  EXPECT_FALSE(ToCoverSighting(m));
-  m = ToCoverSightingMsg(Sighting("", 0));
-  EXPECT_FALSE(ToCoverSighting(m));
+TEST(CoverWire, DefectiveSightingsFromTheWireAreRefusedWithTheReason) {
+  const msgs::CoverSighting good = ToCoverSightingMsg(Sighting("r1", 0));
+  ASSERT_TRUE(ToCoverSighting(good));
+  EXPECT_EQ(CoverSightingDefect(good), "");
+  struct Bad {
+    const char* why;
+    msgs::CoverSighting m;
+  };
+  std::vector<Bad> bad(7, Bad{"", good});
+  bad[0] = {"range not > 0", good};
+  bad[0].m.range = 0;
+  bad[1] = {"non-finite value", good};
+  bad[1].m.ax = std::nan("");
+  bad[2] = {"non-finite value", good};
+  bad[2].m.range = INFINITY;
+  bad[3] = {"coordinate beyond 10 km", good};
+  bad[3].m.by = 1e300;
+  bad[4] = {"coordinate beyond 10 km", good};
+  bad[4].m.bx = -10000.5;
+  bad[5] = {"robot is not a robot name", good};
+  bad[5].m.robot = "";
+  bad[6] = {"robot is not a robot name", good};
+  bad[6].m.robot = "R1; rm";
+  for (const Bad& b : bad) {
+    EXPECT_EQ(CoverSightingDefect(b.m), b.why);
+    EXPECT_FALSE(ToCoverSighting(b.m)) << b.why;
+  }
+}
+
+TEST(CoverWire, WarningsAreDueAtPowersOfTwo) {
+  std::vector<std::uint64_t> due;
+  for (std::uint64_t n = 1; n <= 20; ++n) {
+    if (WarnDue(n - 1, n)) due.push_back(n);
+  }
+  EXPECT_EQ(due, (std::vector<std::uint64_t>{1, 2, 4, 8, 16}));
+  EXPECT_TRUE(WarnDue(5, 9));    // 8 passed in one step
+  EXPECT_FALSE(WarnDue(9, 15));  // none between
+  EXPECT_FALSE(WarnDue(3, 3));
+}
+
+TEST(CoverWire, SegmentsWithBadNumbersAreLeftOut) {
+  map::CoverSegment s;
+  s.a = {1, 2};
+  s.b = {4, 2};
+  msgs::CoverSegments m = ToCoverSegmentsMsg({s, s, s}, 0);
+  m.segments[1].ay = std::nan("");
+  m.segments[2].sigma = INFINITY;
+  EXPECT_EQ(ToCoverSegments(m).size(), 1u);
 }
 
 }  // namespace

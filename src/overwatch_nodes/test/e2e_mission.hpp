@@ -26,7 +26,8 @@ inline constexpr std::chrono::milliseconds kMissionDeadline{1500 * 1000};
 
 // Waits for launch_sim to end (kMissionDeadline), then expects exit 0 and a report of both
 // robots at their endpoints, no collision, never both moving, MISSION_DONE, messages exchanged,
-// and the pictures.
+// and the pictures; shared cover off (the default): no behavior sent or queued a cover sighting
+// (its end line says "cover sharing off", with no "NOT sent": the behavior's outbox stayed empty).
 inline void ExpectSuccessfulMission(const TempDir& dir, Child& launch, const std::string& vendors) {
   const std::optional<int> code = launch.WaitExit(kMissionDeadline);
   ASSERT_TRUE(code.has_value()) << "mission still running:\n" << launch.Log();
@@ -38,7 +39,12 @@ inline void ExpectSuccessfulMission(const TempDir& dir, Child& launch, const std
     EXPECT_TRUE(r.at("robots").at(robot).at("reached_endpoint").get<bool>()) << robot;
     EXPECT_EQ(r.at("robots").at(robot).at("collisions").get<int>(), 0) << robot;
     EXPECT_EQ(r.at("deployment").at("behavior_end").at(robot), "MISSION_DONE") << robot;
+    std::ifstream in(dir / "out" / (std::string(robot) + "_behavior.log"));
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(log.find("cover sharing off"), std::string::npos) << robot << ":\n" << log;
+    EXPECT_EQ(log.find("NOT sent"), std::string::npos) << robot << ":\n" << log;
   }
+  EXPECT_EQ(r.at("deployment").at("share_cover"), false);
   EXPECT_GT(r.at("messages").at("received").get<int>(), 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "out/arena.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/map.png"));

@@ -2,7 +2,10 @@
 // the world's truth log and summary and each behavior node's log (deploy/launch_sim.sh runs it).
 //   overwatch_deploy_report --arena FILE --seed N --truth-log FILE [--world-summary FILE]
 //       --behavior-log ROBOT=FILE... [--vendors r4=fastdds,r5=cyclonedds]
-//       [--network FILE.json] --report FILE [--out-dir DIR] [--log-level L]
+//       [--network FILE.json] [--share-cover on|off] --report FILE [--out-dir DIR]
+//       [--log-level L]
+// --share-cover: what the behaviors were started with (launch_sim), recorded as
+// deployment.share_cover (a boolean; absent when not given).
 // The result's summary goes to stdout; diagnostics through overwatch_log as node
 // "deploy_report"; bad input is one line "overwatch_deploy_report: ..." on stderr, exit code 2.
 // Exit codes: 0 mission succeeded, 1 mission failed, 2 bad input.
@@ -15,6 +18,7 @@
 #include <map>
 #include <sstream>
 
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/log/log.hpp"
 #include "overwatch/dds/qos_file.hpp"
@@ -29,6 +33,7 @@ namespace rp = overwatch::report;
 
 struct Args {
   std::string arena, truth_log, world_summary, report, out_dir, vendors, network, log_level;
+  std::string share_cover;  // "", on or off
   std::uint64_t seed = 1;
   std::vector<std::string> behavior_logs;
   double endpoint_radius_m = 1.5;
@@ -87,7 +92,9 @@ int Run(const Args& args) {
   rp::DeployRun run;
   run.arena = &arena;
   run.seed = args.seed;
-  run.options.endpoint_radius_m = args.endpoint_radius_m;
+  // The radius the behaviors were briefed with, and judged by: a pair's, grown for a team.
+  run.options.endpoint_radius_m =
+      overwatch::behavior::TeamEndpointRadius(args.endpoint_radius_m, arena.robots.size());
   run.truth = nr::ReadTruthLog(args.truth_log);
   for (const auto& [robot, path] : Pairs(args.behavior_logs, "--behavior-log")) {
     run.behaviors[robot] = nr::ReadBehaviorLog(path);
@@ -100,12 +107,14 @@ int Run(const Args& args) {
   rp::DeployOutcome outcome = rp::Replay(run);
   if (!args.out_dir.empty()) {
     overwatch::mission::MissionPictures pictures(args.out_dir, arena, false);
-    outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, args.endpoint_radius_m);
+    outcome.result.arena_map_png = pictures.WriteArenaMap(*outcome.metrics, run.options.endpoint_radius_m);
   }
   const auto vendors = Pairs(args.vendors.empty() ? std::vector<std::string>{}
                                                   : std::vector<std::string>{args.vendors},
                              "--vendors");
-  nlohmann::json report = rp::DeployReportJson(run, outcome, vendors, {{"world", world}});
+  nlohmann::json extra = {{"world", world}};
+  if (!args.share_cover.empty()) extra["share_cover"] = args.share_cover == "on";
+  nlohmann::json report = rp::DeployReportJson(run, outcome, vendors, extra);
   AddNetworkBlock(report, args.network);
   AddQosBlock(report);
   overwatch::mission::WriteReport(args.report, report);
@@ -114,7 +123,8 @@ int Run(const Args& args) {
   const auto& r = outcome.result;
   std::cout << "overwatch_deploy_report: " << (r.success ? "SUCCESS" : "FAILED") << " on "
             << r.arena << " seed " << r.seed << ": sim " << r.sim_time_s << " s, wall "
-            << r.wall_time_s << " s, both_moving_s " << r.both_moving_s << ", messages "
+            << r.wall_time_s << " s, both_moving_s " << r.both_moving_s << ", max_movers "
+            << r.max_movers << ", messages "
             << r.messages.sent << " sent / " << r.messages.received << " received\n";
   for (const auto& f : r.failures) std::cout << "  failure: " << f.detail << '\n';
   return r.success ? 0 : 1;
@@ -132,9 +142,12 @@ int main(int argc, char** argv) {
   app.add_option("--behavior-log", args.behavior_logs, "ROBOT=FILE, one per robot")->required();
   app.add_option("--vendors", args.vendors, "ROBOT=VENDOR,... (shown in the report)");
   app.add_option("--network", args.network, "the run's network block (JSON, from launch_sim)");
+  app.add_option("--share-cover", args.share_cover, "on|off: the behaviors' --share-cover")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--report", args.report, "JSON report to write")->required();
   app.add_option("--out-dir", args.out_dir, "where arena.png goes");
-  app.add_option("--endpoint-radius", args.endpoint_radius_m, "metres")
+  app.add_option("--endpoint-radius", args.endpoint_radius_m,
+                 "a pair's endpoint radius, metres (a team of N: 0.3 m more per robot over 2)")
       ->check(CLI::Range(0.01, 20.0));
   overwatch::log::AddLogLevelOption(app, args.log_level);
   try {

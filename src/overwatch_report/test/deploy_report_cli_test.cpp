@@ -117,6 +117,8 @@ std::vector<BadInput> Cases() {
   network.insert(network.end(), {"--network", "@DIR@/none.json"});
   std::vector<std::string> level = report(lab, truth, behavior);
   level.insert(level.end(), {"--log-level", "loud"});
+  std::vector<std::string> share = report(lab, truth, behavior);
+  share.insert(share.end(), {"--share-cover", "maybe"});
   return {
       {"report_unknown_option", unknown, {"--bogus"}},
       {"report_missing_truth_log", {"--arena", lab, "--report", "@DIR@/report.json"},
@@ -142,6 +144,7 @@ std::vector<BadInput> Cases() {
        {"--behavior-log", behavior}},
       {"report_network_missing", network, {"@DIR@/none.json"}},
       {"report_log_level_bogus", level, {"--log-level", "loud"}},
+      {"report_share_cover_maybe", share, {"--share-cover", "maybe"}},
   };
 }
 

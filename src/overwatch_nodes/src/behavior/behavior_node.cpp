@@ -8,6 +8,7 @@
 
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/topics.hpp"
+#include "overwatch/nodes/map/cover_wire.hpp"
 #include "overwatch/nodes/util/wall_clock.hpp"
 
 namespace overwatch::nodes {
@@ -23,22 +24,21 @@ topics::CameraSide Side(int camera) {
   return camera == 0 ? topics::CameraSide::kLeft : topics::CameraSide::kRight;
 }
 
-ResumeGuardOptions ResumeOptions(const BehaviorDdsOptions& o, bool has_companion) {
+ResumeGuardOptions ResumeOptions(const BehaviorDdsOptions& o) {
   const std::int64_t lease_ns = std::chrono::nanoseconds(o.liveliness_lease).count();
   ResumeGuardOptions r;
   r.settle_ns = lease_ns / 2;
   r.deadline_ns = lease_ns * std::max(1, o.resume_deadline_leases);
-  r.has_companion = has_companion;
   return r;
 }
 
-std::string_view HoldEnd(ResumeVerdict v, CompanionStatus companion) {
-  if (v == ResumeVerdict::kPresumeLost) return "no fresh word from the companion: presumed lost";
-  switch (companion) {
-    case CompanionStatus::kLost: return "the companion is lost";
-    case CompanionStatus::kFinished: return "the companion finished";
-    default: return "fresh evidence (a companion message or the clock after the resume)";
+std::string HoldEnd(ResumeVerdict v, const ResumeGuard& guard, const TeamMonitor& team) {
+  if (v == ResumeVerdict::kPresumeLost) {
+    std::string names;
+    for (const std::string& n : guard.presumed_lost()) names += (names.empty() ? "" : ",") + n;
+    return "no fresh word from " + names + ": presumed lost (teammates: " + team.Summary() + ")";
   }
+  return "fresh evidence about every teammate (" + team.Summary() + ")";
 }
 
 QosProfile MessageQos(std::chrono::milliseconds lease) {
@@ -70,14 +70,15 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
       message_(participant, topics::Message(robot_), MessageQos(options.liveliness_lease)),
       started_(Clock::now()),
       last_clock_(started_),
+      resume_(ResumeOptions(options), driver.options().team),
       heartbeat_(std::chrono::nanoseconds(options.heartbeat).count(),
                  std::chrono::nanoseconds(options.clock_stale).count(),
-                 std::chrono::nanoseconds(options.liveliness_lease).count()),
-      resume_(ResumeOptions(options, !driver.options().companion.empty())) {
-  if (!driver.options().companion.empty()) {
+                 std::chrono::nanoseconds(options.liveliness_lease).count(), resume_) {
+  for (const std::string& mate : driver.options().team) {
     // Requests the lease: only then do the vendors report the writers' liveliness.
-    companion_ = std::make_unique<dds::Reader<msgs::RobotMessage>>(
-        participant, topics::Message(driver.options().companion), MessageQos(options.liveliness_lease));
+    teammates_.push_back({mate, std::make_unique<dds::Reader<msgs::RobotMessage>>(
+                                    participant, topics::Message(mate),
+                                    MessageQos(options.liveliness_lease))});
   }
   for (int c = 0; c < robot::kNumCameras; ++c) {
     cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
@@ -87,6 +88,7 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
     cameras_[c].command = std::make_unique<dds::Writer<msgs::PanTiltCommand>>(
         participant, topics::PanTiltCommand(robot_, Side(c)), QosProfile::Commands());
   }
+  if (driver.options().share_cover) cover_.emplace(participant, robot_);
 }
 
 bool BehaviorNode::UpdateClock(std::chrono::milliseconds wait) {
@@ -139,14 +141,42 @@ void BehaviorNode::TakeSensors() {
 }
 
 void BehaviorNode::TakeMessages() {
-  if (!companion_) return;
-  driver_.OnCompanionLiveliness(companion_->events().counts().alive_writers);
-  for (const msgs::RobotMessage& m : companion_->Take()) {
-    const protocol::RobotMessage message = dds::ToCore(m);
-    driver_.OnCompanionMessage(message);
-    resume_.OnCompanionMessage(message.stamp_ns);
-    if (log_) log_->Received(now_s(), message);
+  for (Teammate& mate : teammates_) {
+    driver_.OnTeammateLiveliness(mate.name, mate.line->events().counts().alive_writers);
+    for (const msgs::RobotMessage& m : mate.line->Take()) {
+      const protocol::RobotMessage message = dds::ToCore(m);
+      driver_.OnTeammateMessage(mate.name, message);
+      resume_.OnMessage(mate.name, message.stamp_ns);
+      if (log_) log_->Received(now_s(), message);
+    }
   }
+}
+
+void BehaviorNode::TakeCover() {
+  if (!cover_) return;
+  driver_.OnTeammateCover(cover_->TakeOthers());
+  std::map<std::string, std::uint64_t> dropped = cover_->counts().defects;
+  dropped["robot is not a teammate"] = driver_.cover_not_teammate();
+  for (const auto& [why, n] : dropped) {
+    std::uint64_t& seen = cover_dropped_seen_[why];
+    if (WarnDue(seen, n)) {
+      spdlog::warn("{}: t={:.2f} s dropped a cover sighting on {}: {} ({} so far)", robot_,
+                   now_s(), topics::kMapCover, why, n);
+    }
+    seen = n;
+  }
+}
+
+std::string BehaviorNode::CoverSummary() const {
+  if (!cover_) {
+    return "cover sharing off" +
+           (cover_unshared_ ? ", " + std::to_string(cover_unshared_) + " sightings NOT sent"
+                            : std::string());
+  }
+  const CoverLinkCounts& c = cover_->counts();
+  return "cover: sent " + std::to_string(c.sent) + ", received " + std::to_string(c.received) +
+         ", dropped " + std::to_string(c.defective()) + " defective, " +
+         std::to_string(driver_.cover_not_teammate()) + " not a teammate's";
 }
 
 void BehaviorNode::PublishCommands(const behavior::Outputs& out) {
@@ -167,19 +197,19 @@ void BehaviorNode::CheckRunning() {
   if (heartbeat_.OnLoop(wall_ns)) {
     resume_.Start(wall_ns);
     spdlog::warn("{}: t={:.2f} s this node did not run for over {} ms: holding the robot stopped "
-                 "until there is fresh word of the companion (what it knew is that old)", robot_,
+                 "until there is fresh word of every teammate (what it knew is that old)", robot_,
                  now_s(), options_.liveliness_lease.count());
   }
 }
 
 void BehaviorNode::CheckResume() {
-  const CompanionStatus companion = driver_.companion();
-  const ResumeVerdict v = resume_.Poll(WallNs(), companion);
+  const ResumeVerdict v = resume_.Poll(WallNs(), driver_.team().statuses());
   if (v != ResumeVerdict::kResume && v != ResumeVerdict::kPresumeLost) return;
-  if (v == ResumeVerdict::kPresumeLost) driver_.OnCompanionPresumedLost();
-  heartbeat_.EndHold();
+  if (v == ResumeVerdict::kPresumeLost) {
+    for (const std::string& mate : resume_.presumed_lost()) driver_.OnTeammatePresumedLost(mate);
+  }
   spdlog::warn("{}: t={:.2f} s hold ended after {} ms: {}", robot_, now_s(),
-               resume_.last_hold_ns() / 1000000, HoldEnd(v, companion));
+               resume_.last_hold_ns() / 1000000, HoldEnd(v, resume_, driver_.team()));
 }
 
 void BehaviorNode::Heartbeat() {
@@ -210,6 +240,15 @@ void BehaviorNode::Publish(const behavior::Outputs& out) {
     message_.Write(dds::ToMsg(m));
     if (log_) log_->Sent(now_s(), m);
   }
+  if (cover_) {
+    cover_->Publish(out.cover_outbox);
+  } else if (!out.cover_outbox.empty()) {
+    if (cover_unshared_ == 0) {
+      spdlog::warn("{}: t={:.2f} s the behavior queued cover sightings with sharing off: not sent",
+                   robot_, now_s());
+    }
+    cover_unshared_ += out.cover_outbox.size();
+  }
   if (log_) log_->Tick({now_s(), out.state, out.cmd_vel});
   if (out.state != state_) {
     spdlog::info("{}: t={:.2f} s state {}", robot_, now_s(), behavior::to_string(out.state));
@@ -233,10 +272,11 @@ std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wa
   const bool advanced = UpdateClock(wait);
   TakeSensors();
   TakeMessages();
+  TakeCover();
   CheckRunning();  // frozen while waiting or taking: no tick on what came before
   CheckResume();
   std::optional<report::EndReason> end = ClockLost();
-  if (advanced && !end && !heartbeat_.holding()) {
+  if (advanced && !end && !resume_.holding()) {
     const DriverStep step = driver_.Step(*now_ns_);
     if (step.outputs) {
       behavior::Outputs out = *step.outputs;

@@ -21,6 +21,12 @@ const std::string& ValidRobot(const std::string& robot) {
 
 }  // namespace
 
+std::uint64_t CoverLinkCounts::defective() const {
+  std::uint64_t n = 0;
+  for (const auto& [why, count] : defects) n += count;
+  return n;
+}
+
 CoverLink::CoverLink(const dds::Participant& participant, std::string robot)
     : robot_(ValidRobot(robot)),
       writer_(participant, std::string(topics::kMapCover), QosProfile::CoverSightings()),
@@ -28,14 +34,26 @@ CoverLink::CoverLink(const dds::Participant& participant, std::string robot)
       segments_(participant, std::string(topics::kMapCoverSegments), QosProfile::Map()) {}
 
 void CoverLink::Publish(const std::vector<map::CoverSighting>& sightings) {
-  for (const map::CoverSighting& s : sightings) writer_.Write(ToCoverSightingMsg(s));
+  for (const map::CoverSighting& s : sightings) {
+    writer_.Write(ToCoverSightingMsg(s));
+    ++counts_.sent;
+  }
 }
 
-std::vector<map::CoverSighting> CoverLink::TakeTeammates() {
+std::vector<map::CoverSighting> CoverLink::TakeOthers() {
   std::vector<map::CoverSighting> out;
   for (const msgs::CoverSighting& m : reader_.Take()) {
-    std::optional<map::CoverSighting> s = ToCoverSighting(m);
-    if (s && s->robot != robot_) out.push_back(std::move(*s));
+    const std::string_view defect = CoverSightingDefect(m);
+    if (!defect.empty()) {
+      ++counts_.defects[std::string(defect)];
+      continue;
+    }
+    if (m.robot == robot_) {
+      ++counts_.own;
+      continue;
+    }
+    out.push_back(*ToCoverSighting(m));
+    ++counts_.received;
   }
   return out;
 }

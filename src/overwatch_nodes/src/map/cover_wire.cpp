@@ -1,10 +1,29 @@
 #include "overwatch/nodes/map/cover_wire.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/dds/conversions.hpp"
 
 namespace overwatch::nodes {
+namespace {
+
+bool InBounds(double v) { return std::isfinite(v) && std::abs(v) <= kMaxCoverCoordinateM; }
+
+map::CoverSighting Decoded(const msgs::CoverSighting& m) {
+  map::CoverSighting s;
+  s.robot = m.robot;
+  s.stamp_ns = dds::ToNanoseconds(m.header.stamp);
+  s.a = {m.ax, m.ay};
+  s.b = {m.bx, m.by};
+  s.a_cut = m.a_cut;
+  s.b_cut = m.b_cut;
+  s.range_m = m.range;
+  return s;
+}
+
+}  // namespace
 
 msgs::CoverSighting ToCoverSightingMsg(const map::CoverSighting& s) {
   msgs::CoverSighting m;
@@ -20,17 +39,23 @@ msgs::CoverSighting ToCoverSightingMsg(const map::CoverSighting& s) {
   return m;
 }
 
+std::string_view CoverSightingDefect(const msgs::CoverSighting& m) {
+  if (!protocol::IsRobotName(m.robot)) return "robot is not a robot name";
+  for (const double v : {m.ax, m.ay, m.bx, m.by, m.range}) {
+    if (!std::isfinite(v)) return "non-finite value";
+  }
+  for (const double v : {m.ax, m.ay, m.bx, m.by}) {
+    if (!InBounds(v)) return "coordinate beyond 10 km";
+  }
+  if (map::Check(Decoded(m), map::CoverFusionOptions{}) == map::CoverOutcome::kInvalid) {
+    return "range not > 0";
+  }
+  return "";
+}
+
 std::optional<map::CoverSighting> ToCoverSighting(const msgs::CoverSighting& m) {
-  map::CoverSighting s;
-  s.robot = m.robot;
-  s.stamp_ns = dds::ToNanoseconds(m.header.stamp);
-  s.a = {m.ax, m.ay};
-  s.b = {m.bx, m.by};
-  s.a_cut = m.a_cut;
-  s.b_cut = m.b_cut;
-  s.range_m = m.range;
-  if (map::Check(s, map::CoverFusionOptions{}) == map::CoverOutcome::kInvalid) return std::nullopt;
-  return s;
+  if (!CoverSightingDefect(m).empty()) return std::nullopt;
+  return Decoded(m);
 }
 
 msgs::CoverSegments ToCoverSegmentsMsg(const std::vector<map::CoverSegment>& segments,
@@ -59,13 +84,17 @@ msgs::CoverSegments ToCoverSegmentsMsg(const std::vector<map::CoverSegment>& seg
 std::vector<map::CoverSegment> ToCoverSegments(const msgs::CoverSegments& m) {
   std::vector<map::CoverSegment> out;
   for (const msgs::CoverSegment& w : m.segments) {
+    if (!InBounds(w.ax) || !InBounds(w.ay) || !InBounds(w.bx) || !InBounds(w.by) ||
+        !std::isfinite(w.sigma)) {
+      continue;
+    }
     map::CoverSegment s;
     s.a = {w.ax, w.ay};
     s.b = {w.bx, w.by};
     s.a_cut = w.a_cut;
     s.b_cut = w.b_cut;
     s.sigma_m = w.sigma;
-    s.sightings = static_cast<int>(w.sightings);
+    s.sightings = static_cast<int>(std::min<std::uint32_t>(w.sightings, 1u << 30));
     s.robots = w.robots;
     s.newest_ns = dds::ToNanoseconds(m.header.stamp);
     out.push_back(std::move(s));

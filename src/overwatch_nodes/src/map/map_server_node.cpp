@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "overwatch/core/map/map_legend.hpp"
 #include "overwatch/core/map/map_snapshot.hpp"
 #include "overwatch/dds/conversions.hpp"
@@ -52,6 +54,7 @@ MapServerNode::MapServerNode(const dds::Participant& participant, const MapServe
       sightings_(participant, std::string(topics::kMapCover), QosProfile::CoverSightings()),
       segments_(participant, std::string(topics::kMapCoverSegments), QosProfile::Map()),
       next_publish_(Clock::now()),
+      next_cover_publish_(Clock::now()),
       next_png_(Clock::now() + options.png_period) {
   for (const std::string& name : options_.robots) {
     Robot r;
@@ -71,8 +74,19 @@ void MapServerNode::Count(const std::string& kind, map::ReportOutcome outcome) {
 bool MapServerNode::TakeCover() {
   bool fused = false;
   for (const msgs::CoverSighting& m : sightings_.Take()) {
-    const std::optional<map::CoverSighting> s = ToCoverSighting(m);
-    const map::CoverOutcome outcome = s ? cover_.Add(*s) : map::CoverOutcome::kInvalid;
+    std::string_view defect = CoverSightingDefect(m);
+    if (defect.empty() &&
+        std::find(options_.robots.begin(), options_.robots.end(), m.robot) == options_.robots.end()) {
+      defect = "robot is not one of the map's";
+    }
+    if (!defect.empty()) {
+      const std::size_t n = ++counts_.outcomes["cover dropped (" + std::string(defect) + ")"];
+      if (WarnDue(n - 1, n)) {
+        spdlog::warn("dropped a cover sighting on {}: {} ({} so far)", topics::kMapCover, defect, n);
+      }
+      continue;
+    }
+    const map::CoverOutcome outcome = cover_.Add(*ToCoverSighting(m));
     ++counts_.outcomes["cover " + std::string(map::to_string(outcome))];
     fused = fused || outcome == map::CoverOutcome::kFused;
   }
@@ -94,8 +108,12 @@ void MapServerNode::Spin(std::chrono::milliseconds wait) {
       Count("ladar", map_.Add(ToLadarReport(r.name, scan)));
     }
   }
-  if (TakeCover()) PublishCover();
+  cover_changed_ = TakeCover() || cover_changed_;
   const auto now = Clock::now();
+  if (cover_changed_ && now >= next_cover_publish_) {
+    PublishCover();
+    next_cover_publish_ = now + options_.publish_period;
+  }
   if (now >= next_publish_) {
     PublishGrid();
     next_publish_ = now + options_.publish_period;
@@ -118,6 +136,7 @@ void MapServerNode::PublishGrid() {
 
 void MapServerNode::PublishCover() {
   segments_.Write(ToCoverSegmentsMsg(cover_.Segments(), latest_stamp_ns_));
+  cover_changed_ = false;
 }
 
 void MapServerNode::WriteSnapshot() {

@@ -3,32 +3,40 @@
 //
 //   subscribes  rt/clock; rt/<r>/sonar, compass, odom, scan (sensor_data);
 //               rt/<r>/camera/{left,right}/image_raw (images) + .../pan_tilt/state;
-//               rt/<companion>/message (messages, requesting the liveliness lease)
+//               rt/<teammate>/message for every teammate (messages, requesting the
+//               liveliness lease; one reader per teammate, each judged on its own)
 //   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
 //               rt/<r>/message (messages, offering the same liveliness lease)
+//   with share_cover (BehaviorNodeOptions): rt/map/cover both ways and rt/map/cover_segments
+//               (CoverLink); without it neither topic is touched, and the behavior's
+//               cover outbox must stay empty (a non-empty one is counted, not sent)
 // Commands are published at every behavior tick and repeated at least every
 // heartbeat period of wall time, so that the bridge's command deadline only fires when this
 // node is gone or stuck; repeated only while the clock is live: with no clock sample for
 // clock_stale, a stop is repeated instead; and after the node itself did not run for longer than
 // the liveliness lease (frozen, starved), it skips its ticks and repeats a stop (CommandHeartbeat)
-// until it has fresh evidence about its companion or, after resume_deadline_leases leases, it
-// presumes the companion lost (ResumeGuard, with settle = half a lease). A frame's pan angle is
-// the pan-tilt state with the frame's stamp.
+// until it has fresh evidence about every teammate or, after resume_deadline_leases leases, it
+// presumes those without lost (ResumeGuard, which owns the hold, with settle = half a lease). A
+// frame's pan angle is the pan-tilt state with the frame's stamp.
 // Contract for outside writers on a robot's line (tools, injectors): they must offer an
 // automatic liveliness lease of at most liveliness_lease, or they do not match (incompatible
 // QoS, liveliness). Requesting no lease instead is no way out: neither Fast DDS nor Cyclone
-// then reports the writers' liveliness, and the companion's loss would go unseen (measured).
-// A matched outside writer that stays alive masks the companion's loss until it leaves.
+// then reports the writers' liveliness, and a teammate's loss would go unseen (measured).
+// A matched outside writer that stays alive masks that teammate's loss until it leaves.
 #include <array>
 #include <chrono>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "overwatch/dds/participant.hpp"
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/nodes/behavior/behavior_driver.hpp"
+#include "overwatch/nodes/behavior/cover_link.hpp"
 #include "overwatch/nodes/behavior/command_heartbeat.hpp"
 #include "overwatch/nodes/behavior/resume_guard.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
@@ -36,7 +44,7 @@
 namespace overwatch::nodes {
 
 struct BehaviorDdsOptions {
-  std::chrono::milliseconds liveliness_lease{1000};  // companion considered gone after this
+  std::chrono::milliseconds liveliness_lease{1000};  // a teammate considered gone after this
   std::chrono::milliseconds heartbeat{100};          // command re-publish period, wall time
   std::chrono::milliseconds clock_stale{500};        // no clock sample this long: repeat a stop
   std::chrono::seconds clock_timeout{10};            // no clock sample this long (after the
@@ -57,8 +65,18 @@ class BehaviorNode {
   // Publishes a zero drive command (used on shutdown too).
   void StopRobot();
   double now_s() const { return now_ns_ ? static_cast<double>(*now_ns_) * 1e-9 : 0.0; }
+  // Set with share_cover only.
+  const CoverLink* cover_link() const { return cover_ ? &*cover_ : nullptr; }
+  // Sightings the behavior put in its outbox with sharing off (contract: none).
+  std::uint64_t cover_unshared() const { return cover_unshared_; }
+  // "cover sharing off" or "cover: sent N, received M, dropped K (...)", for the end line.
+  std::string CoverSummary() const;
 
  private:
+  struct Teammate {
+    std::string name;
+    std::unique_ptr<dds::Reader<msgs::RobotMessage>> line;
+  };
   struct Camera {
     std::unique_ptr<dds::Reader<msgs::Image>> image;
     std::unique_ptr<dds::Reader<msgs::PanTiltState>> state;
@@ -69,6 +87,7 @@ class BehaviorNode {
   void TakeSensors();
   void TakeFrames(int camera);
   void TakeMessages();
+  void TakeCover();
   void Publish(const behavior::Outputs& out);
   void PublishCommands(const behavior::Outputs& out);
   void Heartbeat();
@@ -85,15 +104,18 @@ class BehaviorNode {
   dds::Reader<msgs::CompassHeading> compass_;
   dds::Reader<msgs::Odometry> odometry_;
   dds::Reader<msgs::LaserScan> scan_;
-  std::unique_ptr<dds::Reader<msgs::RobotMessage>> companion_;
+  std::vector<Teammate> teammates_;
   dds::Writer<msgs::Twist> cmd_vel_;
   dds::Writer<msgs::RobotMessage> message_;
   std::array<Camera, robot::kNumCameras> cameras_;
+  std::optional<CoverLink> cover_;
+  std::map<std::string, std::uint64_t> cover_dropped_seen_;  // counts already warned about
+  std::uint64_t cover_unshared_ = 0;
   std::optional<std::int64_t> now_ns_;
   behavior::State state_ = behavior::State::kStart;
   std::chrono::steady_clock::time_point started_, last_clock_;
+  ResumeGuard resume_;         // owns the freeze hold; before heartbeat_, which asks it
   CommandHeartbeat heartbeat_;
-  ResumeGuard resume_;
   bool holding_ = false;  // the clock is stale and a stop is being repeated
 };
 

@@ -1,12 +1,18 @@
 #pragma once
 // The DDS side of shared cover (issue 12 §2) for one robot's behavior node: publishes the
-// robot's cover sightings (Outputs::cover_outbox) on rt/map/cover, reads its teammates'
-// sightings from the same topic (Inputs::cover_inbox; its own are skipped by name) and the map
-// server's fused segments from rt/map/cover_segments (transient local: the latest set, even for
-// a node that starts late). QoS: cover (sightings), map (segments), see overwatch/dds/qos.hpp.
-// Not thread-safe: call from the node's loop. Wire conversions: nodes/map/cover_wire.hpp.
+// robot's cover sightings (Outputs::cover_outbox) on rt/map/cover, reads the other robots'
+// sightings from the same topic (its own are skipped by name) and the map server's fused
+// segments from rt/map/cover_segments (transient local: the latest set, even for a node that
+// starts late). QoS: cover (sightings), map (segments), see overwatch/dds/qos.hpp.
+// Samples the wire refuses (nodes/map/cover_wire.hpp: not a robot name, non-finite, beyond
+// 10 km, range <= 0) are dropped and counted; which senders are teammates is the driver's
+// business (BehaviorDriver::OnTeammateCover).
+// Not thread-safe: call from the node's loop.
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "overwatch/core/map/cover_fusion.hpp"
@@ -16,6 +22,14 @@
 
 namespace overwatch::nodes {
 
+struct CoverLinkCounts {
+  std::uint64_t sent = 0;      // own sightings written
+  std::uint64_t received = 0;  // others' sightings handed out by TakeOthers
+  std::uint64_t own = 0;       // own sightings read back (skipped)
+  std::map<std::string, std::uint64_t> defects;  // refused by the wire checks, by why
+  std::uint64_t defective() const;
+};
+
 class CoverLink {
  public:
   // participant borrowed, outlives the link. Throws dds errors; std::invalid_argument for an
@@ -24,12 +38,13 @@ class CoverLink {
 
   // This robot's new sightings; each is sent once, stamped as given.
   void Publish(const std::vector<map::CoverSighting>& sightings);
-  // Teammates' sightings that arrived since the last call, in arrival order; invalid samples
-  // and this robot's own are left out.
-  std::vector<map::CoverSighting> TakeTeammates();
+  // Other robots' sightings that arrived since the last call, in arrival order; defective
+  // samples and this robot's own are left out (and counted).
+  std::vector<map::CoverSighting> TakeOthers();
   // The newest fused set from the map server, if one arrived since the last call.
   std::optional<std::vector<map::CoverSegment>> TakeSegments();
 
+  const CoverLinkCounts& counts() const { return counts_; }
   const dds::Writer<msgs::CoverSighting>& writer() const { return writer_; }
   const dds::Reader<msgs::CoverSighting>& reader() const { return reader_; }
 
@@ -38,6 +53,7 @@ class CoverLink {
   dds::Writer<msgs::CoverSighting> writer_;
   dds::Reader<msgs::CoverSighting> reader_;
   dds::Reader<msgs::CoverSegments> segments_;
+  CoverLinkCounts counts_;
 };
 
 }  // namespace overwatch::nodes

@@ -4,9 +4,12 @@
 // overwatch::map::SharedMap into a log-odds occupancy grid, published on rt/map with the `map`
 // QoS (reliable, transient-local: a late joiner gets the latest grid) and written as a PNG
 // snapshot (grid + tracks) periodically and on request.
-// Cover (issue 12 §2): robots' sightings on rt/map/cover (any robot name: the fusion does not
-// need a track) fused by map::CoverFusion; the segments are published on rt/map/cover_segments
-// with the `map` QoS after every Spin that fused a new sighting, and drawn on the snapshot.
+// Cover (issue 12 §2): robots' sightings on rt/map/cover (the sender must
+// be one of `robots`, but need no track) fused by map::CoverFusion; the segments are published on
+// rt/map/cover_segments with the `map` QoS when a new sighting was fused, at most once per
+// publish_period (the fusion is recomputed for each), and drawn on the snapshot. A sighting the
+// wire refuses (nodes/map/cover_wire.hpp) or from another robot is dropped, counted ("cover
+// dropped (<why>)") and warned about (1st, 2nd, 4th... time of each why).
 //
 // Reports are fused in arrival order; obstacle data is placed at the robot's latest position.
 #include <chrono>
@@ -76,7 +79,8 @@ class MapServerNode {
   std::vector<Robot> robots_;
   MapServerCounts counts_;
   std::int64_t latest_stamp_ns_ = 0;  // newest position report: the grid's stamp
-  std::chrono::steady_clock::time_point next_publish_, next_png_;
+  std::chrono::steady_clock::time_point next_publish_, next_cover_publish_, next_png_;
+  bool cover_changed_ = false;  // fused since the last PublishCover
 };
 
 }  // namespace overwatch::nodes
