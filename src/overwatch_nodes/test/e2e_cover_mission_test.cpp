@@ -5,8 +5,8 @@
 // test's own); the map server's map.png shows fused cover, every cover-coloured pixel of it near
 // a true yellow wall of the arena file. The report records share_cover.
 // OPT-IN (DISABLED_): a third trio mission is over the CI budget. Run it with
-//   build/overwatch_nodes/overwatch_nodes_e2e_test --gtest_also_run_disabled_tests \
-//     --gtest_filter='E2eCoverMission.*'
+//   build/overwatch_nodes/overwatch_nodes_e2e_test --gtest_also_run_disabled_tests
+//     --gtest_filter='E2eCoverMission.*'      (one command line)
 // (docs/deployment.md, e2e table). Domain 74.
 #include <opencv2/imgcodecs.hpp>
 

@@ -39,7 +39,7 @@ inline void ExpectSuccessfulMission(const TempDir& dir, Child& launch, const std
     EXPECT_TRUE(r.at("robots").at(robot).at("reached_endpoint").get<bool>()) << robot;
     EXPECT_EQ(r.at("robots").at(robot).at("collisions").get<int>(), 0) << robot;
     EXPECT_EQ(r.at("deployment").at("behavior_end").at(robot), "MISSION_DONE") << robot;
-    std::ifstream in(dir / "out" / (std::string(robot) + "_behavior.log"));
+    std::ifstream in(dir / ("out/" + std::string(robot) + "_behavior.log"));
     const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(log.find("cover sharing off"), std::string::npos) << robot << ":\n" << log;
     EXPECT_EQ(log.find("NOT sent"), std::string::npos) << robot << ":\n" << log;
