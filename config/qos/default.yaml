@@ -62,3 +62,12 @@ profiles:
     lifespan: infinite
     liveliness: automatic
     liveliness_lease: infinite
+  cover:               # rt/map/cover (issue 12 §2: a scan sends up to 12 sightings at once)
+    reliability: best_effort
+    durability: volatile
+    history: keep_last
+    depth: 100
+    deadline: infinite
+    lifespan: infinite
+    liveliness: automatic
+    liveliness_lease: infinite
