@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "overwatch/core/map/map_snapshot.hpp"
+
 namespace overwatch::mission {
 namespace {
 
@@ -19,6 +21,8 @@ const cv::Scalar kRed(210, 30, 30);
 const cv::Scalar kBlue(30, 60, 220);
 const cv::Scalar kIntruder(200, 0, 200);
 const cv::Scalar kText(20, 20, 20);
+constexpr int kLegendRowPx = 22;
+constexpr int kLegendRobotsY = 300;  // baseline of the first robot row, below the key rows
 
 // World (metres, y up) to image (pixels, y down).
 struct MapFrame {
@@ -79,96 +83,132 @@ void Label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar
   cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.45, color, 1, cv::LINE_AA);
 }
 
-void DrawChange(cv::Mat& img, cv::Point at, State to) {
-  const int radius = to == State::kWatch ? 8 : 4;
-  cv::circle(img, at, radius, StateColor(to), cv::FILLED, cv::LINE_AA);
-  cv::circle(img, at, radius, kText, 1, cv::LINE_AA);
+// Line width by state: the colour says who, the line says what. BOUND FORWARD thick and solid,
+// START thin, END dashed (DrawTrack); WATCH has no length and is marked with a square.
+int StateWidth(State state) { return state == State::kStart ? 1 : 3; }
+
+void DrawWatchMark(cv::Mat& img, cv::Point at, const cv::Scalar& robot) {
+  const cv::Rect square(at - cv::Point(6, 6), cv::Size(13, 13));
+  cv::rectangle(img, square, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(img, square, robot, 3);
+  cv::rectangle(img, square, kText, 1);
 }
 
-// Pale per-robot underlay, so that two tracks in the same state stay apart.
-cv::Scalar RobotHalo(std::size_t index) {
-  static const cv::Scalar kHalos[] = {{255, 196, 128}, {200, 170, 255}, {150, 225, 225},
-                                      {230, 230, 140}};
-  return kHalos[index % (sizeof kHalos / sizeof kHalos[0])];
+void DrawBoundMark(cv::Mat& img, cv::Point at, const cv::Scalar& robot) {
+  cv::circle(img, at, 4, robot, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, at, 4, kText, 1, cv::LINE_AA);
+}
+
+cv::Scalar RobotColor(std::size_t index) {
+  const cv::Vec3b c = map::TrackColour(index);
+  return {static_cast<double>(c[0]), static_cast<double>(c[1]), static_cast<double>(c[2])};
 }
 
 void DrawTrack(cv::Mat& img, const MapFrame& f, const RobotTrack& track, std::size_t index) {
   const auto& pts = track.points;
+  const cv::Scalar colour = RobotColor(index);
+  double along_m = 0;  // distance driven so far: END is dashed by it, 0.15 m on, 0.15 m off
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    cv::line(img, f.Px(pts[i - 1].pose.position()), f.Px(pts[i].pose.position()),
-             RobotHalo(index), 7, cv::LINE_AA);
+    const Eigen::Vector2d a = pts[i - 1].pose.position();
+    const Eigen::Vector2d b = pts[i].pose.position();
+    along_m += (b - a).norm();
+    const State state = pts[i].state;
+    if (state == State::kEnd && static_cast<long>(along_m / 0.15) % 2 == 1) continue;
+    cv::line(img, f.Px(a), f.Px(b), colour, StateWidth(state), cv::LINE_AA);
+  }
+  // Every change of state where it happened: a square where a WATCH began, a dot where a
+  // BOUND FORWARD began (WATCH first, so that a dot drawn on the same spot stays visible).
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i].state == State::kWatch && pts[i - 1].state != State::kWatch) {
+      DrawWatchMark(img, f.Px(pts[i].pose.position()), colour);
+    }
   }
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    cv::line(img, f.Px(pts[i - 1].pose.position()), f.Px(pts[i].pose.position()),
-             StateColor(pts[i].state), 2, cv::LINE_AA);
-  }
-  // A stationary state (WATCH) has no length: mark every state change where it happened,
-  // WATCH first so that the smaller marks drawn after it stay visible inside it.
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (pts[i].state != State::kWatch || pts[i - 1].state == State::kWatch) continue;
-    DrawChange(img, f.Px(pts[i].pose.position()), State::kWatch);
-  }
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (pts[i].state == pts[i - 1].state || pts[i].state == State::kWatch) continue;
-    DrawChange(img, f.Px(pts[i].pose.position()), pts[i].state);
+    if (pts[i].state == State::kBoundForward && pts[i - 1].state != State::kBoundForward) {
+      DrawBoundMark(img, f.Px(pts[i].pose.position()), colour);
+    }
   }
   if (pts.empty()) return;
   const cv::Point start = f.Px(pts.front().pose.position());
   const cv::Point end = f.Px(pts.back().pose.position());
-  cv::circle(img, start, 7, kText, 1, cv::LINE_AA);
+  cv::circle(img, start, 7, colour, 2, cv::LINE_AA);
   Label(img, track.name, start + cv::Point(9, -6), kText);
-  cv::circle(img, end, 6, StateColor(pts.back().state), cv::FILLED, cv::LINE_AA);
+  cv::circle(img, end, 6, colour, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, end, 6, kText, 1, cv::LINE_AA);
   Label(img, track.name, end + cv::Point(8, 14), kText);
+}
+
+void LegendLine(cv::Mat& img, int x0, int y, const cv::Scalar& color, int width, bool dashed) {
+  for (int x = x0; x < x0 + 24; x += dashed ? 8 : 24) {
+    cv::line(img, {x, y - 4}, {std::min(x0 + 24, x + (dashed ? 4 : 24)), y - 4}, color, width);
+  }
 }
 
 void DrawLegend(cv::Mat& img, const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
                 int x0) {
+  Label(img, "arena: " + arena.name, {x0, 30}, kText);
+  int y = 60;
+  const auto row = [&](const std::string& text) {
+    Label(img, text, {x0 + 32, y}, kText);
+    y += kLegendRowPx;
+  };
+  // The states, drawn in ink: every robot's track uses the same styles in its own colour.
+  LegendLine(img, x0, y, kText, StateWidth(State::kStart), false);
+  row("thin: START");
+  LegendLine(img, x0, y, kText, StateWidth(State::kBoundForward), false);
+  DrawBoundMark(img, {x0 + 4, y - 4}, cv::Scalar(255, 255, 255));
+  row("thick, dot: BOUND FORWARD");
+  DrawWatchMark(img, {x0 + 12, y - 4}, cv::Scalar(255, 255, 255));
+  row("square: WATCH");
+  LegendLine(img, x0, y, kText, StateWidth(State::kEnd), true);
+  row("dashed: END");
   const std::vector<std::pair<std::string, cv::Scalar>> lines = {
-      {"track: START", StateColor(State::kStart)},
-      {"track: BOUND FORWARD", StateColor(State::kBoundForward)},
-      {"track: WATCH", StateColor(State::kWatch)},
-      {"track: END", StateColor(State::kEnd)},
       {"cover (yellow wall)", kCover},
       {"wall / obstacle", kObstacle},
       {"beacon, endpoint radius", kRed},
       {"intruder path", kIntruder},
   };
-  Label(img, "arena: " + arena.name, {x0, 30}, kText);
-  int y = 60;
   for (const auto& [text, color] : lines) {
     cv::line(img, {x0, y - 4}, {x0 + 24, y - 4}, color, 4);
-    Label(img, text, {x0 + 32, y}, kText);
-    y += 22;
+    row(text);
   }
   Label(img, "ring: start, dot: end of track", {x0, y + 8}, kText);
-  Label(img, "outlined dot: state change", {x0, y + 30}, kText);
-  Label(img, "x: collision", {x0, y + 52}, kText);
-  y += 84;
-  for (std::size_t i = 0; i < tracks.size(); ++i, y += 22) {
-    cv::line(img, {x0, y - 4}, {x0 + 24, y - 4}, RobotHalo(i), 7);
-    Label(img, "robot " + tracks[i].name, {x0 + 32, y}, kText);
+  Label(img, "x: collision", {x0, y + 30}, kText);
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const int ry = kLegendRobotsY + static_cast<int>(i) * kLegendRowPx;
+    cv::rectangle(img, cv::Rect(x0 + 4, ry - 12, 16, 14), RobotColor(i), cv::FILLED);
+    cv::rectangle(img, cv::Rect(x0 + 4, ry - 12, 16, 14), kText, 1);
+    Label(img, "robot " + tracks[i].name, {x0 + 32, ry}, kText);
   }
 }
 
 }  // namespace
 
-cv::Scalar StateColor(State state) {
-  switch (state) {
-    case State::kStart: return {150, 150, 150};
-    case State::kBoundForward: return {0, 150, 60};
-    case State::kWatch: return {40, 110, 230};
-    case State::kEnd: return {200, 20, 20};
-  }
-  return {0, 0, 0};
+namespace {
+
+MapFrame FrameOf(const sim::Arena& arena, const ArenaMapOptions& options) {
+  const double longest_m = std::max({arena.size.x(), arena.size.y(), 1e-3});
+  return {options.longest_side_px / longest_m, options.margin_px, arena.size.y()};
+}
+
+int RoomWidthPx(const sim::Arena& arena, const MapFrame& f) {
+  return f.Len(arena.size.x()) + 2 * f.margin_px;
+}
+
+}  // namespace
+
+cv::Point LegendSwatch(const sim::Arena& arena, const ArenaMapOptions& options, std::size_t index) {
+  const int x0 = RoomWidthPx(arena, FrameOf(arena, options)) + 8;
+  return {x0 + 12, kLegendRobotsY + static_cast<int>(index) * kLegendRowPx - 5};
 }
 
 cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
                        const std::vector<Collision>& collisions, const ArenaMapOptions& options) {
-  const double longest_m = std::max({arena.size.x(), arena.size.y(), 1e-3});
-  const MapFrame f{options.longest_side_px / longest_m, options.margin_px, arena.size.y()};
-  const int room_w = f.Len(arena.size.x()) + 2 * f.margin_px;
+  const MapFrame f = FrameOf(arena, options);
+  const int room_w = RoomWidthPx(arena, f);
   const int room_h = f.Len(arena.size.y()) + 2 * f.margin_px;
-  cv::Mat img(std::max(room_h, 280), room_w + options.legend_width_px, CV_8UC3,
+  const int legend_h = kLegendRobotsY + static_cast<int>(tracks.size()) * kLegendRowPx;
+  cv::Mat img(std::max(room_h, legend_h), room_w + options.legend_width_px, CV_8UC3,
               cv::Scalar(255, 255, 255));
   cv::rectangle(img, f.Px({0, arena.size.y()}), f.Px({arena.size.x(), 0}), kFloor, cv::FILLED);
   DrawSegments(img, f, arena.BorderWalls(), kWall, 4);

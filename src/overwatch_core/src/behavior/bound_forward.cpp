@@ -185,13 +185,11 @@ void BoundForward::FinishScan(const WorldModel& world) {
     for (const WorldModel::TeammateFix& mate : world.TeammatePositions()) {
       teammates.push_back(mate.position);
     }
-    std::vector<WallSegment> walls = walls_;
-    if (team_ && team_->enabled()) {
-      const std::vector<WallSegment> shared = TeamWalls(team_->segments(), *endpoint);
-      walls.insert(walls.end(), shared.begin(), shared.end());
-    }
-    cover_ = ChooseCover(walls, world.pose().position(), *endpoint, teammates,
-                         CoverChoiceOptions::From(options_));
+    const CoverChoiceOptions choice = CoverChoiceOptions::From(options_);
+    cover_ = team_ && team_->enabled()
+                 ? ChooseCoverWithTeam(walls_, team_->segments(), world.pose().position(),
+                                       *endpoint, teammates, choice)
+                 : ChooseCover(walls_, world.pose().position(), *endpoint, teammates, choice);
   }
   Enter(cover_ ? BoundPhase::kToWall : BoundPhase::kToWaypoint, world);
 }

@@ -58,6 +58,32 @@ bool PathBlocked(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
   return false;
 }
 
+// The best goal beside one of `candidates`; a path must keep clear of every wall in `obstacles`.
+std::optional<CoverGoal> ChooseAmong(const std::vector<WallSegment>& candidates,
+                                     const std::vector<WallSegment>& obstacles,
+                                     const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
+                                     const std::vector<Eigen::Vector2d>& teammates,
+                                     const CoverChoiceOptions& options) {
+  std::optional<CoverGoal> best;
+  for (const WallSegment& wall : candidates) {
+    const std::optional<CoverGoal> goal = GoalBeside(wall, self, endpoint, options);
+    if (!goal || goal->progress_m < options.min_progress_m) continue;
+    const double bound = (goal->goal - self).norm();
+    if (bound < options.min_bound_m || bound > options.max_bound_m) continue;
+    if (PathBlocked(self, goal->goal, obstacles, options.path_clearance_m)) continue;
+    const auto crowded = [&](const Eigen::Vector2d& mate) {
+      return (goal->goal - mate).norm() <
+             options.companion_keepout_m + 0.1 * (mate - endpoint).norm();
+    };
+    if (std::any_of(teammates.begin(), teammates.end(), crowded)) continue;
+    const auto score = [&](const CoverGoal& g) {
+      return g.progress_m + (g.hidden ? options.hidden_bonus_m : 0.0);
+    };
+    if (!best || score(*goal) > score(*best)) best = goal;
+  }
+  return best;
+}
+
 }  // namespace
 
 CoverChoiceOptions CoverChoiceOptions::From(const BehaviorOptions& options) {
@@ -109,24 +135,7 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
                                      const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
                                      const std::vector<Eigen::Vector2d>& teammates,
                                      const CoverChoiceOptions& options) {
-  std::optional<CoverGoal> best;
-  for (const WallSegment& wall : walls) {
-    const std::optional<CoverGoal> goal = GoalBeside(wall, self, endpoint, options);
-    if (!goal || goal->progress_m < options.min_progress_m) continue;
-    const double bound = (goal->goal - self).norm();
-    if (bound < options.min_bound_m || bound > options.max_bound_m) continue;
-    if (PathBlocked(self, goal->goal, walls, options.path_clearance_m)) continue;
-    const auto crowded = [&](const Eigen::Vector2d& mate) {
-      return (goal->goal - mate).norm() <
-             options.companion_keepout_m + 0.1 * (mate - endpoint).norm();
-    };
-    if (std::any_of(teammates.begin(), teammates.end(), crowded)) continue;
-    const auto score = [&](const CoverGoal& g) {
-      return g.progress_m + (g.hidden ? options.hidden_bonus_m : 0.0);
-    };
-    if (!best || score(*goal) > score(*best)) best = goal;
-  }
-  return best;
+  return ChooseAmong(walls, walls, self, endpoint, teammates, options);
 }
 
 std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segments,
@@ -137,6 +146,42 @@ std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segment
     walls.push_back(a_nearer ? WallSegment{s.a, s.b} : WallSegment{s.b, s.a});
   }
   return walls;
+}
+
+
+bool Confirmed(const map::CoverSegment& segment, const CoverChoiceOptions& options) {
+  return segment.robots.size() >= 2 || segment.nearest_range_m <= options.confirm_range_m;
+}
+
+bool SameWall(const WallSegment& a, const WallSegment& b, double tolerance_m) {
+  return PointToSegment(a.near, b.near, b.far) < tolerance_m &&
+         PointToSegment(a.far, b.near, b.far) < tolerance_m;
+}
+
+std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own,
+                                             const std::vector<map::CoverSegment>& team,
+                                             const Eigen::Vector2d& self,
+                                             const Eigen::Vector2d& endpoint,
+                                             const std::vector<Eigen::Vector2d>& teammates,
+                                             const CoverChoiceOptions& options) {
+  if (std::optional<CoverGoal> mine = ChooseCover(own, self, endpoint, teammates, options)) {
+    return mine;
+  }
+  std::vector<map::CoverSegment> confirmed;
+  for (const map::CoverSegment& s : team) {
+    if (Confirmed(s, options)) confirmed.push_back(s);
+  }
+  std::vector<WallSegment> candidates;
+  for (const WallSegment& wall : TeamWalls(confirmed, endpoint)) {
+    const auto seen = [&](const WallSegment& mine) {
+      return SameWall(mine, wall, options.same_wall_m) || SameWall(wall, mine, options.same_wall_m);
+    };
+    if (std::none_of(own.begin(), own.end(), seen)) candidates.push_back(wall);
+  }
+  std::vector<WallSegment> obstacles = own;
+  const std::vector<WallSegment> all = TeamWalls(team, endpoint);
+  obstacles.insert(obstacles.end(), all.begin(), all.end());
+  return ChooseAmong(candidates, obstacles, self, endpoint, teammates, options);
 }
 
 }  // namespace overwatch::behavior

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -129,6 +130,7 @@ CoverSegment FuseCluster(const std::vector<CoverSighting>& all,
   std::vector<EndObservation> low;
   std::vector<EndObservation> high;
   CoverSegment segment;
+  segment.nearest_range_m = std::numeric_limits<double>::infinity();
   for (std::size_t i : members) {
     const CoverSighting& s = all[i];
     const double sigma = options.SigmaM(s.range_m);
@@ -141,6 +143,7 @@ CoverSegment FuseCluster(const std::vector<CoverSighting>& all,
     high.push_back({-(a_low ? tb : ta), a_low ? s.b_cut : s.a_cut, w, tolerance});
     segment.robots.push_back(s.robot);
     segment.newest_ns = std::max(segment.newest_ns, s.stamp_ns);
+    segment.nearest_range_m = std::min(segment.nearest_range_m, s.range_m);
   }
   const auto [t_low, low_cut] = FuseEnd(low);
   const auto [minus_t_high, high_cut] = FuseEnd(high);

@@ -24,13 +24,16 @@ struct ArenaMapOptions {
   double endpoint_radius_m = 1.5;  // drawn as a circle around the beacon
 };
 
-// Colour of a track segment by state, RGB.
-cv::Scalar StateColor(behavior::State state);
-
 // CV_8UC3 RGB. Room floor and walls, obstacles grey, cover yellow, the beacon as its red/blue
-// squares with the endpoint circle, intruder paths dashed magenta, each track coloured by state
-// with its start (hollow) and end (filled) labelled, collisions as black crosses, and a legend
-// on the right.
+// squares with the endpoint circle, intruder paths dashed magenta, collisions as black crosses,
+// and a legend on the right. Each robot's track is drawn in its own colour, the map server's
+// palette (map::TrackColour(index), index = position in `tracks`), so that arena.png and
+// map.png agree; the state shows in the line: START thin, BOUND FORWARD thick (a dot where a
+// bound began), WATCH a square where it began, END dashed. Start (ring) and end (dot) labelled.
+// The legend names every robot next to a swatch of its colour (LegendSwatch).
+// Centre of the colour swatch of robot `index` in RenderArenaMap's legend, image pixels.
+cv::Point LegendSwatch(const sim::Arena& arena, const ArenaMapOptions& options, std::size_t index);
+
 cv::Mat RenderArenaMap(const sim::Arena& arena, const std::vector<RobotTrack>& tracks,
                        const std::vector<Collision>& collisions = {},
                        const ArenaMapOptions& options = {});

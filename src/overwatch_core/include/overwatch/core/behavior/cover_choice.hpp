@@ -43,6 +43,13 @@ struct CoverChoiceOptions {
   // The straight path to the goal keeps this far from every seen wall, the chosen one included
   // (it must not clip a wall end on the way): the robot's radius + 0.1 m.
   double path_clearance_m = 0.5;
+  // A team segment is confirmed (may be a goal) when two robots saw it, or one saw it from no
+  // farther than this: the range at which BoundForward already trusts one sighting to move its
+  // goal (RefineCover). Farther, one pixel of floor range is > 0.17 m and the sender's drift
+  // is not averaged out by a second view.
+  double confirm_range_m = 4.0;
+  // A team segment within this of both ends of a wall of the robot's own scan is that wall.
+  double same_wall_m = 0.5;
   static CoverChoiceOptions From(const BehaviorOptions& options);
 };
 
@@ -61,6 +68,27 @@ std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
 // count like the robot's own scan, so cover beyond its cameras' view can be chosen.
 std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segments,
                                    const Eigen::Vector2d& endpoint);
+
+// Seen by two robots, or by one from within options.confirm_range_m.
+bool Confirmed(const map::CoverSegment& segment, const CoverChoiceOptions& options);
+
+// Both ends of `a` lie within tolerance_m of segment `b`.
+bool SameWall(const WallSegment& a, const WallSegment& b, double tolerance_m);
+
+// The choice with shared cover (issue 12 §2). The robot's own scan comes first: when
+// ChooseCover finds a goal among `own`, that goal is the answer, exactly as without sharing.
+// Only when it finds none may a team segment be the goal, and only a Confirmed one that is not
+// a wall of the own scan (that wall was just rejected, from a better view). Every team segment,
+// confirmed or not, then counts as a wall the path must keep clear of. Why: a far, single view
+// has a biased range and carries the sender's odometry drift, while the own scan is in the
+// robot's own frame and RefineCover corrects it on the way; and a duplicate of an own wall,
+// offset by that bias, must neither replace it nor block its goal.
+std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own,
+                                             const std::vector<map::CoverSegment>& team,
+                                             const Eigen::Vector2d& self,
+                                             const Eigen::Vector2d& endpoint,
+                                             const std::vector<Eigen::Vector2d>& teammates,
+                                             const CoverChoiceOptions& options);
 
 // True when segments [a0, a1] and [b0, b1] cross.
 bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,

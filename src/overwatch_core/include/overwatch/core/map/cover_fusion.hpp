@@ -43,6 +43,7 @@ struct CoverSegment {
   int sightings = 0;           // how many sightings it was fused from
   std::vector<std::string> robots;  // who saw it, sorted, distinct
   std::int64_t newest_ns = 0;  // newest stamp among them
+  double nearest_range_m = 0;  // smallest range_m among them: the best view anyone had of it
   double length_m() const { return (b - a).norm(); }
 };
 

@@ -1,0 +1,103 @@
+// ChooseCoverWithTeam (issue 12 §2): the situations in which the team's segments made the
+// mover end a bound out of cover, on synthetic segments.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "overwatch/core/behavior/cover_choice.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+const Eigen::Vector2d kEndpoint(12.0, 4.0);
+const Eigen::Vector2d kSelf(1.3, 3.2);
+
+map::CoverSegment Segment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
+                          double nearest_range_m) {
+  map::CoverSegment s;
+  s.a = a;
+  s.b = b;
+  s.robots = std::move(robots);
+  s.sightings = static_cast<int>(s.robots.size());
+  s.nearest_range_m = nearest_range_m;
+  return s;
+}
+
+TEST(CoverConfirmed, TwoRobotsOrOneCloseView) {
+  const CoverChoiceOptions options;
+  EXPECT_TRUE(Confirmed(Segment({0, 0}, {1, 0}, {"r4", "r5"}, 7.0), options));
+  EXPECT_TRUE(Confirmed(Segment({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m), options));
+  EXPECT_FALSE(Confirmed(Segment({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m + 0.1), options));
+}
+
+// The own scan has a usable wall: a farther team segment with more progress does not replace it
+// (as without sharing), even a confirmed one.
+TEST(ChooseCoverWithTeam, OwnWallFirst) {
+  const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}};  // goal (3.7, 3.3)
+  const std::vector<map::CoverSegment> team = {
+      Segment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};  // goal (5.9, 4.7): more progress
+  ASSERT_TRUE(ChooseCover({own[0], {{6.4, 5.3}, {5.2, 5.3}}}, kSelf, kEndpoint, {}, {}));
+  const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {});
+  ASSERT_TRUE(goal);
+  EXPECT_NEAR(goal->goal.x(), 3.7, 1e-9);
+  EXPECT_NEAR(goal->goal.y(), 3.3, 1e-9);
+}
+
+// The team's copy of the own wall, 0.2 m nearer the robot (a far view's range bias or the
+// sender's drift), lies within the path clearance of the own goal: mixed into one list it
+// rejects the own wall's goal; kept apart it must not.
+TEST(ChooseCoverWithTeam, ABiasedCopyOfTheOwnWallDoesNotBlockIt) {
+  const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}};
+  const std::vector<map::CoverSegment> team = {Segment({3.0, 2.9}, {4.2, 2.9}, {"r5"}, 5.0)};
+  const std::vector<WallSegment> mixed = {own[0], {{4.2, 2.9}, {3.0, 2.9}}};
+  const auto mixed_goal = ChooseCover(mixed, kSelf, kEndpoint, {}, {});
+  EXPECT_TRUE(!mixed_goal || mixed_goal->wall.near.y() > 2.8) << "the copy blocks the own goal";
+  const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {});
+  ASSERT_TRUE(goal);
+  EXPECT_NEAR(goal->goal.x(), 3.7, 1e-9);
+  EXPECT_NEAR(goal->wall.near.y(), 2.7, 1e-9) << "the own wall, not the copy";
+}
+
+// No own cover: a segment one teammate saw once from far away is not a goal; seen by two
+// robots, or once from near, it is.
+TEST(ChooseCoverWithTeam, OnlyConfirmedTeamSegmentsAreGoals) {
+  const CoverChoiceOptions options;
+  const Eigen::Vector2d a(5.2, 5.3), b(6.4, 5.3);
+  EXPECT_FALSE(ChooseCoverWithTeam({}, {Segment(a, b, {"r5"}, 6.0)}, kSelf, kEndpoint, {}, options));
+  const auto two = ChooseCoverWithTeam({}, {Segment(a, b, {"r5", "r6"}, 6.0)}, kSelf, kEndpoint, {},
+                                       options);
+  ASSERT_TRUE(two);
+  EXPECT_NEAR(two->goal.x(), 5.9, 1e-9);
+  EXPECT_NEAR(two->goal.y(), 4.7, 1e-9);
+  EXPECT_TRUE(ChooseCoverWithTeam({}, {Segment(a, b, {"r5"}, 3.0)}, kSelf, kEndpoint, {}, options));
+}
+
+// The own scan saw a wall and rejected it (a teammate is there); the team's slightly shifted
+// copy of the same wall is not taken instead.
+TEST(ChooseCoverWithTeam, AWallTheOwnScanRejectedIsNotTakenFromTheTeam) {
+  const std::vector<WallSegment> own = {{{6.4, 5.3}, {5.2, 5.3}}};
+  const std::vector<Eigen::Vector2d> mates = {{5.9, 4.7}};
+  const std::vector<map::CoverSegment> team = {Segment({5.3, 5.2}, {6.6, 5.25}, {"r5", "r6"}, 2.0)};
+  EXPECT_FALSE(ChooseCover(own, kSelf, kEndpoint, mates, {}));
+  EXPECT_FALSE(ChooseCoverWithTeam(own, team, kSelf, kEndpoint, mates, {}));
+}
+
+// An unconfirmed segment is no goal but still a wall in the way of the path.
+TEST(ChooseCoverWithTeam, UnconfirmedSegmentsStillBlockThePath) {
+  const map::CoverSegment target = Segment({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0);
+  const map::CoverSegment across = Segment({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0);
+  const Eigen::Vector2d self(1.0, 4.0);
+  ASSERT_TRUE(ChooseCoverWithTeam({}, {target}, self, kEndpoint, {}, {}));
+  EXPECT_FALSE(ChooseCoverWithTeam({}, {target, across}, self, kEndpoint, {}, {}));
+}
+
+TEST(SameWall, BothEndsNearTheOther) {
+  const WallSegment wall{{0, 0}, {2, 0}};
+  EXPECT_TRUE(SameWall({{0.2, 0.3}, {1.8, -0.3}}, wall, 0.5));
+  EXPECT_FALSE(SameWall({{0.2, 0.3}, {3.0, 0.0}}, wall, 0.5));
+  EXPECT_FALSE(SameWall({{0.0, 0.6}, {2.0, 0.6}}, wall, 0.5));
+}
+
+}  // namespace
+}  // namespace overwatch::behavior
