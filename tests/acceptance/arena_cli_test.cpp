@@ -91,6 +91,10 @@ TEST(ArenaCli, BadOptionsAreBadInputOnOneLine) {
                         "--difficulty", "brutal"}), "brutal");
   ExpectBadInput(Arena({"generate", "--count", "0", "--seed", "1", "--out", dir.string()}), "--count");
   ExpectBadInput(Arena({"generate", "--count", "2", "--out", dir.string()}), "--seed");
+  ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
+                        "--robots", "6"}), "--robots");
+  ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
+                        "--robots", "1"}), "--robots");
   ExpectBadInput(Arena({"generate", "--count", "2", "--seed", "x", "--out", dir.string()}), "--seed");
   ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", "/proc/nope"}), "/proc/nope");
   ExpectBadInput(Arena({"bench", "/nonexistent/arenas"}), "/nonexistent/arenas");

@@ -30,6 +30,7 @@ struct GenerateArgs {
   std::uint64_t seed = 0;
   std::string out;
   std::string difficulty = "medium";
+  int robots = kMinRobots;
 };
 
 struct BenchArgs {
@@ -55,13 +56,14 @@ int Generate(const GenerateArgs& a, std::ostream& out) {
   }
   MakeDir("--out", a.out);
   for (int i = 0; i < a.count; ++i) {
-    const GeneratedArena g = GenerateArena(a.seed, i, *difficulty);
+    const GeneratedArena g = GenerateArena(a.seed, i, *difficulty, a.robots);
     const std::string stem = (fs::path(a.out) / g.name).string();
     std::ofstream(stem + ".yaml") << g.yaml;
     if (!fs::exists(stem + ".yaml")) throw std::invalid_argument("--out: " + stem + ".yaml: cannot write it");
     WritePreview(g.arena, stem + ".png");
   }
-  out << "wrote " << a.count << " " << a.difficulty << " arenas (generator seed " << a.seed
+  out << "wrote " << a.count << " " << a.difficulty << " arenas of " << a.robots
+      << " robots (generator seed " << a.seed
       << ") with previews to " << a.out << '\n';
   return 0;
 }
@@ -195,6 +197,9 @@ int RunArenaCli(int argc, const char* const* argv, std::ostream& out, std::ostre
   gen->add_option("--seed", g.seed, "generator seed")->required();
   gen->add_option("--out", g.out, "directory to write them to")->required();
   gen->add_option("--difficulty", g.difficulty, "easy | medium | hard")->capture_default_str();
+  gen->add_option("--robots", g.robots, "team size: r4, r5 and up to r6, r7, r8")
+      ->check(CLI::Range(kMinRobots, kMaxRobots))
+      ->capture_default_str();
   BenchArgs b;
   CLI::App* bench = app.add_subcommand("bench", "run every arena x seed and summarise");
   bench->add_option("DIR", b.dir, "directory of arena YAML files")->required();

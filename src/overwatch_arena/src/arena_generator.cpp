@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "layout.hpp"
@@ -27,8 +28,21 @@ std::uint64_t Mix(std::uint64_t x) {  // splitmix64's finaliser
   return x ^ (x >> 31);
 }
 
-// The room, the beacon on the east wall and two robots near the west wall facing it.
-Layout Room(Draw& draw, Difficulty d) {
+// Where robot k >= 2 of a team starts: a second rank 1.4 m ahead of the first two, at the
+// start's centre and 1.5 m either side. No draws, so that the pair's arenas (robots = 2) are
+// the same whatever the team size code.
+constexpr double kRankAheadM = 1.4;
+constexpr double kRankSpacingM = 1.5;
+constexpr const char* kExtraNames[] = {"r6", "r7", "r8"};
+
+Vector2d ExtraStart(const Vector2d& start, int k) {
+  const double lateral = k == 0 ? 0.0 : (k == 1 ? -kRankSpacingM : kRankSpacingM);
+  return start + Vector2d(kRankAheadM, lateral);
+}
+
+// The room, the beacon on the east wall and the robots near the west wall facing it: r4 and r5
+// side by side, and up to three more (r6, r7, r8) in a second rank (ExtraStart).
+Layout Room(Draw& draw, Difficulty d, int robots) {
   Layout l;
   const double max_x = d == Difficulty::kEasy ? 14.0 : 25.0;
   const double min_x = d == Difficulty::kEasy ? 6.0 : 8.0;
@@ -42,6 +56,11 @@ Layout Room(Draw& draw, Difficulty d) {
   const double toward = std::atan2(l.Beacon().y() - yc, l.Beacon().x() - x);
   for (const auto& [name, dy] : {std::pair{"r4", -0.8}, std::pair{"r5", 0.8}}) {
     l.arena.robots.push_back({name, {x, yc + dy, toward + draw.Uniform(-0.3, 0.3)}});
+  }
+  for (int k = 0; k + 2 < robots; ++k) {
+    const Vector2d p = ExtraStart(l.start, k);
+    const double yaw = std::atan2(l.Beacon().y() - p.y(), l.Beacon().x() - p.x());
+    l.arena.robots.push_back({kExtraNames[k], {p.x(), p.y(), yaw}});
   }
   return l;
 }
@@ -121,8 +140,8 @@ void Intruder(Draw& draw, Layout& l) {
   l.arena.intruders.push_back(in);
 }
 
-Layout Canonical(Draw& draw, Difficulty d, bool& ok) {
-  Layout l = Room(draw, d);
+Layout Canonical(Draw& draw, Difficulty d, int robots, bool& ok) {
+  Layout l = Room(draw, d, robots);
   ok = true;
   const double length = l.Length();
   switch (d) {
@@ -206,16 +225,20 @@ std::optional<Difficulty> ParseDifficulty(std::string_view text) {
   return std::nullopt;
 }
 
-GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficulty) {
+GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficulty, int robots) {
+  if (robots < kMinRobots || robots > kMaxRobots) {
+    throw std::invalid_argument("robots: " + std::to_string(robots) + ": must be 2 to 5");
+  }
   char name[96];
   std::snprintf(name, sizeof name, "%s_%llu_%03d", std::string(to_string(difficulty)).c_str(),
                 static_cast<unsigned long long>(seed), index);
+  if (robots != 2) std::snprintf(name + std::strlen(name), sizeof name - std::strlen(name), "_n%d", robots);
   const std::uint64_t base = Mix(Mix(seed) ^ (static_cast<std::uint64_t>(index) << 8) ^
                                  static_cast<std::uint64_t>(difficulty));
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
     Draw draw(Mix(base + static_cast<std::uint64_t>(attempt)));
     bool ok = false;
-    Layout layout = Canonical(draw, difficulty, ok);
+    Layout layout = Canonical(draw, difficulty, robots, ok);
     if (!ok) continue;
     layout.arena.name = name;
     const Turn turn{draw.Int(0, 3), layout.arena.size};
@@ -230,10 +253,11 @@ GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficult
   throw std::runtime_error(std::string("overwatch arena: no valid, solvable layout for ") + name);
 }
 
-std::vector<GeneratedArena> GenerateArenas(std::uint64_t seed, int count, Difficulty difficulty) {
+std::vector<GeneratedArena> GenerateArenas(std::uint64_t seed, int count, Difficulty difficulty,
+                                           int robots) {
   std::vector<GeneratedArena> out;
   out.reserve(static_cast<std::size_t>(std::max(count, 0)));
-  for (int i = 0; i < count; ++i) out.push_back(GenerateArena(seed, i, difficulty));
+  for (int i = 0; i < count; ++i) out.push_back(GenerateArena(seed, i, difficulty, robots));
   return out;
 }
 

@@ -104,6 +104,44 @@ TEST(Difficulty, ParsesItsNamesOnly) {
   EXPECT_FALSE(ParseDifficulty(""));
 }
 
+TEST(ArenaGenerator, TeamsOfThreeToFiveAreValidSolvableTeamArenas) {
+  for (const int n : {3, 4, 5}) {
+    for (const Difficulty d : {Difficulty::kEasy, Difficulty::kMedium, Difficulty::kHard}) {
+      for (const auto& g : GenerateArenas(13, 20, d, n)) {
+        ASSERT_EQ(g.arena.robots.size(), static_cast<std::size_t>(n)) << g.name;
+        EXPECT_NO_THROW(sim::ValidateTeam(g.arena)) << g.yaml;
+        EXPECT_TRUE(CorridorCheck(g.arena).solvable) << g.yaml;
+        EXPECT_EQ(g.name.substr(g.name.size() - 3), "_n" + std::to_string(n)) << g.name;
+        const char* names[] = {"r4", "r5", "r6", "r7", "r8"};
+        for (int k = 0; k < n; ++k) EXPECT_EQ(g.arena.robots[k].name, names[k]) << g.name;
+      }
+    }
+  }
+}
+
+TEST(ArenaGenerator, PairArenasDoNotDependOnTheTeamCode) {
+  // robots = 2 is the default, and the sets named in docs/behavior.md keep their bytes.
+  EXPECT_EQ(GenerateArena(2026, 5, Difficulty::kMedium).yaml,
+            GenerateArena(2026, 5, Difficulty::kMedium, 2).yaml);
+  EXPECT_EQ(GenerateArena(2026, 5, Difficulty::kMedium).name, "medium_2026_005");
+  // A team arena is the pair's room with more robots in it.
+  const auto pair = GenerateArena(2026, 5, Difficulty::kMedium);
+  const auto trio = GenerateArena(2026, 5, Difficulty::kMedium, 3);
+  EXPECT_EQ(pair.arena.size, trio.arena.size);
+  EXPECT_EQ(pair.arena.robots[0].pose.position(), trio.arena.robots[0].pose.position());
+}
+
+TEST(ArenaGenerator, RefusesTeamsOutsideTwoToFive) {
+  for (const int n : {-1, 0, 1, 6}) {
+    try {
+      GenerateArena(1, 0, Difficulty::kEasy, n);
+      ADD_FAILURE() << n;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::to_string(n)), std::string::npos) << e.what();
+    }
+  }
+}
+
 sim::Arena Room(double wall_gap_m) {
   sim::Arena a;
   a.name = "room";

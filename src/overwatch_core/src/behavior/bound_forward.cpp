@@ -103,9 +103,12 @@ std::optional<EndSpot> BoundForward::TeamEndSpot(const WorldModel& world) const 
   geometry.team_size = request_.team_size;
   geometry.radius_m = options_.endpoint_radius_m;
   geometry.body_radius_m = options_.robot.base.radius_m;
-  geometry.facing_rad = options_.beacon_facing_rad && world.has_compass()
-                            ? world.ToOdom(*options_.beacon_facing_rad)
-                            : FacingFromTeam(self, *world.endpoint(), teammates);
+  if (options_.beacon_facing_rad && world.has_compass()) {
+    geometry.facing_rad = world.ToOdom(*options_.beacon_facing_rad);
+    geometry.side_room = options_.beacon_side_room;
+  } else {
+    geometry.facing_rad = FacingFromTeam(self, *world.endpoint(), teammates);
+  }
   return ChooseEndSpot(self, *world.endpoint(), teammates, geometry);
 }
 

@@ -51,17 +51,54 @@ Eigen::Vector2d EndSpot::StagingAt(const Eigen::Vector2d& endpoint) const {
   return endpoint + (arc_m + approach_m) * Ray(angle_rad);
 }
 
+namespace {
+double SlotArc(double radius_m, double body_radius_m) {
+  return std::max(radius_m - kArcMarginM, 2.0 * body_radius_m);
+}
+
+// How far along the wall a body centre may be on a side with this much room.
+double Lateral(double room_m, double body_radius_m) { return room_m - body_radius_m - kWallGapM; }
+
+// The widest angle from the facing direction whose slot (at `arc`) keeps a body and kWallGapM
+// from what ends the wall `room_m` along it; `half_fan` when that is no limit.
+double SideLimit(double room_m, double arc_m, double body_radius_m, double half_fan) {
+  if (!std::isfinite(room_m)) return half_fan;
+  const double lateral = Lateral(room_m, body_radius_m);
+  if (lateral <= 0) return 0.0;
+  return std::min(half_fan, std::asin(std::min(1.0, lateral / arc_m)));
+}
+
+// The approach of a slot at angle a (from the facing direction): kApproachM further out, or less
+// where the staging point would come closer than a body and kWallGapM to the side's end.
+double Approach(double a, double arc_m, const SideRoom& room, double body_radius_m) {
+  const double side_room = a > 0 ? room.ccw_m : room.cw_m;
+  const double s = std::abs(std::sin(a));
+  if (!std::isfinite(side_room) || s < 1e-9) return kApproachM;
+  return std::clamp(Lateral(side_room, body_radius_m) / s - arc_m, 0.0, kApproachM);
+}
+}  // namespace
+
+double EndZoneDepth(double radius_m, double body_radius_m) {
+  return SlotArc(radius_m, body_radius_m) + kApproachM + body_radius_m;
+}
+
 std::vector<EndSpot> EndSlots(const EndGeometry& g) {
-  const double arc = std::max(g.radius_m - kArcMarginM, 2.0 * g.body_radius_m);
-  // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane.
+  const double arc = SlotArc(g.radius_m, g.body_radius_m);
+  // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane, and
+  // arc*sin(a) along it from the beacon.
   const double wall_ratio = std::min(1.0, (g.body_radius_m + kWallGapM) / arc);
   const double half_fan = std::min(kMaxFanRad, std::acos(wall_ratio));
+  const double hi = SideLimit(g.side_room.ccw_m, arc, g.body_radius_m, half_fan);
+  const double lo = -SideLimit(g.side_room.cw_m, arc, g.body_radius_m, half_fan);
+  const double centre = 0.5 * (hi + lo);  // 0 and half_fan exactly when neither side limits
+  const double half = 0.5 * (hi - lo);
   std::vector<EndSpot> slots;
   const std::size_t n = std::max<std::size_t>(g.team_size, 1);
   for (std::size_t k = 0; k < n; ++k) {
     const double u =
         n == 1 ? 0.0 : -1.0 + 2.0 * static_cast<double>(k) / static_cast<double>(n - 1);
-    slots.push_back({g.facing_rad + u * half_fan, arc, kApproachM});
+    const double a = centre + u * half;
+    slots.push_back({g.facing_rad + a, arc, Approach(a, arc, g.side_room, g.body_radius_m)});
   }
   return slots;
 }

@@ -13,7 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kBody = 0.4;  // the shipped robot's collision circle
 
 EndGeometry Geometry(std::size_t team, double facing_rad = kPi) {
-  return {team, TeamEndpointRadius(1.5, team), kBody, facing_rad};
+  return {team, TeamEndpointRadius(1.5, team), kBody, facing_rad, {}};
 }
 
 // Distance from the wall the beacon hangs on (the line through it, normal to facing).
@@ -49,6 +49,58 @@ TEST(EndSlots, FitWithinTheRadiusABodyApart) {
         }
       }
     }
+  }
+}
+
+// A beacon near a corner (the generated arenas put it 1.2 m from one at the closest): no slot and
+// no staging point within a body and kWallGapM of the side wall, on the side the corner is, for
+// either side; the other side keeps its full fan. The slots stay a body apart (a team of 3 or 4
+// a body and a gap) down to 2 m of wall.
+TEST(EndSlots, ACornerNarrowsTheFanOnItsSideOnly) {
+  const Eigen::Vector2d beacon(15.95, 6.0);
+  const double facing = kPi;  // on the east wall; ccw along the wall is -y
+  const Eigen::Vector2d ccw(std::cos(facing + kPi / 2), std::sin(facing + kPi / 2));
+  for (std::size_t team = 3; team <= 5; ++team) {
+    for (const double room : {1.2, 2.0, 3.0}) {
+      for (const bool corner_ccw : {true, false}) {
+        EndGeometry g = Geometry(team, facing);
+        (corner_ccw ? g.side_room.ccw_m : g.side_room.cw_m) = room;
+        const Eigen::Vector2d along = corner_ccw ? ccw : Eigen::Vector2d(-ccw);
+        const std::vector<EndSpot> slots = EndSlots(g);
+        ASSERT_EQ(slots.size(), team);
+        for (std::size_t i = 0; i < slots.size(); ++i) {
+          SCOPED_TRACE(testing::Message() << "team " << team << " room " << room << " ccw "
+                                          << corner_ccw << " slot " << i);
+          for (const Eigen::Vector2d& p : {slots[i].At(beacon), slots[i].StagingAt(beacon)}) {
+            EXPECT_LE((p - beacon).dot(along), room - kBody - kWallGapM + 1e-9);
+          }
+          EXPECT_GE(InFrontOfWall(slots[i].At(beacon), beacon, facing), kBody + kWallGapM - 1e-9);
+          if (room < 2.0) continue;
+          for (std::size_t j = i + 1; j < slots.size(); ++j) {
+            const double apart = (slots[i].At(beacon) - slots[j].At(beacon)).norm();
+            EXPECT_GE(apart, team <= 4 ? 2 * kBody + kBodyGapM : 2 * kBody);
+          }
+        }
+      }
+    }
+  }
+  // Room enough on both sides: the same slots as without a briefed room, bit for bit.
+  EndGeometry wide = Geometry(5, facing);
+  wide.side_room = {20.0, 20.0};
+  const std::vector<EndSpot> a = EndSlots(wide);
+  const std::vector<EndSpot> b = EndSlots(Geometry(5, facing));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].angle_rad, b[i].angle_rad);
+    EXPECT_EQ(a[i].approach_m, b[i].approach_m);
+  }
+}
+
+TEST(EndSlots, EndZoneDepthReachesTheFarthestStagingPointAndABody) {
+  for (std::size_t team = 3; team <= 5; ++team) {
+    const EndGeometry g = Geometry(team);
+    double farthest = 0;
+    for (const EndSpot& s : EndSlots(g)) farthest = std::max(farthest, s.arc_m + s.approach_m);
+    EXPECT_NEAR(EndZoneDepth(g.radius_m, kBody), farthest + kBody, 1e-12);
   }
 }
 

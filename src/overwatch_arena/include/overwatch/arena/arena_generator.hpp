@@ -33,11 +33,22 @@ struct GeneratedArena {
   int attempts = 1;   // layouts drawn until one was valid and solvable
 };
 
-// Arena number `index` of the set (seed, difficulty). Throws std::runtime_error if no valid,
-// solvable layout was found in 200 draws (never seen for any difficulty).
-GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficulty);
+// Team sizes the generator places (the mission's team rules, docs/arenas.md).
+inline constexpr int kMinRobots = 2;
+inline constexpr int kMaxRobots = 5;
+
+// Arena number `index` of the set (seed, difficulty, robots). robots = 2 gives r4 and r5 side
+// by side (the sets named in docs/behavior.md); 3 to 5 add r6, r7, r8 in a second rank 1.4 m
+// ahead, and the name gets "_n<robots>". The same (seed, index, difficulty) draws the same room
+// for every team size, but the extra starts keep cover and obstacles clear of them, so the
+// layouts may differ beyond the room. Throws std::invalid_argument for robots outside 2..5, and
+// std::runtime_error if no valid, solvable layout was found in 200 draws (never seen for any
+// difficulty).
+GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficulty,
+                             int robots = kMinRobots);
 // Arenas 0 .. count-1 of the set.
-std::vector<GeneratedArena> GenerateArenas(std::uint64_t seed, int count, Difficulty difficulty);
+std::vector<GeneratedArena> GenerateArenas(std::uint64_t seed, int count, Difficulty difficulty,
+                                           int robots = kMinRobots);
 
 // The YAML text of an arena built in code (what LoadArena reads back to an equal Arena,
 // coordinates rounded to 1 mm, angles to 0.1 degree).

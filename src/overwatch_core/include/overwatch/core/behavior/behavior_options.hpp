@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/core/behavior/messenger.hpp"
 #include "overwatch/robot/robot_config.hpp"
 
@@ -27,6 +28,10 @@ struct BehaviorOptions {
   // the briefing gives it: a team of 3+ anchors its END slots on it (end_slots.hpp). Without
   // it the slots are anchored on the team's side of the beacon (less exact: docs/behavior.md).
   std::optional<double> beacon_facing_rad;
+  // With the facing, the free wall either side of the beacon (end_slots.hpp SideRoom: the
+  // briefing measures it over EndZoneDepth): it keeps the END slots off a corner. Unlimited
+  // when not briefed, and unused without beacon_facing_rad.
+  SideRoom beacon_side_room;
 
   // Driving (seed: NormalForwardSpeed 0.3 m/s; DANGER raises it).
   double normal_speed_mps = 0.3;

@@ -8,9 +8,14 @@
 // the direction the beacon faces (the mission briefing's, absolute: the compass frame), never
 // from where teammates happened to stop. They lie on an arc of radius (team radius -
 // kArcMarginM) around the beacon, evenly spread over the widest fan either side of the facing
-// direction whose slots stay kWallGapM clear of the beacon's wall (and within kMaxFanRad).
-// Each is reached radially: first its staging point, kApproachM further out on the same ray,
-// then straight in, so that the last leg never crosses a neighbouring slot.
+// direction whose slots stay kWallGapM clear of the beacon's wall (and within kMaxFanRad) and,
+// when the briefing gives the free wall either side of the beacon (SideRoom), kWallGapM clear of
+// what ends it (a corner, or an obstacle in front of the wall); a slot near that end gets a
+// shorter approach, so that its staging point keeps the same gap. Near a corner the fan is
+// narrower, and the slots closer together: a team of 5 with the beacon under about 2 m from a
+// corner has less than kBodyGapM between neighbours (docs/behavior.md, "END slots").
+// Each is reached radially: first its staging point, kApproachM (or less, above) further out on
+// the same ray, then straight in, so that the last leg never crosses a neighbouring slot.
 //
 // Which slot a robot takes: only one robot moves at a time, so the teammates' reported positions
 // near the beacon are where they stay while this one parks. Of the slots no parked teammate
@@ -19,6 +24,7 @@
 // approach is roomiest; failing that, the slot farthest from every parked teammate.
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace overwatch::behavior {
@@ -46,12 +52,25 @@ struct EndSpot {
   Eigen::Vector2d StagingAt(const Eigen::Vector2d& endpoint) const;
 };
 
+// How far the end zone may spread sideways: the free length from the beacon along its wall to
+// the first thing in the way within EndZoneDepth of the wall, each side. ccw: toward the facing
+// direction turned +90 degrees; cw: the other way. +inf: not briefed (no limit).
+struct SideRoom {
+  double ccw_m = std::numeric_limits<double>::infinity();
+  double cw_m = std::numeric_limits<double>::infinity();
+};
+
+// The depth in front of the beacon's wall the end zone of a team with this radius uses: the
+// farthest staging point plus a body. What the briefing's SideRoom must be measured over.
+double EndZoneDepth(double radius_m, double body_radius_m);
+
 // What every robot of the team shares about the end: all of it equal on every robot.
 struct EndGeometry {
   std::size_t team_size = 3;
   double radius_m = 0;       // the team's endpoint radius (TeamEndpointRadius)
   double body_radius_m = 0;  // the robots' collision circle
   double facing_rad = 0;     // the beacon panel's outward normal, in the frame of the positions
+  SideRoom side_room;        // the briefing's (frame-free: lengths along the wall)
 };
 
 // The team's slots, in order across the fan (team_size of them).
