@@ -57,6 +57,11 @@ TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
   EXPECT_EQ(ArenaDigest("open", 320, 240), 15314125850175604915u) << "open 320x240";
   EXPECT_EQ(ArenaDigest("lab", 640, 480), 17228119209459776384u) << "lab 640x480";
   EXPECT_EQ(ArenaDigest("open", 333, 251), 9663704406306000451u) << "open 333x251";
+  // The team arenas (three and four robots), pinned before the renderer's wall pass went
+  // wall by wall (each wall against the columns that can see it).
+  EXPECT_EQ(ArenaDigest("trio", 320, 240), 13787869628704357915u) << "trio 320x240";
+  EXPECT_EQ(ArenaDigest("squad", 320, 240), 17530885432420384709u) << "squad 320x240";
+  EXPECT_EQ(ArenaDigest("squad", 640, 480), 14887350722499703864u) << "squad 640x480";
 }
 
 // RenderCamera hands out recycled buffers: a frame still held must never be drawn over, and one
