@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "camera_renderer_columns.hpp"
 #include "camera_renderer_pixels.hpp"
 #include "geometry2d.hpp"
 
@@ -13,10 +14,10 @@ namespace {
 using render_pixels::BucketByRow;
 using render_pixels::CeilToInt;
 using render_pixels::FillColumn;
-using render_pixels::NextColumn;
-using render_pixels::PixelFiller;
-using render_pixels::AddNoisy;
-using render_pixels::PutPixel;
+using render_pixels::WriteRow;
+using render_columns::ColumnRange;
+using render_columns::ColumnsOfAngles;
+using render_columns::WallColumns;
 
 // Base colours (RGB, 0-255 before lighting). Neutral tones have low saturation by design.
 const cv::Vec3f kWallGrey(150, 150, 150);
@@ -43,7 +44,8 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
       endpoint_(arena.endpoint),
       focal_px_(0.5 * options.width_px / std::tan(0.5 * options.hfov_rad)),
       cx_(0.5 * options.width_px),
-      cy_(0.5 * options.height_px) {
+      cy_(0.5 * options.height_px),
+      column_model_{options.width_px, cx_, focal_px_, 0.5 * options.hfov_rad} {
   for (int x = 0; x < options_.width_px; ++x) {
     col_cos_.push_back(std::cos(ColumnAngle(x)));
     col_sin_.push_back(std::sin(ColumnAngle(x)));
@@ -105,7 +107,7 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   scene.WallTermsFrom(view.position, scratch_.wall_terms);
   CullWalls(axis);
   FindCylinderColumns(scene, view, axis);
-  for (int x = 0; x < options_.width_px; ++x) CastColumn(scene, view, axis, x);
+  CastColumns(scene, view, axis);
   // Every pixel is written once with its colour plus the noise bank's window at (dx, dy),
   // saturating (what a final cv::add of the window would give), and overlays redo that for the
   // pixels they cover.
@@ -116,6 +118,8 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                      3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
   }
   FillRows(view.gain, rgb);
+  scratch_.panel_columns = WallColumns(column_model_, axis, scene.panel().a - view.position,
+                                       scene.panel().b - view.position);
   for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
 }
 
@@ -165,35 +169,43 @@ void CameraRenderer::FindCylinderColumns(const Scene& scene, const CameraView& v
       reach = {1, 0};
       continue;
     }
-    // Column x looks at angle atan2(cx - (x + 0.5), f), decreasing in x.
-    const auto column_at = [&](double angle) { return cx_ - 0.5 - focal_px_ * std::tan(angle); };
-    if (centre + half < kHalfPi) {
-      reach.lo = std::max(0, static_cast<int>(std::floor(column_at(centre + half))) - 1);
-    }
-    if (centre - half > -kHalfPi) {
-      reach.hi = std::min(options_.width_px - 1,
-                          static_cast<int>(std::ceil(column_at(centre - half))) + 1);
-    }
+    reach = ColumnsOfAngles(column_model_, centre - half, centre + half);
   }
 }
 
-void CameraRenderer::CastColumn(const Scene& scene, const CameraView& view,
-                                const Eigen::Vector2d& axis, int x) const {
-  const double c = col_cos_[static_cast<std::size_t>(x)];
-  const double s = col_sin_[static_cast<std::size_t>(x)];
-  ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
-  column.dir = Eigen::Vector2d(axis.x() * c - axis.y() * s, axis.y() * c + axis.x() * s);
-  const auto hit = scene.CastWalls(scratch_.wall_terms, column.dir, kFarM);
-  column.wall_t = hit ? hit->t_m : kFarM;
-  column.y0 = 0;
-  column.y1 = -1;
-  if (!hit) return;
-  const WallSegment& w = scene.walls()[static_cast<std::size_t>(hit->index)];
-  const double depth = column.wall_t * c;
-  const double light = view.gain * Incidence(column.dir, w.normal) * DistanceShade(depth);
-  Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
-  const cv::Vec3b colour = Shade(WallColor(w.material), light);
-  std::memcpy(&scratch_.wall_rgb[3 * static_cast<std::size_t>(x)], colour.val, 3);
+void CameraRenderer::CastColumns(const Scene& scene, const CameraView& view,
+                                 const Eigen::Vector2d& axis) const {
+  const int width = options_.width_px;
+  const auto n = static_cast<std::size_t>(width);
+  Scratch& s = scratch_;
+  s.dirs.resize(n);
+  s.wall_t.assign(n, kFarM);
+  s.wall_index.assign(n, -1);
+  for (std::size_t x = 0; x < n; ++x) {
+    const double c = col_cos_[x];
+    const double sn = col_sin_[x];
+    s.dirs[x] = Eigen::Vector2d(axis.x() * c - axis.y() * sn, axis.y() * c + axis.x() * sn);
+  }
+  // Wall by wall (in the order of the terms, so ties go to the same wall as a per-column cast),
+  // over the columns that can see it only.
+  for (const WallRayTerms& w : s.wall_terms) {
+    const ColumnRange r = WallColumns(column_model_, axis, w.ao, w.ao + w.ab);
+    if (r.lo > r.hi) continue;
+    const auto lo = static_cast<std::size_t>(r.lo);
+    Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo]);
+  }
+  for (std::size_t x = 0; x < n; ++x) {
+    ColumnHit& column = s.columns[x];
+    column.y0 = 0;
+    column.y1 = -1;
+    if (s.wall_index[x] < 0) continue;
+    const WallSegment& w = scene.walls()[static_cast<std::size_t>(s.wall_index[x])];
+    const double depth = s.wall_t[x] * col_cos_[x];
+    const double light = view.gain * Incidence(s.dirs[x], w.normal) * DistanceShade(depth);
+    Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
+    const cv::Vec3b colour = Shade(WallColor(w.material), light);
+    std::memcpy(&s.wall_rgb[3 * x], colour.val, 3);
+  }
 }
 
 void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
@@ -208,57 +220,46 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   BucketByRow(width, height,
               [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y1 + 1 : -1; }, s.end_at,
               s.ends);
-  s.covered.assign((static_cast<std::size_t>(width) + 63) / 64, 0);
+  const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
+  s.wall_mask.assign(row_bytes, 0);
+  if (s.noise == nullptr) s.zero_noise.assign(row_bytes, 0);
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
   for (int y = 0; y < height; ++y) {
     const auto row = static_cast<std::size_t>(y);
     for (int k = s.start_at[row]; k < s.start_at[row + 1]; ++k) {
-      const int x = s.starts[static_cast<std::size_t>(k)];
-      s.covered[static_cast<std::size_t>(x) >> 6] |= 1ull << (x & 63);
+      std::memset(&s.wall_mask[3 * static_cast<std::size_t>(s.starts[static_cast<std::size_t>(k)])],
+                  0xff, 3);
     }
     for (int k = s.end_at[row]; k < s.end_at[row + 1]; ++k) {
-      const int x = s.ends[static_cast<std::size_t>(k)];
-      s.covered[static_cast<std::size_t>(x) >> 6] &= ~(1ull << (x & 63));
+      std::memset(&s.wall_mask[3 * static_cast<std::size_t>(s.ends[static_cast<std::size_t>(k)])],
+                  0, 3);
     }
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
-    std::uint8_t* out = rgb.ptr<std::uint8_t>(y);
-    const std::uint8_t* noise = s.noise == nullptr ? nullptr : s.noise + row * s.noise_step;
-    const PixelFiller filler(background);
-    for (int x = 0; x < width;) {
-      const int wall_begin = NextColumn(s.covered, x, width, true);
-      const std::size_t at = 3 * static_cast<std::size_t>(x);
-      if (noise == nullptr) {
-        filler.Fill(out + at, wall_begin - x);
-      } else {
-        filler.FillNoisy(out + at, noise + at, wall_begin - x);
-      }
-      if (wall_begin == width) break;
-      x = NextColumn(s.covered, wall_begin, width, false);
-      const std::size_t from = 3 * static_cast<std::size_t>(wall_begin);
-      const std::size_t bytes = 3 * static_cast<std::size_t>(x - wall_begin);
-      if (noise == nullptr) {
-        std::memcpy(out + from, &s.wall_rgb[from], bytes);
-      } else {
-        AddNoisy(out + from, &s.wall_rgb[from], noise + from, bytes);
-      }
-    }
+    const std::uint8_t* noise =
+        s.noise == nullptr ? s.zero_noise.data() : s.noise + row * s.noise_step;
+    WriteRow(rgb.ptr<std::uint8_t>(y), background, s.wall_rgb.data(), s.wall_mask.data(), noise,
+             row_bytes);
   }
 }
 
 void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x,
                                   cv::Mat& rgb) const {
-  const ColumnHit& column = scratch_.columns[static_cast<std::size_t>(x)];
-  const double c = col_cos_[static_cast<std::size_t>(x)];
+  const auto at = static_cast<std::size_t>(x);
+  const Eigen::Vector2d& dir = scratch_.dirs[at];
+  const double wall_t = scratch_.wall_t[at];
+  const double c = col_cos_[at];
   const WallSegment& panel = scene.panel();
   double u = 0;
-  const auto panel_t = geo::RaySegment(view.position, column.dir, panel.a, panel.b, &u);
-  if (panel_t && *panel_t <= column.wall_t + 0.01 && column.dir.dot(panel.normal) < 0) {
+  const bool panel_reach = x >= scratch_.panel_columns.lo && x <= scratch_.panel_columns.hi;
+  const auto panel_t = panel_reach ? geo::RaySegment(view.position, dir, panel.a, panel.b, &u)
+                                   : std::nullopt;
+  if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
     const double depth = *panel_t * c;
-    const double light = view.gain * Incidence(column.dir, panel.normal) * DistanceShade(depth);
+    const double light = view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
     DrawPanel(x, u, depth, light, rgb);
   }
-  DrawCylinders(scene, view, column.dir, x, column.wall_t, rgb);
+  DrawCylinders(scene, view, dir, x, wall_t, rgb);
 }
 
 // Square (i, j) counts from the viewer's top-left; even i + j is red.

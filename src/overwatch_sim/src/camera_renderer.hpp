@@ -16,6 +16,7 @@
 
 #include "overwatch/sim/arena.hpp"
 #include "camera_options.hpp"
+#include "camera_renderer_columns.hpp"
 #include "scene.hpp"
 
 namespace overwatch::sim {
@@ -48,28 +49,23 @@ class CameraRenderer {
   double ColumnAngle(int x) const;
 
  private:
-  // What the wall pass found for one column: its ray, the wall distance along it (kFarM when
-  // none) and the wall's rows and colour (y0 > y1: no wall).
+  // The rows of one column's wall (y0 > y1: no wall).
   struct ColumnHit {
-    Eigen::Vector2d dir;
-    double wall_t;
     int y0;
     int y1;
   };
-  // Columns [lo, hi] (lo > hi: none).
-  struct ColumnRange {
-    int lo;
-    int hi;
-  };
+  using ColumnRange = render_columns::ColumnRange;
   // Drops from scratch_.wall_terms the walls no column's ray can hit (outside the field of view).
   void CullWalls(const Eigen::Vector2d& axis) const;
   // Per cylinder, the columns whose rays can hit it (a superset: the others are skipped).
   void FindCylinderColumns(const Scene& scene, const CameraView& view,
                            const Eigen::Vector2d& axis) const;
-  // axis: unit optical axis in the world (cos, sin of view.yaw_rad), computed once per frame.
-  void CastColumn(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis,
-                  int x) const;
-  // Background and walls, row by row: runs of wall columns are copied from wall_rgb_.
+  // Every column's ray, nearest wall, wall rows and shaded colour (scratch_). axis: unit optical
+  // axis in the world (cos, sin of view.yaw_rad), computed once per frame.
+  void CastColumns(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis) const;
+  // Background and walls, row by row, each row in one pass (WriteRow): the wall colour of the
+  // columns whose wall covers the row (a byte mask updated where walls start and end), else the
+  // row's background, plus the noise.
   void FillRows(double gain, cv::Mat& rgb) const;
   // The panel and the cylinders of column x, over what FillRows drew.
   void DrawOverlays(const Scene& scene, const CameraView& view, int x, cv::Mat& rgb) const;
@@ -87,6 +83,7 @@ class CameraRenderer {
   double focal_px_;
   double cx_;
   double cy_;
+  render_columns::ColumnModel column_model_;
   std::vector<double> col_cos_;  // per column: cos / sin of the camera-frame ray angle
   std::vector<double> col_sin_;
   std::vector<float> floor_depth_m_;  // per row below the horizon: floor depth; 0 above it
@@ -95,13 +92,19 @@ class CameraRenderer {
   int noise_offset_ = 0;
   // Scratch of Render, reused from frame to frame.
   struct Scratch {
+    std::vector<Eigen::Vector2d> dirs;       // per column: the ray (unit, world)
+    std::vector<double> wall_t;              // per column: distance to the wall hit, kFarM: none
+    std::vector<int> wall_index;             // per column: the wall hit (into walls()), -1: none
     std::vector<ColumnHit> columns;
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
     std::vector<int> starts, ends;           // columns by first wall row / by row after the wall
     std::vector<int> start_at, end_at;       // per row + 1: offsets into starts / ends
-    std::vector<std::uint64_t> covered;      // bit x: column x's wall covers the current row
+    std::vector<std::uint8_t> wall_mask;     // FillRows: 0xff x 3 where column x's wall covers
+                                             // the current row, else 0
+    std::vector<std::uint8_t> zero_noise;    // FillRows: a row of zeros when there is no noise
     std::vector<WallRayTerms> wall_terms;    // the walls as seen from this frame's camera
     std::vector<ColumnRange> cylinder_columns;  // per cylinder: FindCylinderColumns
+    ColumnRange panel_columns{0, -1};        // the columns whose rays can hit the panel
     const std::uint8_t* noise = nullptr;     // this frame's noise at pixel (0, 0); null: none
     std::size_t noise_step = 0;              // bytes per noise row
   };

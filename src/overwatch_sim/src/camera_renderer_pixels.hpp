@@ -1,5 +1,5 @@
 #pragma once
-// Internal to camera_renderer.cpp: writing runs and columns of pixels, with the frame's noise
+// Internal to camera_renderer.cpp: writing rows and columns of pixels, with the frame's noise
 // added (saturating) as each pixel is written, and the small integer helpers of the row pass.
 #include <algorithm>
 #include <cstdint>
@@ -11,69 +11,17 @@
 
 namespace overwatch::sim::render_pixels {
 
-// Fills runs of pixels with one colour, 16 pixels (three 16-byte vectors) per step. The
-// pattern is built once per colour: a row's background has many gaps between walls.
-class PixelFiller {
- public:
-  explicit PixelFiller(const cv::Vec3b& c) {
-    for (int i = 0; i < 48; i += 3) {
-      pattern_[i] = c[0];
-      pattern_[i + 1] = c[1];
-      pattern_[i + 2] = c[2];
-    }
-  }
-  void Fill(std::uint8_t* p, int count) const {
-    if (count <= 0) return;
-    const std::size_t total = static_cast<std::size_t>(count) * 3;
-    std::size_t done = 0;
-#if CV_SIMD128
-    const cv::v_uint8x16 a = cv::v_load_aligned(pattern_);
-    const cv::v_uint8x16 b = cv::v_load_aligned(pattern_ + 16);
-    const cv::v_uint8x16 d = cv::v_load_aligned(pattern_ + 32);
-    for (; done + 48 <= total; done += 48) {
-      cv::v_store(p + done, a);
-      cv::v_store(p + done + 16, b);
-      cv::v_store(p + done + 32, d);
-    }
-#endif
-    for (std::size_t i = 0; done < total; ++done, ++i) p[done] = pattern_[i];
-  }
-  // The same with noise[i] added to every byte, saturating (noise: as many bytes as p).
-  void FillNoisy(std::uint8_t* p, const std::uint8_t* noise, int count) const {
-    if (count <= 0) return;
-    const std::size_t total = static_cast<std::size_t>(count) * 3;
-    std::size_t done = 0;
-#if CV_SIMD128
-    const cv::v_uint8x16 a = cv::v_load_aligned(pattern_);
-    const cv::v_uint8x16 b = cv::v_load_aligned(pattern_ + 16);
-    const cv::v_uint8x16 d = cv::v_load_aligned(pattern_ + 32);
-    for (; done + 48 <= total; done += 48) {  // v_uint8x16 + saturates
-      cv::v_store(p + done, a + cv::v_load(noise + done));
-      cv::v_store(p + done + 16, b + cv::v_load(noise + done + 16));
-      cv::v_store(p + done + 32, d + cv::v_load(noise + done + 32));
-    }
-#endif
-    for (std::size_t i = 0; done < total; ++done, ++i) p[done] = AddSat(pattern_[i], noise[done]);
-  }
-
-  static std::uint8_t AddSat(std::uint8_t a, std::uint8_t b) {
-    const int sum = a + b;
-    return static_cast<std::uint8_t>(sum > 255 ? 255 : sum);
-  }
-
- private:
-  alignas(16) std::uint8_t pattern_[48];
-};
-
-// out[i] = src[i] + noise[i], saturating, for `bytes` bytes.
-inline void AddNoisy(std::uint8_t* out, const std::uint8_t* src, const std::uint8_t* noise,
-              std::size_t bytes) {
-  std::size_t i = 0;
-#if CV_SIMD128
-  for (; i + 16 <= bytes; i += 16) cv::v_store(out + i, cv::v_load(src + i) + cv::v_load(noise + i));
-#endif
-  for (; i < bytes; ++i) out[i] = PixelFiller::AddSat(src[i], noise[i]);
+inline std::uint8_t AddSat(std::uint8_t a, std::uint8_t b) {
+  const int sum = a + b;
+  return static_cast<std::uint8_t>(sum > 255 ? 255 : sum);
 }
+
+// One row of the frame, walls and background, with its noise:
+//   out[i] = (mask[i] != 0 ? wall[i] : background[i % 3]) + noise[i], saturating, i < bytes,
+// mask bytes 0 or 0xff (camera_renderer_noise.cpp: 32-byte vectors when the CPU has AVX2, else
+// 16-byte ones; the same bytes either way).
+void WriteRow(std::uint8_t* out, const cv::Vec3b& background, const std::uint8_t* wall,
+              const std::uint8_t* mask, const std::uint8_t* noise, std::size_t bytes);
 
 // Writes colour c (plus the noise at the same place, when there is noise) to one pixel.
 inline void PutPixel(std::uint8_t* p, const std::uint8_t* noise, const cv::Vec3b& c) {
@@ -82,9 +30,9 @@ inline void PutPixel(std::uint8_t* p, const std::uint8_t* noise, const cv::Vec3b
     p[1] = c[1];
     p[2] = c[2];
   } else {
-    p[0] = PixelFiller::AddSat(c[0], noise[0]);
-    p[1] = PixelFiller::AddSat(c[1], noise[1]);
-    p[2] = PixelFiller::AddSat(c[2], noise[2]);
+    p[0] = AddSat(c[0], noise[0]);
+    p[1] = AddSat(c[1], noise[1]);
+    p[2] = AddSat(c[2], noise[2]);
   }
 }
 
@@ -106,18 +54,6 @@ inline void FillColumn(cv::Mat& rgb, const std::uint8_t* noise, std::size_t nois
     PutPixel(p, n, c);
     if (n != nullptr) n += noise_step;
   }
-}
-
-// The first column >= from (and < n) whose bit in `words` is `set`, or n.
-inline int NextColumn(const std::vector<std::uint64_t>& words, int from, int n, bool set) {
-  if (from >= n) return n;
-  std::size_t i = static_cast<std::size_t>(from) >> 6;
-  std::uint64_t word = (set ? words[i] : ~words[i]) & (~0ull << (from & 63));
-  while (word == 0) {
-    if (++i >= words.size()) return n;
-    word = set ? words[i] : ~words[i];
-  }
-  return std::min(n, static_cast<int>(i * 64) + __builtin_ctzll(word));
 }
 
 // Sorts the columns with a non-empty [key_lo, ...] into buckets by row (counting sort):

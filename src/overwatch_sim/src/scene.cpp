@@ -37,19 +37,27 @@ namespace {
 // bit), but most walls are rejected from the signs of the numerators, before any division: t <= 0
 // when t's numerator is 0 or differs in sign from the denominator, s < 0 when s's numerator (not
 // tiny, so that the quotient cannot underflow to -0) differs in sign, and s > 1 when |s| > 2.
+// True (with *t and *s) when the wall is hit nearer than best_t.
+inline bool HitNearer(const WallRayTerms& w, const Eigen::Vector2d& dir, double best_t, double* t,
+                      double* s) {
+  const double denom = dir.x() * w.ab.y() - dir.y() * w.ab.x();
+  if (std::abs(denom) < 1e-12) return false;  // parallel
+  if (w.t_num == 0 || (w.t_num < 0) != (denom < 0)) return false;
+  const double s_num = w.ao.x() * dir.y() - w.ao.y() * dir.x();
+  if (std::abs(s_num) > 1e-300 && (s_num < 0) != (denom < 0)) return false;
+  if (std::abs(s_num) > 2 * std::abs(denom)) return false;
+  *t = w.t_num / denom;
+  if (*t <= 1e-9 || !(*t < best_t)) return false;
+  *s = s_num / denom;
+  return !(*s < 0.0 || *s > 1.0);
+}
+
 // Updates best / best_t when the wall is hit nearer than best_t.
 inline void CastOne(const WallRayTerms& w, const Eigen::Vector2d& dir, Material material,
                     std::optional<RayHit>& best, double& best_t) {
-  const double denom = dir.x() * w.ab.y() - dir.y() * w.ab.x();
-  if (std::abs(denom) < 1e-12) return;  // parallel
-  if (w.t_num == 0 || (w.t_num < 0) != (denom < 0)) return;
-  const double s_num = w.ao.x() * dir.y() - w.ao.y() * dir.x();
-  if (std::abs(s_num) > 1e-300 && (s_num < 0) != (denom < 0)) return;
-  if (std::abs(s_num) > 2 * std::abs(denom)) return;
-  const double t = w.t_num / denom;
-  if (t <= 1e-9 || !(t < best_t)) return;
-  const double s = s_num / denom;
-  if (s < 0.0 || s > 1.0) return;
+  double t = 0;
+  double s = 0;
+  if (!HitNearer(w, dir, best_t, &t, &s)) return;
   best_t = t;
   best = RayHit{t, material, w.index, s};
 }
@@ -89,6 +97,18 @@ std::optional<RayHit> Scene::CastWalls(const std::vector<WallRayTerms>& terms,
     CastOne(w, dir, walls_[static_cast<std::size_t>(w.index)].material, best, best_t);
   }
   return best;
+}
+
+void Scene::CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
+                         double* best_t, int* best_index) {
+  for (int k = 0; k < count; ++k) {
+    double t = 0;
+    double s = 0;
+    if (HitNearer(w, dirs[k], best_t[k], &t, &s)) {
+      best_t[k] = t;
+      best_index[k] = w.index;
+    }
+  }
 }
 
 std::optional<RayHit> Scene::CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,

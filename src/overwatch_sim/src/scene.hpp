@@ -67,6 +67,12 @@ class Scene {
   void WallTermsFrom(const Eigen::Vector2d& origin, std::vector<WallRayTerms>& out) const;
   std::optional<RayHit> CastWalls(const std::vector<WallRayTerms>& terms,
                                   const Eigen::Vector2d& dir, double max_t_m) const;
+  // The same cast turned around: one wall against rays dirs[0, count). Calling it for every wall
+  // of `terms` in order, with best_t[k] = max_t_m and best_index[k] = -1 first, leaves in
+  // best_t[k] / best_index[k] (an index into walls()) CastWalls(terms, dirs[k], max_t_m)'s t_m
+  // and index (or max_t_m / -1 when no hit); a wall may be skipped for a ray it cannot hit.
+  static void CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
+                           double* best_t, int* best_index);
   // Nearest wall or cylinder hit, ignoring the cylinder of robot `exclude_robot`.
   std::optional<RayHit> CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                 double max_t_m, int exclude_robot) const;
