@@ -6,14 +6,13 @@
 
 #include "camera_renderer_columns.hpp"
 #include "camera_renderer_pixels.hpp"
+#include "camera_renderer_spans.hpp"
 #include "geometry2d.hpp"
 
 namespace overwatch::sim {
 namespace {
 
-using render_pixels::BucketByRow;
 using render_pixels::CeilToInt;
-using render_pixels::FillColumn;
 using render_pixels::WriteRow;
 using render_columns::ColumnRange;
 using render_columns::ColumnsOfAngles;
@@ -108,9 +107,24 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   CullWalls(axis);
   FindCylinderColumns(scene, view, axis);
   CastColumns(scene, view, axis);
-  // Every pixel is written once with its colour plus the noise bank's window at (dx, dy),
-  // saturating (what a final cv::add of the window would give), and overlays redo that for the
-  // pixels they cover.
+  // Every pixel is written once, with its colour (the last painted over it, far to near) plus
+  // the noise bank's window at (dx, dy), saturating (what a final cv::add of the window would
+  // give).
+  scratch_.panel_columns = WallColumns(column_model_, axis, scene.panel().a - view.position,
+                                       scene.panel().b - view.position);
+  scratch_.events.clear();
+  for (int x = 0; x < options_.width_px; ++x) {
+    const auto at = static_cast<std::size_t>(x);
+    scratch_.spans.clear();
+    const ColumnHit& wall = scratch_.columns[at];
+    if (wall.y0 <= wall.y1) {
+      scratch_.spans.push_back(
+          {wall.y0, wall.y1, cv::Vec3b(&scratch_.wall_rgb[3 * at])});
+    }
+    DrawOverlays(scene, view, x);
+    render_spans::ColumnEvents(x, options_.height_px, scratch_.spans, scratch_.pieces,
+                               scratch_.next_pieces, scratch_.events);
+  }
   scratch_.noise = nullptr;
   scratch_.noise_step = noise_bank_.step[0];
   if (!noise_bank_.empty()) {
@@ -118,9 +132,6 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                      3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
   }
   FillRows(view.gain, rgb);
-  scratch_.panel_columns = WallColumns(column_model_, axis, scene.panel().a - view.position,
-                                       scene.panel().b - view.position);
-  for (int x = 0; x < options_.width_px; ++x) DrawOverlays(scene, view, x, rgb);
 }
 
 void CameraRenderer::CullWalls(const Eigen::Vector2d& axis) const {
@@ -212,39 +223,39 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   const int width = options_.width_px;
   const int height = options_.height_px;
   Scratch& s = scratch_;
-  const auto& columns = s.columns;
-  const auto wall = [&](int x) -> const ColumnHit& { return columns[static_cast<std::size_t>(x)]; };
-  // A column's wall covers rows [y0, y1]: it enters the covered set at y0 and leaves at y1 + 1.
-  BucketByRow(width, height, [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y0 : -1; },
-              s.start_at, s.starts);
-  BucketByRow(width, height,
-              [&](int x) { return wall(x).y0 <= wall(x).y1 ? wall(x).y1 + 1 : -1; }, s.end_at,
-              s.ends);
+  // The events by row (counting sort): row y's are s.sorted[s.event_at[y], s.event_at[y + 1]).
+  s.event_at.assign(static_cast<std::size_t>(height) + 2, 0);
+  for (const render_spans::Event& e : s.events) ++s.event_at[static_cast<std::size_t>(e.y) + 2];
+  for (int y = 0; y < height; ++y) {
+    s.event_at[static_cast<std::size_t>(y) + 2] += s.event_at[static_cast<std::size_t>(y) + 1];
+  }
+  s.sorted.resize(s.events.size());
+  for (const render_spans::Event& e : s.events) {
+    s.sorted[static_cast<std::size_t>(s.event_at[static_cast<std::size_t>(e.y) + 1]++)] = &e;
+  }
   const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
-  s.wall_mask.assign(row_bytes, 0);
+  s.row_rgb.resize(row_bytes);
+  s.row_mask.assign(row_bytes, 0);
   if (s.noise == nullptr) s.zero_noise.assign(row_bytes, 0);
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
   for (int y = 0; y < height; ++y) {
     const auto row = static_cast<std::size_t>(y);
-    for (int k = s.start_at[row]; k < s.start_at[row + 1]; ++k) {
-      std::memset(&s.wall_mask[3 * static_cast<std::size_t>(s.starts[static_cast<std::size_t>(k)])],
-                  0xff, 3);
-    }
-    for (int k = s.end_at[row]; k < s.end_at[row + 1]; ++k) {
-      std::memset(&s.wall_mask[3 * static_cast<std::size_t>(s.ends[static_cast<std::size_t>(k)])],
-                  0, 3);
+    for (int k = s.event_at[row]; k < s.event_at[row + 1]; ++k) {
+      const render_spans::Event& e = *s.sorted[static_cast<std::size_t>(k)];
+      const std::size_t at = 3 * static_cast<std::size_t>(e.x);
+      std::memcpy(&s.row_rgb[at], e.rgb.val, 3);
+      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3);
     }
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
     const std::uint8_t* noise =
         s.noise == nullptr ? s.zero_noise.data() : s.noise + row * s.noise_step;
-    WriteRow(rgb.ptr<std::uint8_t>(y), background, s.wall_rgb.data(), s.wall_mask.data(), noise,
+    WriteRow(rgb.ptr<std::uint8_t>(y), background, s.row_rgb.data(), s.row_mask.data(), noise,
              row_bytes);
   }
 }
 
-void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x,
-                                  cv::Mat& rgb) const {
+void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x) const {
   const auto at = static_cast<std::size_t>(x);
   const Eigen::Vector2d& dir = scratch_.dirs[at];
   const double wall_t = scratch_.wall_t[at];
@@ -257,14 +268,13 @@ void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, in
   if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
     const double depth = *panel_t * c;
     const double light = view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
-    DrawPanel(x, u, depth, light, rgb);
+    DrawPanel(u, depth, light);
   }
-  DrawCylinders(scene, view, dir, x, wall_t, rgb);
+  DrawCylinders(scene, view, dir, x, wall_t);
 }
 
 // Square (i, j) counts from the viewer's top-left; even i + j is red.
-void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
-                               cv::Mat& rgb) const {
+void CameraRenderer::DrawPanel(double u, double depth_m, double light) const {
   const double half = 0.5 * endpoint_.width_m;
   const double top = endpoint_.center_height_m + half;
   int y0 = 0;
@@ -291,16 +301,14 @@ void CameraRenderer::DrawPanel(int x, double u, double depth_m, double light,
         hi = mid - 1;
       }
     }
-    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y, last,
-               ((i + j) % 2 == 0) ? red : blue);
+    scratch_.spans.push_back({y, last, ((i + j) % 2 == 0) ? red : blue});
     y = last + 1;
   }
 }
 
 // Cylinders nearer than the wall, painted far to near.
 void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
-                                   const Eigen::Vector2d& dir, int x, double wall_t,
-                                   cv::Mat& rgb) const {
+                                   const Eigen::Vector2d& dir, int x, double wall_t) const {
   struct Hit {
     double first;  // distance along the ray
     int second;    // cylinder index
@@ -330,7 +338,7 @@ void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
     int y0 = 0;
     int y1 = -1;
     Rows(0.0, cyl.height_m, depth, &y0, &y1);
-    FillColumn(rgb, scratch_.noise, scratch_.noise_step, x, y0, y1, Shade(base, light));
+    scratch_.spans.push_back({y0, y1, Shade(base, light)});
   }
 }
 

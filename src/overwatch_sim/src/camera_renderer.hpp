@@ -17,6 +17,7 @@
 #include "overwatch/sim/arena.hpp"
 #include "camera_options.hpp"
 #include "camera_renderer_columns.hpp"
+#include "camera_renderer_spans.hpp"
 #include "scene.hpp"
 
 namespace overwatch::sim {
@@ -63,15 +64,16 @@ class CameraRenderer {
   // Every column's ray, nearest wall, wall rows and shaded colour (scratch_). axis: unit optical
   // axis in the world (cos, sin of view.yaw_rad), computed once per frame.
   void CastColumns(const Scene& scene, const CameraView& view, const Eigen::Vector2d& axis) const;
-  // Background and walls, row by row, each row in one pass (WriteRow): the wall colour of the
-  // columns whose wall covers the row (a byte mask updated where walls start and end), else the
-  // row's background, plus the noise.
+  // The frame, row by row, each row in one pass (WriteRow): every column's current colour (set
+  // at its events, scratch_.events) where something covers it (a byte mask), else the row's
+  // background, plus the noise.
   void FillRows(double gain, cv::Mat& rgb) const;
-  // The panel and the cylinders of column x, over what FillRows drew.
-  void DrawOverlays(const Scene& scene, const CameraView& view, int x, cv::Mat& rgb) const;
-  void DrawPanel(int x, double u, double depth_m, double light, cv::Mat& rgb) const;
+  // The spans of the panel and of the cylinders of column x, painted over its wall (appended to
+  // scratch_.spans).
+  void DrawOverlays(const Scene& scene, const CameraView& view, int x) const;
+  void DrawPanel(double u, double depth_m, double light) const;
   void DrawCylinders(const Scene& scene, const CameraView& view, const Eigen::Vector2d& dir,
-                     int x, double wall_t, cv::Mat& rgb) const;
+                     int x, double wall_t) const;
   // Inclusive row range showing heights [z0, z1] at perpendicular depth; empty if y0 > y1.
   void Rows(double z0_m, double z1_m, double depth_m, int* y0, int* y1) const;
   double DistanceShade(double depth_m) const;
@@ -97,10 +99,13 @@ class CameraRenderer {
     std::vector<int> wall_index;             // per column: the wall hit (into walls()), -1: none
     std::vector<ColumnHit> columns;
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
-    std::vector<int> starts, ends;           // columns by first wall row / by row after the wall
-    std::vector<int> start_at, end_at;       // per row + 1: offsets into starts / ends
-    std::vector<std::uint8_t> wall_mask;     // FillRows: 0xff x 3 where column x's wall covers
-                                             // the current row, else 0
+    std::vector<render_spans::Span> spans;   // one column's, in paint order
+    std::vector<render_spans::Piece> pieces, next_pieces;  // ColumnEvents' scratch
+    std::vector<render_spans::Event> events;  // every column's colour changes
+    std::vector<const render_spans::Event*> sorted;  // FillRows: events by row
+    std::vector<int> event_at;               // FillRows: per row + 1, offsets into sorted
+    std::vector<std::uint8_t> row_rgb;       // FillRows: each column's current colour
+    std::vector<std::uint8_t> row_mask;      // FillRows: 0xff x 3 where column x is covered
     std::vector<std::uint8_t> zero_noise;    // FillRows: a row of zeros when there is no noise
     std::vector<WallRayTerms> wall_terms;    // the walls as seen from this frame's camera
     std::vector<ColumnRange> cylinder_columns;  // per cylinder: FindCylinderColumns
