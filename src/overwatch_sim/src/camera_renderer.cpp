@@ -66,12 +66,14 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
 
 double CameraRenderer::ColumnAngle(int x) const { return std::atan2(cx_ - (x + 0.5), focal_px_); }
 
-double CameraRenderer::DistanceShade(double depth_m) const {
+inline double CameraRenderer::DistanceShade(double depth_m) const {
   return std::max(options_.distance_shading_floor,
                   1.0 / (1.0 + options_.distance_shading_per_m * depth_m));
 }
 
-cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
+// Inline (as DistanceShade): called per column and per row, and a call returns the 3 bytes
+// through memory, which the caller then reads back wider than they were written.
+inline cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
   const auto channel = [&](float v) {
     return cv::saturate_cast<std::uint8_t>(v * factor - noise_offset_);
   };
