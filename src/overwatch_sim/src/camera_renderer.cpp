@@ -225,15 +225,14 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   const int width = options_.width_px;
   const int height = options_.height_px;
   Scratch& s = scratch_;
-  // The events by row (counting sort): row y's are s.sorted[s.event_at[y], s.event_at[y + 1]).
-  s.event_at.assign(static_cast<std::size_t>(height) + 2, 0);
-  for (const render_spans::Event& e : s.events) ++s.event_at[static_cast<std::size_t>(e.y) + 2];
-  for (int y = 0; y < height; ++y) {
-    s.event_at[static_cast<std::size_t>(y) + 2] += s.event_at[static_cast<std::size_t>(y) + 1];
-  }
-  s.sorted.resize(s.events.size());
-  for (const render_spans::Event& e : s.events) {
-    s.sorted[static_cast<std::size_t>(s.event_at[static_cast<std::size_t>(e.y) + 1]++)] = &e;
+  // The events by row, as lists: row y's start at s.event_head[y] and follow s.event_next
+  // (-1 ends). One pass; a row's order does not matter (a column has one event per row at most).
+  s.event_head.assign(static_cast<std::size_t>(height), -1);
+  s.event_next.resize(s.events.size());
+  for (std::size_t k = 0; k < s.events.size(); ++k) {
+    int& head = s.event_head[static_cast<std::size_t>(s.events[k].y)];
+    s.event_next[k] = head;
+    head = static_cast<int>(k);
   }
   const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
   s.row_rgb.resize(row_bytes);
@@ -242,8 +241,8 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
   for (int y = 0; y < height; ++y) {
     const auto row = static_cast<std::size_t>(y);
-    for (int k = s.event_at[row]; k < s.event_at[row + 1]; ++k) {
-      const render_spans::Event& e = *s.sorted[static_cast<std::size_t>(k)];
+    for (int k = s.event_head[row]; k >= 0; k = s.event_next[static_cast<std::size_t>(k)]) {
+      const render_spans::Event& e = s.events[static_cast<std::size_t>(k)];
       const std::size_t at = 3 * static_cast<std::size_t>(e.x);
       std::memcpy(&s.row_rgb[at], e.rgb.val, 3);
       std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3);

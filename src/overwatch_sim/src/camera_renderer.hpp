@@ -102,8 +102,7 @@ class CameraRenderer {
     std::vector<render_spans::Span> spans;   // one column's, in paint order
     std::vector<render_spans::Piece> pieces, next_pieces;  // ColumnEvents' scratch
     std::vector<render_spans::Event> events;  // every column's colour changes
-    std::vector<const render_spans::Event*> sorted;  // FillRows: events by row
-    std::vector<int> event_at;               // FillRows: per row + 1, offsets into sorted
+    std::vector<int> event_head, event_next;  // FillRows: the events of each row, as lists
     std::vector<std::uint8_t> row_rgb;       // FillRows: each column's current colour
     std::vector<std::uint8_t> row_mask;      // FillRows: 0xff x 3 where column x is covered
     std::vector<std::uint8_t> zero_noise;    // FillRows: a row of zeros when there is no noise
