@@ -26,7 +26,9 @@ def wilson(successes, n, z=Z95):
     denom = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / denom
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # The interval contains p; rounding can put an end a few ulps past it (0/6 gave a low end of
+    # 1e-17), which made the plots' error bars negative.
+    return min(p, max(0.0, centre - half)), max(p, min(1.0, centre + half))
 
 
 def _float(x):

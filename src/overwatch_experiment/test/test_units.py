@@ -141,6 +141,15 @@ class MetricsTest(TempDir):
 
 
 class SummaryTest(TempDir):
+    def test_wilson_interval_contains_the_rate(self):
+        for n in range(1, 301):
+            for k in range(n + 1):
+                lo, hi = summary.wilson(k, n)
+                self.assertLessEqual(lo, k / n, (k, n))
+                self.assertGreaterEqual(hi, k / n, (k, n))
+                self.assertGreaterEqual(lo, 0.0)
+                self.assertLessEqual(hi, 1.0)
+
     def test_wilson_interval(self):
         lo, hi = summary.wilson(19, 20)
         self.assertAlmostEqual(lo, 0.7639, places=3)

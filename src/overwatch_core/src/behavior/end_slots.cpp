@@ -76,18 +76,22 @@ double Approach(double a, double arc_m, const SideRoom& room, double body_radius
   if (!std::isfinite(side_room) || s < 1e-9) return kApproachM;
   return std::clamp(Lateral(side_room, body_radius_m) / s - arc_m, 0.0, kApproachM);
 }
+
+double HalfFan(double arc_m, double body_radius_m) {
+  // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane.
+  return std::min(kMaxFanRad, std::acos(std::min(1.0, (body_radius_m + kWallGapM) / arc_m)));
+}
 }  // namespace
 
 double EndZoneDepth(double radius_m, double body_radius_m) {
-  return SlotArc(radius_m, body_radius_m) + kApproachM + body_radius_m;
+  const double arc = SlotArc(radius_m, body_radius_m);
+  return (arc + kApproachM) * std::cos(HalfFan(arc, body_radius_m)) + body_radius_m;
 }
 
 std::vector<EndSpot> EndSlots(const EndGeometry& g) {
   const double arc = SlotArc(g.radius_m, g.body_radius_m);
-  // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane, and
-  // arc*sin(a) along it from the beacon.
-  const double wall_ratio = std::min(1.0, (g.body_radius_m + kWallGapM) / arc);
-  const double half_fan = std::min(kMaxFanRad, std::acos(wall_ratio));
+  // A slot at angle a is arc*sin(a) along the wall from the beacon.
+  const double half_fan = HalfFan(arc, g.body_radius_m);
   const double hi = SideLimit(g.side_room.ccw_m, arc, g.body_radius_m, half_fan);
   const double lo = -SideLimit(g.side_room.cw_m, arc, g.body_radius_m, half_fan);
   const double centre = 0.5 * (hi + lo);  // 0 and half_fan exactly when neither side limits

@@ -95,12 +95,15 @@ TEST(EndSlots, ACornerNarrowsTheFanOnItsSideOnly) {
   }
 }
 
-TEST(EndSlots, EndZoneDepthReachesTheFarthestStagingPointAndABody) {
+TEST(EndSlots, EndZoneDepthReachesTheOutermostStagingPointsAndABody) {
+  const Eigen::Vector2d beacon(15.95, 6.0);
   for (std::size_t team = 3; team <= 5; ++team) {
     const EndGeometry g = Geometry(team);
-    double farthest = 0;
-    for (const EndSpot& s : EndSlots(g)) farthest = std::max(farthest, s.arc_m + s.approach_m);
-    EXPECT_NEAR(EndZoneDepth(g.radius_m, kBody), farthest + kBody, 1e-12);
+    const std::vector<EndSpot> slots = EndSlots(g);
+    for (const EndSpot& edge : {slots.front(), slots.back()}) {
+      EXPECT_NEAR(EndZoneDepth(g.radius_m, kBody),
+                  InFrontOfWall(edge.StagingAt(beacon), beacon, g.facing_rad) + kBody, 1e-9);
+    }
   }
 }
 

@@ -60,8 +60,10 @@ struct SideRoom {
   double cw_m = std::numeric_limits<double>::infinity();
 };
 
-// The depth in front of the beacon's wall the end zone of a team with this radius uses: the
-// farthest staging point plus a body. What the briefing's SideRoom must be measured over.
+// The band in front of the beacon's wall where what ends the wall sideways matters to a team
+// with this radius: out to the outermost slots' staging points (at the edges of the unlimited
+// fan), plus a body. The briefing's SideRoom is measured over it; farther out, walls and
+// obstacles are for the approach to avoid, not a limit of the fan.
 double EndZoneDepth(double radius_m, double body_radius_m);
 
 // What every robot of the team shares about the end: all of it equal on every robot.
