@@ -86,9 +86,12 @@ std::optional<EndSpot> BoundForward::TeamEndSpot(const WorldModel& world) const 
   geometry.team_size = request_.team_size;
   geometry.radius_m = options_.endpoint_radius_m;
   geometry.body_radius_m = options_.robot.base.radius_m;
-  geometry.facing_rad = options_.beacon_facing_rad && world.has_compass()
-                            ? world.ToOdom(*options_.beacon_facing_rad)
-                            : FacingFromTeam(self, *world.endpoint(), teammates);
+  if (options_.beacon_facing_rad && world.has_compass()) {
+    geometry.facing_rad = world.ToOdom(*options_.beacon_facing_rad);
+    geometry.side_room = options_.beacon_side_room;
+  } else {
+    geometry.facing_rad = FacingFromTeam(self, *world.endpoint(), teammates);
+  }
   return ChooseEndSpot(self, *world.endpoint(), teammates, geometry);
 }
 
@@ -185,13 +188,11 @@ void BoundForward::FinishScan(const WorldModel& world) {
     for (const WorldModel::TeammateFix& mate : world.TeammatePositions()) {
       teammates.push_back(mate.position);
     }
-    std::vector<WallSegment> walls = walls_;
-    if (team_ && team_->enabled()) {
-      const std::vector<WallSegment> shared = TeamWalls(team_->segments(), *endpoint);
-      walls.insert(walls.end(), shared.begin(), shared.end());
-    }
-    cover_ = ChooseCover(walls, world.pose().position(), *endpoint, teammates,
-                         CoverChoiceOptions::From(options_));
+    const CoverChoiceOptions choice = CoverChoiceOptions::From(options_);
+    cover_ = team_ && team_->enabled()
+                 ? ChooseCoverWithTeam(walls_, team_->segments(), world.pose().position(),
+                                       *endpoint, teammates, choice)
+                 : ChooseCover(walls_, world.pose().position(), *endpoint, teammates, choice);
   }
   Enter(cover_ ? BoundPhase::kToWall : BoundPhase::kToWaypoint, world);
 }
