@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 
 #include "layout.hpp"
@@ -227,12 +226,14 @@ std::optional<Difficulty> ParseDifficulty(std::string_view text) {
 
 GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficulty, int robots) {
   if (robots < kMinRobots || robots > kMaxRobots) {
-    throw std::invalid_argument("robots: " + std::to_string(robots) + ": must be 2 to 5");
+    throw std::invalid_argument("robots: " + std::to_string(robots) + ": must be " +
+                                std::to_string(kMinRobots) + " to " + std::to_string(kMaxRobots));
   }
-  char name[96];
-  std::snprintf(name, sizeof name, "%s_%llu_%03d", std::string(to_string(difficulty)).c_str(),
+  char stem[96];
+  std::snprintf(stem, sizeof stem, "%s_%llu_%03d", std::string(to_string(difficulty)).c_str(),
                 static_cast<unsigned long long>(seed), index);
-  if (robots != 2) std::snprintf(name + std::strlen(name), sizeof name - std::strlen(name), "_n%d", robots);
+  const std::string name =
+      std::string(stem) + (robots == kMinRobots ? "" : "_n" + std::to_string(robots));
   const std::uint64_t base = Mix(Mix(seed) ^ (static_cast<std::uint64_t>(index) << 8) ^
                                  static_cast<std::uint64_t>(difficulty));
   for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
@@ -250,7 +251,7 @@ GeneratedArena GenerateArena(std::uint64_t seed, int index, Difficulty difficult
     }
     if (CorridorCheck(out.arena).solvable) return out;
   }
-  throw std::runtime_error(std::string("overwatch arena: no valid, solvable layout for ") + name);
+  throw std::runtime_error("overwatch arena: no valid, solvable layout for " + name);
 }
 
 std::vector<GeneratedArena> GenerateArenas(std::uint64_t seed, int count, Difficulty difficulty,

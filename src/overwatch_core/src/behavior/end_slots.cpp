@@ -36,22 +36,6 @@ double PathRoom(const Eigen::Vector2d& self, const Eigen::Vector2d& staging,
   return nearest;
 }
 
-}  // namespace
-
-double TeamEndpointRadius(double base_m, std::size_t team_size) {
-  assert(team_size >= 2);
-  return base_m + kRadiusPerRobotM * static_cast<double>(team_size - 2);
-}
-
-Eigen::Vector2d EndSpot::At(const Eigen::Vector2d& endpoint) const {
-  return endpoint + arc_m * Ray(angle_rad);
-}
-
-Eigen::Vector2d EndSpot::StagingAt(const Eigen::Vector2d& endpoint) const {
-  return endpoint + (arc_m + approach_m) * Ray(angle_rad);
-}
-
-namespace {
 double SlotArc(double radius_m, double body_radius_m) {
   return std::max(radius_m - kArcMarginM, 2.0 * body_radius_m);
 }
@@ -82,6 +66,19 @@ double HalfFan(double arc_m, double body_radius_m) {
   return std::min(kMaxFanRad, std::acos(std::min(1.0, (body_radius_m + kWallGapM) / arc_m)));
 }
 }  // namespace
+
+double TeamEndpointRadius(double base_m, std::size_t team_size) {
+  assert(team_size >= 2);
+  return base_m + kRadiusPerRobotM * static_cast<double>(team_size - 2);
+}
+
+Eigen::Vector2d EndSpot::At(const Eigen::Vector2d& endpoint) const {
+  return endpoint + arc_m * Ray(angle_rad);
+}
+
+Eigen::Vector2d EndSpot::StagingAt(const Eigen::Vector2d& endpoint) const {
+  return endpoint + (arc_m + approach_m) * Ray(angle_rad);
+}
 
 double EndZoneDepth(double radius_m, double body_radius_m) {
   const double arc = SlotArc(radius_m, body_radius_m);
