@@ -7,13 +7,17 @@
 #   deploy/launch_robot.sh ROBOT --team NAME[,NAME...] [--vendor fastdds|cyclonedds] [--domain N]
 #                          [--backend sim] [--world-socket PATH] [--out-dir DIR]
 #                          [--max-sim-time S] [--robot-config FILE] [--secure KEYSTORE]
-#                          [--netns LAB] [--beacon-facing-deg DEG] [--share-cover on|off]
+#                          [--netns LAB] [--beacon-facing-deg DEG] [--beacon-side-room-m CCW,CW]
+#                          [--share-cover on|off]
 #
 # --team: the other robots of the team (1 to 4 names; the behavior checks them); --companion NAME
 # is the same as --team NAME (a pair).
 # --beacon-facing-deg: the compass direction the beacon faces (launch_sim takes it from the
 # arena: `overwatch_world --arena FILE --print-beacon-facing`); a team of 3 or more anchors its
 # END slots on it (docs/behavior.md, "END slots").
+# --beacon-side-room-m: with the facing, the free wall either side of the beacon, metres or inf
+# (launch_sim: `overwatch_world --arena FILE --print-beacon-side-room`); keeps the slots off a
+# corner.
 # --share-cover: passed to the behavior (shared cover sightings, issue 12 §2; default: the
 # behavior's, off).
 # --robot-config: the robot's calibration for its bridge and behavior (default: the installed
@@ -27,7 +31,7 @@ set -euo pipefail
 OW_SELF=launch_robot
 source "$(dirname "${BASH_SOURCE[0]}")/lib_launch.sh"
 
-usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; }
 
 robot="${1:-}"
 if [ "$robot" = "-h" ] || [ "$robot" = "--help" ]; then usage; exit 0; fi
@@ -38,7 +42,7 @@ fi
 shift
 team="" vendor="fastdds" domain="${ROS_DOMAIN_ID:-0}" backend="sim"
 world_socket="" out_dir="" max_sim_time="" robot_config="" secure="" netns="" beacon_facing=""
-share_cover=""
+share_cover="" side_room=""
 while [ $# -gt 0 ]; do
   if [[ "$1" == --* && "$1" != --help && $# -lt 2 ]]; then
     echo "launch_robot: option '$1' needs a value" >&2; exit 2
@@ -52,6 +56,7 @@ while [ $# -gt 0 ]; do
     --out-dir) out_dir="$2"; shift 2 ;;
     --max-sim-time) max_sim_time="$2"; shift 2 ;;
     --beacon-facing-deg) beacon_facing="$2"; shift 2 ;;
+    --beacon-side-room-m) side_room="$2"; shift 2 ;;
     --share-cover) share_cover="$2"; shift 2 ;;
     --robot-config) robot_config="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
@@ -126,6 +131,7 @@ behavior_args=(--robot "$robot" --domain "$domain" --log "$out_dir/${robot}_beha
 [ -n "$team" ] && behavior_args+=(--team "$team")
 [ -n "$max_sim_time" ] && behavior_args+=(--max-sim-time "$max_sim_time")
 [ -n "$beacon_facing" ] && behavior_args+=(--beacon-facing-deg "$beacon_facing")
+[ -n "$side_room" ] && behavior_args+=(--beacon-side-room-m "$side_room")
 [ -n "$share_cover" ] && behavior_args+=(--share-cover "$share_cover")
 ow_enclave "/$robot/behavior"
 ow_start behavior "$out_dir/${robot}_behavior.log" "${in_ns[@]+"${in_ns[@]}"}" overwatch_behavior \

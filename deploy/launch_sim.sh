@@ -91,6 +91,7 @@ if [ -n "$record_exclude" ] && [ -z "$record" ]; then
 robots=$(overwatch_world --arena "$arena" "${robot_args[@]}" --list-robots) || exit 2
 extent=$(overwatch_world --arena "$arena" --print-extent) || exit 2
 facing=$(overwatch_world --arena "$arena" --print-beacon-facing) || exit 2  # the behaviors' briefing
+side_room=$(overwatch_world --arena "$arena" "${robot_args[@]}" --print-beacon-side-room) || exit 2
 # --vendor r4=fastdds,r5=cyclonedds: per-robot vendor; robots not named use fastdds.
 declare -A vendor_of=()
 for r in $robots; do vendor_of[$r]=fastdds; done
@@ -192,7 +193,7 @@ for r in $robots; do
   ow_start "robot_$r" "$out_dir/${r}_launch.log" "$HERE/launch_robot.sh" "$r" \
     --team "$team" --vendor "${vendor_of[$r]}" --domain "$domain" \
     --world-socket "$run_dir/$r.sock" --out-dir "$out_dir" --max-sim-time "$max_sim_time" \
-    --beacon-facing-deg "$facing" --share-cover "$share_cover" \
+    --beacon-facing-deg "$facing" --beacon-side-room-m "$side_room" --share-cover "$share_cover" \
     "${robot_netns[@]+"${robot_netns[@]}"}" "${robot_args[@]}"
   robot_pids+=("$(ow_pid "robot_$r")")
   echo "launch_sim: $r on ${vendor_of[$r]}"

@@ -152,7 +152,8 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_executable(overwatch_nodes_cli_test test/cli_bad_input_test.cpp)
   overwatch_target_defaults(overwatch_nodes_cli_test)
-  target_link_libraries(overwatch_nodes_cli_test PRIVATE GTest::gtest GTest::gtest_main)
+  target_link_libraries(overwatch_nodes_cli_test PRIVATE overwatch_nodes_world GTest::gtest
+    GTest::gtest_main)
   target_compile_definitions(overwatch_nodes_cli_test PRIVATE
     OVERWATCH_NODES_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     OVERWATCH_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../..")

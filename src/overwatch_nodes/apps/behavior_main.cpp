@@ -3,11 +3,15 @@
 //   overwatch_behavior --robot r4 --team r5[,r6...] [--domain N] [--log FILE.jsonl]
 //                      [--robot-config FILE] [--max-sim-time S] [--linger S] [--use-ladar]
 //                      [--lease-ms N] [--companion-timeout S] [--companion-silence S]
+//                      [--beacon-facing-deg DEG [--beacon-side-room-m CCW,CW]]
 //                      [--share-cover on|off] [--log-level L]
 // --team: the other robots of the team (1 to 4 robot names, distinct, not --robot); one message
 // reader each. --companion NAME is the same as --team NAME (a pair), kept for the pair's
 // scripts and tests; give one of the two.
 // --robot-config: this robot's calibration (default: the installed ATRV-Jr).
+// --beacon-side-room-m: with the facing, the free wall either side of the beacon in metres
+// ("inf": no limit), as `overwatch_world --print-beacon-side-room` prints it; keeps a team's END
+// slots off a corner (docs/behavior.md).
 // --share-cover: send this robot's cover sightings on rt/map/cover and use its teammates'
 // (issue 12 §2); default off, as `overwatch mission --share-cover`.
 // Logs through overwatch_log as node "<robot>/behavior" (--log-level, else OVERWATCH_LOG_LEVEL);
@@ -18,7 +22,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -44,11 +50,35 @@ struct Args {
   std::string team;       // "r5,r6" as given
   std::string companion;  // --companion: a team of one
   std::string share_cover = "off";  // --share-cover on|off
+  std::string side_room;  // --beacon-side-room-m CCW,CW as given
   std::string log;
   std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
   overwatch::robot::RobotConfig config;  // loaded from robot_config at parse time
 };
+
+// "CCW,CW", each a number of metres or "inf"; the range is BehaviorNodeOptions::Validate's.
+overwatch::behavior::SideRoom ParseSideRoom(const std::string& text) {
+  const auto bad = [&text]() {
+    return std::invalid_argument("--beacon-side-room-m: '" + text +
+                                 "' is not CCW,CW (two lengths in metres, or inf)");
+  };
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) throw bad();
+  const auto length = [&bad](const std::string& s) {
+    if (s == "inf") return std::numeric_limits<double>::infinity();
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(s, &used);
+    } catch (const std::exception&) {
+      throw bad();
+    }
+    if (used != s.size() || !std::isfinite(v)) throw bad();
+    return v;
+  };
+  return {length(text.substr(0, comma)), length(text.substr(comma + 1))};
+}
 
 int ExitCode(EndReason reason) {
   switch (reason) {
@@ -130,6 +160,9 @@ int main(int argc, char** argv) {
                  "compass direction the beacon faces, degrees (launch_sim takes it from the "
                  "arena); anchors a team's END slots")
       ->check(CLI::Range(-360.0, 360.0));
+  app.add_option("--beacon-side-room-m", args.side_room,
+                 "CCW,CW: the free wall either side of the beacon, metres or inf (launch_sim "
+                 "takes it from the arena)");
   app.add_option("--lease-ms", args.lease_ms, "liveliness lease of the message lines, ms")
       ->check(CLI::Range(100, 60000));
   app.add_option("--share-cover", args.share_cover,
@@ -142,6 +175,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--share-cover: '" + args.share_cover + "' is not on or off");
     }
     args.behavior.share_cover = args.share_cover == "on";
+    if (!args.side_room.empty()) args.behavior.beacon_side_room = ParseSideRoom(args.side_room);
     if (args.team.empty() && args.companion.empty()) {
       throw std::invalid_argument("--team: required (or --companion NAME for a pair)");
     }

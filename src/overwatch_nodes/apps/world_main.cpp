@@ -3,6 +3,7 @@
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //                   [--robot-config FILE] [--log-level L]
 //   overwatch_world --arena FILE --list-robots | --print-extent | --print-beacon-facing
+//                   | --print-beacon-side-room [--endpoint-radius R]
 //                   [--wait-readers N] [--start-timeout S]
 // Serves each robot's bridge on <socket-dir>/<robot>.sock, publishes rt/clock, and runs until
 // SIGINT/SIGTERM (or --max-sim-time). Sim time is held at 0 until every robot's bridge is
@@ -25,6 +26,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "overwatch/core/behavior/behavior_options.hpp"
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/nodes/cli_exit.hpp"
 #include "overwatch/dds/conversions.hpp"
 #include "overwatch/dds/errors.hpp"
@@ -39,6 +42,7 @@
 #include "overwatch/nodes/world/world_server.hpp"
 #include "overwatch/robot/robot_config.hpp"
 #include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/beacon_room.hpp"
 #include "overwatch/sim/world.hpp"
 #include "overwatch/util/config_error.hpp"
 
@@ -56,6 +60,9 @@ struct Args {
   bool list_robots = false;
   bool print_extent = false;
   bool print_beacon_facing = false;
+  bool print_beacon_side_room = false;
+  // A pair's endpoint radius (the behavior node's --endpoint-radius), for the side room only.
+  double endpoint_radius_m = overwatch::behavior::BehaviorOptions{}.endpoint_radius_m;
   int domain = 0;
   int wait_readers = 0;
   double start_timeout_s = 0;  // wall seconds the start gate may stay shut; 0: forever
@@ -89,6 +96,17 @@ int Run(const Args& args, overwatch::nodes::ShutdownSignal& shutdown) {
   }
   if (args.print_beacon_facing) {  // the behaviors' briefing: their END slots are anchored on it
     std::cout << arena.endpoint.facing_rad * 180.0 / M_PI << '\n';
+    return 0;
+  }
+  if (args.print_beacon_side_room) {
+    // The behaviors' briefing with the facing (behavior --beacon-side-room-m): the free wall
+    // either side of the beacon over the team's end zone, as `overwatch mission` measures it
+    // (sim/beacon_room.hpp). Shortest round-trip decimals, "inf" for no limit.
+    const double radius_m =
+        overwatch::behavior::TeamEndpointRadius(args.endpoint_radius_m, arena.robots.size());
+    const overwatch::sim::BeaconSideRoom room = overwatch::sim::MeasureBeaconSideRoom(
+        arena, overwatch::behavior::EndZoneDepth(radius_m, robot.base.radius_m));
+    fmt::print("{},{}\n", room.ccw_m, room.cw_m);
     return 0;
   }
   if (args.print_extent) {  // the room with a 1 m margin, for the map server's --extent
@@ -170,6 +188,12 @@ int main(int argc, char** argv) {
                "print the room with a 1 m margin as X0,Y0,X1,Y1 and exit");
   app.add_flag("--print-beacon-facing", args.print_beacon_facing,
                "print the compass direction the beacon faces, degrees, and exit");
+  app.add_flag("--print-beacon-side-room", args.print_beacon_side_room,
+               "print the free wall either side of the beacon as CCW,CW metres and exit");
+  app.add_option("--endpoint-radius", args.endpoint_radius_m,
+                 "with --print-beacon-side-room: a pair's endpoint radius, metres")
+      ->check(CLI::Range(0.5, 10.0))
+      ->capture_default_str();
   app.add_option("--domain", args.domain, "DDS domain id")
       ->check(CLI::Range(0, overwatch::dds::kMaxDomainId));
   app.add_option("--wait-readers", args.wait_readers,

@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "overwatch/core/behavior/end_slots.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/sim/arena.hpp"
+#include "overwatch/sim/beacon_room.hpp"
 #include "process_harness.hpp"
 #include "temp_dir.hpp"
 
@@ -143,6 +147,45 @@ TEST(WorldStart, NoBridgeWithinTheStartTimeoutEndsTheWorldWithExit1NamingTheMiss
   EXPECT_NE(out.find("rt/clock has 0 of 4 readers"), std::string::npos) << out;
 }
 
+// Not bad input: the briefing launch_sim takes from the world for the behaviors (END slots off a
+// corner). It must be what `overwatch mission` measures (default_controller.cpp) for the same
+// arena, team size and robot, so that both runs brief their robots alike.
+TEST(WorldBriefing, PrintsTheBeaconSideRoomTheInProcessRunnerMeasures) {
+  TempDir dir;
+  std::string corner = ReadAll(Lab());  // the beacon 1 m from the room's south-east corner
+  corner.replace(corner.find("at: [11.95, 4.0]"), 16, "at: [11.95, 1.0]");
+  Write(dir / "corner.yaml", corner);
+  const std::string root = OVERWATCH_SOURCE_ROOT;
+  const ::overwatch::robot::RobotConfig robot =
+      ::overwatch::robot::LoadRobotConfig(::overwatch::robot::DefaultRobotConfigPath());
+  int run = 0;
+  for (const std::string& file :
+       {dir / "corner.yaml", Lab(), root + "/config/arenas/squad.yaml"}) {
+    const std::vector<std::string> argv{std::string(OVERWATCH_NODES_BIN_DIR) + "/overwatch_world",
+                                        "--arena", file, "--print-beacon-side-room"};
+    Child child(argv, NodeEnvironment(), dir / ("side_room" + std::to_string(++run) + ".log"),
+                /*own_group=*/true);
+    const std::optional<int> code = child.WaitExit(milliseconds(15000));
+    const std::string out = child.Log();
+    ASSERT_TRUE(code.has_value()) << file << ": still running after 15 s";
+    ASSERT_EQ(*code, 0) << file << ": " << out;
+    const ::overwatch::sim::Arena arena = ::overwatch::sim::LoadTeamArena(file);
+    const ::overwatch::sim::BeaconSideRoom want = ::overwatch::sim::MeasureBeaconSideRoom(
+        arena, ::overwatch::behavior::EndZoneDepth(
+                   ::overwatch::behavior::TeamEndpointRadius(1.5, arena.robots.size()),
+                   robot.base.radius_m));
+    const std::size_t comma = out.find(',');
+    ASSERT_NE(comma, std::string::npos) << file << ": " << out;
+    // Shortest round-trip decimals: the exact doubles come back.
+    EXPECT_EQ(std::stod(out.substr(0, comma)), want.ccw_m) << file << ": " << out;
+    EXPECT_EQ(std::stod(out.substr(comma + 1)), want.cw_m) << file << ": " << out;
+    if (file == dir / "corner.yaml") {  // south of the beacon, 1 m of wall; north, 7 m
+      EXPECT_LT(want.ccw_m, 1.01) << out;
+      EXPECT_GT(want.cw_m, 5.0) << out;
+    }
+  }
+}
+
 // Shorthands for the tables.
 const std::string kWorld = "@BIN@/overwatch_world";
 const std::string kBridge = "@BIN@/overwatch_bridge";
@@ -165,6 +208,9 @@ std::vector<BadInput> WorldCases() {
       {"world_domain_999", {kWorld, "--arena", lab, "--domain", "999"}, {"--domain", "999"}},
       {"world_domain_minus_1", {kWorld, "--arena", lab, "--domain", "-1"}, {"--domain", "-1"}},
       {"world_rtf_0", {kWorld, "--arena", lab, "--rtf", "0"}, {"rtf", "= 0"}},
+      {"world_side_room_radius_0_1",
+       {kWorld, "--arena", lab, "--print-beacon-side-room", "--endpoint-radius", "0.1"},
+       {"--endpoint-radius", "0.1"}},
       {"world_rtf_minus_1", {kWorld, "--arena", lab, "--rtf", "-1"}, {"rtf", "-1"}},
       {"world_rtf_nan", {kWorld, "--arena", lab, "--rtf", "nan"}, {"rtf", "nan"}},
       {"world_rtf_text", {kWorld, "--arena", lab, "--rtf", "fast"}, {"--rtf", "fast"}},
@@ -254,6 +300,14 @@ std::vector<BadInput> BehaviorCases() {
       {"behavior_team_missing", {kBehavior, "--robot", "r4"}, {"--team", "required"}},
       {"behavior_share_cover_yes", with({"--share-cover", "yes"}),
        {"--share-cover", "'yes'", "not on or off"}},
+      {"behavior_side_room_one_value", with({"--beacon-side-room-m", "2.5"}),
+       {"--beacon-side-room-m", "'2.5'", "CCW,CW"}},
+      {"behavior_side_room_word", with({"--beacon-side-room-m", "2.5,wide"}),
+       {"--beacon-side-room-m", "'2.5,wide'"}},
+      {"behavior_side_room_nan", with({"--beacon-side-room-m", "nan,1"}),
+       {"--beacon-side-room-m", "'nan,1'"}},
+      {"behavior_side_room_negative", with({"--beacon-side-room-m=-1,inf"}),
+       {"beacon_side_room.ccw_m", "-1"}},
       {"behavior_team_has_robot", {kBehavior, "--robot", "r4", "--team", "r5,r4"},
        {"team 'r5,r4'", "'r4' is the robot itself"}},
       {"behavior_team_duplicate", {kBehavior, "--robot", "r4", "--team", "r5,r6,r5"},

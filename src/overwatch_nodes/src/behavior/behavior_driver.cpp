@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "overwatch/core/behavior/end_slots.hpp"
@@ -56,6 +57,10 @@ void BehaviorNodeOptions::Validate() const {
   RequireIn("companion_silence_s", companion_silence_s, 2.0, 3600.0, false);
   RequireIn("endpoint_radius_m", endpoint_radius_m, 0.5, 10.0, false);
   if (beacon_facing_deg) RequireIn("beacon_facing_deg", *beacon_facing_deg, -360.0, 360.0, false);
+  for (const auto& [name, side] : {std::pair{"beacon_side_room.ccw_m", beacon_side_room.ccw_m},
+                                   std::pair{"beacon_side_room.cw_m", beacon_side_room.cw_m}}) {
+    if (side != std::numeric_limits<double>::infinity()) RequireIn(name, side, 0.0, 1000.0, false);
+  }
 }
 
 BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,
@@ -158,6 +163,7 @@ std::unique_ptr<behavior::Controller> MakeMissionController(const BehaviorNodeOp
   if (options.beacon_facing_deg) {
     briefing.beacon_facing_rad = *options.beacon_facing_deg * M_PI / 180.0;
   }
+  briefing.beacon_side_room = options.beacon_side_room;
   return behavior::MakeBoundingController(briefing);
 }
 

@@ -25,6 +25,7 @@
 
 #include "overwatch/core/behavior/behavior_io.hpp"
 #include "overwatch/core/behavior/controller.hpp"
+#include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/util/periodic.hpp"
 #include "overwatch/nodes/behavior/team_monitor.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
@@ -49,6 +50,10 @@ struct BehaviorNodeOptions {
   // faces, in degrees ([-360, 360]; unset: END slots are anchored on the team's start instead).
   double endpoint_radius_m = 1.5;
   std::optional<double> beacon_facing_deg;
+  // With the facing: the free wall either side of the beacon (behavior::SideRoom, metres each
+  // in [0, 1000] or +inf; launch_sim takes it from `overwatch_world --print-beacon-side-room`).
+  // Unlimited when not given, as before the briefing had it.
+  behavior::SideRoom beacon_side_room;
   // Shared cover (issue 12 §2, BehaviorOptions::share_cover): the behavior sends its cover
   // sightings and uses its teammates'. Off by default, as `overwatch mission --share-cover`.
   bool share_cover = false;
