@@ -16,7 +16,7 @@ endif()
 
 find_package(overwatch_cmake REQUIRED)
 find_package(overwatch_idlgen REQUIRED)  # a build tool (the idlc plugin), not code under test
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -96,7 +96,7 @@ file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_core/src/map/*.cp
 overwatch_fuzz_library(fuzz_core
   SOURCES ${FUZZ_CORE_SOURCES}
   INCLUDES ${PKG}/overwatch_core/include
-  LIBS fuzz_robot opencv_core opencv_imgproc Eigen3::Eigen)
+  LIBS fuzz_robot opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen)
 file(GLOB FUZZ_CONVERSIONS_SOURCES CONFIGURE_DEPENDS ${PKG}/overwatch_dds/src/conversions_*.cpp)
 overwatch_fuzz_library(fuzz_dds_conversions
   SOURCES ${FUZZ_CONVERSIONS_SOURCES}

@@ -32,6 +32,14 @@ map::SharedMap SmallMap() {
 
 }  // namespace
 
+void CheckStamp(const msgs::Time& t) {
+  const std::int64_t ns = dds::ToNanoseconds(t);
+  if (t.nanosec < 1'000'000'000u) {
+    const msgs::Time back = dds::ToTime(ns);
+    OW_FUZZ_CHECK(back == t, std::to_string(t.sec) + " s " + std::to_string(t.nanosec) + " ns");
+  }
+}
+
 void CheckToCore(const msgs::Image& image) {
   CheckStamp(image.header.stamp);
   const int channels = image.encoding == "mono8" ? 1
