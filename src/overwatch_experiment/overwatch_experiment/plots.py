@@ -43,7 +43,7 @@ def _finish(ax, title, xlabel, ylabel, legend_title):
 
 def _save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    fig.savefig(path, dpi=90, bbox_inches="tight")  # legends placed outside the axes too
     plt.close(fig)
 
 
@@ -114,25 +114,29 @@ def inproc_vs_dds(cells, path):
     inproc = {key(c): c for c in cells if c["transport"] == "inproc"}
     dds = [c for c in cells if c["transport"] == "dds" and key(c) in inproc]
     series = _series(dds, lambda c: f"dds {c['vendor']} qos {c['qos']}")
-    fig, (ax_s, ax_t) = plt.subplots(1, 2, figsize=(11, 3.8))
     cell_keys = sorted({key(c) for c in dds})
+    # One above the other, each wide enough for every group of bars; one distinct colour per
+    # series (tab20: up to 20).
+    fig, (ax_s, ax_t) = plt.subplots(2, 1, figsize=(max(11.0, 0.9 * len(cell_keys)), 7.5))
+    colours = plt.get_cmap("tab20").colors
     labels = [f"{a}\n{d:g}ms {100 * l:g}%" for a, d, _, l in cell_keys]
     width = 0.8 / (len(series) + 1)
     for i, (name, group) in enumerate([("inproc", [inproc[k] for k in cell_keys])] +
                                       [(n, g) for n, g in series.items()]):
         by = {key(c): c for c in group}
         xs = [j + i * width for j in range(len(cell_keys))]
+        colour = colours[i % len(colours)]
         ax_s.bar(xs, [by[k]["success_rate"] if k in by else 0 for k in cell_keys], width,
-                 label=name)
+                 label=name, color=colour)
         ax_t.bar(xs, [(by[k]["median_sim_time_s"] or 0) if k in by else 0 for k in cell_keys],
-                 width, label=name)
+                 width, label=name, color=colour)
     for ax, ylabel in ((ax_s, "success rate"), (ax_t, "median mission time (sim s)")):
         ax.set_xticks([j + 0.4 - width / 2 for j in range(len(cell_keys))])
         ax.set_xticklabels(labels, fontsize=7)
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3, axis="y")
     ax_s.set_ylim(0, 1.05)
-    ax_s.legend(fontsize=7)
+    ax_t.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     if not cell_keys:
         ax_s.set_title("no cell ran on both transports", fontsize=9)
     fig.suptitle("in-process channel vs DDS, same cells (delay, loss per link)", fontsize=10)

@@ -19,10 +19,13 @@ std::vector<double> HandoffWaits(const std::vector<Transition>& transitions, dou
       open = false;
       continue;
     }
-    const bool someone_watches = std::any_of(state.begin(), state.end(), [](const auto& kv) {
-      return kv.second == State::kWatch;
-    });
-    if (tr.from == State::kBoundForward && someone_watches && !open) {
+    const auto anyone_in = [&state](State s) {
+      return std::any_of(state.begin(), state.end(), [s](const auto& kv) { return kv.second == s; });
+    };
+    // Not while another robot is bounding: over DDS the next mover's entry and this robot's
+    // arrival are often stamped with the same tick, in either order, and the team did not wait.
+    if (tr.from == State::kBoundForward && anyone_in(State::kWatch) &&
+        !anyone_in(State::kBoundForward) && !open) {
       open = true;
       open_s = tr.t_s;
     }
