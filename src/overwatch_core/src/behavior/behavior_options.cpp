@@ -1,7 +1,6 @@
 #include "overwatch/core/behavior/behavior_options.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -45,10 +44,7 @@ void BehaviorOptions::Validate() const {
   InRange(end_range_m, 0.3, 10.0, "end_range_m");
   InRange(end_lateral_m, 0.0, end_range_m, "end_lateral_m");
   if (beacon_facing_rad) InRange(*beacon_facing_rad, -7.0, 7.0, "beacon_facing_rad");
-  for (const auto& [side, name] : {std::pair{beacon_side_room.ccw_m, "beacon_side_room.ccw_m"},
-                                   std::pair{beacon_side_room.cw_m, "beacon_side_room.cw_m"}}) {
-    if (side != std::numeric_limits<double>::infinity()) InRange(side, 0.0, 1000.0, name);
-  }
+  beacon_side_room.Validate("BehaviorOptions.beacon_side_room");
   InRange(normal_speed_mps, 0.05, 2.0, "normal_speed_mps");
   InRange(danger_speed_mps, normal_speed_mps, 3.0, "danger_speed_mps");
   InRange(danger_hold_s, 0.5, 120.0, "danger_hold_s");

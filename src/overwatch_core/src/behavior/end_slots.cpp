@@ -4,6 +4,10 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+
+#include "overwatch/util/require.hpp"
 
 namespace overwatch::behavior {
 namespace {
@@ -149,6 +153,13 @@ double FacingFromTeam(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoi
   for (const Eigen::Vector2d& mate : teammates) team += mate;
   const Eigen::Vector2d back = team / static_cast<double>(teammates.size() + 1) - endpoint;
   return back.norm() > 1e-6 ? std::atan2(back.y(), back.x()) : 0.0;
+}
+
+void SideRoom::Validate(std::string_view owner) const {
+  for (const auto& [side, value] : {std::pair{".ccw_m", ccw_m}, std::pair{".cw_m", cw_m}}) {
+    if (value == std::numeric_limits<double>::infinity()) continue;
+    util::RequireInRange(std::string(owner) + side, value, util::Range::Closed(0.0, 1000.0));
+  }
 }
 
 }  // namespace overwatch::behavior

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "overwatch/core/behavior/end_slots.hpp"
@@ -57,10 +56,7 @@ void BehaviorNodeOptions::Validate() const {
   RequireIn("companion_silence_s", companion_silence_s, 2.0, 3600.0, false);
   RequireIn("endpoint_radius_m", endpoint_radius_m, 0.5, 10.0, false);
   if (beacon_facing_deg) RequireIn("beacon_facing_deg", *beacon_facing_deg, -360.0, 360.0, false);
-  for (const auto& [name, side] : {std::pair{"beacon_side_room.ccw_m", beacon_side_room.ccw_m},
-                                   std::pair{"beacon_side_room.cw_m", beacon_side_room.cw_m}}) {
-    if (side != std::numeric_limits<double>::infinity()) RequireIn(name, side, 0.0, 1000.0, false);
-  }
+  beacon_side_room.Validate("behavior.beacon_side_room");
 }
 
 BehaviorDriver::BehaviorDriver(const BehaviorNodeOptions& options,

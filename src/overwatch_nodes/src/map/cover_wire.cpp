@@ -11,14 +11,31 @@ namespace {
 
 bool InBounds(double v) { return std::isfinite(v) && std::abs(v) <= kMaxCoverCoordinateM; }
 
+// A sighting and a segment carry the same ends: a, b and whether each is cut, as ax..by, a_cut
+// and b_cut on the wire.
+template <typename Wire, typename Core>
+void PutEnds(const Core& c, Wire& w) {
+  w.ax = c.a.x();
+  w.ay = c.a.y();
+  w.bx = c.b.x();
+  w.by = c.b.y();
+  w.a_cut = c.a_cut;
+  w.b_cut = c.b_cut;
+}
+
+template <typename Core, typename Wire>
+void TakeEnds(const Wire& w, Core& c) {
+  c.a = {w.ax, w.ay};
+  c.b = {w.bx, w.by};
+  c.a_cut = w.a_cut;
+  c.b_cut = w.b_cut;
+}
+
 map::CoverSighting Decoded(const msgs::CoverSighting& m) {
   map::CoverSighting s;
   s.robot = m.robot;
   s.stamp_ns = dds::ToNanoseconds(m.header.stamp);
-  s.a = {m.ax, m.ay};
-  s.b = {m.bx, m.by};
-  s.a_cut = m.a_cut;
-  s.b_cut = m.b_cut;
+  TakeEnds(m, s);
   s.range_m = m.range;
   return s;
 }
@@ -29,12 +46,7 @@ msgs::CoverSighting ToCoverSightingMsg(const map::CoverSighting& s) {
   msgs::CoverSighting m;
   m.header = dds::MakeHeader(s.stamp_ns, "map");
   m.robot = s.robot;
-  m.ax = s.a.x();
-  m.ay = s.a.y();
-  m.bx = s.b.x();
-  m.by = s.b.y();
-  m.a_cut = s.a_cut;
-  m.b_cut = s.b_cut;
+  PutEnds(s, m);
   m.range = s.range_m;
   return m;
 }
@@ -66,12 +78,7 @@ msgs::CoverSegments ToCoverSegmentsMsg(const std::vector<map::CoverSegment>& seg
   for (std::size_t i = 0; i < n; ++i) {
     const map::CoverSegment& s = segments[i];
     msgs::CoverSegment w;
-    w.ax = s.a.x();
-    w.ay = s.a.y();
-    w.bx = s.b.x();
-    w.by = s.b.y();
-    w.a_cut = s.a_cut;
-    w.b_cut = s.b_cut;
+    PutEnds(s, w);
     w.sigma = s.sigma_m;
     w.sightings = static_cast<std::uint32_t>(s.sightings);
     const std::size_t robots = std::min(s.robots.size(), msgs::CoverSegment::kRobotsMaxSize);
@@ -89,10 +96,7 @@ std::vector<map::CoverSegment> ToCoverSegments(const msgs::CoverSegments& m) {
       continue;
     }
     map::CoverSegment s;
-    s.a = {w.ax, w.ay};
-    s.b = {w.bx, w.by};
-    s.a_cut = w.a_cut;
-    s.b_cut = w.b_cut;
+    TakeEnds(w, s);
     s.sigma_m = w.sigma;
     s.sightings = static_cast<int>(std::min<std::uint32_t>(w.sightings, 1u << 30));
     s.robots = w.robots;

@@ -25,6 +25,8 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <limits>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace overwatch::behavior {
@@ -58,6 +60,9 @@ struct EndSpot {
 struct SideRoom {
   double ccw_m = std::numeric_limits<double>::infinity();
   double cw_m = std::numeric_limits<double>::infinity();
+  // Each side +inf (not briefed) or in [0, 1000] m; else throws util::OptionError
+  // "<owner>.ccw_m = <value>: must be in [0, 1000]" (or .cw_m).
+  void Validate(std::string_view owner) const;
 };
 
 // The band in front of the beacon's wall where what ends the wall sideways matters to a team
