@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-fs::path Scratch(const std::string& name) {
+fs::path ArenaScratch(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / ("overwatch_arena_cli_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -39,7 +39,7 @@ std::string Read(const fs::path& p) {
   return s.str();
 }
 
-void ExpectBadInput(const ChildResult& r, const std::string& needle) {
+void ExpectArenaBadInput(const ChildResult& r, const std::string& needle) {
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -47,8 +47,8 @@ void ExpectBadInput(const ChildResult& r, const std::string& needle) {
 }
 
 TEST(ArenaCli, GenerateWritesArenasAndPreviewsDeterministically) {
-  const fs::path a = Scratch("gen_a");
-  const fs::path b = Scratch("gen_b");
+  const fs::path a = ArenaScratch("gen_a");
+  const fs::path b = ArenaScratch("gen_b");
   for (const auto& dir : {a, b}) {
     const auto r = Arena({"generate", "--count", "3", "--seed", "5", "--out", dir.string(),
                           "--difficulty", "hard"});
@@ -61,7 +61,7 @@ TEST(ArenaCli, GenerateWritesArenasAndPreviewsDeterministically) {
 }
 
 TEST(ArenaCli, BenchWritesResultsSummaryAndFailureSheet) {
-  const fs::path dir = Scratch("bench");
+  const fs::path dir = ArenaScratch("bench");
   ASSERT_EQ(Arena({"generate", "--count", "2", "--seed", "9", "--out", dir.string(),
                    "--difficulty", "easy"}).exit_code, 0);
   const auto r = Arena({"bench", dir.string(), "--seeds", "1", "--jobs", "2", "--out",
@@ -86,25 +86,25 @@ TEST(ArenaCli, BenchWritesResultsSummaryAndFailureSheet) {
 }
 
 TEST(ArenaCli, BadOptionsAreBadInputOnOneLine) {
-  const fs::path dir = Scratch("bad");
-  ExpectBadInput(Arena({"generate", "--count", "3", "--seed", "1", "--out", dir.string(),
+  const fs::path dir = ArenaScratch("bad");
+  ExpectArenaBadInput(Arena({"generate", "--count", "3", "--seed", "1", "--out", dir.string(),
                         "--difficulty", "brutal"}), "brutal");
-  ExpectBadInput(Arena({"generate", "--count", "0", "--seed", "1", "--out", dir.string()}), "--count");
-  ExpectBadInput(Arena({"generate", "--count", "2", "--out", dir.string()}), "--seed");
-  ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
+  ExpectArenaBadInput(Arena({"generate", "--count", "0", "--seed", "1", "--out", dir.string()}), "--count");
+  ExpectArenaBadInput(Arena({"generate", "--count", "2", "--out", dir.string()}), "--seed");
+  ExpectArenaBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
                         "--robots", "6"}), "--robots");
-  ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
+  ExpectArenaBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", dir.string(),
                         "--robots", "1"}), "--robots");
-  ExpectBadInput(Arena({"generate", "--count", "2", "--seed", "x", "--out", dir.string()}), "--seed");
-  ExpectBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", "/proc/nope"}), "/proc/nope");
-  ExpectBadInput(Arena({"bench", "/nonexistent/arenas"}), "/nonexistent/arenas");
-  ExpectBadInput(Arena({"bench", dir.string()}), "no *.yaml");
-  ExpectBadInput(Arena({"bench", dir.string(), "--seeds", "3-1"}), "--seeds");
-  ExpectBadInput(Arena({"bench", dir.string(), "--jobs", "0"}), "--jobs");
-  ExpectBadInput(Arena({"bench"}), "DIR");
-  ExpectBadInput(Arena({}), "subcommand");
+  ExpectArenaBadInput(Arena({"generate", "--count", "2", "--seed", "x", "--out", dir.string()}), "--seed");
+  ExpectArenaBadInput(Arena({"generate", "--count", "1", "--seed", "1", "--out", "/proc/nope"}), "/proc/nope");
+  ExpectArenaBadInput(Arena({"bench", "/nonexistent/arenas"}), "/nonexistent/arenas");
+  ExpectArenaBadInput(Arena({"bench", dir.string()}), "no *.yaml");
+  ExpectArenaBadInput(Arena({"bench", dir.string(), "--seeds", "3-1"}), "--seeds");
+  ExpectArenaBadInput(Arena({"bench", dir.string(), "--jobs", "0"}), "--jobs");
+  ExpectArenaBadInput(Arena({"bench"}), "DIR");
+  ExpectArenaBadInput(Arena({}), "subcommand");
   std::ofstream(dir / "broken.yaml") << "name: x\nsize: [4, abc]\n";
-  ExpectBadInput(Arena({"bench", dir.string()}), "broken.yaml");
+  ExpectArenaBadInput(Arena({"bench", dir.string()}), "broken.yaml");
 }
 
 }  // namespace

@@ -34,6 +34,9 @@ function(overwatch_test_timeout label out)
   set(${out} ${OVERWATCH_TEST_TIMEOUT_${label}} PARENT_SCOPE)
 endfunction()
 
+# Files per unity batch of a test executable (see overwatch_add_gtest); 1 or 0 turns batching off.
+set(OVERWATCH_TEST_UNITY_BATCH 8 CACHE STRING "Test sources per unity translation unit (<= 1: off)")
+
 # overwatch_add_gtest(<name> LABEL <label> SOURCES ... LIBS ... [RUN_SERIAL])
 #   One gtest executable, each TEST registered with CTest via gtest_discover_tests, with the
 #   label's timeout. One label per test: gtest_discover_tests (CMake 3.25) flattens list-valued
@@ -49,6 +52,14 @@ function(overwatch_add_gtest name)
   include(GoogleTest)
   add_executable(${name} ${ARG_SOURCES})
   overwatch_target_defaults(${name})
+  # Test sources are compiled in batches of OVERWATCH_TEST_UNITY_BATCH files per translation
+  # unit: most of a test file's compile time is gtest's headers and template instances, which
+  # a batch shares (about 4x less CPU for the tests). Contract for test files: names at
+  # namespace scope (anonymous namespaces included) must be unique within the executable.
+  if(OVERWATCH_TEST_UNITY_BATCH GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                                             UNITY_BUILD_BATCH_SIZE ${OVERWATCH_TEST_UNITY_BATCH})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   set(_props TIMEOUT ${_timeout} LABELS ${ARG_LABEL})
   if(ARG_RUN_SERIAL)

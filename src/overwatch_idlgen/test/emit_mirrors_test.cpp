@@ -7,7 +7,7 @@
 namespace overwatch::idlgen::test {
 namespace {
 
-bool Contains(const std::string& text, const std::string& part) {
+bool MirrorHas(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -25,27 +25,27 @@ TEST(Naming, MapsIdlNamesToEachSide) {
 TEST(Mirrors, StructHasEveryMemberItsCountBoundsAndEquality) {
   const Model model = DemoModel();
   const std::string text = MirrorHeaderText(model, Naming("demo::msgs"), "demo_msgs/msg/Reading.idl");
-  EXPECT_TRUE(Contains(text, "#include \"demo/msgs/demo_msgs/msg/Stamp.hpp\"\n"));
-  EXPECT_TRUE(Contains(text, "namespace demo::msgs {\n"));
-  EXPECT_TRUE(Contains(text, "struct Reading {\n  Stamp stamp;\n"
+  EXPECT_TRUE(MirrorHas(text, "#include \"demo/msgs/demo_msgs/msg/Stamp.hpp\"\n"));
+  EXPECT_TRUE(MirrorHas(text, "namespace demo::msgs {\n"));
+  EXPECT_TRUE(MirrorHas(text, "struct Reading {\n  Stamp stamp;\n"
                              "  std::string name;  // at most kNameMaxLength characters\n"
                              "  std::string note;\n  std::array<float, 3> values{};\n"
                              "  std::vector<std::uint8_t> data;\n"
                              "  std::vector<Stamp> history;  // at most kHistoryMaxSize elements\n"
                              "  std::vector<bool> flags;\n  std::vector<std::string> words;\n"
                              "  std::array<std::string, 2> codes{};  // each at most 4 characters\n"));
-  EXPECT_TRUE(Contains(text, "static constexpr std::size_t kMemberCount = 9;\n"));
-  EXPECT_TRUE(Contains(text, "static constexpr std::size_t kNameMaxLength = 8;\n"));
-  EXPECT_TRUE(Contains(text, "static constexpr std::size_t kHistoryMaxSize = 2;\n"));
-  EXPECT_TRUE(Contains(text, "  return a.stamp == b.stamp &&\n         a.name == b.name &&\n"));
-  EXPECT_TRUE(Contains(text, "         a.codes == b.codes;\n}\n"));
-  EXPECT_TRUE(Contains(text, "inline bool operator!=(const Reading& a, const Reading& b)"));
+  EXPECT_TRUE(MirrorHas(text, "static constexpr std::size_t kMemberCount = 9;\n"));
+  EXPECT_TRUE(MirrorHas(text, "static constexpr std::size_t kNameMaxLength = 8;\n"));
+  EXPECT_TRUE(MirrorHas(text, "static constexpr std::size_t kHistoryMaxSize = 2;\n"));
+  EXPECT_TRUE(MirrorHas(text, "  return a.stamp == b.stamp &&\n         a.name == b.name &&\n"));
+  EXPECT_TRUE(MirrorHas(text, "         a.codes == b.codes;\n}\n"));
+  EXPECT_TRUE(MirrorHas(text, "inline bool operator!=(const Reading& a, const Reading& b)"));
 }
 
 TEST(Mirrors, ConstantsKeepTheirModulesOneBlockPerRun) {
   const std::string text =
       MirrorHeaderText(DemoModel(), Naming("demo::msgs"), "demo_msgs/msg/Reading.idl");
-  EXPECT_TRUE(Contains(text, "inline constexpr std::uint32_t LIMIT = 3u;\n"
+  EXPECT_TRUE(MirrorHas(text, "inline constexpr std::uint32_t LIMIT = 3u;\n"
                              "namespace Reading_Constants {\n"
                              "inline constexpr std::uint8_t MODE = 1;\n"
                              "inline constexpr std::string_view TAG = \"t\";\n"
@@ -54,11 +54,11 @@ TEST(Mirrors, ConstantsKeepTheirModulesOneBlockPerRun) {
 
 TEST(Mirrors, TopicListHasOnlyTopicStructs) {
   const std::string text = TopicTypesHeaderText(DemoModel(), Naming("demo::msgs"));
-  EXPECT_TRUE(Contains(text, "#define DEMO_MSGS_FOR_EACH_TOPIC_TYPE(X) \\\n  X(::demo::msgs::Reading)\n"));
-  EXPECT_TRUE(Contains(text, "#define DEMO_MSGS_FOR_EACH_STRUCT(X) \\\n  X(::demo::msgs::Stamp) \\\n"
+  EXPECT_TRUE(MirrorHas(text, "#define DEMO_MSGS_FOR_EACH_TOPIC_TYPE(X) \\\n  X(::demo::msgs::Reading)\n"));
+  EXPECT_TRUE(MirrorHas(text, "#define DEMO_MSGS_FOR_EACH_STRUCT(X) \\\n  X(::demo::msgs::Stamp) \\\n"
                              "  X(::demo::msgs::Reading)\n"));
-  EXPECT_TRUE(Contains(text, "using TopicTypes = List<Reading>;"));
-  EXPECT_TRUE(Contains(text, "using AllStructs = List<Stamp, Reading>;"));
+  EXPECT_TRUE(MirrorHas(text, "using TopicTypes = List<Reading>;"));
+  EXPECT_TRUE(MirrorHas(text, "using AllStructs = List<Stamp, Reading>;"));
 }
 
 TEST(Model, ValidateNamesUnknownTypesAndNameClashes) {

@@ -10,7 +10,7 @@
 namespace overwatch::mission {
 namespace {
 
-constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kChannelMs = 1'000'000;
 
 protocol::RobotMessage Msg(const std::string& sender, std::uint32_t number) {
   return protocol::RobotMessage{sender, "MOVING " + std::to_string(number), 0, number};
@@ -38,10 +38,10 @@ TEST(MessageChannel, FixedDelayHoldsMessagesUntilDue) {
   ChannelOptions options;
   options.delay_s = 0.25;
   MessageChannel channel({"r4", "r5"}, options);
-  channel.Publish("r4", Msg("r4", 1), 100 * kMs);
-  EXPECT_TRUE(channel.Receive("r5", 349 * kMs).empty());
+  channel.Publish("r4", Msg("r4", 1), 100 * kChannelMs);
+  EXPECT_TRUE(channel.Receive("r5", 349 * kChannelMs).empty());
   EXPECT_EQ(channel.counts().in_flight, 1u);
-  EXPECT_EQ(channel.Receive("r5", 350 * kMs).size(), 1u);
+  EXPECT_EQ(channel.Receive("r5", 350 * kChannelMs).size(), 1u);
   EXPECT_EQ(channel.counts().in_flight, 0u);
 }
 
@@ -50,8 +50,8 @@ TEST(MessageChannel, JitterNeverReordersOneLine) {
   options.jitter_s = 0.5;
   options.seed = 7;
   MessageChannel channel({"r4", "r5"}, options);
-  for (std::uint32_t n = 1; n <= 50; ++n) channel.Publish("r4", Msg("r4", n), n * kMs);
-  const auto got = Numbers(channel.Receive("r5", 2000 * kMs));
+  for (std::uint32_t n = 1; n <= 50; ++n) channel.Publish("r4", Msg("r4", n), n * kChannelMs);
+  const auto got = Numbers(channel.Receive("r5", 2000 * kChannelMs));
   ASSERT_EQ(got.size(), 50u);
   for (std::uint32_t n = 1; n <= 50; ++n) EXPECT_EQ(got[n - 1], n);
 }
@@ -65,9 +65,9 @@ TEST(MessageChannel, JitterSpreadsLatencyOverItsRange) {
   // One message every 2 s, so the order floor never applies; poll at 1 ms to time deliveries.
   std::vector<double> latency_s;
   for (std::uint32_t n = 0; n < 100; ++n) {
-    const std::int64_t sent = n * 2000 * kMs;
+    const std::int64_t sent = n * 2000 * kChannelMs;
     channel.Publish("r4", Msg("r4", n + 1), sent);
-    for (std::int64_t t = sent; t < sent + 2000 * kMs; t += kMs) {
+    for (std::int64_t t = sent; t < sent + 2000 * kChannelMs; t += kChannelMs) {
       if (!channel.Receive("r5", t).empty()) {
         latency_s.push_back(static_cast<double>(t - sent) / 1e9);
         break;

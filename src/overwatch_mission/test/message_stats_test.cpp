@@ -5,7 +5,7 @@
 namespace overwatch::mission {
 namespace {
 
-protocol::RobotMessage Msg(const std::string& sender, std::uint32_t n) {
+protocol::RobotMessage StatsMsg(const std::string& sender, std::uint32_t n) {
   return protocol::MakeMessage(sender, "MOVING 1", 0, n);
 }
 
@@ -22,16 +22,16 @@ TEST(SummarizeLatencies, InterpolatesLinearlyAndIsEmptyForNoValues) {
 TEST(MessageStats, CountsEachPairOnceAndOnlyWhileTheReceiverStillStepped) {
   MessageStats stats({"a", "b", "c"});
   for (const char* r : {"a", "b", "c"}) stats.OnTick(0.0, r);
-  stats.OnPublish(1.0, Msg("a", 1));
-  stats.OnReceive(1.5, "b", Msg("a", 1));
-  stats.OnReceive(1.6, "b", Msg("a", 1));  // duplicate
-  stats.OnReceive(2.0, "c", Msg("a", 1));
-  stats.OnPublish(3.0, Msg("a", 2));       // lost for b, c stopped before it
+  stats.OnPublish(1.0, StatsMsg("a", 1));
+  stats.OnReceive(1.5, "b", StatsMsg("a", 1));
+  stats.OnReceive(1.6, "b", StatsMsg("a", 1));  // duplicate
+  stats.OnReceive(2.0, "c", StatsMsg("a", 1));
+  stats.OnPublish(3.0, StatsMsg("a", 2));       // lost for b, c stopped before it
   stats.OnTick(4.0, "b");
   stats.OnTick(2.5, "c");
   stats.OnTick(4.0, "a");
-  stats.OnReceive(2.0, "b", Msg("x", 1));  // outside the team: counts nowhere
-  stats.OnReceive(2.0, "b", Msg("b", 1));  // its own: counts nowhere
+  stats.OnReceive(2.0, "b", StatsMsg("x", 1));  // outside the team: counts nowhere
+  stats.OnReceive(2.0, "b", StatsMsg("b", 1));  // its own: counts nowhere
   const MessageSummary s = stats.Summary();
   EXPECT_EQ(s.expected, 3u);  // (1 -> b), (1 -> c), (2 -> b)
   EXPECT_EQ(s.delivered, 2u);
@@ -47,10 +47,10 @@ TEST(MessageStats, CountsEachPairOnceAndOnlyWhileTheReceiverStillStepped) {
 TEST(MessageStats, WallLatencyNeedsBothEndsStamped) {
   MessageStats stats({"a", "b"});
   stats.OnTick(9.0, "b");
-  stats.OnPublish(1.0, Msg("a", 1), 1'000'000'000);
-  stats.OnPublish(2.0, Msg("a", 2));
-  stats.OnReceive(1.1, "b", Msg("a", 1), 1'030'000'000);
-  stats.OnReceive(2.1, "b", Msg("a", 2), 2'000'000'000);
+  stats.OnPublish(1.0, StatsMsg("a", 1), 1'000'000'000);
+  stats.OnPublish(2.0, StatsMsg("a", 2));
+  stats.OnReceive(1.1, "b", StatsMsg("a", 1), 1'030'000'000);
+  stats.OnReceive(2.1, "b", StatsMsg("a", 2), 2'000'000'000);
   const MessageSummary s = stats.Summary();
   ASSERT_TRUE(s.latency_wall);
   EXPECT_EQ(s.latency_wall->count, 1u);
@@ -60,7 +60,7 @@ TEST(MessageStats, WallLatencyNeedsBothEndsStamped) {
 
 TEST(MessageStats, NothingExpectedGivesNoRatio) {
   MessageStats stats({"a", "b"});
-  stats.OnPublish(1.0, Msg("a", 1));  // b never stepped
+  stats.OnPublish(1.0, StatsMsg("a", 1));  // b never stepped
   EXPECT_FALSE(stats.Summary().delivery_ratio);
 }
 

@@ -20,7 +20,7 @@ RobotResult Robot(State final_state, bool reached, int collisions = 0) {
   return r;
 }
 
-behavior::Outputs Out(State state, double cmd_mps = 0) {
+behavior::Outputs ResultOut(State state, double cmd_mps = 0) {
   behavior::Outputs out;
   out.state = state;
   out.cmd_vel.linear_mps = cmd_mps;
@@ -60,13 +60,13 @@ TEST(RobotFailures, CollisionsComeAfterTheEndFailure) {
 
 TEST(CopyMetrics, CopiesEveryMeasureAndLeavesTheRest) {
   MissionMetrics m({"r4", "r5"}, {Segment{{3, 1}, {3, 3}}}, {});
-  m.OnBehavior(0, "r4", Out(State::kBoundForward, 0.3), Pose2D{1, 2, 0});
-  m.OnBehavior(0, "r5", Out(State::kWatch), Pose2D{1, 1, 0});
+  m.OnBehavior(0, "r4", ResultOut(State::kBoundForward, 0.3), Pose2D{1, 2, 0});
+  m.OnBehavior(0, "r5", ResultOut(State::kWatch), Pose2D{1, 1, 0});
   m.OnPhysics(0.5, 0.5, {{"r4", Twist2D{0.3, 0}}, {"r5", Twist2D{0.3, 0}}});
   m.OnPublish(1.0, protocol::RobotMessage{"r5", "DANGER", 0, 1});
   m.OnCollision(2.0, "r4", Pose2D{2, 2, 0});
-  m.OnBehavior(5, "r4", Out(State::kWatch), Pose2D{2.4, 2, 0});
-  m.OnBehavior(6, "r4", Out(State::kEnd), Pose2D{2.4, 2, 0});
+  m.OnBehavior(5, "r4", ResultOut(State::kWatch), Pose2D{2.4, 2, 0});
+  m.OnBehavior(6, "r4", ResultOut(State::kEnd), Pose2D{2.4, 2, 0});
   m.Finish(7);
 
   MissionResult r;

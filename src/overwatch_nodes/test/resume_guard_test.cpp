@@ -6,12 +6,12 @@
 namespace overwatch::nodes {
 namespace {
 
-constexpr std::int64_t kMs = 1000000;
+constexpr std::int64_t kGuardMs = 1000000;
 
 ResumeGuardOptions Guard() {
   ResumeGuardOptions o;
-  o.settle_ns = 500 * kMs;
-  o.deadline_ns = 3000 * kMs;
+  o.settle_ns = 500 * kGuardMs;
+  o.deadline_ns = 3000 * kGuardMs;
   return o;
 }
 
@@ -27,28 +27,28 @@ TeamStatus R5(CompanionStatus s) { return {{"r5", s}}; }
 TEST(ResumeGuard, HoldsUntilAMessageStampedAfterTheResume) {
   ResumeGuard g(Guard(), kPair);
   EXPECT_EQ(g.Poll(0, R5(CompanionStatus::kAlive)), ResumeVerdict::kNotHolding);
-  g.OnMessage("r5", 30000 * kMs);  // before any hold: forgotten
-  g.Start(10000 * kMs);
-  g.OnClock(14100 * kMs, 10001 * kMs);   // the queued backlog
-  g.OnMessage("r5", 15000 * kMs);     // sent during the freeze by a companion since gone
-  EXPECT_EQ(g.Poll(10002 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  g.OnClock(20000 * kMs, 10010 * kMs);   // live again
-  g.OnClock(20900 * kMs, 10450 * kMs);
+  g.OnMessage("r5", 30000 * kGuardMs);  // before any hold: forgotten
+  g.Start(10000 * kGuardMs);
+  g.OnClock(14100 * kGuardMs, 10001 * kGuardMs);   // the queued backlog
+  g.OnMessage("r5", 15000 * kGuardMs);     // sent during the freeze by a companion since gone
+  EXPECT_EQ(g.Poll(10002 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  g.OnClock(20000 * kGuardMs, 10010 * kGuardMs);   // live again
+  g.OnClock(20900 * kGuardMs, 10450 * kGuardMs);
   EXPECT_FALSE(g.threshold_ns());
-  EXPECT_EQ(g.Poll(10460 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  g.OnClock(21000 * kMs, 10500 * kMs);   // settle reached: the threshold is fixed
+  EXPECT_EQ(g.Poll(10460 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  g.OnClock(21000 * kGuardMs, 10500 * kGuardMs);   // settle reached: the threshold is fixed
   ASSERT_TRUE(g.threshold_ns());
-  EXPECT_EQ(*g.threshold_ns(), 21000 * kMs);
-  g.OnClock(21200 * kMs, 10600 * kMs);
-  EXPECT_EQ(*g.threshold_ns(), 21000 * kMs);
-  EXPECT_EQ(g.Poll(10600 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  g.OnMessage("r5", 20950 * kMs);     // sent before the threshold: not enough
-  EXPECT_EQ(g.Poll(10610 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  g.OnMessage("r5", 21000 * kMs);
-  EXPECT_EQ(g.Poll(10700 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kResume);
+  EXPECT_EQ(*g.threshold_ns(), 21000 * kGuardMs);
+  g.OnClock(21200 * kGuardMs, 10600 * kGuardMs);
+  EXPECT_EQ(*g.threshold_ns(), 21000 * kGuardMs);
+  EXPECT_EQ(g.Poll(10600 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  g.OnMessage("r5", 20950 * kGuardMs);     // sent before the threshold: not enough
+  EXPECT_EQ(g.Poll(10610 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  g.OnMessage("r5", 21000 * kGuardMs);
+  EXPECT_EQ(g.Poll(10700 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kResume);
   EXPECT_FALSE(g.holding());
-  EXPECT_EQ(g.last_hold_ns(), 700 * kMs);
-  EXPECT_EQ(g.Poll(10800 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kNotHolding);
+  EXPECT_EQ(g.last_hold_ns(), 700 * kGuardMs);
+  EXPECT_EQ(g.Poll(10800 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kNotHolding);
 }
 
 // A stale message with a stamp newer than the threshold-to-be, taken before the threshold is
@@ -57,34 +57,34 @@ TEST(ResumeGuard, HoldsUntilAMessageStampedAfterTheResume) {
 TEST(ResumeGuard, LossOrFinishEndsTheHoldAndTheDeadlinePresumesLoss) {
   ResumeGuard g(Guard(), kPair);
   g.Start(0);
-  g.OnClock(5000 * kMs, 1 * kMs);
-  g.OnMessage("r5", 5500 * kMs);
-  g.OnClock(7000 * kMs, 600 * kMs);  // fixed at 7 s
-  EXPECT_EQ(g.Poll(600 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  EXPECT_EQ(g.Poll(700 * kMs, R5(CompanionStatus::kLost)), ResumeVerdict::kResume);
+  g.OnClock(5000 * kGuardMs, 1 * kGuardMs);
+  g.OnMessage("r5", 5500 * kGuardMs);
+  g.OnClock(7000 * kGuardMs, 600 * kGuardMs);  // fixed at 7 s
+  EXPECT_EQ(g.Poll(600 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  EXPECT_EQ(g.Poll(700 * kGuardMs, R5(CompanionStatus::kLost)), ResumeVerdict::kResume);
 
-  g.Start(10000 * kMs);
-  EXPECT_EQ(g.Poll(10100 * kMs, R5(CompanionStatus::kFinished)), ResumeVerdict::kResume);
+  g.Start(10000 * kGuardMs);
+  EXPECT_EQ(g.Poll(10100 * kGuardMs, R5(CompanionStatus::kFinished)), ResumeVerdict::kResume);
 
-  g.Start(20000 * kMs);  // no clock at all: nothing fixes the threshold
-  g.OnMessage("r5", 99999 * kMs);
-  EXPECT_EQ(g.Poll(22999 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
-  EXPECT_EQ(g.Poll(23000 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kPresumeLost);
-  EXPECT_EQ(g.last_hold_ns(), 3000 * kMs);
+  g.Start(20000 * kGuardMs);  // no clock at all: nothing fixes the threshold
+  g.OnMessage("r5", 99999 * kGuardMs);
+  EXPECT_EQ(g.Poll(22999 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  EXPECT_EQ(g.Poll(23000 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kPresumeLost);
+  EXPECT_EQ(g.last_hold_ns(), 3000 * kGuardMs);
 
-  g.Start(30000 * kMs);  // a second hold forgets the first one's evidence
-  g.OnClock(1000 * kMs, 30600 * kMs);
-  EXPECT_EQ(g.Poll(30600 * kMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
+  g.Start(30000 * kGuardMs);  // a second hold forgets the first one's evidence
+  g.OnClock(1000 * kGuardMs, 30600 * kGuardMs);
+  EXPECT_EQ(g.Poll(30600 * kGuardMs, R5(CompanionStatus::kAlive)), ResumeVerdict::kHold);
 }
 
 // With no companion the clock after `settle` is all the evidence needed.
 TEST(ResumeGuard, WithoutACompanionTheLiveClockEndsTheHold) {
   ResumeGuard g(Guard(), {});
   g.Start(0);
-  g.OnClock(100 * kMs, 100 * kMs);
-  EXPECT_EQ(g.Poll(100 * kMs, TeamStatus{}), ResumeVerdict::kHold);
-  g.OnClock(200 * kMs, 500 * kMs);
-  EXPECT_EQ(g.Poll(500 * kMs, TeamStatus{}), ResumeVerdict::kResume);
+  g.OnClock(100 * kGuardMs, 100 * kGuardMs);
+  EXPECT_EQ(g.Poll(100 * kGuardMs, TeamStatus{}), ResumeVerdict::kHold);
+  g.OnClock(200 * kGuardMs, 500 * kGuardMs);
+  EXPECT_EQ(g.Poll(500 * kGuardMs, TeamStatus{}), ResumeVerdict::kResume);
 }
 
 // A trio (r4 holding, teammates r5 and r6): the hold lasts until there is fresh evidence about
@@ -96,45 +96,45 @@ TEST(ResumeGuard, ATeamNeedsFreshEvidenceAboutEveryTeammate) {
   const TeamStatus alive{{"r5", CompanionStatus::kAlive}, {"r6", CompanionStatus::kAlive}};
   ResumeGuard g(Guard(), trio);
   g.Start(0);
-  g.OnClock(9000 * kMs, 600 * kMs);  // threshold fixed at 9 s
-  g.OnMessage("r5", 9100 * kMs);
-  g.OnMessage("r7", 9100 * kMs);     // not a teammate: no evidence about anyone
-  EXPECT_EQ(g.Poll(700 * kMs, alive), ResumeVerdict::kHold);  // nothing fresh from r6
-  g.OnMessage("r6", 8900 * kMs);     // r6's, but sent before the threshold
-  EXPECT_EQ(g.Poll(800 * kMs, alive), ResumeVerdict::kHold);
-  g.OnMessage("r6", 9050 * kMs);
-  EXPECT_EQ(g.Poll(900 * kMs, alive), ResumeVerdict::kResume);
+  g.OnClock(9000 * kGuardMs, 600 * kGuardMs);  // threshold fixed at 9 s
+  g.OnMessage("r5", 9100 * kGuardMs);
+  g.OnMessage("r7", 9100 * kGuardMs);     // not a teammate: no evidence about anyone
+  EXPECT_EQ(g.Poll(700 * kGuardMs, alive), ResumeVerdict::kHold);  // nothing fresh from r6
+  g.OnMessage("r6", 8900 * kGuardMs);     // r6's, but sent before the threshold
+  EXPECT_EQ(g.Poll(800 * kGuardMs, alive), ResumeVerdict::kHold);
+  g.OnMessage("r6", 9050 * kGuardMs);
+  EXPECT_EQ(g.Poll(900 * kGuardMs, alive), ResumeVerdict::kResume);
   EXPECT_TRUE(g.presumed_lost().empty());
 
   // r6 reported lost meanwhile: fresh word from r5 alone ends the hold.
-  g.Start(10000 * kMs);
-  g.OnClock(20000 * kMs, 10600 * kMs);
-  g.OnMessage("r5", 20000 * kMs);
-  EXPECT_EQ(g.Poll(10600 * kMs, {{"r5", CompanionStatus::kAlive}, {"r6", CompanionStatus::kLost}}),
+  g.Start(10000 * kGuardMs);
+  g.OnClock(20000 * kGuardMs, 10600 * kGuardMs);
+  g.OnMessage("r5", 20000 * kGuardMs);
+  EXPECT_EQ(g.Poll(10600 * kGuardMs, {{"r5", CompanionStatus::kAlive}, {"r6", CompanionStatus::kLost}}),
             ResumeVerdict::kResume);
 
   // Every teammate lost or finished: the hold ends at once, threshold or not.
-  g.Start(20000 * kMs);
-  EXPECT_EQ(g.Poll(20001 * kMs,
+  g.Start(20000 * kGuardMs);
+  EXPECT_EQ(g.Poll(20001 * kGuardMs,
                    {{"r5", CompanionStatus::kFinished}, {"r6", CompanionStatus::kLost}}),
             ResumeVerdict::kResume);
   // ... but one of them finished and the other silent: hold, then presume only the silent one.
-  g.Start(30000 * kMs);
-  g.OnClock(40000 * kMs, 30600 * kMs);
+  g.Start(30000 * kGuardMs);
+  g.OnClock(40000 * kGuardMs, 30600 * kGuardMs);
   const TeamStatus r5_done{{"r5", CompanionStatus::kFinished}, {"r6", CompanionStatus::kAlive}};
-  EXPECT_EQ(g.Poll(32999 * kMs, r5_done), ResumeVerdict::kHold);
-  EXPECT_EQ(g.Poll(33000 * kMs, r5_done), ResumeVerdict::kPresumeLost);
+  EXPECT_EQ(g.Poll(32999 * kGuardMs, r5_done), ResumeVerdict::kHold);
+  EXPECT_EQ(g.Poll(33000 * kGuardMs, r5_done), ResumeVerdict::kPresumeLost);
   EXPECT_EQ(g.presumed_lost(), std::vector<std::string>{"r6"});
 
   // Deadline with r5 fresh and r6 silent: r6 alone is presumed lost.
-  g.Start(40000 * kMs);
-  g.OnClock(50000 * kMs, 40600 * kMs);
-  g.OnMessage("r5", 50000 * kMs);
-  EXPECT_EQ(g.Poll(42000 * kMs, alive), ResumeVerdict::kHold);
-  EXPECT_EQ(g.Poll(43000 * kMs, alive), ResumeVerdict::kPresumeLost);
+  g.Start(40000 * kGuardMs);
+  g.OnClock(50000 * kGuardMs, 40600 * kGuardMs);
+  g.OnMessage("r5", 50000 * kGuardMs);
+  EXPECT_EQ(g.Poll(42000 * kGuardMs, alive), ResumeVerdict::kHold);
+  EXPECT_EQ(g.Poll(43000 * kGuardMs, alive), ResumeVerdict::kPresumeLost);
   EXPECT_EQ(g.presumed_lost(), std::vector<std::string>{"r6"});
   EXPECT_FALSE(g.holding());
-  g.Start(50000 * kMs);
+  g.Start(50000 * kGuardMs);
   EXPECT_TRUE(g.presumed_lost().empty());  // a new hold forgets the last verdict
 }
 

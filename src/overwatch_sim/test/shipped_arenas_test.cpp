@@ -13,11 +13,11 @@ namespace {
 
 using test::AtrvJr;
 
-const std::string kArenas = OVERWATCH_ARENAS_DIR;
+const std::string kShippedArenas = OVERWATCH_ARENAS_DIR;
 
 class ShippedArena : public ::testing::TestWithParam<const char*> {
  protected:
-  Arena Load() const { return LoadArena(kArenas + "/" + GetParam() + ".yaml"); }
+  Arena Load() const { return LoadArena(kShippedArenas + "/" + GetParam() + ".yaml"); }
 };
 
 Eigen::Vector2d Mid(const Segment& s) { return 0.5 * (s.a + s.b); }

@@ -7,9 +7,9 @@
 namespace overwatch::sim {
 namespace {
 
-const std::string kData = OVERWATCH_SIM_TEST_DATA_DIR;
+const std::string kOptionsData = OVERWATCH_SIM_TEST_DATA_DIR;
 
-void ExpectError(const std::string& text, const std::string& key, const std::string& problem) {
+void ExpectOptionsError(const std::string& text, const std::string& key, const std::string& problem) {
   try {
     ParseSimOptionsText(text, "opts.yaml");
     ADD_FAILURE() << "accepted: " << text;
@@ -36,7 +36,7 @@ TEST(SimOptions, ValidateNamesTheFieldAndRange) {
 }
 
 TEST(SimOptions, FileOverridesOnlyWhatItNames) {
-  const SimOptions o = LoadSimOptions(kData + "/sim_options.yaml");
+  const SimOptions o = LoadSimOptions(kOptionsData + "/sim_options.yaml");
   EXPECT_DOUBLE_EQ(o.physics.max_substep_s, 0.005);
   EXPECT_EQ(o.camera.noise_sigma, 0);
   EXPECT_DOUBLE_EQ(o.camera.gain_spread, 0.2);
@@ -47,18 +47,18 @@ TEST(SimOptions, FileOverridesOnlyWhatItNames) {
 }
 
 TEST(SimOptions, BadFilesNameKeyAndProblem) {
-  ExpectError("camra: {noise_sigma: 1}\n", "camra", "unknown key");
-  ExpectError("camera: {noise_sigam: 1}\n", "camera.noise_sigam", "unknown key");
+  ExpectOptionsError("camra: {noise_sigma: 1}\n", "camra", "unknown key");
+  ExpectOptionsError("camera: {noise_sigam: 1}\n", "camera.noise_sigam", "unknown key");
   // Calibration is the robot config's, not the simulator's.
-  ExpectError("camera: {width_px: 640}\n", "camera.width_px", "unknown key");
-  ExpectError("sonar: {rays_per_cone: many}\n", "sonar.rays_per_cone", "expected an integer");
-  ExpectError("camera: {noise_sigma: 50}\n", "camera.noise_sigma", "must be in [0, 40], got 50");
-  ExpectError("physics: {max_substep_s: 0.1}\n", "physics.max_substep_s", "got 0.1");
-  ExpectError("ladar: {noise_sigma_m: -1}\n", "ladar.noise_sigma_m", "must be");
-  ExpectError("camera: [1, 2]\n", "camera", "expected a map");
-  ExpectError("physics: {max_substep_s: [1\n", "<document>", "YAML syntax error");
+  ExpectOptionsError("camera: {width_px: 640}\n", "camera.width_px", "unknown key");
+  ExpectOptionsError("sonar: {rays_per_cone: many}\n", "sonar.rays_per_cone", "expected an integer");
+  ExpectOptionsError("camera: {noise_sigma: 50}\n", "camera.noise_sigma", "must be in [0, 40], got 50");
+  ExpectOptionsError("physics: {max_substep_s: 0.1}\n", "physics.max_substep_s", "got 0.1");
+  ExpectOptionsError("ladar: {noise_sigma_m: -1}\n", "ladar.noise_sigma_m", "must be");
+  ExpectOptionsError("camera: [1, 2]\n", "camera", "expected a map");
+  ExpectOptionsError("physics: {max_substep_s: [1\n", "<document>", "YAML syntax error");
   try {
-    LoadSimOptions(kData + "/missing.yaml");
+    LoadSimOptions(kOptionsData + "/missing.yaml");
     ADD_FAILURE();
   } catch (const util::ConfigError& e) {  // the common base of every loader's errors
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);

@@ -9,7 +9,7 @@ namespace {
 
 using test::AtrvJr;
 
-const std::string kArenas = OVERWATCH_ARENAS_DIR;
+const std::string kDeterminismArenas = OVERWATCH_ARENAS_DIR;
 
 struct Trace {
   std::vector<cv::Mat> frames;
@@ -19,7 +19,7 @@ struct Trace {
 };
 
 Trace RunLab(std::uint64_t seed) {
-  World world(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), seed);
+  World world(LoadArena(kDeterminismArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), seed);
   Trace trace;
   world.SetCommand("r4", {0.3, 0.1});
   world.SetCommand("r5", {0.2, -0.1});
@@ -65,8 +65,8 @@ TEST(WorldDeterminism, DifferentSeedGivesDifferentNoise) {
 }
 
 TEST(WorldDeterminism, SamplingOneSensorDoesNotChangeAnother) {
-  World a(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
-  World b(LoadArena(kArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
+  World a(LoadArena(kDeterminismArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
+  World b(LoadArena(kDeterminismArenas + "/lab.yaml"), SimOptions{}, AtrvJr(), 5);
   for (int k = 0; k < 5; ++k) b.Sonar("r4");  // extra sonar reads only in b
   EXPECT_EQ(a.Compass("r4"), b.Compass("r4"));
   EXPECT_EQ(cv::norm(a.RenderCamera("r4", 0).rgb, b.RenderCamera("r4", 0).rgb, cv::NORM_INF), 0);

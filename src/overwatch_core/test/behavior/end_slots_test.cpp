@@ -38,7 +38,7 @@ TEST(EndSlots, FitWithinTheRadiusABodyApart) {
       ASSERT_EQ(slots.size(), team);
       for (std::size_t i = 0; i < slots.size(); ++i) {
         const Eigen::Vector2d at = slots[i].At(beacon);
-        SCOPED_TRACE(testing::Message()
+        SCOPED_TRACE(::testing::Message()
                      << "team " << team << " facing " << facing << " slot " << i);
         // Reached within MoveToWaypoint's 0.2 m, and still inside the radius.
         EXPECT_LE((at - beacon).norm() + 0.2, g.radius_m - 0.25);
@@ -69,7 +69,7 @@ TEST(EndSlots, ACornerNarrowsTheFanOnItsSideOnly) {
         const std::vector<EndSpot> slots = EndSlots(g);
         ASSERT_EQ(slots.size(), team);
         for (std::size_t i = 0; i < slots.size(); ++i) {
-          SCOPED_TRACE(testing::Message() << "team " << team << " room " << room << " ccw "
+          SCOPED_TRACE(::testing::Message() << "team " << team << " room " << room << " ccw "
                                           << corner_ccw << " slot " << i);
           for (const Eigen::Vector2d& p : {slots[i].At(beacon), slots[i].StagingAt(beacon)}) {
             EXPECT_LE((p - beacon).dot(along), room - kBody - kWallGapM + 1e-9);

@@ -11,7 +11,7 @@ namespace overwatch::behavior {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::int64_t kMs = 1'000'000;
+constexpr std::int64_t kMillisecond = 1'000'000;
 
 robot::SonarRing Empty() {
   robot::SonarRing ring;
@@ -35,9 +35,9 @@ TEST(SonarView, OneDropoutIsBridgedAndAStaleEchoExpires) {
   robot::SonarRing ring = Empty();
   ring[8] = 0.9;
   view.Update(ring, 0);
-  view.Update(Empty(), 100 * kMs);
+  view.Update(Empty(), 100 * kMillisecond);
   EXPECT_DOUBLE_EQ(view.ahead_m(), 0.9);
-  view.Update(Empty(), 400 * kMs);
+  view.Update(Empty(), 400 * kMillisecond);
   EXPECT_TRUE(std::isinf(view.ahead_m()));
 }
 

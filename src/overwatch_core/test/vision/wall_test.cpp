@@ -14,7 +14,7 @@ using testing::ArenaBackground;
 using testing::FillRect;
 using ::testing::HasSubstr;
 
-const cv::Size kReference(320, 240);
+const cv::Size kWallReference(320, 240);
 
 cv::Mat WallScene(cv::Size size, std::initializer_list<cv::Rect> walls, double light = 1.0) {
   cv::Mat rgb = ArenaBackground(size, light);
@@ -24,7 +24,7 @@ cv::Mat WallScene(cv::Size size, std::initializer_list<cv::Rect> walls, double l
 
 TEST(WallTest, NearestWallRightOfTheEndpoint) {
   // x 150..199 = cell columns 30..39; y 60..159 = 20 rows of cell row 1, all of rows 2 and 3.
-  const cv::Mat rgb = WallScene(kReference, {cv::Rect(150, 60, 50, 100)});
+  const cv::Mat rgb = WallScene(kWallReference, {cv::Rect(150, 60, 50, 100)});
   const WallEstimate e = FindNearestWall(rgb, {100, -1, 100.0});
   ASSERT_TRUE(e.found());
   EXPECT_EQ(e.wall_x, 150);  // the cell's edge nearer the endpoint
@@ -34,7 +34,7 @@ TEST(WallTest, NearestWallRightOfTheEndpoint) {
 }
 
 TEST(WallTest, NearestWallLeftOfTheEndpoint) {
-  const cv::Mat rgb = WallScene(kReference, {cv::Rect(40, 80, 50, 80)});
+  const cv::Mat rgb = WallScene(kWallReference, {cv::Rect(40, 80, 50, 80)});
   const WallEstimate e = FindNearestWall(rgb, {0, 200, 200.0});
   ASSERT_TRUE(e.found());
   EXPECT_EQ(e.wall_x, 89);  // right edge of the cell column 85..89
@@ -43,7 +43,7 @@ TEST(WallTest, NearestWallLeftOfTheEndpoint) {
 
 TEST(WallTest, WallsWithAGapAreSeparateCandidates) {
   const cv::Mat rgb =
-      WallScene(kReference, {cv::Rect(150, 60, 30, 120), cv::Rect(220, 60, 40, 120)});
+      WallScene(kWallReference, {cv::Rect(150, 60, 30, 120), cv::Rect(220, 60, 40, 120)});
   EXPECT_EQ(FindNearestWall(rgb, {100, 319, 100.0}).wall_x, 150);
   // The region starts past the first wall: the second is found.
   EXPECT_EQ(FindNearestWall(rgb, {185, 319, 100.0}).wall_x, 220);
@@ -58,7 +58,7 @@ TEST(WallTest, WallsWithAGapAreSeparateCandidates) {
 
 TEST(WallTest, ACellIsWallWithMoreThanFortyYellowPixels) {
   // One 5x40 cell: columns 100..104, rows 80..119.
-  cv::Mat rgb = WallScene(kReference, {cv::Rect(100, 80, 5, 8)});  // exactly 40
+  cv::Mat rgb = WallScene(kWallReference, {cv::Rect(100, 80, 5, 8)});  // exactly 40
   EXPECT_FALSE(FindNearestWall(rgb, {0, -1, 0.0}).found());
   FillRect(rgb, cv::Rect(100, 88, 1, 1), testing::kCoverYellow);   // 41
   const WallEstimate e = FindNearestWall(rgb, {0, -1, 0.0});
@@ -81,7 +81,7 @@ TEST(WallTest, ANarrowerEdgeCellNeedsTheSameFraction) {
 }
 
 TEST(WallTest, CellsAndThresholdScaleWithResolution) {
-  const cv::Mat small = WallScene(kReference, {cv::Rect(150, 60, 50, 100)});
+  const cv::Mat small = WallScene(kWallReference, {cv::Rect(150, 60, 50, 100)});
   const cv::Mat large = WallScene({640, 480}, {cv::Rect(300, 120, 100, 200)});
   const WallCells cells = CountWallCells(large);
   EXPECT_EQ(cells.cell_px, cv::Size(10, 80));
@@ -100,7 +100,7 @@ TEST(WallTest, CellsAndThresholdScaleWithResolution) {
 }
 
 TEST(WallTest, DimNoisyLightStillFindsTheWall) {
-  cv::Mat rgb = WallScene(kReference, {cv::Rect(150, 60, 50, 100)}, 0.45);
+  cv::Mat rgb = WallScene(kWallReference, {cv::Rect(150, 60, 50, 100)}, 0.45);
   testing::AddNoise(rgb, 3.0, 21);
   const WallEstimate e = FindNearestWall(rgb, {100, -1, 100.0});
   ASSERT_TRUE(e.found());
@@ -109,7 +109,7 @@ TEST(WallTest, DimNoisyLightStillFindsTheWall) {
 }
 
 TEST(WallTest, NoYellowIsNotEnoughPixels) {
-  const WallEstimate e = FindNearestWall(ArenaBackground(kReference), {0, -1, 160.0});
+  const WallEstimate e = FindNearestWall(ArenaBackground(kWallReference), {0, -1, 160.0});
   EXPECT_EQ(e.status, DetectionStatus::kNotEnoughPixels);
   EXPECT_EQ(e.wall_cells, 0);
   EXPECT_EQ(e.wall_point, cv::Point(-1, -1));

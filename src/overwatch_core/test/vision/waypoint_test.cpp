@@ -17,7 +17,7 @@ using testing::DrawCheckerboard;
 using testing::FillRect;
 using ::testing::HasSubstr;
 
-const cv::Size kReference(320, 240);
+const cv::Size kPanelReference(320, 240);
 
 // A 4x4 panel (as the simulator draws it) on the arena background, with sensor noise.
 cv::Mat PanelScene(cv::Size size, const cv::Rect& panel, double light, std::uint64_t seed) {
@@ -37,7 +37,7 @@ class WayPointPanelTest : public ::testing::TestWithParam<PanelCase> {};
 TEST_P(WayPointPanelTest, FindsThePanelCentre) {
   const auto [side, at, light] = GetParam();
   const cv::Rect panel(at, cv::Size(side, side));
-  const WayPointEstimate e = FindWayPoint(PanelScene(kReference, panel, light, 5));
+  const WayPointEstimate e = FindWayPoint(PanelScene(kPanelReference, panel, light, 5));
   ASSERT_TRUE(e.found()) << to_string(e.status) << " hits " << e.total_hits;
   const cv::Point2d centre = testing::Centre(panel);
   EXPECT_NEAR(e.centroid.x, centre.x, Tolerance(panel));
@@ -58,7 +58,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(WayPointTest, ScalesWithResolution) {
   const cv::Rect small(100, 60, 48, 48);
   const cv::Rect large(200, 120, 96, 96);
-  const WayPointEstimate a = FindWayPoint(PanelScene(kReference, small, 0.8, 1));
+  const WayPointEstimate a = FindWayPoint(PanelScene(kPanelReference, small, 0.8, 1));
   const WayPointEstimate b = FindWayPoint(PanelScene({640, 480}, large, 0.8, 1));
   ASSERT_TRUE(a.found());
   ASSERT_TRUE(b.found());
@@ -70,7 +70,7 @@ TEST(WayPointTest, ScalesWithResolution) {
 
 TEST(WayPointTest, PlainRedOrBlueWallsAreNotTheEndpoint) {
   for (const cv::Vec3b& colour : {testing::kPanelRed, testing::kPanelBlue}) {
-    cv::Mat rgb = ArenaBackground(kReference);
+    cv::Mat rgb = ArenaBackground(kPanelReference);
     FillRect(rgb, cv::Rect(60, 20, 160, 90), colour);
     testing::AddNoise(rgb, 3.0, 2);
     const WayPointEstimate e = FindWayPoint(rgb);
@@ -83,7 +83,7 @@ TEST(WayPointTest, PlainRedOrBlueWallsAreNotTheEndpoint) {
 
 TEST(WayPointTest, DistractorsDoNotPullTheEstimate) {
   const cv::Rect panel(40, 40, 48, 48);
-  cv::Mat rgb = ArenaBackground(kReference);
+  cv::Mat rgb = ArenaBackground(kPanelReference);
   DrawCheckerboard(rgb, panel, 4);
   FillRect(rgb, cv::Rect(200, 10, 100, 60), testing::kPanelRed);
   FillRect(rgb, cv::Rect(200, 150, 100, 60), testing::kPanelBlue);  // 80 px below the red
@@ -98,7 +98,7 @@ TEST(WayPointTest, DistractorsDoNotPullTheEstimate) {
 // radius rounded up to the 2 px cell grid (7) never does.
 TEST(WayPointTest, NeighbourhoodRadiusContract) {
   for (int gap = 1; gap <= 10; ++gap) {
-    cv::Mat rgb = ArenaBackground(kReference);
+    cv::Mat rgb = ArenaBackground(kPanelReference);
     FillRect(rgb, cv::Rect(100, 100, 30, 30), testing::kPanelRed);             // x 100..129
     FillRect(rgb, cv::Rect(129 + gap, 100, 30, 30), testing::kPanelBlue);      // distance gap
     const int hits = FindWayPoint(rgb).total_hits;
@@ -112,7 +112,7 @@ TEST(WayPointTest, NeighbourhoodRadiusContract) {
 
 TEST(WayPointTest, TooSmallAPanelIsNotEnoughButStillLocated) {
   const cv::Rect panel(150, 100, 4, 4);  // 16 pixels < min_total_hits
-  cv::Mat rgb = ArenaBackground(kReference);
+  cv::Mat rgb = ArenaBackground(kPanelReference);
   DrawCheckerboard(rgb, panel, 2);
   const WayPointEstimate e = FindWayPoint(rgb);
   EXPECT_EQ(e.status, DetectionStatus::kNotEnoughPixels);
@@ -123,7 +123,7 @@ TEST(WayPointTest, TooSmallAPanelIsNotEnoughButStillLocated) {
 
 TEST(WayPointTest, BinThresholdDecidesTheStatus) {
   const cv::Rect panel(100, 60, 32, 32);
-  const cv::Mat rgb = PanelScene(kReference, panel, 1.0, 4);
+  const cv::Mat rgb = PanelScene(kPanelReference, panel, 1.0, 4);
   WayPointOptions strict;
   strict.min_bin_hits = 401;  // more than a 20x20 bin can hold
   const WayPointEstimate e = FindWayPoint(rgb, strict);
@@ -136,7 +136,7 @@ TEST(WayPointTest, BinThresholdDecidesTheStatus) {
 TEST(WayPointTest, NoiseAloneFindsNothing) {
   for (double light : {0.45, 0.6, 1.0}) {
     for (double sigma : {10.0, 15.0}) {
-      cv::Mat rgb = ArenaBackground(kReference, light);
+      cv::Mat rgb = ArenaBackground(kPanelReference, light);
       testing::AddNoise(rgb, sigma, 9);
       const WayPointEstimate e = FindWayPoint(rgb);
       EXPECT_FALSE(e.found()) << "light " << light << " sigma " << sigma;
@@ -147,7 +147,7 @@ TEST(WayPointTest, NoiseAloneFindsNothing) {
 
 TEST(WayPointTest, FindsThePanelThroughHeavyNoise) {
   const cv::Rect panel(100, 60, 48, 48);
-  cv::Mat rgb = ArenaBackground(kReference, 0.6);
+  cv::Mat rgb = ArenaBackground(kPanelReference, 0.6);
   DrawCheckerboard(rgb, panel, 4, 0.6);
   testing::AddNoise(rgb, 15.0, 10);
   const WayPointEstimate e = FindWayPoint(rgb);
@@ -159,7 +159,7 @@ TEST(WayPointTest, FindsThePanelThroughHeavyNoise) {
 TEST(WayPointTest, AFewPixelsOfTheOtherColourAreNotSupport) {
   // Seven blue pixels next to a red wall: too few (min_checker_support = 8) to make any red pixel
   // a candidate; only the blue pixels themselves, which have plenty of red around, are.
-  cv::Mat rgb = ArenaBackground(kReference);
+  cv::Mat rgb = ArenaBackground(kPanelReference);
   FillRect(rgb, cv::Rect(100, 100, 30, 30), testing::kPanelRed);
   FillRect(rgb, cv::Rect(131, 110, 1, 7), testing::kPanelBlue);
   EXPECT_EQ(FindWayPoint(rgb).total_hits, 7);
@@ -169,7 +169,7 @@ TEST(WayPointTest, AFewPixelsOfTheOtherColourAreNotSupport) {
 
 TEST(WayPointTest, CandidateMaskIsWhatIsCounted) {
   const cv::Rect panel(60, 50, 64, 64);
-  const cv::Mat rgb = PanelScene(kReference, panel, 0.9, 6);
+  const cv::Mat rgb = PanelScene(kPanelReference, panel, 0.9, 6);
   const cv::Mat mask = CheckerboardCandidates(rgb);
   ASSERT_EQ(mask.type(), CV_8UC1);
   ASSERT_EQ(mask.size(), rgb.size());
