@@ -49,9 +49,18 @@ echo "== sanitizer (ASan+UBSan, overwatch_core) and fuzz (clang, overwatch_fuzz)
 ) &
 variants_pid=$!
 
-echo "== colcon test (Release)"
-colcon test --base-paths src tests --return-code-on-test-failure --ctest-args -j2 \
-  >/tmp/overwatch_test.log 2>&1 || status=1
+# Two lanes at once, each running up to two tests (ctest -j2), as one colcon test with its two
+# workers did, but without its package order: tests need every package built, not their
+# dependencies tested first, and in that order overwatch_nodes' DDS missions (the longest
+# package, ~8 min) could only start after overwatch_core's and overwatch_dds' tests. Lane 1
+# is overwatch_nodes alone; lane 2 the other packages one after another (about 6 min).
+echo "== colcon test (Release): overwatch_nodes || every other package"
+colcon --log-base log/test-nodes test --base-paths src tests --packages-select overwatch_nodes \
+  --return-code-on-test-failure --ctest-args -j2 >/tmp/overwatch_test_nodes.log 2>&1 &
+nodes_pid=$!
+colcon test --base-paths src tests --packages-skip overwatch_nodes --executor sequential \
+  --return-code-on-test-failure --ctest-args -j2 >/tmp/overwatch_test.log 2>&1 || status=1
+wait "$nodes_pid" || status=1
 
 echo "== waiting for the sanitizer and fuzz builds"
 wait "$variants_pid" || status=1
