@@ -80,7 +80,7 @@ inline cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) cons
   return {channel(rgb[0]), channel(rgb[1]), channel(rgb[2])};
 }
 
-void CameraRenderer::Rows(double z0_m, double z1_m, double depth_m, int* y0, int* y1) const {
+inline void CameraRenderer::Rows(double z0_m, double z1_m, double depth_m, int* y0, int* y1) const {
   const double limit = 4.0 * options_.height_px;  // keeps the casts below in range
   const double v_top = std::clamp(cy_ - focal_px_ * (z1_m - options_.mount_height_m) / depth_m,
                                   -limit, limit);
@@ -115,17 +115,26 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   scratch_.panel_columns = WallColumns(column_model_, axis, scene.panel().a - view.position,
                                        scene.panel().b - view.position);
   scratch_.events.clear();
+  MarkOverlayColumns(scene, view);
   for (int x = 0; x < options_.width_px; ++x) {
     const auto at = static_cast<std::size_t>(x);
-    scratch_.spans.clear();
     const ColumnHit& wall = scratch_.columns[at];
+    if (scratch_.overlay[at] == 0) {  // the wall only (or nothing)
+      if (wall.y0 <= wall.y1) AddWallEvents(x, wall);
+      continue;
+    }
+    scratch_.spans.clear();
     if (wall.y0 <= wall.y1) {
       scratch_.spans.push_back(
           {wall.y0, wall.y1, cv::Vec3b(&scratch_.wall_rgb[3 * at])});
     }
     DrawOverlays(scene, view, x);
-    render_spans::ColumnEvents(x, options_.height_px, scratch_.spans, scratch_.pieces,
-                               scratch_.next_pieces, scratch_.events);
+    if (wall.y0 <= wall.y1 && scratch_.spans.size() == 1) {
+      AddWallEvents(x, wall);  // nothing over the wall
+    } else {
+      render_spans::ColumnEventsPainted(x, options_.height_px, scratch_.spans, scratch_.bounds,
+                                        scratch_.events);
+    }
   }
   scratch_.noise = nullptr;
   scratch_.noise_step = noise_bank_.step[0];
@@ -134,6 +143,49 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                      3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
   }
   FillRows(view.gain, rgb);
+}
+
+// Column x shows its wall's colour on rows [wall.y0, wall.y1] and the background elsewhere: its
+// events extend the previous column's when that column's wall starts (ends) on the same row.
+void CameraRenderer::AddWallEvents(int x, const ColumnHit& wall) const {
+  auto& events = scratch_.events;
+  int& start = scratch_.open_start;
+  int& end = scratch_.open_end;
+  if (start >= 0 && events[static_cast<std::size_t>(start)].y == wall.y0 &&
+      events[static_cast<std::size_t>(start)].x + events[static_cast<std::size_t>(start)].n == x) {
+    ++events[static_cast<std::size_t>(start)].n;
+  } else {
+    start = static_cast<int>(events.size());
+    events.push_back({wall.y0, x, 1, cv::Vec3b(), true, true});
+  }
+  if (wall.y1 + 1 >= options_.height_px) return;
+  if (end >= 0 && events[static_cast<std::size_t>(end)].y == wall.y1 + 1 &&
+      events[static_cast<std::size_t>(end)].x + events[static_cast<std::size_t>(end)].n == x) {
+    ++events[static_cast<std::size_t>(end)].n;
+  } else {
+    end = static_cast<int>(events.size());
+    events.push_back({wall.y1 + 1, x, 1, cv::Vec3b(), false, true});
+  }
+}
+
+// scratch_.overlay[x] = 1 where the panel or a cylinder other than the own robot's can be in
+// column x (their column ranges), else 0.
+void CameraRenderer::MarkOverlayColumns(const Scene& scene, const CameraView& view) const {
+  auto& overlay = scratch_.overlay;
+  overlay.assign(static_cast<std::size_t>(options_.width_px), 0);
+  scratch_.open_start = -1;
+  scratch_.open_end = -1;
+  const auto mark = [&](const ColumnRange& r) {
+    for (int x = std::max(r.lo, 0); x <= std::min(r.hi, options_.width_px - 1); ++x) {
+      overlay[static_cast<std::size_t>(x)] = 1;
+    }
+  };
+  mark(scratch_.panel_columns);
+  const auto& cylinders = scene.cylinders();
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    if (cylinders[k].robot >= 0 && cylinders[k].robot == view.robot) continue;
+    mark(scratch_.cylinder_columns[k]);
+  }
 }
 
 void CameraRenderer::CullWalls(const Eigen::Vector2d& axis) const {
@@ -226,7 +278,8 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   const int height = options_.height_px;
   Scratch& s = scratch_;
   // The events by row, as lists: row y's start at s.event_head[y] and follow s.event_next
-  // (-1 ends). One pass; a row's order does not matter (a column has one event per row at most).
+  // (-1 ends). One pass; a row's order does not matter (a column has one event per row at most,
+  // and a wall event's colours are the wall's whatever the row).
   s.event_head.assign(static_cast<std::size_t>(height), -1);
   s.event_next.resize(s.events.size());
   for (std::size_t k = 0; k < s.events.size(); ++k) {
@@ -244,8 +297,13 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     for (int k = s.event_head[row]; k >= 0; k = s.event_next[static_cast<std::size_t>(k)]) {
       const render_spans::Event& e = s.events[static_cast<std::size_t>(k)];
       const std::size_t at = 3 * static_cast<std::size_t>(e.x);
-      std::memcpy(&s.row_rgb[at], e.rgb.val, 3);
-      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3);
+      const std::size_t bytes = 3 * static_cast<std::size_t>(e.n);
+      if (e.wall) {
+        std::memcpy(&s.row_rgb[at], &s.wall_rgb[at], bytes);
+      } else {
+        std::memcpy(&s.row_rgb[at], e.rgb.val, 3);  // n == 1
+      }
+      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, bytes);
     }
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;

@@ -71,6 +71,11 @@ class CameraRenderer {
   // The spans of the panel and of the cylinders of column x, painted over its wall (appended to
   // scratch_.spans).
   void DrawOverlays(const Scene& scene, const CameraView& view, int x) const;
+  // Marks the columns where DrawOverlays can add anything (scratch_.overlay).
+  void MarkOverlayColumns(const Scene& scene, const CameraView& view) const;
+  // The events of column x showing only its wall, merged into the previous column's when they
+  // are on the same rows (scratch_.open_start / open_end).
+  void AddWallEvents(int x, const ColumnHit& wall) const;
   void DrawPanel(double u, double depth_m, double light) const;
   void DrawCylinders(const Scene& scene, const CameraView& view, const Eigen::Vector2d& dir,
                      int x, double wall_t) const;
@@ -100,7 +105,10 @@ class CameraRenderer {
     std::vector<ColumnHit> columns;
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
     std::vector<render_spans::Span> spans;   // one column's, in paint order
-    std::vector<render_spans::Piece> pieces, next_pieces;  // ColumnEvents' scratch
+    std::vector<int> bounds;                 // ColumnEventsPainted's scratch
+    std::vector<std::uint8_t> overlay;       // per column: 1 where the panel or a cylinder can be
+    int open_start = -1;                     // AddWallEvents: the last wall-start event, -1: none
+    int open_end = -1;                       // AddWallEvents: the last wall-end event, -1: none
     std::vector<render_spans::Event> events;  // every column's colour changes
     std::vector<int> event_head, event_next;  // FillRows: the events of each row, as lists
     std::vector<std::uint8_t> row_rgb;       // FillRows: each column's current colour

@@ -4,31 +4,36 @@
 
 namespace overwatch::sim::render_spans {
 
+// Every row between two consecutive bounds (the spans' first rows and the rows after their last,
+// clipped to the frame) shows the same thing: the last span painted over it, else the background.
 void ColumnEventsPainted(int x, int height, const std::vector<Span>& spans,
-                         std::vector<Piece>& pieces, std::vector<Piece>& next,
-                         std::vector<Event>& events) {
-  pieces.assign(1, Piece{0, height - 1, cv::Vec3b(), false});
+                         std::vector<int>& bounds, std::vector<Event>& events) {
+  bounds.clear();
   for (const Span& span : spans) {
     const int y0 = std::max(span.y0, 0);
     const int y1 = std::min(span.y1, height - 1);
     if (y0 > y1) continue;
-    next.clear();
-    for (const Piece& p : pieces) {
-      if (p.y0 < y0) next.push_back({p.y0, std::min(p.y1, y0 - 1), p.rgb, p.covered});
-    }
-    next.push_back({y0, y1, span.rgb, true});
-    for (const Piece& p : pieces) {
-      if (p.y1 > y1) next.push_back({std::max(p.y0, y1 + 1), p.y1, p.rgb, p.covered});
-    }
-    pieces.swap(next);
+    bounds.push_back(y0);
+    if (y1 + 1 < height) bounds.push_back(y1 + 1);
   }
+  std::sort(bounds.begin(), bounds.end());
+  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
   bool covered = false;
   cv::Vec3b rgb;
-  for (const Piece& p : pieces) {
-    if (p.covered == covered && (!covered || p.rgb == rgb)) continue;
-    events.push_back({p.y0, x, p.rgb, p.covered});
-    covered = p.covered;
-    rgb = p.rgb;
+  for (const int y : bounds) {
+    const Span* top = nullptr;
+    for (auto it = spans.rbegin(); it != spans.rend(); ++it) {
+      if (it->y0 <= y && y <= it->y1) {
+        top = &*it;
+        break;
+      }
+    }
+    const bool now_covered = top != nullptr;
+    const cv::Vec3b now_rgb = now_covered ? top->rgb : cv::Vec3b();
+    if (now_covered == covered && (!covered || now_rgb == rgb)) continue;
+    events.push_back({y, x, 1, now_rgb, now_covered, false});
+    covered = now_covered;
+    rgb = now_rgb;
   }
 }
 

@@ -17,41 +17,23 @@ struct Span {
   cv::Vec3b rgb;
 };
 
-// From row y on (until its next event), column x shows rgb (covered) or the background.
+// From row y on (until their next event), columns [x, x + n) show a colour (covered) or the
+// background. The colour: rgb (one column, n == 1), or, when `wall`, each column's own wall
+// colour (the renderer's per-column wall colours). Adjacent columns of one wall whose wall
+// starts (or ends) on the same row share one event.
 struct Event {
   int y;
   int x;
+  int n;
   cv::Vec3b rgb;
   bool covered;
+  bool wall;
 };
-
-// Rows [y0, y1] of the column show rgb (covered) or the background.
-struct Piece {
-  int y0;
-  int y1;
-  cv::Vec3b rgb;
-  bool covered;
-};
-
-// The general case of ColumnEvents (several spans, or spans reaching outside the frame).
-void ColumnEventsPainted(int x, int height, const std::vector<Span>& spans,
-                         std::vector<Piece>& pieces, std::vector<Piece>& next,
-                         std::vector<Event>& events);
 
 // Appends to `events` the changes of column x, painted with `spans` in order over the
 // background, top (row 0, where every column starts as background) to bottom (height - 1).
-// pieces / next: scratch. Inline for the common cases (no span, or only the wall).
-inline void ColumnEvents(int x, int height, const std::vector<Span>& spans,
-                         std::vector<Piece>& pieces, std::vector<Piece>& next,
-                         std::vector<Event>& events) {
-  if (spans.empty()) return;  // background all the way down
-  if (spans.size() == 1 && spans[0].y0 >= 0 && spans[0].y1 < height) {
-    if (spans[0].y0 > spans[0].y1) return;
-    events.push_back({spans[0].y0, x, spans[0].rgb, true});
-    if (spans[0].y1 + 1 < height) events.push_back({spans[0].y1 + 1, x, cv::Vec3b(), false});
-    return;
-  }
-  ColumnEventsPainted(x, height, spans, pieces, next, events);
-}
+// bounds: scratch.
+void ColumnEventsPainted(int x, int height, const std::vector<Span>& spans,
+                         std::vector<int>& bounds, std::vector<Event>& events);
 
 }  // namespace overwatch::sim::render_spans

@@ -5,6 +5,15 @@
 
 #include "geometry2d.hpp"
 
+// With GCC on x86-64, CastWallOver has an AVX2 variant (target pragma; the package is built for
+// the x86-64 baseline), chosen once, at the first call, when the CPU has AVX2.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#include <immintrin.h>
+#define OVERWATCH_SIM_CAST_AVX2 1
+#else
+#define OVERWATCH_SIM_CAST_AVX2 0
+#endif
+
 namespace overwatch::sim {
 namespace {
 
@@ -99,9 +108,12 @@ std::optional<RayHit> Scene::CastWalls(const std::vector<WallRayTerms>& terms,
   return best;
 }
 
-void Scene::CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
-                         double* best_t, int* best_index) {
-  for (int k = 0; k < count; ++k) {
+namespace {
+
+// CastWallOver for rays [from, count), one at a time.
+void CastWallOverScalar(const WallRayTerms& w, const Eigen::Vector2d* dirs, int from, int count,
+                        double* best_t, int* best_index) {
+  for (int k = from; k < count; ++k) {
     double t = 0;
     double s = 0;
     if (HitNearer(w, dirs[k], best_t[k], &t, &s)) {
@@ -109,6 +121,96 @@ void Scene::CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int
       best_index[k] = w.index;
     }
   }
+}
+
+#if OVERWATCH_SIM_CAST_AVX2
+#pragma GCC push_options
+#pragma GCC target("avx2")
+// HitNearer's tests on 4 rays at once: the same operations (products, differences, quotients,
+// comparisons; no fused multiply-add, which this target does not enable), so the same hits, bit
+// for bit; a lane's rejections only mask its update instead of returning early.
+void CastWallOverAvx2(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
+                      double* best_t, int* best_index) {
+  if (w.t_num == 0) return;  // HitNearer rejects every ray
+  const __m256d abx = _mm256_set1_pd(w.ab.x());
+  const __m256d aby = _mm256_set1_pd(w.ab.y());
+  const __m256d aox = _mm256_set1_pd(w.ao.x());
+  const __m256d aoy = _mm256_set1_pd(w.ao.y());
+  const __m256d t_num = _mm256_set1_pd(w.t_num);
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d parallel = _mm256_set1_pd(1e-12);
+  const __m256d tiny = _mm256_set1_pd(1e-300);
+  const __m256d near = _mm256_set1_pd(1e-9);
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d two = _mm256_set1_pd(2.0);
+  const __m256d t_num_negative = _mm256_cmp_pd(t_num, zero, _CMP_LT_OQ);
+  const __m128i index = _mm_set1_epi32(w.index);
+  const __m256i odd_lanes = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  int k = 0;
+  for (; k + 4 <= count; k += 4) {
+    const double* d = dirs[k].data();  // x0 y0 x1 y1 x2 y2 x3 y3
+    const __m256d d01 = _mm256_loadu_pd(d);
+    const __m256d d23 = _mm256_loadu_pd(d + 4);
+    const __m256d dx = _mm256_permute4x64_pd(_mm256_unpacklo_pd(d01, d23), 0xD8);
+    const __m256d dy = _mm256_permute4x64_pd(_mm256_unpackhi_pd(d01, d23), 0xD8);
+    const __m256d denom = _mm256_sub_pd(_mm256_mul_pd(dx, aby), _mm256_mul_pd(dy, abx));
+    const __m256d abs_denom = _mm256_andnot_pd(sign, denom);
+    const __m256d denom_negative = _mm256_cmp_pd(denom, zero, _CMP_LT_OQ);
+    // Kept: not parallel, t's numerator and denominator of one sign.
+    __m256d keep = _mm256_andnot_pd(_mm256_xor_pd(t_num_negative, denom_negative),
+                                    _mm256_cmp_pd(abs_denom, parallel, _CMP_NLT_UQ));
+    const __m256d s_num = _mm256_sub_pd(_mm256_mul_pd(aox, dy), _mm256_mul_pd(aoy, dx));
+    const __m256d abs_s_num = _mm256_andnot_pd(sign, s_num);
+    const __m256d s_sign_differs =
+        _mm256_xor_pd(_mm256_cmp_pd(s_num, zero, _CMP_LT_OQ), denom_negative);
+    keep = _mm256_andnot_pd(_mm256_and_pd(_mm256_cmp_pd(abs_s_num, tiny, _CMP_GT_OQ),
+                                          s_sign_differs),
+                            keep);
+    keep = _mm256_andnot_pd(
+        _mm256_cmp_pd(abs_s_num, _mm256_mul_pd(two, abs_denom), _CMP_GT_OQ), keep);
+    if (_mm256_movemask_pd(keep) == 0) continue;
+    const __m256d best = _mm256_loadu_pd(best_t + k);
+    const __m256d t = _mm256_div_pd(t_num, denom);
+    keep = _mm256_and_pd(keep, _mm256_cmp_pd(t, near, _CMP_NLE_UQ));
+    keep = _mm256_and_pd(keep, _mm256_cmp_pd(t, best, _CMP_LT_OQ));
+    const __m256d s = _mm256_div_pd(s_num, denom);
+    keep = _mm256_and_pd(keep, _mm256_cmp_pd(s, zero, _CMP_NLT_UQ));
+    keep = _mm256_and_pd(keep, _mm256_cmp_pd(s, one, _CMP_NGT_UQ));
+    if (_mm256_movemask_pd(keep) == 0) continue;
+    _mm256_storeu_pd(best_t + k, _mm256_blendv_pd(best, t, keep));
+    // The lanes' 64-bit masks as 32-bit ones (the low halves), for the indices.
+    const __m128i keep32 = _mm256_castsi256_si128(
+        _mm256_permutevar8x32_epi32(_mm256_castpd_si256(keep), odd_lanes));
+    __m128i* at = reinterpret_cast<__m128i*>(best_index + k);
+    _mm_storeu_si128(at, _mm_blendv_epi8(_mm_loadu_si128(at), index, keep32));
+  }
+  CastWallOverScalar(w, dirs, k, count, best_t, best_index);
+}
+#pragma GCC pop_options
+#endif
+
+using CastWallOverFn = void (*)(const WallRayTerms&, const Eigen::Vector2d*, int, double*, int*);
+
+void CastWallOverBaseline(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
+                          double* best_t, int* best_index) {
+  CastWallOverScalar(w, dirs, 0, count, best_t, best_index);
+}
+
+CastWallOverFn PickCastWallOver() {
+#if OVERWATCH_SIM_CAST_AVX2
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) return CastWallOverAvx2;
+#endif
+  return CastWallOverBaseline;
+}
+
+}  // namespace
+
+void Scene::CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
+                         double* best_t, int* best_index) {
+  static const CastWallOverFn fn = PickCastWallOver();  // thread-safe initialisation, once
+  fn(w, dirs, count, best_t, best_index);
 }
 
 std::optional<RayHit> Scene::CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
