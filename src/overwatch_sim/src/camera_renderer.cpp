@@ -6,6 +6,7 @@
 
 #include "camera_renderer_columns.hpp"
 #include "camera_renderer_pixels.hpp"
+#include "camera_renderer_shade.hpp"
 #include "camera_renderer_spans.hpp"
 #include "geometry2d.hpp"
 
@@ -116,6 +117,7 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                                        scene.panel().b - view.position);
   scratch_.events.clear();
   MarkOverlayColumns(scene, view);
+  scratch_.panel_last_row.assign(static_cast<std::size_t>(endpoint_.squares), -1);
   for (int x = 0; x < options_.width_px; ++x) {
     const auto at = static_cast<std::size_t>(x);
     const ColumnHit& wall = scratch_.columns[at];
@@ -259,17 +261,34 @@ void CameraRenderer::CastColumns(const Scene& scene, const CameraView& view,
     const auto lo = static_cast<std::size_t>(r.lo);
     Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo]);
   }
+  // Each column's wall rows and colour (render_shade: 4 columns per step where the CPU can).
+  s.normal_x.resize(n);
+  s.normal_y.resize(n);
+  s.base_rgb.resize(3 * n);
+  s.rows.resize(2 * n);
   for (std::size_t x = 0; x < n; ++x) {
-    ColumnHit& column = s.columns[x];
-    column.y0 = 0;
-    column.y1 = -1;
-    if (s.wall_index[x] < 0) continue;
+    if (s.wall_index[x] < 0) {  // shaded too (kFarM away) but never shown
+      s.normal_x[x] = s.normal_y[x] = 0;
+      s.base_rgb[3 * x] = s.base_rgb[3 * x + 1] = s.base_rgb[3 * x + 2] = 0;
+      continue;
+    }
     const WallSegment& w = scene.walls()[static_cast<std::size_t>(s.wall_index[x])];
-    const double depth = s.wall_t[x] * col_cos_[x];
-    const double light = view.gain * Incidence(s.dirs[x], w.normal) * DistanceShade(depth);
-    Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
-    const cv::Vec3b colour = Shade(WallColor(w.material), light);
-    std::memcpy(&s.wall_rgb[3 * x], colour.val, 3);
+    s.normal_x[x] = w.normal.x();
+    s.normal_y[x] = w.normal.y();
+    const cv::Vec3f base = WallColor(w.material);
+    for (std::size_t c = 0; c < 3; ++c) s.base_rgb[3 * x + c] = base[static_cast<int>(c)];
+  }
+  const render_shade::Lighting lighting{view.gain, options_.distance_shading_floor,
+                                        options_.distance_shading_per_m,
+                                        static_cast<double>(noise_offset_)};
+  const render_shade::Pinhole pinhole{cy_, focal_px_, options_.mount_height_m,
+                                      4.0 * options_.height_px, options_.height_px};
+  render_shade::ShadeWalls(lighting, pinhole, wall_height_m_, s.wall_t.data(), col_cos_.data(),
+                           s.dirs.data(), s.normal_x.data(), s.normal_y.data(),
+                           s.base_rgb.data(), width, s.rows.data(), s.wall_rgb.data());
+  for (std::size_t x = 0; x < n; ++x) {
+    const bool hit = s.wall_index[x] >= 0;
+    s.columns[x] = hit ? ColumnHit{s.rows[2 * x], s.rows[2 * x + 1]} : ColumnHit{0, -1};
   }
 }
 
@@ -349,10 +368,17 @@ void CameraRenderer::DrawPanel(double u, double depth_m, double light) const {
     const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
     return std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
   };
+  // The previous panel column's last row of a square is tried first: adjacent columns' depths
+  // differ little, so it is usually this column's too (checked: its row and the next).
+  auto& last_of = scratch_.panel_last_row;
   for (int y = y0; y <= y1;) {
     const int j = square_row(y);
+    int& cached = last_of[static_cast<std::size_t>(j)];
     int last = y;  // square_row(last) == j
-    for (int hi = y1; last < hi;) {
+    const bool known = cached >= y && cached <= y1 && square_row(cached) == j &&
+                       (cached == y1 || square_row(cached + 1) != j);
+    if (known) last = cached;
+    for (int hi = known ? last : y1; last < hi;) {
       const int mid = last + (hi - last + 1) / 2;
       if (square_row(mid) == j) {
         last = mid;
@@ -360,6 +386,7 @@ void CameraRenderer::DrawPanel(double u, double depth_m, double light) const {
         hi = mid - 1;
       }
     }
+    cached = last;
     scratch_.spans.push_back({y, last, ((i + j) % 2 == 0) ? red : blue});
     y = last + 1;
   }

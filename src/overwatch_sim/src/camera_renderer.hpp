@@ -103,8 +103,13 @@ class CameraRenderer {
     std::vector<double> wall_t;              // per column: distance to the wall hit, kFarM: none
     std::vector<int> wall_index;             // per column: the wall hit (into walls()), -1: none
     std::vector<ColumnHit> columns;
+    std::vector<double> normal_x, normal_y;  // per column: its wall's normal (0: no wall)
+    std::vector<double> base_rgb;            // per column: its wall's colour before lighting
+    std::vector<int> rows;                   // per column: render_shade's y0, y1
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
     std::vector<render_spans::Span> spans;   // one column's, in paint order
+    std::vector<int> panel_last_row;         // DrawPanel: per square, its last row in the
+                                             // previous panel column (-1: none yet)
     std::vector<int> bounds;                 // ColumnEventsPainted's scratch
     std::vector<std::uint8_t> overlay;       // per column: 1 where the panel or a cylinder can be
     int open_start = -1;                     // AddWallEvents: the last wall-start event, -1: none
