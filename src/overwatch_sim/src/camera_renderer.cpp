@@ -117,7 +117,7 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                                        scene.panel().b - view.position);
   scratch_.events.clear();
   MarkOverlayColumns(scene, view);
-  scratch_.panel_last_row.assign(static_cast<std::size_t>(endpoint_.squares), -1);
+  scratch_.panel_first_row.assign(static_cast<std::size_t>(endpoint_.squares) + 1, -1);
   for (int x = 0; x < options_.width_px; ++x) {
     const auto at = static_cast<std::size_t>(x);
     const ColumnHit& wall = scratch_.columns[at];
@@ -363,32 +363,42 @@ void CameraRenderer::DrawPanel(double u, double depth_m, double light) const {
   const cv::Vec3b red = Shade(kPanelRed, light);
   const cv::Vec3b blue = Shade(kPanelBlue, light);
   // The square row of image row y. It never decreases with y (every operation is monotonic for
-  // depth_m, focal_px_ > 0), so each square's rows are found by bisection and filled as a run.
+  // depth_m, focal_px_ > 0), so square row k starts at the first row y of [y0, y1 + 1] with
+  // square_row(y) >= k (y1 + 1: not shown), and the squares are the runs between those rows.
   const auto square_row = [&](int y) {
     const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
     return std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
   };
-  // The previous panel column's last row of a square is tried first: adjacent columns' depths
-  // differ little, so it is usually this column's too (checked: its row and the next).
-  auto& last_of = scratch_.panel_last_row;
-  for (int y = y0; y <= y1;) {
-    const int j = square_row(y);
-    int& cached = last_of[static_cast<std::size_t>(j)];
-    int last = y;  // square_row(last) == j
-    const bool known = cached >= y && cached <= y1 && square_row(cached) == j &&
-                       (cached == y1 || square_row(cached + 1) != j);
-    if (known) last = cached;
-    for (int hi = known ? last : y1; last < hi;) {
-      const int mid = last + (hi - last + 1) / 2;
-      if (square_row(mid) == j) {
-        last = mid;
+  if (y0 > y1) return;
+  // The previous panel column's first rows are tried first: adjacent columns' depths differ
+  // little, so they are usually this column's too. Row b is square row k's first exactly when
+  // the row before it is in a square row < k (or is y0 - 1) and b's is >= k (or b is y1 + 1);
+  // each check is independent of the others. Else bisection.
+  auto& first = scratch_.panel_first_row;  // [k]: square row k's first row; [0] = y0, [n] = y1 + 1
+  first[0] = y0;
+  first[static_cast<std::size_t>(n)] = y1 + 1;
+  for (int k = 1; k < n; ++k) {
+    int& b = first[static_cast<std::size_t>(k)];
+    if (b >= y0 && b <= y1 + 1 && (b == y0 || square_row(b - 1) < k) &&
+        (b == y1 + 1 || square_row(b) >= k)) {
+      continue;
+    }
+    int lo = y0;
+    int hi = y1 + 1;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;  // <= y1
+      if (square_row(mid) >= k) {
+        hi = mid;
       } else {
-        hi = mid - 1;
+        lo = mid + 1;
       }
     }
-    cached = last;
-    scratch_.spans.push_back({y, last, ((i + j) % 2 == 0) ? red : blue});
-    y = last + 1;
+    b = lo;
+  }
+  for (int j = 0; j < n; ++j) {
+    const int from = first[static_cast<std::size_t>(j)];
+    const int to = first[static_cast<std::size_t>(j) + 1] - 1;
+    if (from <= to) scratch_.spans.push_back({from, to, ((i + j) % 2 == 0) ? red : blue});
   }
 }
 

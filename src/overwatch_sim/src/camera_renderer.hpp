@@ -108,8 +108,8 @@ class CameraRenderer {
     std::vector<int> rows;                   // per column: render_shade's y0, y1
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
     std::vector<render_spans::Span> spans;   // one column's, in paint order
-    std::vector<int> panel_last_row;         // DrawPanel: per square, its last row in the
-                                             // previous panel column (-1: none yet)
+    std::vector<int> panel_first_row;        // DrawPanel: per square row, its first row in
+                                             // the previous panel column (-1: none yet)
     std::vector<int> bounds;                 // ColumnEventsPainted's scratch
     std::vector<std::uint8_t> overlay;       // per column: 1 where the panel or a cylinder can be
     int open_start = -1;                     // AddWallEvents: the last wall-start event, -1: none
