@@ -100,6 +100,31 @@ cv::Mat CameraRenderer::RecycledFrame() const {
   return frame;
 }
 
+// Column x shows its wall's colour on rows [wall.y0, wall.y1] and the background elsewhere: its
+// events extend the previous column's when that column's wall starts (ends) on the same row.
+inline void CameraRenderer::AddWallEvents(int x, const ColumnHit& wall) const {
+  auto& events = scratch_.events;
+  int& start = scratch_.open_start;
+  int& end = scratch_.open_end;
+  render_spans::Event* const open_start = start >= 0 ? &events[static_cast<std::size_t>(start)]
+                                                     : nullptr;
+  if (open_start != nullptr && open_start->y == wall.y0 && open_start->x + open_start->n == x) {
+    ++open_start->n;
+  } else {
+    start = static_cast<int>(events.size());
+    events.push_back({wall.y0, x, 1, cv::Vec3b(), true, true});
+  }
+  if (wall.y1 + 1 >= options_.height_px) return;
+  render_spans::Event* const open_end = end >= 0 ? &events[static_cast<std::size_t>(end)]
+                                                 : nullptr;
+  if (open_end != nullptr && open_end->y == wall.y1 + 1 && open_end->x + open_end->n == x) {
+    ++open_end->n;
+  } else {
+    end = static_cast<int>(events.size());
+    events.push_back({wall.y1 + 1, x, 1, cv::Vec3b(), false, true});
+  }
+}
+
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
   if (rgb.empty()) rgb = RecycledFrame();
   rgb.create(options_.height_px, options_.width_px, CV_8UC3);
@@ -145,29 +170,6 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                      3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
   }
   FillRows(view.gain, rgb);
-}
-
-// Column x shows its wall's colour on rows [wall.y0, wall.y1] and the background elsewhere: its
-// events extend the previous column's when that column's wall starts (ends) on the same row.
-void CameraRenderer::AddWallEvents(int x, const ColumnHit& wall) const {
-  auto& events = scratch_.events;
-  int& start = scratch_.open_start;
-  int& end = scratch_.open_end;
-  if (start >= 0 && events[static_cast<std::size_t>(start)].y == wall.y0 &&
-      events[static_cast<std::size_t>(start)].x + events[static_cast<std::size_t>(start)].n == x) {
-    ++events[static_cast<std::size_t>(start)].n;
-  } else {
-    start = static_cast<int>(events.size());
-    events.push_back({wall.y0, x, 1, cv::Vec3b(), true, true});
-  }
-  if (wall.y1 + 1 >= options_.height_px) return;
-  if (end >= 0 && events[static_cast<std::size_t>(end)].y == wall.y1 + 1 &&
-      events[static_cast<std::size_t>(end)].x + events[static_cast<std::size_t>(end)].n == x) {
-    ++events[static_cast<std::size_t>(end)].n;
-  } else {
-    end = static_cast<int>(events.size());
-    events.push_back({wall.y1 + 1, x, 1, cv::Vec3b(), false, true});
-  }
 }
 
 // scratch_.overlay[x] = 1 where the panel or a cylinder other than the own robot's can be in
@@ -307,7 +309,7 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     head = static_cast<int>(k);
   }
   const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
-  s.row_rgb.resize(row_bytes);
+  s.row_rgb.assign(s.wall_rgb.begin(), s.wall_rgb.end());  // row_bytes
   s.row_mask.assign(row_bytes, 0);
   if (s.noise == nullptr) s.zero_noise.assign(row_bytes, 0);
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
@@ -316,13 +318,10 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     for (int k = s.event_head[row]; k >= 0; k = s.event_next[static_cast<std::size_t>(k)]) {
       const render_spans::Event& e = s.events[static_cast<std::size_t>(k)];
       const std::size_t at = 3 * static_cast<std::size_t>(e.x);
-      const std::size_t bytes = 3 * static_cast<std::size_t>(e.n);
-      if (e.wall) {
-        std::memcpy(&s.row_rgb[at], &s.wall_rgb[at], bytes);
-      } else {
-        std::memcpy(&s.row_rgb[at], e.rgb.val, 3);  // n == 1
-      }
-      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, bytes);
+      // A wall event's colours are already there (row_rgb starts as the walls' colours, and
+      // only the other events, of other columns, change it).
+      if (!e.wall) std::memcpy(&s.row_rgb[at], e.rgb.val, 3);  // n == 1
+      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3 * static_cast<std::size_t>(e.n));
     }
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;

@@ -16,8 +16,18 @@ void ColumnEventsPainted(int x, int height, const std::vector<Span>& spans,
     bounds.push_back(y0);
     if (y1 + 1 < height) bounds.push_back(y1 + 1);
   }
-  std::sort(bounds.begin(), bounds.end());
-  bounds.erase(std::unique(bounds.begin(), bounds.end()), bounds.end());
+  // Insertion sort, dropping repeats: a column has a handful of spans.
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < bounds.size(); ++k) {
+    const int y = bounds[k];
+    std::size_t at = count;
+    while (at > 0 && bounds[at - 1] > y) --at;
+    if (at > 0 && bounds[at - 1] == y) continue;
+    for (std::size_t m = count; m > at; --m) bounds[m] = bounds[m - 1];
+    bounds[at] = y;
+    ++count;
+  }
+  bounds.resize(count);
   bool covered = false;
   cv::Vec3b rgb;
   for (const int y : bounds) {
