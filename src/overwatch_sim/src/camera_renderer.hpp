@@ -8,6 +8,7 @@
 //           * (0.75 + 0.25 |cos incidence|).
 // Noise: a seeded bank of Gaussian noise, generated once; each frame adds a window of it at the
 // offset the caller chose (saturating, as each pixel is written), instead of per-pixel draws.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -131,5 +132,19 @@ class CameraRenderer {
   cv::Mat RecycledFrame() const;
   mutable std::vector<cv::Mat> pool_;
 };
+
+inline double CameraRenderer::DistanceShade(double depth_m) const {
+  return std::max(options_.distance_shading_floor,
+                  1.0 / (1.0 + options_.distance_shading_per_m * depth_m));
+}
+
+// Inline (as DistanceShade): called per row and per overlay span, and a call returns the 3 bytes
+// through memory, which the caller then reads back wider than they were written.
+inline cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
+  const auto channel = [&](float v) {
+    return cv::saturate_cast<std::uint8_t>(v * factor - noise_offset_);
+  };
+  return {channel(rgb[0]), channel(rgb[1]), channel(rgb[2])};
+}
 
 }  // namespace overwatch::sim
