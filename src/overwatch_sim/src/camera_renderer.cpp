@@ -225,11 +225,13 @@ void CameraRenderer::CastColumns(const Scene& scene, const CameraView& view,
   }
   // Wall by wall (in the order of the terms, so ties go to the same wall as a per-column cast),
   // over the columns that can see it only.
+  const SimdLevel level = BestSimdLevel();  // once per frame
   for (const WallRayTerms& w : s.wall_terms) {
     const ColumnRange r = WallColumns(column_model_, axis, w.ao, w.ao + w.ab);
     if (r.lo > r.hi) continue;
     const auto lo = static_cast<std::size_t>(r.lo);
-    Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo]);
+    Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo],
+                        level);
   }
   // Each column's wall rows and colour (render_shade: 4 columns per step where the CPU can).
   s.normal_x.resize(n);
@@ -255,7 +257,7 @@ void CameraRenderer::CastColumns(const Scene& scene, const CameraView& view,
                                       4.0 * options_.height_px, options_.height_px};
   render_shade::ShadeWalls(lighting, pinhole, wall_height_m_, s.wall_t.data(), col_cos_.data(),
                            s.dirs.data(), s.normal_x.data(), s.normal_y.data(),
-                           s.base_rgb.data(), width, s.rows.data(), s.wall_rgb.data());
+                           s.base_rgb.data(), width, s.rows.data(), s.wall_rgb.data(), level);
   for (std::size_t x = 0; x < n; ++x) {
     const bool hit = s.wall_index[x] >= 0;
     s.columns[x] = hit ? ColumnHit{s.rows[2 * x], s.rows[2 * x + 1]} : ColumnHit{0, -1};
@@ -281,6 +283,7 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   s.row_mask.assign(row_bytes, 0);
   if (s.noise == nullptr) s.zero_noise.assign(row_bytes, 0);
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
+  const SimdLevel level = BestSimdLevel();  // once per frame
   for (int y = 0; y < height; ++y) {
     const auto row = static_cast<std::size_t>(y);
     for (int k = s.event_head[row]; k >= 0; k = s.event_next[static_cast<std::size_t>(k)]) {
@@ -296,7 +299,7 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     const std::uint8_t* noise =
         s.noise == nullptr ? s.zero_noise.data() : s.noise + row * s.noise_step;
     WriteRow(rgb.ptr<std::uint8_t>(y), background, s.row_rgb.data(), s.row_mask.data(), noise,
-             row_bytes);
+             row_bytes, level);
   }
 }
 

@@ -1,6 +1,6 @@
 // WriteRow of camera_renderer_pixels.hpp: the one per-pixel pass of every rendered row. The sim
-// package is built for the x86-64 baseline (SSE2); with GCC on x86-64 an AVX2 variant is
-// compiled alongside (target pragma) and chosen once, at the first call, when the CPU has it.
+// package is built for the x86-64 baseline (SSE2); where simd_level.hpp says so an AVX2 variant
+// is compiled alongside (target pragma), run at SimdLevel kAvx2 (the default when the CPU has it).
 // Selecting and saturating byte addition are exact, so every variant writes the same bytes.
 #include <array>
 #include <cstddef>
@@ -8,11 +8,8 @@
 
 #include "camera_renderer_pixels.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if OVERWATCH_SIM_AVX2_VARIANTS
 #include <immintrin.h>
-#define OVERWATCH_SIM_HAVE_AVX2 1
-#else
-#define OVERWATCH_SIM_HAVE_AVX2 0
 #endif
 
 namespace overwatch::sim::render_pixels {
@@ -46,7 +43,7 @@ void WriteRowBaseline(std::uint8_t* out, const cv::Vec3b& background, const std:
   WriteRowScalar(out, background, wall, mask, noise, i, bytes);
 }
 
-#if OVERWATCH_SIM_HAVE_AVX2
+#if OVERWATCH_SIM_AVX2_VARIANTS
 constexpr std::array<std::uint8_t, 96> ChannelOfByte() {
   std::array<std::uint8_t, 96> c{};
   for (std::size_t k = 0; k < c.size(); ++k) c[k] = static_cast<std::uint8_t>(k % 3);
@@ -90,23 +87,23 @@ void WriteRowAvx2(std::uint8_t* out, const cv::Vec3b& background, const std::uin
 #pragma GCC pop_options
 #endif
 
-using WriteRowFn = void (*)(std::uint8_t*, const cv::Vec3b&, const std::uint8_t*,
-                            const std::uint8_t*, const std::uint8_t*, std::size_t);
-
-WriteRowFn Pick() {
-#if OVERWATCH_SIM_HAVE_AVX2
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return WriteRowAvx2;
-#endif
-  return WriteRowBaseline;
-}
-
 }  // namespace
 
 void WriteRow(std::uint8_t* out, const cv::Vec3b& background, const std::uint8_t* wall,
-              const std::uint8_t* mask, const std::uint8_t* noise, std::size_t bytes) {
-  static const WriteRowFn fn = Pick();  // thread-safe initialisation, once
-  fn(out, background, wall, mask, noise, bytes);
+              const std::uint8_t* mask, const std::uint8_t* noise, std::size_t bytes,
+              SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kScalar: WriteRowScalar(out, background, wall, mask, noise, 0, bytes); return;
+    case SimdLevel::kBaseline: break;
+    case SimdLevel::kAvx2:
+#if OVERWATCH_SIM_AVX2_VARIANTS
+      WriteRowAvx2(out, background, wall, mask, noise, bytes);
+      return;
+#else
+      break;
+#endif
+  }
+  WriteRowBaseline(out, background, wall, mask, noise, bytes);
 }
 
 }  // namespace overwatch::sim::render_pixels

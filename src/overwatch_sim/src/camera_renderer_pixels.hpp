@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 
+#include "simd_level.hpp"
+
 namespace overwatch::sim::render_pixels {
 
 inline std::uint8_t AddSat(std::uint8_t a, std::uint8_t b) {
@@ -22,9 +24,10 @@ inline int CeilToInt(double v) {
 
 // One row of the frame, with its noise (colour: what covers each column, where mask says so):
 //   out[i] = (mask[i] != 0 ? colour[i] : background[i % 3]) + noise[i], saturating, i < bytes,
-// mask bytes 0 or 0xff (camera_renderer_noise.cpp: 32-byte vectors when the CPU has AVX2, else
-// 16-byte ones; the same bytes either way).
+// mask bytes 0 or 0xff (camera_renderer_noise.cpp: 32-byte vectors at SimdLevel kAvx2, 16-byte
+// ones at kBaseline, one byte at a time at kScalar; the same bytes at every level).
 void WriteRow(std::uint8_t* out, const cv::Vec3b& background, const std::uint8_t* colour,
-              const std::uint8_t* mask, const std::uint8_t* noise, std::size_t bytes);
+              const std::uint8_t* mask, const std::uint8_t* noise, std::size_t bytes,
+              SimdLevel level = BestSimdLevel());
 
 }  // namespace overwatch::sim::render_pixels

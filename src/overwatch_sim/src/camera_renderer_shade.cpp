@@ -7,11 +7,8 @@
 
 #include "camera_renderer_pixels.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#if OVERWATCH_SIM_AVX2_VARIANTS
 #include <immintrin.h>
-#define OVERWATCH_SIM_SHADE_AVX2 1
-#else
-#define OVERWATCH_SIM_SHADE_AVX2 0
 #endif
 
 namespace overwatch::sim::render_shade {
@@ -40,7 +37,7 @@ void ShadeScalar(const Lighting& l, const Pinhole& p, double wall_height_m, cons
   }
 }
 
-#if OVERWATCH_SIM_SHADE_AVX2
+#if OVERWATCH_SIM_AVX2_VARIANTS
 #pragma GCC push_options
 #pragma GCC target("avx2")
 // std::clamp(v, lo, hi): lo when v < lo, else hi when hi < v, else v.
@@ -122,33 +119,21 @@ void ShadeAvx2(const Lighting& l, const Pinhole& p, double wall_height_m, const 
 #pragma GCC pop_options
 #endif
 
-using ShadeFn = void (*)(const Lighting&, const Pinhole&, double, const double*, const double*,
-                         const Eigen::Vector2d*, const double*, const double*, const double*,
-                         int, int*, std::uint8_t*);
-
-void ShadeBaseline(const Lighting& l, const Pinhole& p, double wall_height_m, const double* t,
-                   const double* cos_x, const Eigen::Vector2d* dirs, const double* nx,
-                   const double* ny, const double* base, int count, int* rows,
-                   std::uint8_t* rgb) {
-  ShadeScalar(l, p, wall_height_m, t, cos_x, dirs, nx, ny, base, 0, count, rows, rgb);
-}
-
-ShadeFn Pick() {
-#if OVERWATCH_SIM_SHADE_AVX2
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return ShadeAvx2;
-#endif
-  return ShadeBaseline;
-}
-
 }  // namespace
 
 void ShadeWalls(const Lighting& lighting, const Pinhole& pinhole, double wall_height_m,
                 const double* t, const double* cos_x, const Eigen::Vector2d* dirs,
                 const double* nx, const double* ny, const double* base, int count, int* rows,
-                std::uint8_t* rgb) {
-  static const ShadeFn fn = Pick();  // thread-safe initialisation, once
-  fn(lighting, pinhole, wall_height_m, t, cos_x, dirs, nx, ny, base, count, rows, rgb);
+                std::uint8_t* rgb, SimdLevel level) {
+#if OVERWATCH_SIM_AVX2_VARIANTS
+  if (level >= SimdLevel::kAvx2) {
+    ShadeAvx2(lighting, pinhole, wall_height_m, t, cos_x, dirs, nx, ny, base, count, rows, rgb);
+    return;
+  }
+#endif
+  (void)level;  // kScalar and kBaseline: no baseline vectors here
+  ShadeScalar(lighting, pinhole, wall_height_m, t, cos_x, dirs, nx, ny, base, 0, count, rows,
+              rgb);
 }
 
 }  // namespace overwatch::sim::render_shade

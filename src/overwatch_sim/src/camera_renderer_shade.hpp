@@ -2,11 +2,13 @@
 // Internal to camera_renderer.cpp: each column's wall rows and shaded colour, from the distance
 // its ray travelled to the wall. The arithmetic of the lighting and the pinhole rows
 // (camera_renderer.hpp), written once per column here so that it can run 4 columns per AVX2 step
-// (chosen at run time when the CPU has it): the same operations in the same order, no fused
-// multiply-add, so the same rows and bytes as one column at a time.
+// (SimdLevel kAvx2, the default when the CPU has it): the same operations in the same order, no
+// fused multiply-add, so the same rows and bytes as one column at a time.
 #include <cstdint>
 
 #include <Eigen/Core>
+
+#include "simd_level.hpp"
 
 namespace overwatch::sim::render_shade {
 
@@ -31,10 +33,10 @@ struct Pinhole {
 // none) and rgb[3x .. 3x + 2] to the shaded colour:
 //   light = gain * (0.75 + 0.25 |dir . n|) * max(floor, 1 / (1 + per_m * depth)),
 //   channel = saturate(round(base * light - noise_offset)).
-// Every input finite, depth > 0.
+// Every input finite, depth > 0. Every level gives the same rows and bytes.
 void ShadeWalls(const Lighting& lighting, const Pinhole& pinhole, double wall_height_m,
                 const double* t, const double* cos_x, const Eigen::Vector2d* dirs,
                 const double* nx, const double* ny, const double* base, int count, int* rows,
-                std::uint8_t* rgb);
+                std::uint8_t* rgb, SimdLevel level = BestSimdLevel());
 
 }  // namespace overwatch::sim::render_shade

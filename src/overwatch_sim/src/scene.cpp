@@ -5,13 +5,10 @@
 
 #include "geometry2d.hpp"
 
-// With GCC on x86-64, CastWallOver has an AVX2 variant (target pragma; the package is built for
-// the x86-64 baseline), chosen once, at the first call, when the CPU has AVX2.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+// CastWallOver has an AVX2 variant where simd_level.hpp says the build has them, run at
+// SimdLevel kAvx2 (the default when the CPU has AVX2).
+#if OVERWATCH_SIM_AVX2_VARIANTS
 #include <immintrin.h>
-#define OVERWATCH_SIM_CAST_AVX2 1
-#else
-#define OVERWATCH_SIM_CAST_AVX2 0
 #endif
 
 namespace overwatch::sim {
@@ -123,7 +120,7 @@ void CastWallOverScalar(const WallRayTerms& w, const Eigen::Vector2d* dirs, int 
   }
 }
 
-#if OVERWATCH_SIM_CAST_AVX2
+#if OVERWATCH_SIM_AVX2_VARIANTS
 #pragma GCC push_options
 #pragma GCC target("avx2")
 // HitNearer's tests on 4 rays at once: the same operations (products, differences, quotients,
@@ -190,27 +187,18 @@ void CastWallOverAvx2(const WallRayTerms& w, const Eigen::Vector2d* dirs, int co
 #pragma GCC pop_options
 #endif
 
-using CastWallOverFn = void (*)(const WallRayTerms&, const Eigen::Vector2d*, int, double*, int*);
-
-void CastWallOverBaseline(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
-                          double* best_t, int* best_index) {
-  CastWallOverScalar(w, dirs, 0, count, best_t, best_index);
-}
-
-CastWallOverFn PickCastWallOver() {
-#if OVERWATCH_SIM_CAST_AVX2
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return CastWallOverAvx2;
-#endif
-  return CastWallOverBaseline;
-}
-
 }  // namespace
 
 void Scene::CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
-                         double* best_t, int* best_index) {
-  static const CastWallOverFn fn = PickCastWallOver();  // thread-safe initialisation, once
-  fn(w, dirs, count, best_t, best_index);
+                         double* best_t, int* best_index, SimdLevel level) {
+#if OVERWATCH_SIM_AVX2_VARIANTS
+  if (level >= SimdLevel::kAvx2) {
+    CastWallOverAvx2(w, dirs, count, best_t, best_index);
+    return;
+  }
+#endif
+  (void)level;  // kScalar and kBaseline: no baseline vectors here
+  CastWallOverScalar(w, dirs, 0, count, best_t, best_index);
 }
 
 std::optional<RayHit> Scene::CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,

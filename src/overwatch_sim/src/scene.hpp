@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "overwatch/sim/arena.hpp"
+#include "simd_level.hpp"
 
 namespace overwatch::sim {
 
@@ -71,8 +72,9 @@ class Scene {
   // of `terms` in order, with best_t[k] = max_t_m and best_index[k] = -1 first, leaves in
   // best_t[k] / best_index[k] (an index into walls()) CastWalls(terms, dirs[k], max_t_m)'s t_m
   // and index (or max_t_m / -1 when no hit); a wall may be skipped for a ray it cannot hit.
+  // Every level (simd_level.hpp) leaves the same best_t and best_index.
   static void CastWallOver(const WallRayTerms& w, const Eigen::Vector2d* dirs, int count,
-                           double* best_t, int* best_index);
+                           double* best_t, int* best_index, SimdLevel level = BestSimdLevel());
   // Nearest wall or cylinder hit, ignoring the cylinder of robot `exclude_robot`.
   std::optional<RayHit> CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                                 double max_t_m, int exclude_robot) const;

@@ -3,6 +3,7 @@
 // cover walls, cover, the panel, robots and intruders at two image sizes, with noise and gain.
 // Update the digests only for a deliberate change of what the camera shows.
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 
 #include "overwatch/sim/world.hpp"
 #include "sim_test_util.hpp"
+#include "simd_level.hpp"
 
 namespace overwatch::sim {
 namespace {
@@ -51,18 +53,60 @@ std::uint64_t ArenaDigest(const std::string& arena, int width, int height) {
   return h;
 }
 
-TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
-  EXPECT_EQ(ArenaDigest("lab", 320, 240), 5212286663305370116u) << "lab 320x240";
-  EXPECT_EQ(ArenaDigest("corridor", 320, 240), 3137900985719380006u) << "corridor 320x240";
-  EXPECT_EQ(ArenaDigest("open", 320, 240), 15314125850175604915u) << "open 320x240";
-  EXPECT_EQ(ArenaDigest("lab", 640, 480), 17228119209459776384u) << "lab 640x480";
-  EXPECT_EQ(ArenaDigest("open", 333, 251), 9663704406306000451u) << "open 333x251";
-  // The team arenas (three and four robots), pinned before the renderer's wall pass went
-  // wall by wall (each wall against the columns that can see it).
-  EXPECT_EQ(ArenaDigest("trio", 320, 240), 13787869628704357915u) << "trio 320x240";
-  EXPECT_EQ(ArenaDigest("squad", 320, 240), 17530885432420384709u) << "squad 320x240";
-  EXPECT_EQ(ArenaDigest("squad", 640, 480), 14887350722499703864u) << "squad 640x480";
+struct GoldenFrames {
+  const char* arena;
+  int width;
+  int height;
+  std::uint64_t digest;
+};
+
+void PrintTo(const GoldenFrames& g, std::ostream* os) {  // gtest's name for a case
+  *os << g.arena << " " << g.width << "x" << g.height;
 }
+
+const GoldenFrames kGoldenFrames[] = {
+    {"lab", 320, 240, 5212286663305370116u},
+    {"corridor", 320, 240, 3137900985719380006u},
+    {"open", 320, 240, 15314125850175604915u},
+    {"lab", 640, 480, 17228119209459776384u},
+    {"open", 333, 251, 9663704406306000451u},
+    // The team arenas (three and four robots), pinned before the renderer's wall pass went
+    // wall by wall (each wall against the columns that can see it).
+    {"trio", 320, 240, 13787869628704357915u},
+    {"squad", 320, 240, 17530885432420384709u},
+    {"squad", 640, 480, 14887350722499703864u},
+};
+
+// At the CPU's best SIMD level (what runs in production).
+TEST(CameraRendererGolden, ShippedArenaFramesAreUnchanged) {
+  for (const GoldenFrames& g : kGoldenFrames) {
+    EXPECT_EQ(ArenaDigest(g.arena, g.width, g.height), g.digest)
+        << g.arena << " " << g.width << "x" << g.height;
+  }
+}
+
+// The same frames at SimdLevel kBaseline, what an x86-64 CPU without AVX2 runs: the walls'
+// casts and shading at their scalar reference, the row pass with SSE2 vectors (its scalar loop,
+// never run whole on x86-64, is checked against both in render_simd_levels_test.cpp). One case
+// per test, so each stays short.
+class CameraRendererGoldenWithoutAvx2 : public ::testing::TestWithParam<GoldenFrames> {
+ protected:
+  void SetUp() override { ASSERT_EQ(LimitSimdLevel(SimdLevel::kBaseline), SimdLevel::kBaseline); }
+  void TearDown() override { LimitSimdLevel(best_); }
+  const SimdLevel best_ = BestSimdLevel();
+};
+
+TEST_P(CameraRendererGoldenWithoutAvx2, ShippedArenaFramesAreUnchanged) {
+  const GoldenFrames& g = GetParam();
+  EXPECT_EQ(ArenaDigest(g.arena, g.width, g.height), g.digest);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Frames, CameraRendererGoldenWithoutAvx2, ::testing::ValuesIn(kGoldenFrames),
+    [](const ::testing::TestParamInfo<GoldenFrames>& info) {
+      return std::string(info.param.arena) + "_" + std::to_string(info.param.width) + "x" +
+             std::to_string(info.param.height);
+    });
 
 // RenderCamera hands out recycled buffers: a frame still held must never be drawn over, and one
 // released is reused instead of a new allocation.
