@@ -6,13 +6,13 @@
 
 #include "camera_renderer_columns.hpp"
 #include "camera_renderer_pixels.hpp"
+#include "camera_renderer_shade.hpp"
 #include "camera_renderer_spans.hpp"
 #include "geometry2d.hpp"
 
 namespace overwatch::sim {
 namespace {
 
-using render_pixels::CeilToInt;
 using render_pixels::WriteRow;
 using render_columns::ColumnRange;
 using render_columns::ColumnsOfAngles;
@@ -21,18 +21,11 @@ using render_columns::WallColumns;
 // Base colours (RGB, 0-255 before lighting). Neutral tones have low saturation by design.
 const cv::Vec3f kWallGrey(150, 150, 150);
 const cv::Vec3f kCoverYellow(235, 205, 40);
-const cv::Vec3f kRobotDark(60, 60, 64);
 const cv::Vec3f kFloor(118, 110, 100);
 const cv::Vec3f kCeiling(205, 205, 210);
-const cv::Vec3f kPanelRed(215, 35, 35);
-const cv::Vec3f kPanelBlue(35, 55, 210);
 constexpr double kFarM = 1e4;
 
 cv::Vec3f WallColor(Material m) { return m == Material::kCover ? kCoverYellow : kWallGrey; }
-
-double Incidence(const Eigen::Vector2d& dir, const Eigen::Vector2d& normal) {
-  return 0.75 + 0.25 * std::abs(dir.dot(normal));
-}
 
 }  // namespace
 
@@ -66,30 +59,6 @@ CameraRenderer::CameraRenderer(const Arena& arena, const CameraOptions& options,
 
 double CameraRenderer::ColumnAngle(int x) const { return std::atan2(cx_ - (x + 0.5), focal_px_); }
 
-inline double CameraRenderer::DistanceShade(double depth_m) const {
-  return std::max(options_.distance_shading_floor,
-                  1.0 / (1.0 + options_.distance_shading_per_m * depth_m));
-}
-
-// Inline (as DistanceShade): called per column and per row, and a call returns the 3 bytes
-// through memory, which the caller then reads back wider than they were written.
-inline cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
-  const auto channel = [&](float v) {
-    return cv::saturate_cast<std::uint8_t>(v * factor - noise_offset_);
-  };
-  return {channel(rgb[0]), channel(rgb[1]), channel(rgb[2])};
-}
-
-void CameraRenderer::Rows(double z0_m, double z1_m, double depth_m, int* y0, int* y1) const {
-  const double limit = 4.0 * options_.height_px;  // keeps the casts below in range
-  const double v_top = std::clamp(cy_ - focal_px_ * (z1_m - options_.mount_height_m) / depth_m,
-                                  -limit, limit);
-  const double v_bottom = std::clamp(cy_ - focal_px_ * (z0_m - options_.mount_height_m) / depth_m,
-                                     -limit, limit);
-  *y0 = std::max(0, CeilToInt(v_top - 0.5));
-  *y1 = std::min(options_.height_px - 1, CeilToInt(v_bottom - 0.5) - 1);
-}
-
 cv::Mat CameraRenderer::RecycledFrame() const {
   for (const cv::Mat& frame : pool_) {
     if (frame.u != nullptr && frame.u->refcount == 1) return frame;
@@ -97,6 +66,31 @@ cv::Mat CameraRenderer::RecycledFrame() const {
   cv::Mat frame(options_.height_px, options_.width_px, CV_8UC3);
   if (pool_.size() < kPoolFrames) pool_.push_back(frame);
   return frame;
+}
+
+// Column x shows its wall's colour on rows [wall.y0, wall.y1] and the background elsewhere: its
+// events extend the previous column's when that column's wall starts (ends) on the same row.
+inline void CameraRenderer::AddWallEvents(int x, const ColumnHit& wall) const {
+  auto& events = scratch_.events;
+  int& start = scratch_.open_start;
+  int& end = scratch_.open_end;
+  render_spans::Event* const open_start = start >= 0 ? &events[static_cast<std::size_t>(start)]
+                                                     : nullptr;
+  if (open_start != nullptr && open_start->y == wall.y0 && open_start->x + open_start->n == x) {
+    ++open_start->n;
+  } else {
+    start = static_cast<int>(events.size());
+    events.push_back({wall.y0, x, 1, cv::Vec3b(), true, true});
+  }
+  if (wall.y1 + 1 >= options_.height_px) return;
+  render_spans::Event* const open_end = end >= 0 ? &events[static_cast<std::size_t>(end)]
+                                                 : nullptr;
+  if (open_end != nullptr && open_end->y == wall.y1 + 1 && open_end->x + open_end->n == x) {
+    ++open_end->n;
+  } else {
+    end = static_cast<int>(events.size());
+    events.push_back({wall.y1 + 1, x, 1, cv::Vec3b(), false, true});
+  }
 }
 
 void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat& rgb) const {
@@ -115,17 +109,27 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
   scratch_.panel_columns = WallColumns(column_model_, axis, scene.panel().a - view.position,
                                        scene.panel().b - view.position);
   scratch_.events.clear();
+  MarkOverlayColumns(scene, view);
+  scratch_.panel_first_row.assign(static_cast<std::size_t>(endpoint_.squares) + 1, -1);
   for (int x = 0; x < options_.width_px; ++x) {
     const auto at = static_cast<std::size_t>(x);
-    scratch_.spans.clear();
     const ColumnHit& wall = scratch_.columns[at];
+    if (scratch_.overlay[at] == 0) {  // the wall only (or nothing)
+      if (wall.y0 <= wall.y1) AddWallEvents(x, wall);
+      continue;
+    }
+    scratch_.spans.clear();
     if (wall.y0 <= wall.y1) {
       scratch_.spans.push_back(
           {wall.y0, wall.y1, cv::Vec3b(&scratch_.wall_rgb[3 * at])});
     }
     DrawOverlays(scene, view, x);
-    render_spans::ColumnEvents(x, options_.height_px, scratch_.spans, scratch_.pieces,
-                               scratch_.next_pieces, scratch_.events);
+    if (wall.y0 <= wall.y1 && scratch_.spans.size() == 1) {
+      AddWallEvents(x, wall);  // nothing over the wall
+    } else {
+      render_spans::ColumnEventsPainted(x, options_.height_px, scratch_.spans, scratch_.bounds,
+                                        scratch_.events);
+    }
   }
   scratch_.noise = nullptr;
   scratch_.noise_step = noise_bank_.step[0];
@@ -134,6 +138,26 @@ void CameraRenderer::Render(const Scene& scene, const CameraView& view, cv::Mat&
                      3 * static_cast<std::size_t>(std::clamp(view.noise_dx, 0, kNoiseMargin - 1));
   }
   FillRows(view.gain, rgb);
+}
+
+// scratch_.overlay[x] = 1 where the panel or a cylinder other than the own robot's can be in
+// column x (their column ranges), else 0.
+void CameraRenderer::MarkOverlayColumns(const Scene& scene, const CameraView& view) const {
+  auto& overlay = scratch_.overlay;
+  overlay.assign(static_cast<std::size_t>(options_.width_px), 0);
+  scratch_.open_start = -1;
+  scratch_.open_end = -1;
+  const auto mark = [&](const ColumnRange& r) {
+    for (int x = std::max(r.lo, 0); x <= std::min(r.hi, options_.width_px - 1); ++x) {
+      overlay[static_cast<std::size_t>(x)] = 1;
+    }
+  };
+  mark(scratch_.panel_columns);
+  const auto& cylinders = scene.cylinders();
+  for (std::size_t k = 0; k < cylinders.size(); ++k) {
+    if (cylinders[k].robot >= 0 && cylinders[k].robot == view.robot) continue;
+    mark(scratch_.cylinder_columns[k]);
+  }
 }
 
 void CameraRenderer::CullWalls(const Eigen::Vector2d& axis) const {
@@ -201,23 +225,42 @@ void CameraRenderer::CastColumns(const Scene& scene, const CameraView& view,
   }
   // Wall by wall (in the order of the terms, so ties go to the same wall as a per-column cast),
   // over the columns that can see it only.
+  const SimdLevel level = BestSimdLevel();  // once per frame
   for (const WallRayTerms& w : s.wall_terms) {
     const ColumnRange r = WallColumns(column_model_, axis, w.ao, w.ao + w.ab);
     if (r.lo > r.hi) continue;
     const auto lo = static_cast<std::size_t>(r.lo);
-    Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo]);
+    Scene::CastWallOver(w, &s.dirs[lo], r.hi - r.lo + 1, &s.wall_t[lo], &s.wall_index[lo],
+                        level);
   }
+  // Each column's wall rows and colour (render_shade: 4 columns per step where the CPU can).
+  s.normal_x.resize(n);
+  s.normal_y.resize(n);
+  s.base_rgb.resize(3 * n);
+  s.rows.resize(2 * n);
   for (std::size_t x = 0; x < n; ++x) {
-    ColumnHit& column = s.columns[x];
-    column.y0 = 0;
-    column.y1 = -1;
-    if (s.wall_index[x] < 0) continue;
+    if (s.wall_index[x] < 0) {  // shaded too (kFarM away) but never shown
+      s.normal_x[x] = s.normal_y[x] = 0;
+      s.base_rgb[3 * x] = s.base_rgb[3 * x + 1] = s.base_rgb[3 * x + 2] = 0;
+      continue;
+    }
     const WallSegment& w = scene.walls()[static_cast<std::size_t>(s.wall_index[x])];
-    const double depth = s.wall_t[x] * col_cos_[x];
-    const double light = view.gain * Incidence(s.dirs[x], w.normal) * DistanceShade(depth);
-    Rows(0.0, wall_height_m_, depth, &column.y0, &column.y1);
-    const cv::Vec3b colour = Shade(WallColor(w.material), light);
-    std::memcpy(&s.wall_rgb[3 * x], colour.val, 3);
+    s.normal_x[x] = w.normal.x();
+    s.normal_y[x] = w.normal.y();
+    const cv::Vec3f base = WallColor(w.material);
+    for (std::size_t c = 0; c < 3; ++c) s.base_rgb[3 * x + c] = base[static_cast<int>(c)];
+  }
+  const render_shade::Lighting lighting{view.gain, options_.distance_shading_floor,
+                                        options_.distance_shading_per_m,
+                                        static_cast<double>(noise_offset_)};
+  const render_shade::Pinhole pinhole{cy_, focal_px_, options_.mount_height_m,
+                                      4.0 * options_.height_px, options_.height_px};
+  render_shade::ShadeWalls(lighting, pinhole, wall_height_m_, s.wall_t.data(), col_cos_.data(),
+                           s.dirs.data(), s.normal_x.data(), s.normal_y.data(),
+                           s.base_rgb.data(), width, s.rows.data(), s.wall_rgb.data(), level);
+  for (std::size_t x = 0; x < n; ++x) {
+    const bool hit = s.wall_index[x] >= 0;
+    s.columns[x] = hit ? ColumnHit{s.rows[2 * x], s.rows[2 * x + 1]} : ColumnHit{0, -1};
   }
 }
 
@@ -226,7 +269,8 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
   const int height = options_.height_px;
   Scratch& s = scratch_;
   // The events by row, as lists: row y's start at s.event_head[y] and follow s.event_next
-  // (-1 ends). One pass; a row's order does not matter (a column has one event per row at most).
+  // (-1 ends). One pass; a row's order does not matter (a column has one event per row at most,
+  // and a wall event's colours are the wall's whatever the row).
   s.event_head.assign(static_cast<std::size_t>(height), -1);
   s.event_next.resize(s.events.size());
   for (std::size_t k = 0; k < s.events.size(); ++k) {
@@ -235,111 +279,27 @@ void CameraRenderer::FillRows(double gain, cv::Mat& rgb) const {
     head = static_cast<int>(k);
   }
   const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
-  s.row_rgb.resize(row_bytes);
+  s.row_rgb.assign(s.wall_rgb.begin(), s.wall_rgb.end());  // row_bytes
   s.row_mask.assign(row_bytes, 0);
   if (s.noise == nullptr) s.zero_noise.assign(row_bytes, 0);
   const cv::Vec3b ceiling = Shade(kCeiling, gain);
+  const SimdLevel level = BestSimdLevel();  // once per frame
   for (int y = 0; y < height; ++y) {
     const auto row = static_cast<std::size_t>(y);
     for (int k = s.event_head[row]; k >= 0; k = s.event_next[static_cast<std::size_t>(k)]) {
       const render_spans::Event& e = s.events[static_cast<std::size_t>(k)];
       const std::size_t at = 3 * static_cast<std::size_t>(e.x);
-      std::memcpy(&s.row_rgb[at], e.rgb.val, 3);
-      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3);
+      // A wall event's colours are already there (row_rgb starts as the walls' colours, and
+      // only the other events, of other columns, change it).
+      if (!e.wall) std::memcpy(&s.row_rgb[at], e.rgb.val, 3);  // n == 1
+      std::memset(&s.row_mask[at], e.covered ? 0xff : 0, 3 * static_cast<std::size_t>(e.n));
     }
     const double depth = floor_depth_m_[row];
     const cv::Vec3b background = depth > 0 ? Shade(kFloor, gain * floor_shade_[row]) : ceiling;
     const std::uint8_t* noise =
         s.noise == nullptr ? s.zero_noise.data() : s.noise + row * s.noise_step;
     WriteRow(rgb.ptr<std::uint8_t>(y), background, s.row_rgb.data(), s.row_mask.data(), noise,
-             row_bytes);
-  }
-}
-
-void CameraRenderer::DrawOverlays(const Scene& scene, const CameraView& view, int x) const {
-  const auto at = static_cast<std::size_t>(x);
-  const Eigen::Vector2d& dir = scratch_.dirs[at];
-  const double wall_t = scratch_.wall_t[at];
-  const double c = col_cos_[at];
-  const WallSegment& panel = scene.panel();
-  double u = 0;
-  const bool panel_reach = x >= scratch_.panel_columns.lo && x <= scratch_.panel_columns.hi;
-  const auto panel_t = panel_reach ? geo::RaySegment(view.position, dir, panel.a, panel.b, &u)
-                                   : std::nullopt;
-  if (panel_t && *panel_t <= wall_t + 0.01 && dir.dot(panel.normal) < 0) {
-    const double depth = *panel_t * c;
-    const double light = view.gain * Incidence(dir, panel.normal) * DistanceShade(depth);
-    DrawPanel(u, depth, light);
-  }
-  DrawCylinders(scene, view, dir, x, wall_t);
-}
-
-// Square (i, j) counts from the viewer's top-left; even i + j is red.
-void CameraRenderer::DrawPanel(double u, double depth_m, double light) const {
-  const double half = 0.5 * endpoint_.width_m;
-  const double top = endpoint_.center_height_m + half;
-  int y0 = 0;
-  int y1 = -1;
-  Rows(endpoint_.center_height_m - half, top, depth_m, &y0, &y1);
-  const int n = endpoint_.squares;
-  const int i = std::min(n - 1, static_cast<int>(u * n));
-  const cv::Vec3b red = Shade(kPanelRed, light);
-  const cv::Vec3b blue = Shade(kPanelBlue, light);
-  // The square row of image row y. It never decreases with y (every operation is monotonic for
-  // depth_m, focal_px_ > 0), so each square's rows are found by bisection and filled as a run.
-  const auto square_row = [&](int y) {
-    const double z = options_.mount_height_m + (cy_ - (y + 0.5)) * depth_m / focal_px_;
-    return std::clamp(static_cast<int>((top - z) / endpoint_.width_m * n), 0, n - 1);
-  };
-  for (int y = y0; y <= y1;) {
-    const int j = square_row(y);
-    int last = y;  // square_row(last) == j
-    for (int hi = y1; last < hi;) {
-      const int mid = last + (hi - last + 1) / 2;
-      if (square_row(mid) == j) {
-        last = mid;
-      } else {
-        hi = mid - 1;
-      }
-    }
-    scratch_.spans.push_back({y, last, ((i + j) % 2 == 0) ? red : blue});
-    y = last + 1;
-  }
-}
-
-// Cylinders nearer than the wall, painted far to near.
-void CameraRenderer::DrawCylinders(const Scene& scene, const CameraView& view,
-                                   const Eigen::Vector2d& dir, int x, double wall_t) const {
-  struct Hit {
-    double first;  // distance along the ray
-    int second;    // cylinder index
-  };
-  constexpr std::size_t kMaxHits = 16;
-  Hit hits[kMaxHits];  // the first `count` are set (trivial: no zeroing per column)
-  std::size_t count = 0;
-  const auto& cylinders = scene.cylinders();
-  for (std::size_t k = 0; k < cylinders.size() && count < kMaxHits; ++k) {
-    if (cylinders[k].robot >= 0 && cylinders[k].robot == view.robot) continue;
-    const ColumnRange& reach = scratch_.cylinder_columns[k];
-    if (x < reach.lo || x > reach.hi) continue;  // this column's ray cannot hit it
-    const auto t = geo::RayCircle(view.position, dir, cylinders[k].center, cylinders[k].radius_m);
-    if (t && *t < wall_t) hits[count++] = Hit{*t, static_cast<int>(k)};
-  }
-  std::sort(hits, hits + count, [](const Hit& a, const Hit& b) { return a.first > b.first; });
-  const double c = col_cos_[static_cast<std::size_t>(x)];
-  for (std::size_t k = 0; k < count; ++k) {
-    const Cylinder& cyl = cylinders[static_cast<std::size_t>(hits[k].second)];
-    const Eigen::Vector2d normal = (view.position + hits[k].first * dir - cyl.center) / cyl.radius_m;
-    const double depth = hits[k].first * c;
-    const double light =
-        view.gain * Incidence(dir, normal) * DistanceShade(depth);
-    const cv::Vec3f base = cyl.material == Material::kRobot
-                               ? kRobotDark
-                               : cv::Vec3f(cyl.rgb[0], cyl.rgb[1], cyl.rgb[2]);
-    int y0 = 0;
-    int y1 = -1;
-    Rows(0.0, cyl.height_m, depth, &y0, &y1);
-    scratch_.spans.push_back({y0, y1, Shade(base, light)});
+             row_bytes, level);
   }
 }
 

@@ -8,6 +8,7 @@
 //           * (0.75 + 0.25 |cos incidence|).
 // Noise: a seeded bank of Gaussian noise, generated once; each frame adds a window of it at the
 // offset the caller chose (saturating, as each pixel is written), instead of per-pixel draws.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -71,6 +72,11 @@ class CameraRenderer {
   // The spans of the panel and of the cylinders of column x, painted over its wall (appended to
   // scratch_.spans).
   void DrawOverlays(const Scene& scene, const CameraView& view, int x) const;
+  // Marks the columns where DrawOverlays can add anything (scratch_.overlay).
+  void MarkOverlayColumns(const Scene& scene, const CameraView& view) const;
+  // The events of column x showing only its wall, merged into the previous column's when they
+  // are on the same rows (scratch_.open_start / open_end).
+  void AddWallEvents(int x, const ColumnHit& wall) const;
   void DrawPanel(double u, double depth_m, double light) const;
   void DrawCylinders(const Scene& scene, const CameraView& view, const Eigen::Vector2d& dir,
                      int x, double wall_t) const;
@@ -98,9 +104,17 @@ class CameraRenderer {
     std::vector<double> wall_t;              // per column: distance to the wall hit, kFarM: none
     std::vector<int> wall_index;             // per column: the wall hit (into walls()), -1: none
     std::vector<ColumnHit> columns;
+    std::vector<double> normal_x, normal_y;  // per column: its wall's normal (0: no wall)
+    std::vector<double> base_rgb;            // per column: its wall's colour before lighting
+    std::vector<int> rows;                   // per column: render_shade's y0, y1
     std::vector<std::uint8_t> wall_rgb;      // per column: the wall's shaded colour
     std::vector<render_spans::Span> spans;   // one column's, in paint order
-    std::vector<render_spans::Piece> pieces, next_pieces;  // ColumnEvents' scratch
+    std::vector<int> panel_first_row;        // DrawPanel: per square row, its first row in
+                                             // the previous panel column (-1: none yet)
+    std::vector<int> bounds;                 // ColumnEventsPainted's scratch
+    std::vector<std::uint8_t> overlay;       // per column: 1 where the panel or a cylinder can be
+    int open_start = -1;                     // AddWallEvents: the last wall-start event, -1: none
+    int open_end = -1;                       // AddWallEvents: the last wall-end event, -1: none
     std::vector<render_spans::Event> events;  // every column's colour changes
     std::vector<int> event_head, event_next;  // FillRows: the events of each row, as lists
     std::vector<std::uint8_t> row_rgb;       // FillRows: each column's current colour
@@ -118,5 +132,19 @@ class CameraRenderer {
   cv::Mat RecycledFrame() const;
   mutable std::vector<cv::Mat> pool_;
 };
+
+inline double CameraRenderer::DistanceShade(double depth_m) const {
+  return std::max(options_.distance_shading_floor,
+                  1.0 / (1.0 + options_.distance_shading_per_m * depth_m));
+}
+
+// Inline (as DistanceShade): called per row and per overlay span, and a call returns the 3 bytes
+// through memory, which the caller then reads back wider than they were written.
+inline cv::Vec3b CameraRenderer::Shade(const cv::Vec3f& rgb, double factor) const {
+  const auto channel = [&](float v) {
+    return cv::saturate_cast<std::uint8_t>(v * factor - noise_offset_);
+  };
+  return {channel(rgb[0]), channel(rgb[1]), channel(rgb[2])};
+}
 
 }  // namespace overwatch::sim
