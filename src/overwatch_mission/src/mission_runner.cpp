@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <spdlog/spdlog.h>
+
 #include "overwatch/core/behavior/end_slots.hpp"
 #include "overwatch/mission/mission_pictures.hpp"
 
@@ -168,6 +170,10 @@ void MissionRunner::StepBehaviors() {
     }
     for (const auto& sighting : out.cover_outbox) {
       cover_channel_.Publish(robot.name, sighting, now_ns_);
+    }
+    if (out.cover_choice && spdlog::should_log(spdlog::level::debug)) {
+      spdlog::debug("{}: t={:.2f} s cover_choice {}", robot.name, t_s,
+                    behavior::ToJson(*out.cover_choice));
     }
     const bool changed = out.state != robot.last.state;
     metrics_.OnBehavior(t_s, robot.name, out, robot.body->Truth().pose);

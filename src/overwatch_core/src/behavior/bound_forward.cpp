@@ -189,10 +189,12 @@ void BoundForward::FinishScan(const WorldModel& world) {
       teammates.push_back(mate.position);
     }
     const CoverChoiceOptions choice = CoverChoiceOptions::From(options_);
+    CoverChoiceTrace& trace = choice_trace_.emplace();
     cover_ = team_ && team_->enabled()
                  ? ChooseCoverWithTeam(walls_, team_->segments(), world.pose().position(),
-                                       *endpoint, teammates, choice)
-                 : ChooseCover(walls_, world.pose().position(), *endpoint, teammates, choice);
+                                       *endpoint, teammates, choice, &trace)
+                 : ChooseCover(walls_, world.pose().position(), *endpoint, teammates, choice,
+                               &trace);
   }
   Enter(cover_ ? BoundPhase::kToWall : BoundPhase::kToWaypoint, world);
 }

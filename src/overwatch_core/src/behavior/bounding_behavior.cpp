@@ -68,6 +68,7 @@ Outputs BoundingBehavior::Step(const Inputs& inputs) {
   Announce();
   messenger_.Flush(world_.now_ns(), out.outbox);
   out.cover_outbox = team_cover_.TakeOutbox();
+  out.cover_choice = bound_.TakeCoverChoice();
   out.state = state_;
   out.state_changed = state_ != reported_state_;
   reported_state_ = state_;

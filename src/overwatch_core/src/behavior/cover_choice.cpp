@@ -46,42 +46,116 @@ double PointToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const 
   return (a + t * d - p).norm();
 }
 
-// The path from -> to crosses a wall or passes closer than clearance_m to one.
-bool PathBlocked(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                 const std::vector<WallSegment>& walls, double clearance_m) {
-  for (const WallSegment& wall : walls) {
-    if (SegmentsCross(from, to, wall.near, wall.far)) return true;
+// The first wall of `walls` the path from -> to crosses or passes closer than clearance_m to.
+std::optional<std::size_t> PathBlocker(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                                       const std::vector<WallSegment>& walls, double clearance_m) {
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const WallSegment& wall = walls[i];
+    if (SegmentsCross(from, to, wall.near, wall.far)) return i;
     const double gap = std::min({PointToSegment(wall.near, from, to), PointToSegment(wall.far, from, to),
                                  PointToSegment(to, wall.near, wall.far)});
-    if (gap < clearance_m) return true;
+    if (gap < clearance_m) return i;
   }
-  return false;
+  return std::nullopt;
+}
+
+// Walls with the indices they have in a trace (CoverChoiceTrace::walls).
+struct Indexed {
+  std::vector<WallSegment> walls;
+  std::vector<std::size_t> ids;
+  void Add(const WallSegment& wall, std::size_t id) {
+    walls.push_back(wall);
+    ids.push_back(id);
+  }
+};
+
+Indexed Numbered(const std::vector<WallSegment>& walls, std::size_t first_id) {
+  Indexed out;
+  for (std::size_t i = 0; i < walls.size(); ++i) out.Add(walls[i], first_id + i);
+  return out;
 }
 
 // The best goal beside one of `candidates`; a path must keep clear of every wall in `obstacles`.
-std::optional<CoverGoal> ChooseAmong(const std::vector<WallSegment>& candidates,
-                                     const std::vector<WallSegment>& obstacles,
+// With a trace, each candidate's verdict is written to trace->walls[its id].
+std::optional<CoverGoal> ChooseAmong(const Indexed& candidates, const Indexed& obstacles,
                                      const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
                                      const std::vector<Eigen::Vector2d>& teammates,
-                                     const CoverChoiceOptions& options) {
+                                     const CoverChoiceOptions& options, CoverChoiceTrace* trace) {
   std::optional<CoverGoal> best;
-  for (const WallSegment& wall : candidates) {
-    const std::optional<CoverGoal> goal = GoalBeside(wall, self, endpoint, options);
-    if (!goal || goal->progress_m < options.min_progress_m) continue;
+  std::optional<std::size_t> best_id;
+  for (std::size_t k = 0; k < candidates.walls.size(); ++k) {
+    TracedWall* traced = trace ? &trace->walls[candidates.ids[k]] : nullptr;
+    const auto reject = [&](CoverVerdict verdict) {
+      if (traced) traced->verdict = verdict;
+    };
+    const std::optional<CoverGoal> goal = GoalBeside(candidates.walls[k], self, endpoint, options);
+    if (!goal) {
+      reject(CoverVerdict::kDegenerate);
+      continue;
+    }
     const double bound = (goal->goal - self).norm();
-    if (bound < options.min_bound_m || bound > options.max_bound_m) continue;
-    if (PathBlocked(self, goal->goal, obstacles, options.path_clearance_m)) continue;
+    if (traced) {
+      traced->goal = goal->goal;
+      traced->progress_m = goal->progress_m;
+      traced->bound_m = bound;
+    }
+    if (goal->progress_m < options.min_progress_m) {
+      reject(CoverVerdict::kLittleProgress);
+      continue;
+    }
+    if (bound < options.min_bound_m) {
+      reject(CoverVerdict::kTooShort);
+      continue;
+    }
+    if (bound > options.max_bound_m) {
+      reject(CoverVerdict::kTooLong);
+      continue;
+    }
+    if (const auto blocker = PathBlocker(self, goal->goal, obstacles.walls, options.path_clearance_m)) {
+      reject(CoverVerdict::kPathBlocked);
+      if (traced) traced->blocked_by = obstacles.ids[*blocker];
+      continue;
+    }
     const auto crowded = [&](const Eigen::Vector2d& mate) {
       return (goal->goal - mate).norm() <
              options.companion_keepout_m + 0.1 * (mate - endpoint).norm();
     };
-    if (std::any_of(teammates.begin(), teammates.end(), crowded)) continue;
+    if (std::any_of(teammates.begin(), teammates.end(), crowded)) {
+      reject(CoverVerdict::kCrowded);
+      continue;
+    }
     const auto score = [&](const CoverGoal& g) {
       return g.progress_m + (g.hidden ? options.hidden_bonus_m : 0.0);
     };
-    if (!best || score(*goal) > score(*best)) best = goal;
+    reject(CoverVerdict::kOutscored);
+    if (!best || score(*goal) > score(*best)) {
+      best = goal;
+      best_id = candidates.ids[k];
+    }
+  }
+  if (trace && best_id) {
+    trace->walls[*best_id].verdict = CoverVerdict::kChosen;
+    trace->chosen = best_id;
+    trace->goal = best->goal;
   }
   return best;
+}
+
+void StartTrace(const std::vector<WallSegment>& own, const Eigen::Vector2d& self,
+                const Eigen::Vector2d& endpoint, const std::vector<Eigen::Vector2d>& teammates,
+                CoverChoiceTrace* trace) {
+  if (!trace) return;
+  *trace = CoverChoiceTrace{};
+  trace->self = self;
+  trace->endpoint = endpoint;
+  trace->teammates = teammates;
+  for (const WallSegment& wall : own) {
+    TracedWall t;
+    t.source = CoverSource::kOwn;
+    t.near = wall.near;
+    t.far = wall.far;
+    trace->walls.push_back(t);
+  }
 }
 
 }  // namespace
@@ -134,8 +208,10 @@ std::optional<CoverGoal> GoalBeside(const WallSegment& wall, const Eigen::Vector
 std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
                                      const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
                                      const std::vector<Eigen::Vector2d>& teammates,
-                                     const CoverChoiceOptions& options) {
-  return ChooseAmong(walls, walls, self, endpoint, teammates, options);
+                                     const CoverChoiceOptions& options, CoverChoiceTrace* trace) {
+  StartTrace(walls, self, endpoint, teammates, trace);
+  const Indexed own = Numbered(walls, 0);
+  return ChooseAmong(own, own, self, endpoint, teammates, options, trace);
 }
 
 std::vector<WallSegment> TeamWalls(const std::vector<map::CoverSegment>& segments,
@@ -163,25 +239,46 @@ std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own
                                              const Eigen::Vector2d& self,
                                              const Eigen::Vector2d& endpoint,
                                              const std::vector<Eigen::Vector2d>& teammates,
-                                             const CoverChoiceOptions& options) {
-  if (std::optional<CoverGoal> mine = ChooseCover(own, self, endpoint, teammates, options)) {
-    return mine;
+                                             const CoverChoiceOptions& options,
+                                             CoverChoiceTrace* trace) {
+  std::optional<CoverGoal> mine = ChooseCover(own, self, endpoint, teammates, options, trace);
+  const std::vector<WallSegment> team_walls = TeamWalls(team, endpoint);
+  if (trace) {
+    for (std::size_t i = 0; i < team.size(); ++i) {
+      TracedWall t;
+      t.source = CoverSource::kTeam;
+      t.near = team_walls[i].near;
+      t.far = team_walls[i].far;
+      t.robots = team[i].robots.size();
+      t.nearest_range_m = team[i].nearest_range_m;
+      t.sigma_m = team[i].sigma_m;
+      t.confirmed = Confirmed(team[i], options);
+      trace->walls.push_back(t);
+    }
   }
-  std::vector<map::CoverSegment> confirmed;
-  for (const map::CoverSegment& s : team) {
-    if (Confirmed(s, options)) confirmed.push_back(s);
-  }
-  std::vector<WallSegment> candidates;
-  for (const WallSegment& wall : TeamWalls(confirmed, endpoint)) {
+  if (mine) return mine;
+  const auto verdict = [&](std::size_t i, CoverVerdict v) {
+    if (trace) trace->walls[own.size() + i].verdict = v;
+  };
+  Indexed candidates;
+  Indexed obstacles = Numbered(own, 0);
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    const WallSegment& wall = team_walls[i];
+    obstacles.Add(wall, own.size() + i);
+    if (!Confirmed(team[i], options)) {
+      verdict(i, CoverVerdict::kUnconfirmed);
+      continue;
+    }
     const auto seen = [&](const WallSegment& mine) {
       return SameWall(mine, wall, options.same_wall_m) || SameWall(wall, mine, options.same_wall_m);
     };
-    if (std::none_of(own.begin(), own.end(), seen)) candidates.push_back(wall);
+    if (std::any_of(own.begin(), own.end(), seen)) {
+      verdict(i, CoverVerdict::kSameAsOwn);
+      continue;
+    }
+    candidates.Add(wall, own.size() + i);
   }
-  std::vector<WallSegment> obstacles = own;
-  const std::vector<WallSegment> all = TeamWalls(team, endpoint);
-  obstacles.insert(obstacles.end(), all.begin(), all.end());
-  return ChooseAmong(candidates, obstacles, self, endpoint, teammates, options);
+  return ChooseAmong(candidates, obstacles, self, endpoint, teammates, options, trace);
 }
 
 }  // namespace overwatch::behavior

@@ -249,6 +249,11 @@ void BehaviorNode::Publish(const behavior::Outputs& out) {
     }
     cover_unshared_ += out.cover_outbox.size();
   }
+  if (out.cover_choice) {
+    const std::string choice = behavior::ToJson(*out.cover_choice);
+    if (log_) log_->CoverChoice(now_s(), choice);
+    spdlog::debug("{}: t={:.2f} s cover_choice {}", robot_, now_s(), choice);
+  }
   if (log_) log_->Tick({now_s(), out.state, out.cmd_vel});
   if (out.state != state_) {
     spdlog::info("{}: t={:.2f} s state {}", robot_, now_s(), behavior::to_string(out.state));

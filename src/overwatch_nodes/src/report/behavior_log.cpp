@@ -43,6 +43,8 @@ void AddRecord(const json& j, BehaviorLog& log) {
     log.sent.push_back({t, MessageOf(j.at("sent"), ""), WallOf(j)});
   } else if (j.contains("received")) {
     log.received.push_back({t, MessageOf(j.at("received"), ""), WallOf(j)});
+  } else if (j.contains("cover_choice")) {
+    log.cover_choices.push_back({t, j.at("cover_choice").dump()});
   } else if (j.contains("end")) {
     log.end = ParseEndReason(j.at("end").get<std::string>());
     if (!log.end) throw std::invalid_argument("unknown end reason " + j.at("end").dump());
@@ -106,6 +108,11 @@ void BehaviorLogWriter::Received(double t_s, const protocol::RobotMessage& m) {
                {"wall_ns", WallNs()}}
               .dump(-1, ' ', false, json::error_handler_t::replace)
        << '\n' << std::flush;
+}
+
+void BehaviorLogWriter::CoverChoice(double t_s, const std::string& choice_json) {
+  out_ << json{{"t", t_s}, {"cover_choice", json::parse(choice_json)}}.dump() << '\n'
+       << std::flush;
 }
 
 void BehaviorLogWriter::End(double t_s, EndReason reason) {

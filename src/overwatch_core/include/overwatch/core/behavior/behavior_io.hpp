@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "overwatch/core/behavior/cover_choice_trace.hpp"
 #include "overwatch/core/map/cover_fusion.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/robot/pose.hpp"
@@ -46,6 +47,8 @@ struct Outputs {
   // Which cameras the behavior wants frames from at the next camera tick (the seed's GetImage
   // period: a runner may skip rendering or converting frames nobody reads).
   std::array<bool, robot::kNumCameras> want_frames{true, true};
+  // The cover choice made on this tick, if any (one per bound's scan; cover_choice_trace.hpp).
+  std::optional<CoverChoiceTrace> cover_choice;
   State state = State::kStart;
   bool state_changed = false;  // true on the tick a transition happened
 };

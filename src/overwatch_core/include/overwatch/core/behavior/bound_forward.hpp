@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "overwatch/core/behavior/cover_choice.hpp"
@@ -83,6 +84,8 @@ class BoundForward {
   BoundPhase phase() const { return phase_; }
   const std::optional<CoverGoal>& cover() const { return cover_; }
   int bounds_scanned_walls() const { return static_cast<int>(walls_.size()); }
+  // The trace of the cover choice made since the last call (one per FinishScan), if any.
+  std::optional<CoverChoiceTrace> TakeCoverChoice() { return std::exchange(choice_trace_, {}); }
 
  private:
   RoutineStep StepPhase(const DriveContext& ctx);
@@ -126,6 +129,7 @@ class BoundForward {
   std::array<bool, robot::kNumCameras> scanned_{};
   std::vector<WallSegment> walls_;
   std::optional<CoverGoal> cover_;
+  std::optional<CoverChoiceTrace> choice_trace_;
 };
 
 }  // namespace overwatch::behavior

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
+#include "overwatch/core/behavior/cover_choice_trace.hpp"
 #include "overwatch/core/map/cover_fusion.hpp"
 
 namespace overwatch::behavior {
@@ -61,7 +62,8 @@ std::optional<CoverGoal> GoalBeside(const WallSegment& wall, const Eigen::Vector
 std::optional<CoverGoal> ChooseCover(const std::vector<WallSegment>& walls,
                                      const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,
                                      const std::vector<Eigen::Vector2d>& teammates,
-                                     const CoverChoiceOptions& options);
+                                     const CoverChoiceOptions& options,
+                                     CoverChoiceTrace* trace = nullptr);
 
 // The team's fused cover segments (map frame, which is this robot's odometry frame up to drift)
 // as walls for ChooseCover: near is the end nearer the endpoint. Segments seen by teammates
@@ -88,7 +90,11 @@ std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own
                                              const Eigen::Vector2d& self,
                                              const Eigen::Vector2d& endpoint,
                                              const std::vector<Eigen::Vector2d>& teammates,
-                                             const CoverChoiceOptions& options);
+                                             const CoverChoiceOptions& options,
+                                             CoverChoiceTrace* trace = nullptr);
+
+// With a trace (cover_choice_trace.hpp), both choices write every wall they weighed into it
+// (reset first): the own scan's walls, then the team's segments, each with its verdict.
 
 // True when segments [a0, a1] and [b0, b1] cross.
 bool SegmentsCross(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, const Eigen::Vector2d& b0,

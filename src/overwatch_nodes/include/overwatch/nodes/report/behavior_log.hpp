@@ -7,6 +7,9 @@
 // wall_ns is the host's monotonic clock (CLOCK_MONOTONIC, shared by every process of the host,
 // network namespaces included) when the record was written: the deployment's wall-time message
 // latency. Logs without it (older ones) read back with no wall time.
+//   {"t":31.20,"cover_choice":{...}}    each cover choice at the end of a bound's scan: the
+//                                       walls weighed and why each was taken or not
+//                                       (behavior::ToJson, core/behavior/cover_choice_trace.hpp)
 //   {"t":80.00,"end":"MISSION_DONE"}                         last line, when the node ends
 #include <cstdint>
 #include <fstream>
@@ -45,8 +48,14 @@ struct MessageRecord {
   std::optional<std::int64_t> wall_ns;  // host monotonic clock at the record
 };
 
+struct CoverChoiceRecord {
+  double t_s = 0;
+  std::string json;  // the trace's object, as written (one line)
+};
+
 struct BehaviorLog {
   std::vector<TickRecord> ticks;
+  std::vector<CoverChoiceRecord> cover_choices;
   std::vector<MessageRecord> sent;
   std::vector<MessageRecord> received;
   std::optional<EndReason> end;
@@ -61,6 +70,8 @@ class BehaviorLogWriter {
   void Tick(const TickRecord& tick);
   void Sent(double t_s, const protocol::RobotMessage& message);
   void Received(double t_s, const protocol::RobotMessage& message);
+  // choice_json: one JSON object (behavior::ToJson of a CoverChoiceTrace).
+  void CoverChoice(double t_s, const std::string& choice_json);
   void End(double t_s, EndReason reason);
 
  private:
