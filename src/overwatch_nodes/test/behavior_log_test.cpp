@@ -64,6 +64,31 @@ TEST(BehaviorLog, AHalfWrittenLastLineIsIgnoredButABadMiddleLineIsNamed) {
   }
 }
 
+// The cover choice record (one per bound's scan) reads back as the object written, and a log
+// with one is still read by the report (an unknown record would fail it).
+TEST(BehaviorLog, CoverChoiceRecordsReadBack) {
+  testing::TempDir dir;
+  behavior::CoverChoiceTrace trace;
+  trace.self = {1.0, 2.0};
+  behavior::TracedWall wall;
+  wall.verdict = behavior::CoverVerdict::kPathBlocked;
+  wall.blocked_by = 0;
+  trace.walls.push_back(wall);
+  {
+    BehaviorLogWriter w(dir / "b.jsonl");
+    w.Tick({0.05, State::kBoundForward, {}});
+    w.CoverChoice(0.10, behavior::ToJson(trace));
+  }
+  const BehaviorLog log = ReadBehaviorLog(dir / "b.jsonl");
+  EXPECT_EQ(log.ticks.size(), 1u);
+  ASSERT_EQ(log.cover_choices.size(), 1u);
+  EXPECT_DOUBLE_EQ(log.cover_choices[0].t_s, 0.10);
+  EXPECT_NE(log.cover_choices[0].json.find("\"verdict\":\"PATH_BLOCKED\""), std::string::npos)
+      << log.cover_choices[0].json;
+  EXPECT_NE(log.cover_choices[0].json.find("\"self\":[1,2]"), std::string::npos)
+      << log.cover_choices[0].json;
+}
+
 TEST(BehaviorLog, NamesParseBack) {
   for (auto r : {EndReason::kMissionDone, EndReason::kCompanionLost, EndReason::kTimedOut,
                  EndReason::kSensorsLost, EndReason::kShutdown}) {

@@ -167,6 +167,7 @@ CoverChoiceOptions CoverChoiceOptions::From(const BehaviorOptions& options) {
   out.min_progress_m = options.min_progress_m;
   out.max_bound_m = options.max_bound_m;
   out.path_clearance_m = options.robot.base.radius_m + 0.1;
+  out.team_frame_tolerance_m = std::max(0.0, out.offset_m - options.robot.base.radius_m);
   return out;
 }
 
@@ -234,6 +235,29 @@ bool SameWall(const WallSegment& a, const WallSegment& b, double tolerance_m) {
          PointToSegment(a.far, b.near, b.far) < tolerance_m;
 }
 
+std::optional<double> TeamFrameDisagreement(const std::vector<WallSegment>& own,
+                                            const std::vector<WallSegment>& team,
+                                            const CoverChoiceOptions& options) {
+  std::optional<double> worst;
+  for (const WallSegment& copy : team) {
+    // A copy is judged by the own wall that explains it best (the scan may hold one wall twice).
+    std::optional<double> best;
+    for (const WallSegment& mine : own) {
+      const double length = (mine.far - mine.near).norm();
+      const bool same = SameWall(mine, copy, options.same_wall_m) ||
+                        SameWall(copy, mine, options.same_wall_m);
+      if (!same || length < 1e-3) continue;
+      const Eigen::Vector2d along = (mine.far - mine.near) / length;
+      const Eigen::Vector2d normal(-along.y(), along.x());
+      const double off = std::max(std::abs(normal.dot(copy.near - mine.near)),
+                                  std::abs(normal.dot(copy.far - mine.near)));
+      best = std::min(best.value_or(off), off);
+    }
+    if (best) worst = std::max(worst.value_or(*best), *best);
+  }
+  return worst;
+}
+
 std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own,
                                              const std::vector<map::CoverSegment>& team,
                                              const Eigen::Vector2d& self,
@@ -260,6 +284,14 @@ std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own
   const auto verdict = [&](std::size_t i, CoverVerdict v) {
     if (trace) trace->walls[own.size() + i].verdict = v;
   };
+  // Judged on confirmed segments only: a single far view's range error is not the frames'.
+  std::vector<WallSegment> confirmed;
+  for (std::size_t i = 0; i < team.size(); ++i) {
+    if (Confirmed(team[i], options)) confirmed.push_back(team_walls[i]);
+  }
+  const std::optional<double> disagreement = TeamFrameDisagreement(own, confirmed, options);
+  const bool frames_agree = !disagreement || *disagreement <= options.team_frame_tolerance_m;
+  if (trace) trace->team_frame_disagreement_m = disagreement;
   Indexed candidates;
   Indexed obstacles = Numbered(own, 0);
   for (std::size_t i = 0; i < team.size(); ++i) {
@@ -274,6 +306,10 @@ std::optional<CoverGoal> ChooseCoverWithTeam(const std::vector<WallSegment>& own
     };
     if (std::any_of(own.begin(), own.end(), seen)) {
       verdict(i, CoverVerdict::kSameAsOwn);
+      continue;
+    }
+    if (!frames_agree) {
+      verdict(i, CoverVerdict::kFrameMismatch);
       continue;
     }
     candidates.Add(wall, own.size() + i);

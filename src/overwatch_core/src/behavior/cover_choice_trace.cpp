@@ -64,6 +64,7 @@ std::string_view to_string(CoverVerdict verdict) {
     case CoverVerdict::kNotConsidered: return "NOT_CONSIDERED";
     case CoverVerdict::kUnconfirmed: return "UNCONFIRMED";
     case CoverVerdict::kSameAsOwn: return "SAME_AS_OWN";
+    case CoverVerdict::kFrameMismatch: return "FRAME_MISMATCH";
     case CoverVerdict::kDegenerate: return "DEGENERATE";
     case CoverVerdict::kLittleProgress: return "LITTLE_PROGRESS";
     case CoverVerdict::kTooShort: return "TOO_SHORT";
@@ -96,6 +97,10 @@ std::string ToJson(const CoverChoiceTrace& trace) {
   if (trace.goal) {
     out << ",\"goal\":";
     Point(out, *trace.goal);
+  }
+  if (trace.team_frame_disagreement_m) {
+    out << ",\"team_frame_disagreement\":";
+    Number(out, *trace.team_frame_disagreement_m);
   }
   out << ",\"walls\":[";
   for (std::size_t i = 0; i < trace.walls.size(); ++i) {

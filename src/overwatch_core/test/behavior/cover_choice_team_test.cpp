@@ -92,6 +92,50 @@ TEST(ChooseCoverWithTeam, UnconfirmedSegmentsStillBlockThePath) {
   EXPECT_FALSE(ChooseCoverWithTeam({}, {target, across}, self, kEndpoint, {}, {}));
 }
 
+// Over DDS (trio seed 8, r6 at t = 103 s, from its cover_choice trace): the own scan's goals are
+// all crowded by teammates, and the team's one confirmed new segment, (10.24, 6.29)-(9.07, 6.25)
+// seen by two robots with sigma 0.015 m, is the fourth wall (truth y = 5.8) 0.45 m off in r6's
+// frame: the senders' drift. Its goal, 0.6 m from the copy, lay 0.15 m from the real wall; the
+// bound ended after 0.5 m, out of cover. The same scan shows the drift: the team's copy of the
+// third wall is 0.3-0.36 m off r6's own view of it. So no team goal; with copies that agree with
+// the own walls, the same segment is the goal.
+TEST(ChooseCoverWithTeam, NoTeamGoalWhenTheTeamsCopiesOfOwnWallsDisagree) {
+  const Eigen::Vector2d self(4.466, 5.105);
+  const Eigen::Vector2d endpoint(13.576, 4.538);
+  const std::vector<Eigen::Vector2d> mates = {{5.82, 4.775}, {7.879, 3.62}};
+  const std::vector<WallSegment> own = {{{6.39, 5.941}, {5.336, 5.891}},
+                                        {{8.526, 3.428}, {7.329, 3.384}}};
+  const map::CoverSegment far_wall = Segment({10.237, 6.288}, {9.071, 6.249}, {"r4", "r5"}, 2.945);
+  const map::CoverSegment second = Segment({6.335, 5.843}, {5.26, 5.823}, {"r4", "r5", "r6"}, 0.93);
+  const map::CoverSegment third_off = Segment({8.352, 3.148}, {7.177, 3.023}, {"r4", "r5", "r6"}, 2.2);
+  const map::CoverSegment third_ok = Segment({8.5, 3.41}, {7.3, 3.39}, {"r4", "r5", "r6"}, 2.2);
+  const CoverChoiceOptions options;
+  ASSERT_FALSE(ChooseCover(own, self, endpoint, mates, options)) << "the own goals are crowded";
+
+  CoverChoiceTrace trace;
+  EXPECT_FALSE(ChooseCoverWithTeam(own, {third_off, far_wall, second}, self, endpoint, mates,
+                                   options, &trace));
+  ASSERT_TRUE(trace.team_frame_disagreement_m);
+  EXPECT_GT(*trace.team_frame_disagreement_m, 0.3);
+  EXPECT_LT(*trace.team_frame_disagreement_m, 0.4);
+  EXPECT_EQ(trace.walls[3].verdict, CoverVerdict::kFrameMismatch);
+
+  const auto goal = ChooseCoverWithTeam(own, {third_ok, far_wall, second}, self, endpoint, mates,
+                                        options);
+  ASSERT_TRUE(goal) << "copies that agree: the team's segment is usable";
+  EXPECT_NEAR(goal->wall.near.x(), 10.237, 1e-9);
+}
+
+TEST(TeamFrameDisagreement, LargestOffOfACopyFromItsBestOwnWall) {
+  const CoverChoiceOptions options;
+  const std::vector<WallSegment> own = {{{0, 0}, {2, 0}}, {{0, 0.1}, {2, 0.1}}, {{5, 5}, {5, 7}}};
+  EXPECT_FALSE(TeamFrameDisagreement(own, {{{9, 9}, {10, 9}}}, options)) << "no common wall";
+  const auto d = TeamFrameDisagreement(own, {{{0, 0.2}, {2, 0.15}}, {{5.1, 5}, {5.05, 7}}}, options);
+  ASSERT_TRUE(d);
+  EXPECT_NEAR(*d, 0.1, 1e-9);  // the first copy is 0.1 from the second own wall, at worst
+  EXPECT_FALSE(TeamFrameDisagreement({}, {{{0, 0}, {1, 0}}}, options));
+}
+
 TEST(SameWall, BothEndsNearTheOther) {
   const WallSegment wall{{0, 0}, {2, 0}};
   EXPECT_TRUE(SameWall({{0.2, 0.3}, {1.8, -0.3}}, wall, 0.5));

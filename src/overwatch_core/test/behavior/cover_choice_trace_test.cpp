@@ -25,7 +25,7 @@ map::CoverSegment Segment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std:
 }
 
 TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
-  const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}, {{3.0, 3.0}, {2.9, 3.0}}};
+  const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}, {{1.0, 2.0}, {0.2, 2.0}}};
   const std::vector<map::CoverSegment> team = {Segment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
   CoverChoiceTrace trace;
   const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {}, &trace);

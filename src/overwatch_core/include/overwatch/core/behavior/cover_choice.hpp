@@ -51,6 +51,13 @@ struct CoverChoiceOptions {
   double confirm_range_m = 4.0;
   // A team segment within this of both ends of a wall of the robot's own scan is that wall.
   double same_wall_m = 0.5;
+  // The team's segments are in their senders' odometry frames, each off this robot's by the
+  // two robots' drift (0.4-0.5 m measured over DDS on trio, where the fusion's sigma said
+  // 0.02 m). Where the own scan and the team saw the same wall, the farther end of the team's
+  // copy from the own wall's line is the frames' disagreement seen now; over this, no team
+  // segment is a goal: a wall that much nearer than its copy puts the copy's goal (offset_m
+  // from it) inside the robot's radius of the real wall. offset_m minus the robot's radius.
+  double team_frame_tolerance_m = 0.2;
   static CoverChoiceOptions From(const BehaviorOptions& options);
 };
 
@@ -77,10 +84,20 @@ bool Confirmed(const map::CoverSegment& segment, const CoverChoiceOptions& optio
 // Both ends of `a` lie within tolerance_m of segment `b`.
 bool SameWall(const WallSegment& a, const WallSegment& b, double tolerance_m);
 
+// How far the team's frame is seen to disagree with the own scan: over every team segment (of
+// `team`: ChooseCoverWithTeam passes the confirmed ones) that
+// is a wall of the own scan (SameWall, options.same_wall_m), the largest distance of its ends
+// from that own wall's line. Empty when no wall was seen by both (no evidence either way).
+std::optional<double> TeamFrameDisagreement(const std::vector<WallSegment>& own,
+                                            const std::vector<WallSegment>& team,
+                                            const CoverChoiceOptions& options);
+
 // The choice with shared cover (issue 12 §2). The robot's own scan comes first: when
 // ChooseCover finds a goal among `own`, that goal is the answer, exactly as without sharing.
 // Only when it finds none may a team segment be the goal, and only a Confirmed one that is not
-// a wall of the own scan (that wall was just rejected, from a better view). Every team segment,
+// a wall of the own scan (that wall was just rejected, from a better view), and only while the
+// team's copies of the own scan's walls lie within team_frame_tolerance_m of them
+// (TeamFrameDisagreement: the senders' drift, which no sigma carries, seen where it can be). Every team segment,
 // confirmed or not, then counts as a wall the path must keep clear of. Why: a far, single view
 // has a biased range and carries the sender's odometry drift, while the own scan is in the
 // robot's own frame and RefineCover corrects it on the way; and a duplicate of an own wall,

@@ -27,6 +27,8 @@ enum class CoverVerdict : std::uint8_t {
   kNotConsidered,   // team segment, but the own scan already gave a goal
   kUnconfirmed,     // team segment not Confirmed: never a goal (still an obstacle)
   kSameAsOwn,       // team segment that is a wall of the own scan (rejected from a nearer view)
+  kFrameMismatch,   // team segment, but the team's copies of own walls are off by more than
+                    // team_frame_tolerance_m (CoverChoiceTrace::team_frame_disagreement_m)
   kDegenerate,      // no goal beside it (zero length)
   kLittleProgress,  // the goal brings the robot less than min_progress_m closer
   kTooShort,        // bound under min_bound_m (the wall the robot is at)
@@ -61,6 +63,8 @@ struct CoverChoiceTrace {
   std::vector<TracedWall> walls;  // own scan first, then the team's segments
   std::optional<std::size_t> chosen;  // index into walls; empty: no cover (to the waypoint)
   std::optional<Eigen::Vector2d> goal;
+  // Team stage only (TeamFrameDisagreement), when some wall was seen by both.
+  std::optional<double> team_frame_disagreement_m;
 };
 
 // One JSON object on one line (no newline), metres rounded to 1 mm, e.g.
