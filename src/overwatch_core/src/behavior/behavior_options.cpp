@@ -56,6 +56,7 @@ void BehaviorOptions::Validate() const {
   InRange(cover_offset_m, 0.3, 2.0, "cover_offset_m");
   InRange(cover_inset_m, 0.0, 2.0, "cover_inset_m");
   InRange(min_side_clearance_m, 0.0, 1.0, "min_side_clearance_m");
+  InRange(safety_margin_m, 0.0, 0.5, "safety_margin_m");
   InRange(min_progress_m, 0.0, 10.0, "min_progress_m");
   InRange(max_bound_m, 1.0, 100.0, "max_bound_m");
   InRange(scan_pan_offset_rad, 0.0, 1.5, "scan_pan_offset_rad");

@@ -65,6 +65,10 @@ Outputs BoundingBehavior::Step(const Inputs& inputs) {
       StepEnd(out);
       break;
   }
+  if (options_.safety_margin_m > 0) {
+    out.cmd_vel = LimitBySafety(out.cmd_vel, world_.pose(), world_.obstacles(),
+                                {options_.robot.base.radius_m, options_.safety_margin_m});
+  }
   Announce();
   messenger_.Flush(world_.now_ns(), out.outbox);
   out.cover_outbox = team_cover_.TakeOutbox();

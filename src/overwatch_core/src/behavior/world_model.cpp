@@ -18,14 +18,17 @@ double Seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 }  // namespace
 
 WorldModel::WorldModel(const BehaviorOptions& options)
-    : options_(options), sonar_(options.robot.sonar) {}
+    : options_(options), sonar_(options.robot.sonar), obstacles_(options.robot.sonar) {}
 
 void WorldModel::Update(const Inputs& inputs) {
   now_ns_ = inputs.now_ns;
   for (FrameRecord& record : frames_) record.fresh = false;
   if (inputs.odometry) UpdatePose(*inputs.odometry);
   if (inputs.compass_yaw_rad) UpdateCompass(*inputs.compass_yaw_rad);
-  if (inputs.sonar) sonar_.Update(*inputs.sonar, now_ns_);
+  if (inputs.sonar) {
+    sonar_.Update(*inputs.sonar, now_ns_);
+    if (has_pose_) obstacles_.Update(*inputs.sonar, pose_, odometer_m_, now_ns_);
+  }
   for (int camera = 0; camera < robot::kNumCameras; ++camera) {
     const auto& frame = inputs.frames[static_cast<std::size_t>(camera)];
     if (frame && !frame->rgb.empty()) UpdateFrame(camera, *frame);
@@ -33,7 +36,11 @@ void WorldModel::Update(const Inputs& inputs) {
 }
 
 void WorldModel::UpdatePose(const Odometry2D& odometry) {
-  if (has_pose_) endpoint_.Predict((odometry.pose.position() - pose_.position()).norm());
+  if (has_pose_) {
+    const double moved = (odometry.pose.position() - pose_.position()).norm();
+    endpoint_.Predict(moved);
+    odometer_m_ += moved;
+  }
   has_pose_ = true;
   pose_ = odometry.pose;
   velocity_ = odometry.velocity;

@@ -50,6 +50,9 @@ struct BehaviorOptions {
   double cover_offset_m = 0.6;         // cover goal: robot centre this far from the wall line
   double cover_inset_m = 0.5;          // cover goal: this far inside the wall's end
   double min_side_clearance_m = 0.30;  // sonar side distance below which driving steers away
+  // The safety layer (obstacle_memory.hpp): no motion brings the collision circle closer than
+  // this to a remembered echo it is approaching; 0 turns the layer off.
+  double safety_margin_m = 0.06;
 
   // Cover choice.
   double min_progress_m = 1.0;         // a bound must bring the robot this much closer

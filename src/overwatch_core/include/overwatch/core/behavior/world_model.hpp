@@ -19,6 +19,7 @@
 #include "overwatch/core/behavior/behavior_options.hpp"
 #include "overwatch/core/behavior/camera_geometry.hpp"
 #include "overwatch/core/behavior/endpoint_tracker.hpp"
+#include "overwatch/core/behavior/obstacle_memory.hpp"
 #include "overwatch/core/behavior/sonar_view.hpp"
 
 namespace overwatch::behavior {
@@ -44,6 +45,8 @@ class WorldModel {
   const Pose2D& pose() const { return pose_; }
   const Twist2D& velocity() const { return velocity_; }
   const SonarView& sonar() const { return sonar_; }
+  // Recent echoes in the odometry frame (the safety layer's input).
+  const ObstacleMemory& obstacles() const { return obstacles_; }
   // Newest frame of camera 0 or 1; nullptr before the first.
   const FrameRecord* frame(int camera) const;
 
@@ -97,6 +100,8 @@ class WorldModel {
   bool has_compass_ = false;
   double compass_offset_rad_ = 0;  // compass yaw - odometry yaw
   SonarView sonar_;
+  ObstacleMemory obstacles_;
+  double odometer_m_ = 0;  // distance driven by odometry
   EndpointTracker endpoint_;
   std::optional<std::int64_t> last_beacon_ns_;
   std::optional<double> last_range_m_;

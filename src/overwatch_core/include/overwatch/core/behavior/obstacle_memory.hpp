@@ -1,0 +1,75 @@
+#pragma once
+// The behavior's short-term local obstacle memory and the safety layer on top of it (issue 11,
+// "snagging on wall ends"). The sonar ring sees a wall end only while it is in a cone: the side
+// beams of a 0.8 m body leave gaps between them at close range, nothing under the minimum range
+// has a true distance, and a wall end the robot drives past leaves the front cones long before
+// it is beside the collision circle. So every echo is remembered where it was seen, in the
+// odometry frame (locally consistent), for a few seconds and a few metres of travel, and every
+// motion command is checked against what is remembered before it goes out.
+//
+// Contracts:
+// - An echo is placed on its beam's axis at the echo's range (the sonar reports the nearest
+//   hit anywhere in the cone, so the point may be off by up to the cone's half-width times the
+//   range: echoes are kept only out to kMaxRangeM, where that is at most 0.3 m).
+// - A remembered point is forgotten after kKeepS, after the robot has driven kKeepTravelM since
+//   it was seen (odometry drift), or as soon as a later echo of a beam whose cone contains it
+//   reaches well beyond it (the beam sees through where the point was: it was elsewhere in the
+//   old cone, or it was an intruder that walked on).
+// - Only sensors: no arena truth.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "overwatch/robot/pose.hpp"
+#include "overwatch/robot/robot_config.hpp"
+#include "overwatch/robot/sensors.hpp"
+
+namespace overwatch::behavior {
+
+class ObstacleMemory {
+ public:
+  static constexpr double kKeepS = 10.0;
+  static constexpr double kKeepTravelM = 3.0;
+  static constexpr double kMaxRangeM = 1.4;    // echoes farther than this are not remembered
+  static constexpr double kMergeM = 0.04;      // a new echo this close to a kept one refreshes it
+  static constexpr double kClearBeyondM = 0.15;  // a beam reaching this far past a point clears it
+
+  explicit ObstacleMemory(const robot::SonarLayout& layout) : layout_(layout) {}
+
+  // One sonar ring (raw: +infinity or a value outside the sensor's range is no echo) taken at
+  // odometry pose `pose`; odometer_m is the distance driven so far (monotonic).
+  void Update(const robot::SonarRing& ring, const Pose2D& pose, double odometer_m,
+              std::int64_t now_ns);
+
+  struct Point {
+    Eigen::Vector2d at;  // odometry frame
+    std::int64_t seen_ns;
+    double seen_odometer_m;
+  };
+  const std::vector<Point>& points() const { return points_; }
+
+ private:
+  void Forget(double odometer_m, std::int64_t now_ns);
+  void ClearThrough(const Eigen::Vector2d& origin, double axis_rad, double range_m);
+  void Remember(const Eigen::Vector2d& at, double odometer_m, std::int64_t now_ns);
+
+  robot::SonarLayout layout_;
+  std::vector<Point> points_;
+};
+
+// The safety layer: the largest part of cmd's forward (or backward) speed, keeping its turn
+// rate, with which the body circle of radius_m, following the arc (v, w) for kHorizonS, never
+// comes within margin_m of a remembered point that it is approaching. A point already within the
+// margin does not stop a motion that takes the body away from it (so the robot can always leave).
+// Turning in place passes unchanged: it does not move the circle (the collision model of the
+// robot config). pose: odometry pose now.
+struct SafetyLimits {
+  double radius_m = 0.4;
+  double margin_m = 0.06;
+};
+inline constexpr double kSafetyHorizonS = 0.8;
+Twist2D LimitBySafety(const Twist2D& cmd, const Pose2D& pose, const ObstacleMemory& memory,
+                      const SafetyLimits& limits);
+
+}  // namespace overwatch::behavior

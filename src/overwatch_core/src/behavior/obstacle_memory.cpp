@@ -1,0 +1,122 @@
+#include "overwatch/core/behavior/obstacle_memory.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "overwatch/core/vision/bearing.hpp"
+
+namespace overwatch::behavior {
+namespace {
+
+constexpr double kStepS = 0.1;          // the predicted arc is checked every this much
+constexpr double kApproachEpsM = 1e-3;  // closer than the start by this much is approaching
+constexpr double kNearM = 2.5;          // points farther from the body than this are skipped
+constexpr std::array<double, 6> kScales{1.0, 0.7, 0.45, 0.25, 0.1, 0.0};
+
+bool IsEcho(double range_m, const robot::SonarLayout& layout) {
+  return std::isfinite(range_m) && range_m >= layout.min_range_m && range_m < layout.max_range_m;
+}
+
+Eigen::Vector2d ToOdom(const Pose2D& pose, double x, double y) {
+  const double c = std::cos(pose.yaw_rad);
+  const double s = std::sin(pose.yaw_rad);
+  return {pose.x_m + c * x - s * y, pose.y_m + s * x + c * y};
+}
+
+}  // namespace
+
+void ObstacleMemory::Update(const robot::SonarRing& ring, const Pose2D& pose, double odometer_m,
+                            std::int64_t now_ns) {
+  Forget(odometer_m, now_ns);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (!IsEcho(ring[i], layout_)) continue;
+    const robot::SonarMount& m = layout_.mounts[i];
+    const Eigen::Vector2d origin = ToOdom(pose, m.x_m, m.y_m);
+    const double axis = pose.yaw_rad + m.yaw_rad;
+    ClearThrough(origin, axis, ring[i]);
+    if (ring[i] > kMaxRangeM) continue;
+    Remember(origin + ring[i] * Eigen::Vector2d(std::cos(axis), std::sin(axis)), odometer_m,
+             now_ns);
+  }
+}
+
+void ObstacleMemory::Forget(double odometer_m, std::int64_t now_ns) {
+  const auto keep_ns = static_cast<std::int64_t>(kKeepS * 1e9);
+  points_.erase(std::remove_if(points_.begin(), points_.end(),
+                               [&](const Point& p) {
+                                 return now_ns - p.seen_ns > keep_ns ||
+                                        odometer_m - p.seen_odometer_m > kKeepTravelM;
+                               }),
+                points_.end());
+}
+
+void ObstacleMemory::ClearThrough(const Eigen::Vector2d& origin, double axis_rad,
+                                  double range_m) {
+  // Inside the inner part of the cone only: at its edge a thin wall end may be missed.
+  const double half = 0.35 * layout_.beam_width_rad;
+  points_.erase(std::remove_if(points_.begin(), points_.end(),
+                               [&](const Point& p) {
+                                 const Eigen::Vector2d d = p.at - origin;
+                                 const double r = d.norm();
+                                 if (r < layout_.min_range_m || r > range_m - kClearBeyondM) {
+                                   return false;
+                                 }
+                                 const double off = vision::AngleDifference(
+                                     std::atan2(d.y(), d.x()), axis_rad);
+                                 return std::abs(off) <= half;
+                               }),
+                points_.end());
+}
+
+void ObstacleMemory::Remember(const Eigen::Vector2d& at, double odometer_m, std::int64_t now_ns) {
+  for (Point& p : points_) {
+    if ((p.at - at).norm() < kMergeM) {
+      p = {at, now_ns, odometer_m};
+      return;
+    }
+  }
+  points_.push_back({at, now_ns, odometer_m});
+}
+
+namespace {
+
+// True when driving (v, w) from pose for the horizon keeps the circle out of the margin of
+// every point it approaches.
+bool ArcIsSafe(double v, double w, const Pose2D& pose, const std::vector<const Eigen::Vector2d*>& near,
+               const SafetyLimits& limits) {
+  const int steps = static_cast<int>(std::ceil(kSafetyHorizonS / kStepS));
+  for (const Eigen::Vector2d* q : near) {
+    const double start = (*q - pose.position()).norm() - limits.radius_m;
+    Pose2D p = pose;
+    for (int k = 0; k < steps; ++k) {
+      const double yaw_mid = p.yaw_rad + 0.5 * w * kStepS;
+      p.x_m += v * kStepS * std::cos(yaw_mid);
+      p.y_m += v * kStepS * std::sin(yaw_mid);
+      p.yaw_rad += w * kStepS;
+      const double gap = (*q - p.position()).norm() - limits.radius_m;
+      if (gap < limits.margin_m && gap < start - kApproachEpsM) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Twist2D LimitBySafety(const Twist2D& cmd, const Pose2D& pose, const ObstacleMemory& memory,
+                      const SafetyLimits& limits) {
+  if (cmd.linear_mps == 0) return cmd;
+  std::vector<const Eigen::Vector2d*> near;
+  for (const ObstacleMemory::Point& p : memory.points()) {
+    if ((p.at - pose.position()).norm() < kNearM) near.push_back(&p.at);
+  }
+  for (const double scale : kScales) {
+    const double v = scale * cmd.linear_mps;
+    if (scale == 0.0 || ArcIsSafe(v, cmd.angular_radps, pose, near, limits)) {
+      return {v, cmd.angular_radps};
+    }
+  }
+  return {0.0, cmd.angular_radps};
+}
+
+}  // namespace overwatch::behavior
