@@ -11,8 +11,16 @@ namespace {
 
 constexpr double kStepS = 0.1;          // the predicted arc is checked every this much
 constexpr double kApproachEpsM = 1e-3;  // closer than the start by this much is approaching
-constexpr double kNearM = 2.5;          // points farther from the body than this are skipped
+constexpr double kNearM = 2.5;
+constexpr double kLatencyS = 0.15;      // a behavior tick (0.05 s) and a sonar cycle (0.1 s)
+constexpr double kMinSpeedMps = 0.03;
+// An echo is remembered at these fractions of the cone's half-width either side of the axis
+// as well as on it (the hit may be anywhere in the cone; beams seeing through clear the rest).
+constexpr std::array<double, 3> kArcFractions{-0.6, 0.0, 0.6};          // points farther from the body than this are skipped
 constexpr std::array<double, 6> kScales{1.0, 0.7, 0.45, 0.25, 0.1, 0.0};
+// Below this share of the asked speed, a turn away is tried (sliding past a wall end).
+constexpr double kSlideBelowScale = 0.45;
+constexpr std::array<double, 3> kSlideTurnsRadps{0.3, 0.6, 0.9};
 
 bool IsEcho(double range_m, const robot::SonarLayout& layout) {
   return std::isfinite(range_m) && range_m >= layout.min_range_m && range_m < layout.max_range_m;
@@ -36,8 +44,10 @@ void ObstacleMemory::Update(const robot::SonarRing& ring, const Pose2D& pose, do
     const double axis = pose.yaw_rad + m.yaw_rad;
     ClearThrough(origin, axis, ring[i]);
     if (ring[i] > kMaxRangeM) continue;
-    Remember(origin + ring[i] * Eigen::Vector2d(std::cos(axis), std::sin(axis)), odometer_m,
-             now_ns);
+    for (const double f : kArcFractions) {
+      const double a = axis + f * 0.5 * layout_.beam_width_rad;
+      Remember(origin + ring[i] * Eigen::Vector2d(std::cos(a), std::sin(a)), odometer_m, now_ns);
+    }
   }
 }
 
@@ -85,7 +95,12 @@ namespace {
 // every point it approaches.
 bool ArcIsSafe(double v, double w, const Pose2D& pose, const std::vector<const Eigen::Vector2d*>& near,
                const SafetyLimits& limits) {
-  const int steps = static_cast<int>(std::ceil(kSafetyHorizonS / kStepS));
+  // Beyond the horizon at v: what the robot still travels at its present speed before a stop
+  // takes effect (a tick and a sonar cycle late) and while it decelerates.
+  const double now = std::abs(limits.speed_now_mps);
+  const double stop_m = now * kLatencyS + now * now / (2.0 * limits.accel_mps2);
+  const double horizon_s = kSafetyHorizonS + stop_m / std::max(std::abs(v), kMinSpeedMps);
+  const int steps = static_cast<int>(std::ceil(horizon_s / kStepS));
   for (const Eigen::Vector2d* q : near) {
     const double start = (*q - pose.position()).norm() - limits.radius_m;
     Pose2D p = pose;
@@ -110,13 +125,26 @@ Twist2D LimitBySafety(const Twist2D& cmd, const Pose2D& pose, const ObstacleMemo
   for (const ObstacleMemory::Point& p : memory.points()) {
     if ((p.at - pose.position()).norm() < kNearM) near.push_back(&p.at);
   }
-  for (const double scale : kScales) {
-    const double v = scale * cmd.linear_mps;
-    if (scale == 0.0 || ArcIsSafe(v, cmd.angular_radps, pose, near, limits)) {
-      return {v, cmd.angular_radps};
+  // The largest allowed share of the forward speed along the arc of turn rate w.
+  const auto allowed = [&](double w) {
+    for (const double scale : kScales) {
+      if (scale == 0.0 || ArcIsSafe(scale * cmd.linear_mps, w, pose, near, limits)) return scale;
+    }
+    return 0.0;
+  };
+  const double as_asked = allowed(cmd.angular_radps);
+  if (as_asked >= kSlideBelowScale) return {as_asked * cmd.linear_mps, cmd.angular_radps};
+  // Held back: the nearest turn rate (either way) that lets it go on at kSlideBelowScale or
+  // more slides it along what holds it; with none, the command as asked, slowed.
+  for (const double dw : kSlideTurnsRadps) {
+    for (const double sign : {1.0, -1.0}) {
+      const double w = std::clamp(cmd.angular_radps + sign * dw, -limits.max_turn_radps,
+                                  limits.max_turn_radps);
+      const double scale = allowed(w);
+      if (scale >= kSlideBelowScale) return {scale * cmd.linear_mps, w};
     }
   }
-  return {0.0, cmd.angular_radps};
+  return {as_asked * cmd.linear_mps, cmd.angular_radps};
 }
 
 }  // namespace overwatch::behavior

@@ -8,9 +8,9 @@
 // motion command is checked against what is remembered before it goes out.
 //
 // Contracts:
-// - An echo is placed on its beam's axis at the echo's range (the sonar reports the nearest
-//   hit anywhere in the cone, so the point may be off by up to the cone's half-width times the
-//   range: echoes are kept only out to kMaxRangeM, where that is at most 0.3 m).
+// - An echo is placed at the echo's range on its beam's axis and 0.6 of the half-cone either
+//   side of it (the sonar reports the nearest hit anywhere in the cone; echoes are kept only out
+//   to kMaxRangeM). The points that were not the hit are cleared by later beams (below).
 // - A remembered point is forgotten after kKeepS, after the robot has driven kKeepTravelM since
 //   it was seen (odometry drift), or as soon as a later echo of a beam whose cone contains it
 //   reaches well beyond it (the beam sees through where the point was: it was elsewhere in the
@@ -58,15 +58,22 @@ class ObstacleMemory {
   std::vector<Point> points_;
 };
 
-// The safety layer: the largest part of cmd's forward (or backward) speed, keeping its turn
-// rate, with which the body circle of radius_m, following the arc (v, w) for kHorizonS, never
-// comes within margin_m of a remembered point that it is approaching. A point already within the
-// margin does not stop a motion that takes the body away from it (so the robot can always leave).
+// The safety layer: the largest part of cmd's forward (or backward) speed with which the body
+// circle of radius_m, following the arc (v, w) for kSafetyHorizonS, never comes within margin_m
+// of a remembered point that it is approaching. A point already within the margin does not stop
+// a motion that takes the body away from it (so the robot can always leave). When that is less
+// than half the asked speed, the turn rate nearest to the asked one (0.3, 0.6, 0.9 rad/s either
+// way, within max_turn_radps) that allows at least that much is taken instead: the robot slides
+// along the wall end that holds it rather than stopping in front of it (the routine steers back
+// to its goal on the next tick).
 // Turning in place passes unchanged: it does not move the circle (the collision model of the
 // robot config). pose: odometry pose now.
 struct SafetyLimits {
   double radius_m = 0.4;
   double margin_m = 0.06;
+  double max_turn_radps = 1.2;
+  double speed_now_mps = 0;  // the measured forward speed (odometry): its stopping distance counts
+  double accel_mps2 = 1.0;   // the base's deceleration limit
 };
 inline constexpr double kSafetyHorizonS = 0.8;
 Twist2D LimitBySafety(const Twist2D& cmd, const Pose2D& pose, const ObstacleMemory& memory,
