@@ -13,7 +13,7 @@ constexpr double kStepS = 0.1;          // the predicted arc is checked every th
 constexpr double kApproachEpsM = 1e-3;  // closer than the start by this much is approaching
 constexpr double kNearM = 2.5;
 constexpr double kLatencyS = 0.15;      // a behavior tick (0.05 s) and a sonar cycle (0.1 s)
-constexpr double kMinSpeedMps = 0.03;
+constexpr double kStopStepM = 0.02;
 // An echo is remembered at these fractions of the cone's half-width either side of the axis
 // as well as on it (the hit may be anywhere in the cone; beams seeing through clear the rest).
 constexpr std::array<double, 3> kArcFractions{-0.6, 0.0, 0.6};          // points farther from the body than this are skipped
@@ -95,22 +95,31 @@ namespace {
 // every point it approaches.
 bool ArcIsSafe(double v, double w, const Pose2D& pose, const std::vector<const Eigen::Vector2d*>& near,
                const SafetyLimits& limits) {
-  // Beyond the horizon at v: what the robot still travels at its present speed before a stop
-  // takes effect (a tick and a sonar cycle late) and while it decelerates.
-  const double now = std::abs(limits.speed_now_mps);
-  const double stop_m = now * kLatencyS + now * now / (2.0 * limits.accel_mps2);
-  const double horizon_s = kSafetyHorizonS + stop_m / std::max(std::abs(v), kMinSpeedMps);
-  const int steps = static_cast<int>(std::ceil(horizon_s / kStepS));
+  // First what the robot still travels straight on at its present speed before a new command
+  // takes effect (a tick and a sonar cycle late) and while it decelerates; then the arc (v, w).
+  const double now = limits.speed_now_mps;
+  const double stop_m =
+      std::copysign(std::abs(now) * kLatencyS + now * now / (2.0 * limits.accel_mps2), now);
+  const int stop_steps = static_cast<int>(std::ceil(std::abs(stop_m) / kStopStepM));
+  const int steps = static_cast<int>(std::ceil(kSafetyHorizonS / kStepS));
   for (const Eigen::Vector2d* q : near) {
     const double start = (*q - pose.position()).norm() - limits.radius_m;
+    const auto unsafe = [&](const Pose2D& p) {
+      const double gap = (*q - p.position()).norm() - limits.radius_m;
+      return gap < limits.margin_m && gap < start - kApproachEpsM;
+    };
     Pose2D p = pose;
+    for (int k = 0; k < stop_steps; ++k) {
+      p.x_m += stop_m / stop_steps * std::cos(p.yaw_rad);
+      p.y_m += stop_m / stop_steps * std::sin(p.yaw_rad);
+      if (unsafe(p)) return false;
+    }
     for (int k = 0; k < steps; ++k) {
       const double yaw_mid = p.yaw_rad + 0.5 * w * kStepS;
       p.x_m += v * kStepS * std::cos(yaw_mid);
       p.y_m += v * kStepS * std::sin(yaw_mid);
       p.yaw_rad += w * kStepS;
-      const double gap = (*q - p.position()).norm() - limits.radius_m;
-      if (gap < limits.margin_m && gap < start - kApproachEpsM) return false;
+      if (unsafe(p)) return false;
     }
   }
   return true;

@@ -65,6 +65,20 @@ TEST(SafetyLayer, AlwaysLetsTheRobotBackAwayFromWhatItTouches) {
   EXPECT_DOUBLE_EQ(back.linear_mps, -0.15);
 }
 
+// Momentum: a stop commanded now still travels a tick and a sonar cycle at the present speed,
+// then decelerates. A creeping command that is safe from standstill is not safe at 0.5 m/s.
+TEST(SafetyLayer, CountsTheStoppingDistanceOfThePresentSpeed) {
+  TestScene scene;
+  scene.walls.push_back({{0.6, -2.0}, {0.6, 2.0}, false});  // 0.2 m in front of the circle
+  RoutineRig rig(scene, Pose2D{0, 0, 0});
+  SafetyLimits limits{kRadiusM, 0.06};
+  EXPECT_GT(LimitBySafety({0.05, 0.0}, rig.model.pose(), rig.model.obstacles(), limits).linear_mps,
+            0.0);
+  limits.speed_now_mps = 0.5;  // stops within 0.5 * 0.15 + 0.5^2 / 2 = 0.2 m: no room left
+  EXPECT_EQ(LimitBySafety({0.05, 0.0}, rig.model.pose(), rig.model.obstacles(), limits).linear_mps,
+            0.0);
+}
+
 // The wall end is remembered where it was seen while it is in a blind spot of the ring.
 TEST(ObstacleMemory, RemembersAWallEndTheConesNoLongerSee) {
   RoutineRig rig(WallEndBesideThePath(), Pose2D{0, 0, 0});
