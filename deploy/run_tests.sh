@@ -52,15 +52,23 @@ variants_pid=$!
 # Two lanes at once, each running up to two tests (ctest -j2), as one colcon test with its two
 # workers did, but without its package order: tests need every package built, not their
 # dependencies tested first, and in that order overwatch_nodes' DDS missions (the longest
-# package, ~8 min) could only start after overwatch_core's and overwatch_dds' tests. Lane 1
-# is overwatch_nodes alone; lane 2 the other packages one after another (about 6 min).
-echo "== colcon test (Release): overwatch_nodes || every other package"
-colcon --log-base log/test-nodes test --base-paths src tests --packages-select overwatch_nodes \
-  --return-code-on-test-failure --ctest-args -j2 >/tmp/overwatch_test_nodes.log 2>&1 &
-nodes_pid=$!
-colcon test --base-paths src tests --packages-skip overwatch_nodes --executor sequential \
+# package, ~8 min) could only start after overwatch_core's and overwatch_dds' tests.
+# Lane 1: overwatch_nodes, then overwatch_cli (its recorded launch_sim mission counts messages
+# per sim second, so it runs after the nodes' missions, not beside them, as before). Lane 2:
+# every other package, one after another (about 5 min).
+echo "== colcon test (Release): overwatch_nodes, overwatch_cli || every other package"
+(
+  rc=0
+  for package in overwatch_nodes overwatch_cli; do
+    colcon --log-base "log/test-$package" test --base-paths src tests --packages-select "$package" \
+      --return-code-on-test-failure --ctest-args -j2 >"/tmp/overwatch_test_$package.log" 2>&1 || rc=1
+  done
+  exit "$rc"
+) &
+lane1_pid=$!
+colcon test --base-paths src tests --packages-skip overwatch_nodes overwatch_cli --executor sequential \
   --return-code-on-test-failure --ctest-args -j2 >/tmp/overwatch_test.log 2>&1 || status=1
-wait "$nodes_pid" || status=1
+wait "$lane1_pid" || status=1
 
 echo "== waiting for the sanitizer and fuzz builds"
 wait "$variants_pid" || status=1
