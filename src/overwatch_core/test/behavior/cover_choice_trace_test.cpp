@@ -9,10 +9,10 @@
 namespace overwatch::behavior {
 namespace {
 
-const Eigen::Vector2d kEndpoint(12.0, 4.0);
-const Eigen::Vector2d kSelf(1.3, 3.2);
+const Eigen::Vector2d kTraceEndpoint(12.0, 4.0);
+const Eigen::Vector2d kTraceSelf(1.3, 3.2);
 
-map::CoverSegment Segment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
+map::CoverSegment TraceSegment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
                           double nearest_range_m) {
   map::CoverSegment s;
   s.a = a;
@@ -26,11 +26,11 @@ map::CoverSegment Segment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std:
 
 TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
   const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}, {{1.0, 2.0}, {0.2, 2.0}}};
-  const std::vector<map::CoverSegment> team = {Segment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
+  const std::vector<map::CoverSegment> team = {TraceSegment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
   CoverChoiceTrace trace;
-  const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {}, &trace);
+  const auto goal = ChooseCoverWithTeam(own, team, kTraceSelf, kTraceEndpoint, {}, {}, &trace);
   ASSERT_TRUE(goal);
-  EXPECT_TRUE(ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {}));
+  EXPECT_TRUE(ChooseCoverWithTeam(own, team, kTraceSelf, kTraceEndpoint, {}, {}));
   ASSERT_EQ(trace.walls.size(), 3u);
   ASSERT_EQ(trace.chosen, std::size_t{0});
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kChosen);
@@ -46,11 +46,11 @@ TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
 // No own cover: the team's confirmed segment is blocked by an unconfirmed one, and the trace
 // names the blocker by its index.
 TEST(CoverChoiceTrace, NamesTheSegmentThatBlocksThePath) {
-  const std::vector<map::CoverSegment> team = {Segment({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
-                                               Segment({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
+  const std::vector<map::CoverSegment> team = {TraceSegment({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
+                                               TraceSegment({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
   const Eigen::Vector2d self(1.0, 4.0);
   CoverChoiceTrace trace;
-  EXPECT_FALSE(ChooseCoverWithTeam({}, team, self, kEndpoint, {{0.0, 0.0}}, {}, &trace));
+  EXPECT_FALSE(ChooseCoverWithTeam({}, team, self, kTraceEndpoint, {{0.0, 0.0}}, {}, &trace));
   ASSERT_EQ(trace.walls.size(), 2u);
   EXPECT_FALSE(trace.chosen);
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kPathBlocked);
@@ -68,7 +68,7 @@ TEST(CoverChoiceTrace, NamesTheSegmentThatBlocksThePath) {
 TEST(CoverChoiceTrace, ChooseCoverAloneTracesTheScanOnly) {
   CoverChoiceTrace trace;
   trace.walls.resize(5);  // reset by the choice
-  const auto goal = ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kSelf, kEndpoint, {{3.7, 3.4}}, {},
+  const auto goal = ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kTraceSelf, kTraceEndpoint, {{3.7, 3.4}}, {},
                                 &trace);
   EXPECT_FALSE(goal);
   ASSERT_EQ(trace.walls.size(), 1u);
