@@ -12,7 +12,7 @@ namespace {
 const Eigen::Vector2d kTraceEndpoint(12.0, 4.0);
 const Eigen::Vector2d kTraceSelf(1.3, 3.2);
 
-map::CoverSegment TraceSegment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
+map::CoverSegment Seen(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
                           double nearest_range_m) {
   map::CoverSegment s;
   s.a = a;
@@ -26,7 +26,7 @@ map::CoverSegment TraceSegment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector
 
 TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
   const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}, {{1.0, 2.0}, {0.2, 2.0}}};
-  const std::vector<map::CoverSegment> team = {TraceSegment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
+  const std::vector<map::CoverSegment> team = {Seen({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
   CoverChoiceTrace trace;
   const auto goal = ChooseCoverWithTeam(own, team, kTraceSelf, kTraceEndpoint, {}, {}, &trace);
   ASSERT_TRUE(goal);
@@ -46,8 +46,8 @@ TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
 // No own cover: the team's confirmed segment is blocked by an unconfirmed one, and the trace
 // names the blocker by its index.
 TEST(CoverChoiceTrace, NamesTheSegmentThatBlocksThePath) {
-  const std::vector<map::CoverSegment> team = {TraceSegment({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
-                                               TraceSegment({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
+  const std::vector<map::CoverSegment> team = {Seen({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
+                                               Seen({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
   const Eigen::Vector2d self(1.0, 4.0);
   CoverChoiceTrace trace;
   EXPECT_FALSE(ChooseCoverWithTeam({}, team, self, kTraceEndpoint, {{0.0, 0.0}}, {}, &trace));
