@@ -68,8 +68,8 @@ TEST(CoverChoiceTrace, NamesTheSegmentThatBlocksThePath) {
 TEST(CoverChoiceTrace, ChooseCoverAloneTracesTheScanOnly) {
   CoverChoiceTrace trace;
   trace.walls.resize(5);  // reset by the choice
-  const auto goal = ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kTraceSelf, kTraceEndpoint, {{3.7, 3.4}}, {},
-                                &trace);
+  const auto goal =
+      ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kTraceSelf, kTraceEndpoint, {{3.7, 3.4}}, {}, &trace);
   EXPECT_FALSE(goal);
   ASSERT_EQ(trace.walls.size(), 1u);
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kCrowded);
