@@ -6,29 +6,20 @@
 #include <vector>
 
 #include "overwatch/core/behavior/cover_choice.hpp"
+#include "cover_test_points.hpp"
 
 namespace overwatch::behavior {
 namespace {
 
-const Eigen::Vector2d kEndpoint(12.0, 4.0);
-const Eigen::Vector2d kSelf(1.3, 3.2);
-
-map::CoverSegment Segment(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
-                          double nearest_range_m) {
-  map::CoverSegment s;
-  s.a = a;
-  s.b = b;
-  s.robots = std::move(robots);
-  s.sightings = static_cast<int>(s.robots.size());
-  s.nearest_range_m = nearest_range_m;
-  return s;
-}
+using cover_test::kEndpoint;
+using cover_test::kSelf;
+using cover_test::Sighted;
 
 TEST(CoverConfirmed, TwoRobotsOrOneCloseView) {
   const CoverChoiceOptions options;
-  EXPECT_TRUE(Confirmed(Segment({0, 0}, {1, 0}, {"r4", "r5"}, 7.0), options));
-  EXPECT_TRUE(Confirmed(Segment({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m), options));
-  EXPECT_FALSE(Confirmed(Segment({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m + 0.1), options));
+  EXPECT_TRUE(Confirmed(Sighted({0, 0}, {1, 0}, {"r4", "r5"}, 7.0), options));
+  EXPECT_TRUE(Confirmed(Sighted({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m), options));
+  EXPECT_FALSE(Confirmed(Sighted({0, 0}, {1, 0}, {"r4"}, options.confirm_range_m + 0.1), options));
 }
 
 // The own scan has a usable wall: a farther team segment with more progress does not replace it
@@ -36,7 +27,7 @@ TEST(CoverConfirmed, TwoRobotsOrOneCloseView) {
 TEST(ChooseCoverWithTeam, OwnWallFirst) {
   const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}};  // goal (3.7, 3.3)
   const std::vector<map::CoverSegment> team = {
-      Segment({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};  // goal (5.9, 4.7): more progress
+      Sighted({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};  // goal (5.9, 4.7): more progress
   ASSERT_TRUE(ChooseCover({own[0], {{6.4, 5.3}, {5.2, 5.3}}}, kSelf, kEndpoint, {}, {}));
   const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {});
   ASSERT_TRUE(goal);
@@ -49,7 +40,7 @@ TEST(ChooseCoverWithTeam, OwnWallFirst) {
 // rejects the own wall's goal; kept apart it must not.
 TEST(ChooseCoverWithTeam, ABiasedCopyOfTheOwnWallDoesNotBlockIt) {
   const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}};
-  const std::vector<map::CoverSegment> team = {Segment({3.0, 2.9}, {4.2, 2.9}, {"r5"}, 5.0)};
+  const std::vector<map::CoverSegment> team = {Sighted({3.0, 2.9}, {4.2, 2.9}, {"r5"}, 5.0)};
   const std::vector<WallSegment> mixed = {own[0], {{4.2, 2.9}, {3.0, 2.9}}};
   const auto mixed_goal = ChooseCover(mixed, kSelf, kEndpoint, {}, {});
   EXPECT_TRUE(!mixed_goal || mixed_goal->wall.near.y() > 2.8) << "the copy blocks the own goal";
@@ -64,13 +55,13 @@ TEST(ChooseCoverWithTeam, ABiasedCopyOfTheOwnWallDoesNotBlockIt) {
 TEST(ChooseCoverWithTeam, OnlyConfirmedTeamSegmentsAreGoals) {
   const CoverChoiceOptions options;
   const Eigen::Vector2d a(5.2, 5.3), b(6.4, 5.3);
-  EXPECT_FALSE(ChooseCoverWithTeam({}, {Segment(a, b, {"r5"}, 6.0)}, kSelf, kEndpoint, {}, options));
-  const auto two = ChooseCoverWithTeam({}, {Segment(a, b, {"r5", "r6"}, 6.0)}, kSelf, kEndpoint, {},
+  EXPECT_FALSE(ChooseCoverWithTeam({}, {Sighted(a, b, {"r5"}, 6.0)}, kSelf, kEndpoint, {}, options));
+  const auto two = ChooseCoverWithTeam({}, {Sighted(a, b, {"r5", "r6"}, 6.0)}, kSelf, kEndpoint, {},
                                        options);
   ASSERT_TRUE(two);
   EXPECT_NEAR(two->goal.x(), 5.9, 1e-9);
   EXPECT_NEAR(two->goal.y(), 4.7, 1e-9);
-  EXPECT_TRUE(ChooseCoverWithTeam({}, {Segment(a, b, {"r5"}, 3.0)}, kSelf, kEndpoint, {}, options));
+  EXPECT_TRUE(ChooseCoverWithTeam({}, {Sighted(a, b, {"r5"}, 3.0)}, kSelf, kEndpoint, {}, options));
 }
 
 // The own scan saw a wall and rejected it (a teammate is there); the team's slightly shifted
@@ -78,15 +69,15 @@ TEST(ChooseCoverWithTeam, OnlyConfirmedTeamSegmentsAreGoals) {
 TEST(ChooseCoverWithTeam, AWallTheOwnScanRejectedIsNotTakenFromTheTeam) {
   const std::vector<WallSegment> own = {{{6.4, 5.3}, {5.2, 5.3}}};
   const std::vector<Eigen::Vector2d> mates = {{5.9, 4.7}};
-  const std::vector<map::CoverSegment> team = {Segment({5.3, 5.2}, {6.6, 5.25}, {"r5", "r6"}, 2.0)};
+  const std::vector<map::CoverSegment> team = {Sighted({5.3, 5.2}, {6.6, 5.25}, {"r5", "r6"}, 2.0)};
   EXPECT_FALSE(ChooseCover(own, kSelf, kEndpoint, mates, {}));
   EXPECT_FALSE(ChooseCoverWithTeam(own, team, kSelf, kEndpoint, mates, {}));
 }
 
 // An unconfirmed segment is no goal but still a wall in the way of the path.
 TEST(ChooseCoverWithTeam, UnconfirmedSegmentsStillBlockThePath) {
-  const map::CoverSegment target = Segment({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0);
-  const map::CoverSegment across = Segment({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0);
+  const map::CoverSegment target = Sighted({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0);
+  const map::CoverSegment across = Sighted({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0);
   const Eigen::Vector2d self(1.0, 4.0);
   ASSERT_TRUE(ChooseCoverWithTeam({}, {target}, self, kEndpoint, {}, {}));
   EXPECT_FALSE(ChooseCoverWithTeam({}, {target, across}, self, kEndpoint, {}, {}));
@@ -105,10 +96,10 @@ TEST(ChooseCoverWithTeam, NoTeamGoalWhenTheTeamsCopiesOfOwnWallsDisagree) {
   const std::vector<Eigen::Vector2d> mates = {{5.82, 4.775}, {7.879, 3.62}};
   const std::vector<WallSegment> own = {{{6.39, 5.941}, {5.336, 5.891}},
                                         {{8.526, 3.428}, {7.329, 3.384}}};
-  const map::CoverSegment far_wall = Segment({10.237, 6.288}, {9.071, 6.249}, {"r4", "r5"}, 2.945);
-  const map::CoverSegment second = Segment({6.335, 5.843}, {5.26, 5.823}, {"r4", "r5", "r6"}, 0.93);
-  const map::CoverSegment third_off = Segment({8.352, 3.148}, {7.177, 3.023}, {"r4", "r5", "r6"}, 2.2);
-  const map::CoverSegment third_ok = Segment({8.5, 3.41}, {7.3, 3.39}, {"r4", "r5", "r6"}, 2.2);
+  const map::CoverSegment far_wall = Sighted({10.237, 6.288}, {9.071, 6.249}, {"r4", "r5"}, 2.945);
+  const map::CoverSegment second = Sighted({6.335, 5.843}, {5.26, 5.823}, {"r4", "r5", "r6"}, 0.93);
+  const map::CoverSegment third_off = Sighted({8.352, 3.148}, {7.177, 3.023}, {"r4", "r5", "r6"}, 2.2);
+  const map::CoverSegment third_ok = Sighted({8.5, 3.41}, {7.3, 3.39}, {"r4", "r5", "r6"}, 2.2);
   const CoverChoiceOptions options;
   ASSERT_FALSE(ChooseCover(own, self, endpoint, mates, options)) << "the own goals are crowded";
 

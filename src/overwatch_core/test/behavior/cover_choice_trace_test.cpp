@@ -5,32 +5,22 @@
 #include <vector>
 
 #include "overwatch/core/behavior/cover_choice.hpp"
+#include "cover_test_points.hpp"
 
 namespace overwatch::behavior {
 namespace {
 
-const Eigen::Vector2d kTraceEndpoint(12.0, 4.0);
-const Eigen::Vector2d kTraceSelf(1.3, 3.2);
-
-map::CoverSegment Seen(Eigen::Vector2d a, Eigen::Vector2d b, std::vector<std::string> robots,
-                          double nearest_range_m) {
-  map::CoverSegment s;
-  s.a = a;
-  s.b = b;
-  s.robots = std::move(robots);
-  s.sightings = static_cast<int>(s.robots.size());
-  s.nearest_range_m = nearest_range_m;
-  s.sigma_m = 0.1;
-  return s;
-}
+using cover_test::kEndpoint;
+using cover_test::kSelf;
+using cover_test::Sighted;
 
 TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
   const std::vector<WallSegment> own = {{{4.2, 2.7}, {3.0, 2.7}}, {{1.0, 2.0}, {0.2, 2.0}}};
-  const std::vector<map::CoverSegment> team = {Seen({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
+  const std::vector<map::CoverSegment> team = {Sighted({5.2, 5.3}, {6.4, 5.3}, {"r5", "r6"}, 2.0)};
   CoverChoiceTrace trace;
-  const auto goal = ChooseCoverWithTeam(own, team, kTraceSelf, kTraceEndpoint, {}, {}, &trace);
+  const auto goal = ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {}, &trace);
   ASSERT_TRUE(goal);
-  EXPECT_TRUE(ChooseCoverWithTeam(own, team, kTraceSelf, kTraceEndpoint, {}, {}));
+  EXPECT_TRUE(ChooseCoverWithTeam(own, team, kSelf, kEndpoint, {}, {}));
   ASSERT_EQ(trace.walls.size(), 3u);
   ASSERT_EQ(trace.chosen, std::size_t{0});
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kChosen);
@@ -46,11 +36,11 @@ TEST(CoverChoiceTrace, OwnGoalChosenTeamNotConsidered) {
 // No own cover: the team's confirmed segment is blocked by an unconfirmed one, and the trace
 // names the blocker by its index.
 TEST(CoverChoiceTrace, NamesTheSegmentThatBlocksThePath) {
-  const std::vector<map::CoverSegment> team = {Seen({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
-                                               Seen({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
+  const std::vector<map::CoverSegment> team = {Sighted({5.2, 4.4}, {6.4, 4.4}, {"r5", "r6"}, 2.0),
+                                               Sighted({3.0, 3.0}, {3.0, 5.0}, {"r6"}, 7.0)};
   const Eigen::Vector2d self(1.0, 4.0);
   CoverChoiceTrace trace;
-  EXPECT_FALSE(ChooseCoverWithTeam({}, team, self, kTraceEndpoint, {{0.0, 0.0}}, {}, &trace));
+  EXPECT_FALSE(ChooseCoverWithTeam({}, team, self, kEndpoint, {{0.0, 0.0}}, {}, &trace));
   ASSERT_EQ(trace.walls.size(), 2u);
   EXPECT_FALSE(trace.chosen);
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kPathBlocked);
@@ -69,7 +59,7 @@ TEST(CoverChoiceTrace, ChooseCoverAloneTracesTheScanOnly) {
   CoverChoiceTrace trace;
   trace.walls.resize(5);  // reset by the choice
   const auto goal =
-      ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kTraceSelf, kTraceEndpoint, {{3.7, 3.4}}, {}, &trace);
+      ChooseCover({{{4.2, 2.7}, {3.0, 2.7}}}, kSelf, kEndpoint, {{3.7, 3.4}}, {}, &trace);
   EXPECT_FALSE(goal);
   ASSERT_EQ(trace.walls.size(), 1u);
   EXPECT_EQ(trace.walls[0].verdict, CoverVerdict::kCrowded);
