@@ -175,6 +175,11 @@ void MissionRunner::StepBehaviors() {
       spdlog::debug("{}: t={:.2f} s cover_choice {}", robot.name, t_s,
                     behavior::ToJson(*out.cover_choice));
     }
+    if (out.bound_phase != robot.last.bound_phase && spdlog::should_log(spdlog::level::debug)) {
+      spdlog::debug("{}: t={:.2f} s bound phase {} -> {}", robot.name, t_s,
+                    behavior::to_string(robot.last.bound_phase),
+                    behavior::to_string(out.bound_phase));
+    }
     const bool changed = out.state != robot.last.state;
     metrics_.OnBehavior(t_s, robot.name, out, robot.body->Truth().pose);
     if (changed && pictures_) {

@@ -272,6 +272,7 @@ RoutineStep BoundForward::StepSearch(const DriveContext& ctx) {
 RoutineStep BoundForward::Watched(const RoutineStep& step, const WorldModel& world) {
   if (step.status != RoutineStatus::kRunning || phase_ == BoundPhase::kRecover) return step;
   if (!stuck_.Update(world)) return step;
+  stuck_in_ = phase_;
   Enter(BoundPhase::kRecover, world);
   return {{}, RoutineStatus::kRunning};
 }
@@ -283,7 +284,12 @@ RoutineStep BoundForward::StepRecover(const DriveContext& ctx) {
     outcome_ = BoundOutcome::kProblem;
     return {{}, RoutineStatus::kFailed};
   }
-  Enter(BoundPhase::kIntoOpen, ctx.world);  // set up again from here: open, orient, scan
+  // Set up again from here: into the open, orient, scan. When the set-up itself was stuck
+  // getting into the open (a corner, the beacon's wall: no way to the open clearance), the
+  // back-off has done what that step is for, and the set-up goes on with orienting; trying
+  // it again from the same place looped until the mission's limit (medium_2026_019, _161).
+  const bool open_failed = stuck_in_ == BoundPhase::kIntoOpen;
+  Enter(open_failed ? BoundPhase::kOrient : BoundPhase::kIntoOpen, ctx.world);
   return {{}, RoutineStatus::kRunning};
 }
 

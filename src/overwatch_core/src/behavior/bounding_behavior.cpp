@@ -77,6 +77,7 @@ Outputs BoundingBehavior::Step(const Inputs& inputs) {
   out.cover_outbox = team_cover_.TakeOutbox();
   out.cover_choice = bound_.TakeCoverChoice();
   out.state = state_;
+  out.bound_phase = state_ == State::kBoundForward ? bound_.phase() : BoundPhase::kFinished;
   out.state_changed = state_ != reported_state_;
   reported_state_ = state_;
   return out;

@@ -135,10 +135,13 @@ TEST(BoundingBehavior, FartherRobotBoundsFirst) {
   Rig rig(Room(false));
   ASSERT_TRUE(
       rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  EXPECT_EQ(rig.last_.bound_phase, BoundPhase::kFinished);  // START: no bound under way
   rig.Tell("READY 4.00");
   ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 1));
   EXPECT_TRUE(rig.last_.state_changed);
   EXPECT_EQ(rig.Sent(MessageType::kMoving).back().text, "MOVING 0");
+  // The outputs say which phase of the bound is under way (the runners log its changes).
+  EXPECT_NE(rig.last_.bound_phase, BoundPhase::kFinished);
 }
 
 TEST(BoundingBehavior, NearerRobotWatchesAndNeverMovesOnItsOwn) {

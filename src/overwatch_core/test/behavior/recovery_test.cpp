@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "overwatch/core/behavior/bound_forward.hpp"
 #include "overwatch/core/behavior/motion.hpp"
 #include "overwatch/core/behavior/recovery.hpp"
 #include "routine_rig.hpp"
@@ -13,6 +14,7 @@ namespace overwatch::behavior {
 namespace {
 
 using testing::RoutineRig;
+using testing::TestBeacon;
 using testing::TestScene;
 using testing::TestWall;
 
@@ -118,6 +120,34 @@ TEST(BackOff, DoesNotReverseIntoAWallBehind) {
 // reverse into it (fails without FreeBehind: clearance 0.30 m).
 TEST(BackOff, DoesNotBackIntoAWallEndBesideItsBackCorner) {
   EXPECT_GT(BackOffClearance({{{-0.55, 0.3}, {-0.55, 3.0}, false}}), 0.40);
+}
+
+// medium_2026_019 and _161: a solo bound set up in a corner by the beacon's wall. MoveIntoOpen
+// wants to drive to the open clearance, the safety layer holds the robot where it is, and
+// StuckMonitor fires; the back-off cannot move it either. The set-up then goes on with
+// orienting: starting MoveIntoOpen again from the same place looped until 900 s.
+TEST(BoundRecovery, AfterBeingStuckGettingIntoTheOpenTheSetUpOrients) {
+  TestScene scene;
+  scene.walls.push_back({{8.05, -4.0}, {8.05, 4.0}, false});
+  scene.walls.push_back({{-1.0, 0.55}, {3.0, 0.55}, false});  // 0.55 m to the left: not open
+  scene.beacon = TestBeacon{{8.0, 0.0}, M_PI, 0.6, 0.5};
+  RoutineRig rig(scene, Pose2D{0, 0, 0});
+  ASSERT_TRUE(rig.model.endpoint());
+  BoundForward bound(rig.options);
+  BoundRequest request;
+  request.solo = true;
+  bound.Start(request, rig.model);
+  std::vector<BoundPhase> phases{bound.phase()};
+  for (int tick = 0; tick < 40 * 20 && phases.size() < 4; ++tick) {
+    (void)bound.Step(rig.Context());
+    rig.world.Apply(Outputs{}, 0.05);  // pinned: no command moves the robot
+    rig.Sense(tick % 2 == 1);
+    if (bound.phase() != phases.back()) phases.push_back(bound.phase());
+  }
+  ASSERT_GE(phases.size(), 3u);
+  EXPECT_EQ(phases[0], BoundPhase::kIntoOpen);
+  EXPECT_EQ(phases[1], BoundPhase::kRecover);
+  EXPECT_EQ(phases[2], BoundPhase::kOrient);
 }
 
 }  // namespace

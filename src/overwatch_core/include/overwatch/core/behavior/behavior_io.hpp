@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "overwatch/core/behavior/bound_phase.hpp"
 #include "overwatch/core/behavior/cover_choice_trace.hpp"
 #include "overwatch/core/map/cover_fusion.hpp"
 #include "overwatch/core/protocol/robot_message.hpp"
@@ -51,6 +52,9 @@ struct Outputs {
   std::optional<CoverChoiceTrace> cover_choice;
   State state = State::kStart;
   bool state_changed = false;  // true on the tick a transition happened
+  // In BOUND_FORWARD, the phase of the bound after this tick; kFinished in every other state
+  // (a runner may log its changes: why a bound takes long is in them).
+  BoundPhase bound_phase = BoundPhase::kFinished;
 };
 
 }  // namespace overwatch::behavior

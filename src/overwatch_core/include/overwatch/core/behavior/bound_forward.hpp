@@ -6,7 +6,8 @@
 //   wall found:  MoveToWall (goal refined by camera 1 on the way) -> RotateIntoWall
 //   no wall:     MoveToWaypoint (ends the mission for this robot)
 //   stuck (no progress while driving, recovery.hpp): BackOff, then the set-up again from the
-//   new pose, at most kMaxRecoveries times per bound, then kProblem
+//   new pose (from OrientVehicle when MoveIntoOpen was what got stuck), at most kMaxRecoveries
+//   times per bound, then kProblem
 // Camera 0 keeps its eyes on the waypoint throughout; camera 1 is used only to scan for cover
 // and to watch the chosen wall. A solo bound (companion ended) skips the scan.
 #include <array>
@@ -16,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "overwatch/core/behavior/bound_phase.hpp"
 #include "overwatch/core/behavior/cover_choice.hpp"
 #include "overwatch/core/behavior/eyes.hpp"
 #include "overwatch/core/behavior/move_into_open.hpp"
@@ -28,19 +30,6 @@
 namespace overwatch::behavior {
 
 class TeamCover;
-
-enum class BoundPhase : std::uint8_t {
-  kIntoOpen,
-  kSearch,
-  kOrient,
-  kScan,
-  kToWall,
-  kRotate,
-  kToWaypoint,
-  kRecover,
-  kFinished,
-};
-std::string_view to_string(BoundPhase p);
 
 // The seed's CompletedMove split by where the move ended, and ProblemDetected.
 enum class BoundOutcome : std::uint8_t { kRunning, kReachedCover, kReachedEndpoint, kProblem };
@@ -115,6 +104,7 @@ class BoundForward {
   RotateIntoWall rotate_;
   StuckMonitor stuck_;
   BackOff back_off_;
+  BoundPhase stuck_in_ = BoundPhase::kFinished;  // the phase the last recovery started from
   int recoveries_ = 0;
   MoveToWaypoint to_waypoint_;
   BeaconSearch search_;
