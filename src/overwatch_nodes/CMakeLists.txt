@@ -34,7 +34,8 @@ add_library(overwatch_nodes_ipc
   src/backend/world_robot.cpp
   src/backend/backend_factory.cpp
   src/util/shutdown_signal.cpp
-  src/util/cpu_usage.cpp)
+  src/util/cpu_usage.cpp
+  src/util/wake_set.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
 set_target_properties(overwatch_nodes_ipc PROPERTIES EXPORT_NAME nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})

@@ -120,10 +120,12 @@ int Run(const Args& args, nodes::ShutdownSignal& shutdown) {
       if (log) log->End(node.now_s(), *end);
       break;
     }
-    end = node.Spin(std::chrono::milliseconds(5));
+    // Sleeps until the clock, the heartbeat or the signal: no polling period.
+    end = node.Spin(args.dds.heartbeat, shutdown.fd());
   }
-  spdlog::info("{} ended at t={} s: {} (teammates {}); {}; {}", args.behavior.robot, node.now_s(),
-               to_string(*end), driver.team().Summary(), node.CoverSummary(),
+  spdlog::info("{} ended at t={} s: {} (teammates {}); {}; camera readers made {}/{}; {}",
+               args.behavior.robot, node.now_s(), to_string(*end), driver.team().Summary(),
+               node.CoverSummary(), node.camera_readers_made(0), node.camera_readers_made(1),
                nodes::CpuUsageFields());
   return ExitCode(*end);
 }

@@ -48,7 +48,10 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
                to_string(participant.vendor()), args.domain, args.backend,
                to_string(args.bridge.clock));
   try {
-    while (!shutdown.Wait(std::chrono::milliseconds(0))) node.Spin(std::chrono::milliseconds(5));
+    // Sleeps until the clock, a command, the watchdog or the signal: no polling period.
+    while (!node.Spin(std::chrono::milliseconds(200), shutdown.fd())) {
+    }
+    shutdown.Wait(std::chrono::milliseconds(0));
   } catch (const overwatch::robot::RobotError& e) {
     spdlog::error("{} lost: {}; {}", args.backend_options.robot, e.what(),
                   nodes::CpuUsageFields());
@@ -59,8 +62,8 @@ int Serve(const Args& args, nodes::ShutdownSignal& shutdown) {
   } catch (const overwatch::robot::RobotError& e) {  // e.g. the world was stopped first (Ctrl-C)
     spdlog::warn("{}: could not stop the base: {}", args.backend_options.robot, e.what());
   }
-  spdlog::info("{} stopped (watchdog stops: {}); {}", backend->name(), node.watchdog().stops(),
-               nodes::CpuUsageFields());
+  spdlog::info("{} stopped (watchdog stops: {}, frames left {} right {}); {}", backend->name(),
+               node.watchdog().stops(), node.frames(0), node.frames(1), nodes::CpuUsageFields());
   return 0;
 }
 

@@ -1,5 +1,6 @@
 // overwatch_world: hosts the shared simulated world for the DDS deployment.
-//   overwatch_world --arena FILE [--seed N] [--rtf X] [--socket-dir DIR] [--truth-log FILE]
+//   overwatch_world --arena FILE [--seed N] [--rtf X] [--clock-period S] [--socket-dir DIR]
+//                   [--truth-log FILE]
 //                   [--summary FILE] [--max-sim-time S] [--no-wait] [--domain N]
 //                   [--robot-config FILE] [--log-level L]
 //   overwatch_world --arena FILE --list-robots | --print-extent | --print-beacon-facing
@@ -68,7 +69,16 @@ struct Args {
   double start_timeout_s = 0;  // wall seconds the start gate may stay shut; 0: forever
   std::string log_level;  // empty: OVERWATCH_LOG_LEVEL, else info
   std::string robot_config = overwatch::robot::DefaultRobotConfigPath();
-  nw::WorldLoopOptions loop;
+  // rt/clock every 50 ms of sim time: the behavior's 20 Hz ticks and every default sensor rate
+  // of the bridge (20, 10, 5 Hz) fall on its multiples, so they happen at the sim times they
+  // would with a sample every step, for a fifth of the clock traffic; and at least every
+  // 100 ms of wall time at a low rtf (the nodes' clock-stale rules are 500 ms of wall time).
+  nw::WorldLoopOptions loop = [] {
+    nw::WorldLoopOptions o;
+    o.clock_period_s = 0.05;
+    o.clock_max_gap_s = 0.1;
+    return o;
+  }();
 };
 
 void WriteSummary(const std::string& path, const Args& args, const nw::WorldRunSummary& s) {
@@ -176,6 +186,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", args.seed, "simulator seed");
   app.add_option("--rtf", args.loop.pacer.rtf, "target real-time factor, (0, 1000]");
   app.add_option("--step", args.loop.pacer.step_s, "physics step, sim seconds");
+  app.add_option("--clock-period", args.loop.clock_period_s,
+                 "sim seconds between rt/clock samples, rounded up to whole steps")
+      ->capture_default_str();
   app.add_option("--socket-dir", args.socket_dir, "directory of the per-robot bridge sockets");
   app.add_option("--robot-config", args.robot_config, "every robot's calibration, YAML")
       ->capture_default_str();

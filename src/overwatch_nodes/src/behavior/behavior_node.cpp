@@ -41,6 +41,12 @@ std::string HoldEnd(ResumeVerdict v, const ResumeGuard& guard, const TeamMonitor
   return "fresh evidence about every teammate (" + team.Summary() + ")";
 }
 
+dds::EventCallbacks Wakes(WakeSet& wake) {
+  dds::EventCallbacks callbacks;
+  callbacks.on_data = wake.Notifier();
+  return callbacks;
+}
+
 QosProfile MessageQos(std::chrono::milliseconds lease) {
   return QosProfile::Messages().WithLivelinessLease(lease);
 }
@@ -57,11 +63,12 @@ double PanAt(const std::deque<std::pair<std::int64_t, double>>& pans, std::int64
 
 BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& driver,
                            report::BehaviorLogWriter* log, const BehaviorDdsOptions& options)
-    : driver_(driver),
+    : participant_(participant),
+      driver_(driver),
       log_(log),
       options_(options),
       robot_(driver.options().robot),
-      clock_(participant, std::string(topics::kClock), QosProfile::Clock()),
+      clock_(participant, std::string(topics::kClock), QosProfile::Clock(), Wakes(wake_)),
       sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
       compass_(participant, topics::Compass(robot_), QosProfile::SensorData()),
       odometry_(participant, topics::Odometry(robot_), QosProfile::SensorData()),
@@ -80,9 +87,8 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
                                     participant, topics::Message(mate),
                                     MessageQos(options.liveliness_lease))});
   }
+  WantFrames(driver.last().want_frames);  // the behavior's default before its first tick
   for (int c = 0; c < robot::kNumCameras; ++c) {
-    cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
-        participant, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
     cameras_[c].state = std::make_unique<dds::Reader<msgs::PanTiltState>>(
         participant, topics::PanTiltState(robot_, Side(c)), QosProfile::SensorData());
     cameras_[c].command = std::make_unique<dds::Writer<msgs::PanTiltCommand>>(
@@ -91,8 +97,23 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
   if (driver.options().share_cover) cover_.emplace(participant, robot_);
 }
 
-bool BehaviorNode::UpdateClock(std::chrono::milliseconds wait) {
-  clock_.WaitForData(wait);
+void BehaviorNode::WantFrames(const std::array<bool, robot::kNumCameras>& want) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
+    Camera& cam = cameras_[c];
+    if (want[c] && !cam.image) {
+      cam.image = std::make_unique<dds::Reader<msgs::Image>>(
+          participant_, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
+      ++cam.readers_made;
+    } else if (!want[c] && cam.image) {
+      cam.image.reset();  // the bridge stops grabbing this camera once it sees the reader go
+    }
+  }
+}
+
+bool BehaviorNode::UpdateClock(std::chrono::milliseconds max_wait, int fd) {
+  const std::int64_t wait_ns = std::min<std::int64_t>(
+      std::chrono::nanoseconds(max_wait).count(), heartbeat_.next_due_ns() - WallNs());
+  wake_.Wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, wait_ns)), fd);
   bool advanced = false;
   const std::vector<msgs::Clock> samples = clock_.Take();
   const std::int64_t wall_ns = WallNs();
@@ -117,6 +138,7 @@ void BehaviorNode::TakeFrames(int camera) {
     cam.pans.emplace_back(dds::ToNanoseconds(s.header.stamp), s.pan);
     if (cam.pans.size() > kPanHistory) cam.pans.pop_front();
   }
+  if (!cam.image) return;  // the behavior does not want this camera
   std::vector<msgs::Image> images = cam.image->Take();
   if (images.empty()) return;
   std::optional<cv::Mat> rgb = dds::ToRgbMat(images.back());
@@ -272,9 +294,9 @@ std::optional<report::EndReason> BehaviorNode::ClockLost() const {
   return std::nullopt;
 }
 
-std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wait) {
+std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds max_wait, int fd) {
   CheckRunning();
-  const bool advanced = UpdateClock(wait);
+  const bool advanced = UpdateClock(max_wait, fd);
   TakeSensors();
   TakeMessages();
   TakeCover();
@@ -290,6 +312,7 @@ std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wa
       if (step.end) out.cmd_vel = Twist2D{};
       Publish(out);
       heartbeat_.OnTick();
+      WantFrames(out.want_frames);
     }
     end = step.end;
   }

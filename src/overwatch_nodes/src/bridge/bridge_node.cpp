@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,6 +39,12 @@ topics::CameraSide Side(int camera) {
   return camera == 0 ? topics::CameraSide::kLeft : topics::CameraSide::kRight;
 }
 
+dds::EventCallbacks Wakes(WakeSet& wake) {
+  dds::EventCallbacks callbacks;
+  callbacks.on_data = wake.Notifier();
+  return callbacks;
+}
+
 const BridgeOptions& Validated(const BridgeOptions& options) {
   options.Validate();
   return options;
@@ -67,13 +74,14 @@ void BridgeOptions::Validate() const {
 BridgeNode::BridgeNode(const dds::Participant& participant, robot::Robot& backend,
                        const robot::RobotConfig& config, const BridgeOptions& options)
     : backend_(backend),
+      packed_(dynamic_cast<PackedFrameSource*>(&backend)),
       options_(Validated(options)),
       robot_(backend.name()),
       sonar_layout_(config.sonar),
-      clock_(participant, std::string(topics::kClock), QosProfile::Clock()),
+      clock_(participant, std::string(topics::kClock), QosProfile::Clock(), Wakes(wake_)),
       // No deadline, no lease: any commander drives it, ROS 2 tools included; the watchdog
       // below stops the base when commands stop (QosProfile::CommandReader).
-      cmd_vel_(participant, topics::CmdVel(robot_), QosProfile::CommandReader()),
+      cmd_vel_(participant, topics::CmdVel(robot_), QosProfile::CommandReader(), Wakes(wake_)),
       sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
       compass_(participant, topics::Compass(robot_), QosProfile::SensorData()),
       odometry_(participant, topics::Odometry(robot_), QosProfile::SensorData()),
@@ -88,7 +96,8 @@ BridgeNode::BridgeNode(const dds::Participant& participant, robot::Robot& backen
   for (int c = 0; c < robot::kNumCameras; ++c) {
     Camera& cam = cameras_[c];
     cam.command = std::make_unique<dds::Reader<msgs::PanTiltCommand>>(
-        participant, topics::PanTiltCommand(robot_, Side(c)), QosProfile::CommandReader());
+        participant, topics::PanTiltCommand(robot_, Side(c)), QosProfile::CommandReader(),
+        Wakes(wake_));
     cam.image = std::make_unique<dds::Writer<msgs::Image>>(
         participant, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
     cam.state = std::make_unique<dds::Writer<msgs::PanTiltState>>(
@@ -97,15 +106,26 @@ BridgeNode::BridgeNode(const dds::Participant& participant, robot::Robot& backen
   }
 }
 
-void BridgeNode::UpdateClock(std::chrono::milliseconds wait) {
+bool BridgeNode::Wait(std::chrono::milliseconds max_wait, int fd) {
+  std::int64_t wait_ns = std::chrono::nanoseconds(max_wait).count();
+  const std::int64_t wall = WallNs();
+  if (const auto due = watchdog_.due_ns()) wait_ns = std::min(wait_ns, *due - wall);
+  if (options_.clock == ClockSource::kWall && now_ns_) {
+    // The next sensor due on the node's own clock.
+    for (const auto* tick : {&sonar_tick_, &odometry_tick_, &camera_tick_, &ladar_tick_}) {
+      if (*tick) wait_ns = std::min(wait_ns, (*tick)->next_ns() - *now_ns_);
+    }
+  }
+  return wake_.Wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, wait_ns)), fd);
+}
+
+void BridgeNode::UpdateClock() {
   if (options_.clock == ClockSource::kWall) {
-    cmd_vel_.WaitForData(wait);  // wake early for a command
     now_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
                   std::chrono::steady_clock::now() - wall_start_)
                   .count();
     return;
   }
-  clock_.WaitForData(wait);
   for (const msgs::Clock& c : clock_.Take()) {
     const std::int64_t t = dds::ToNanoseconds(c.clock);
     if (!now_ns_ || t > *now_ns_) now_ns_ = t;
@@ -125,8 +145,13 @@ void BridgeNode::ApplyCommands() {
                  options_.command_deadline_s);
   }
   for (int c = 0; c < robot::kNumCameras; ++c) {
-    const std::vector<msgs::PanTiltCommand> pans = cameras_[c].command->Take();
-    if (!pans.empty() && std::isfinite(pans.back().pan)) backend_.SetPan(c, pans.back().pan);
+    Camera& cam = cameras_[c];
+    const std::vector<msgs::PanTiltCommand> pans = cam.command->Take();
+    if (pans.empty() || !std::isfinite(pans.back().pan)) continue;
+    // A pan target is a position: the same target again changes nothing at the unit.
+    if (cam.pan_sent && *cam.pan_sent == pans.back().pan) continue;
+    backend_.SetPan(c, pans.back().pan);
+    cam.pan_sent = pans.back().pan;
   }
 }
 
@@ -159,12 +184,27 @@ void BridgeNode::PublishOdometry() {
 
 void BridgeNode::PublishCamera(int camera) {
   Camera& cam = cameras_[camera];
-  const robot::CameraFrame frame = backend_.GrabFrame(camera);
+  if (cam.image->events().counts().matched == 0) return;  // nobody reads it: not grabbed
   msgs::PanTiltState state;
-  state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
-  state.pan = frame.pan_rad;
+  msgs::Image& image = cam.message;
+  if (packed_) {
+    const PackedFrameInfo frame = packed_->GrabPackedFrame(camera, image.data);
+    image.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id);
+    image.height = static_cast<std::uint32_t>(frame.rows);
+    image.width = static_cast<std::uint32_t>(frame.cols);
+    image.encoding = "rgb8";
+    image.step = 3 * image.width;
+    state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
+    state.pan = frame.pan_rad;
+  } else {
+    const robot::CameraFrame frame = backend_.GrabFrame(camera);
+    image = dds::ToImageMsg(frame.rgb, dds::MakeHeader(frame.stamp_ns, cam.frame_id));
+    state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
+    state.pan = frame.pan_rad;
+  }
   cam.state->Write(state);
-  cam.image->Write(dds::ToImageMsg(frame.rgb, dds::MakeHeader(frame.stamp_ns, cam.frame_id)));
+  cam.image->Write(image);
+  ++cam.frames;
 }
 
 void BridgeNode::PublishLadar() {
@@ -184,10 +224,12 @@ void BridgeNode::PublishDue() {
   if (Due(ladar_tick_, now)) PublishLadar();
 }
 
-void BridgeNode::Spin(std::chrono::milliseconds wait) {
-  UpdateClock(wait);
+bool BridgeNode::Spin(std::chrono::milliseconds max_wait, int fd) {
+  const bool fd_ready = Wait(max_wait, fd);
+  UpdateClock();
   ApplyCommands();
   PublishDue();
+  return fd_ready;
 }
 
 }  // namespace overwatch::nodes

@@ -108,6 +108,25 @@ robot::SonarRing GetSonar(wire::Decoder& d) {
   return ring;
 }
 
+PackedFrameInfo GetPackedFrame(wire::Decoder& d, std::vector<std::uint8_t>& rgb) {
+  PackedFrameInfo f;
+  f.stamp_ns = d.I64();
+  f.pan_rad = d.F64();
+  f.rows = d.I32();
+  f.cols = d.I32();
+  if (f.rows < 0 || f.cols < 0 || f.rows > kMaxImageSide || f.cols > kMaxImageSide) {
+    throw wire::WireError("image size " + std::to_string(f.rows) + "x" + std::to_string(f.cols) +
+                          " out of range");
+  }
+  const std::size_t expected =
+      static_cast<std::size_t>(f.rows) * static_cast<std::size_t>(f.cols) * 3;
+  const std::string_view pixels = d.Blob(expected);
+  if (pixels.size() != expected) throw wire::WireError("image pixel count does not match its size");
+  rgb.resize(expected);  // keeps the capacity: nothing allocated for a frame of the same size
+  if (expected > 0) std::memcpy(rgb.data(), pixels.data(), expected);
+  return f;
+}
+
 robot::CameraFrame GetCameraFrame(wire::Decoder& d) {
   robot::CameraFrame f;
   f.stamp_ns = d.I64();

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -72,13 +73,25 @@ void UnixSocket::SendFrame(const wire::Bytes& payload) {
   if (payload.size() > kMaxFrameBytes) {
     throw SocketError("frame of " + std::to_string(payload.size()) + " bytes exceeds the limit");
   }
+  // The length and the payload in one sendmsg, from where they are: no copy of the payload.
   const auto length = static_cast<std::uint32_t>(payload.size());
-  wire::Bytes frame(sizeof length + payload.size());
-  std::memcpy(frame.data(), &length, sizeof length);
-  std::memcpy(frame.data() + sizeof length, payload.data(), payload.size());
+  const std::size_t total = sizeof length + payload.size();
   std::size_t sent = 0;
-  while (sent < frame.size()) {
-    const ssize_t n = ::send(fd_, frame.data() + sent, frame.size() - sent, MSG_NOSIGNAL);
+  while (sent < total) {
+    iovec parts[2];
+    int count = 0;
+    if (sent < sizeof length) {
+      parts[count++] = {reinterpret_cast<std::uint8_t*>(const_cast<std::uint32_t*>(&length)) + sent,
+                        sizeof length - sent};
+    }
+    const std::size_t body = sent < sizeof length ? 0 : sent - sizeof length;
+    if (body < payload.size()) {
+      parts[count++] = {const_cast<std::uint8_t*>(payload.data()) + body, payload.size() - body};
+    }
+    msghdr message{};
+    message.msg_iov = parts;
+    message.msg_iovlen = static_cast<std::size_t>(count);
+    const ssize_t n = ::sendmsg(fd_, &message, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw SocketError(Errno("send"));
     sent += static_cast<std::size_t>(n);
@@ -102,7 +115,8 @@ bool UnixSocket::ReadExact(std::uint8_t* out, std::size_t size, std::chrono::mil
   return true;
 }
 
-std::optional<wire::Bytes> UnixSocket::ReceiveFrame(std::chrono::milliseconds timeout) {
+std::optional<std::size_t> UnixSocket::ReceiveFrameInto(wire::Bytes& buffer,
+                                                        std::chrono::milliseconds timeout) {
   std::uint32_t length = 0;
   if (!ReadExact(reinterpret_cast<std::uint8_t*>(&length), sizeof length, timeout, true)) {
     return std::nullopt;
@@ -110,8 +124,16 @@ std::optional<wire::Bytes> UnixSocket::ReceiveFrame(std::chrono::milliseconds ti
   if (length > kMaxFrameBytes) {
     throw SocketError("frame length " + std::to_string(length) + " exceeds the limit");
   }
-  wire::Bytes payload(length);
-  ReadExact(payload.data(), payload.size(), timeout, false);
+  if (buffer.size() < length) buffer.resize(length);
+  ReadExact(buffer.data(), length, timeout, false);
+  return length;
+}
+
+std::optional<wire::Bytes> UnixSocket::ReceiveFrame(std::chrono::milliseconds timeout) {
+  wire::Bytes payload;
+  const std::optional<std::size_t> length = ReceiveFrameInto(payload, timeout);
+  if (!length) return std::nullopt;
+  payload.resize(*length);
   return payload;
 }
 

@@ -36,9 +36,9 @@ auto WorldClient::Call(const wire::Bytes& request, Decode&& decode) {
   const std::string where = "world at '" + path_ + "', " + op + ": ";
   try {
     socket_.SendFrame(request);
-    std::optional<wire::Bytes> response = socket_.ReceiveFrame(timeout_);
-    if (!response) throw robot::RobotError(where + "the world closed the connection");
-    wire::Decoder d(*response);
+    const std::optional<std::size_t> length = socket_.ReceiveFrameInto(response_, timeout_);
+    if (!length) throw robot::RobotError(where + "the world closed the connection");
+    wire::Decoder d(response_.data(), *length);
     const ResponseHeader header = GetResponseHeader(d);
     if (header.status != Status::kOk) {
       throw robot::RobotError(where + std::string(to_string(header.status)) + ": " +
@@ -108,6 +108,11 @@ robot::Stamped<Odometry2D> WorldClient::Odometry() {
 robot::CameraFrame WorldClient::Camera(int camera) {
   return Call(CameraRequest(Op::kCamera, camera),
               [](wire::Decoder& d) { return GetCameraFrame(d); }).value;
+}
+
+PackedFrameInfo WorldClient::PackedCamera(int camera, std::vector<std::uint8_t>& rgb) {
+  return Call(CameraRequest(Op::kCamera, camera),
+              [&rgb](wire::Decoder& d) { return GetPackedFrame(d, rgb); }).value;
 }
 
 robot::Stamped<robot::LadarScan> WorldClient::Ladar() {

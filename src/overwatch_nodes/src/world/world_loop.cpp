@@ -32,6 +32,7 @@ void WorldLoopOptions::Validate() const {
     throw std::invalid_argument("hold_clock_period_s = " + std::to_string(hold_clock_period_s) +
                                 " out of range (0, 10]");
   }
+  RequireIn("clock_max_gap_s", clock_max_gap_s, 0.0, 10.0);
   RequireIn("truth_period_s", truth_period_s, pacer.step_s, 10.0);
   RequireIn("max_sim_time_s", max_sim_time_s, 0.0, 1e6);
 }
@@ -58,10 +59,18 @@ bool WorldLoop::Hold(int shutdown_fd) {
   return true;
 }
 
+void WorldLoop::PublishClock() {
+  hooks_.clock(world_.time_ns());
+  last_clock_wall_ns_ = WallNs();
+}
+
 void WorldLoop::StepOnce() {
   world_.Step(options_.pacer.step_s);
   ++steps_;
-  if (steps_ % clock_every_ == 0) hooks_.clock(world_.time_ns());
+  const bool gap = options_.clock_max_gap_s > 0 &&
+                   static_cast<double>(WallNs() - last_clock_wall_ns_) * 1e-9 >=
+                       options_.clock_max_gap_s;
+  if (steps_ % clock_every_ == 0 || gap) PublishClock();
   if (steps_ % truth_every_ == 0) {
     for (const std::string& robot : world_.robot_names()) {
       hooks_.truth(world_.time_s(), robot, world_.Truth(robot));
@@ -86,7 +95,7 @@ WorldRunSummary WorldLoop::Run(int shutdown_fd) {
   const std::int64_t start_ns = WallNs();
   Pacer pacer(options_.pacer, start_ns);
   std::int64_t next_progress_ns = start_ns + 1000000000;
-  hooks_.clock(world_.time_ns());
+  PublishClock();
   for (const std::string& robot : world_.robot_names()) {  // the start of every track
     hooks_.truth(world_.time_s(), robot, world_.Truth(robot));
   }

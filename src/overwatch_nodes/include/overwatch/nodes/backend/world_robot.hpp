@@ -7,12 +7,13 @@
 #include <optional>
 #include <string>
 
+#include "overwatch/nodes/backend/packed_frames.hpp"
 #include "overwatch/nodes/world/world_client.hpp"
 #include "overwatch/robot/robot.hpp"
 
 namespace overwatch::nodes {
 
-class WorldRobot final : public robot::Robot {
+class WorldRobot final : public robot::Robot, public PackedFrameSource {
  public:
   // Throws robot::RobotError when the socket is unreachable or serves another robot than `name`.
   WorldRobot(const std::string& name, const std::string& socket_path);
@@ -26,6 +27,10 @@ class WorldRobot final : public robot::Robot {
   robot::Stamped<Odometry2D> ReadOdometry() override { return client_.Odometry(); }
   robot::CameraFrame GrabFrame(int camera) override { return client_.Camera(camera); }
   std::optional<robot::Stamped<robot::LadarScan>> ReadLadar() override;
+  // The frame as the world sent it: one copy out of the socket's buffer, none through cv::Mat.
+  PackedFrameInfo GrabPackedFrame(int camera, std::vector<std::uint8_t>& rgb) override {
+    return client_.PackedCamera(camera, rgb);
+  }
 
  private:
   world::WorldClient client_;

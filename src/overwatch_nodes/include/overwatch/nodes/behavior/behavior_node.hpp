@@ -23,6 +23,12 @@
 // QoS, liveliness). Requesting no lease instead is no way out: neither Fast DDS nor Cyclone
 // then reports the writers' liveliness, and a teammate's loss would go unseen (measured).
 // A matched outside writer that stays alive masks that teammate's loss until it leaves.
+// Cameras: the node has a reader on a camera's image_raw only while the behavior wants that
+// camera's frames (Outputs::want_frames of its last tick; both before the first), and the
+// bridge grabs a camera only while it has a reader (BridgeNode): the in-process runner's
+// "render only the cameras asked for", said over DDS in the way ROS 2 tools understand.
+// Waiting: the node sleeps on a wait set that the clock reader notifies, until a clock sample
+// arrives, the command heartbeat is due, a caller's descriptor is readable or max_wait passes.
 #include <array>
 #include <chrono>
 #include <deque>
@@ -40,6 +46,7 @@
 #include "overwatch/nodes/behavior/command_heartbeat.hpp"
 #include "overwatch/nodes/behavior/resume_guard.hpp"
 #include "overwatch/nodes/report/behavior_log.hpp"
+#include "overwatch/nodes/util/wake_set.hpp"
 
 namespace overwatch::nodes {
 
@@ -59,9 +66,12 @@ class BehaviorNode {
   BehaviorNode(const dds::Participant& participant, BehaviorDriver& driver,
                report::BehaviorLogWriter* log, const BehaviorDdsOptions& options = {});
 
-  // One iteration: waits up to `wait` for the clock, feeds what arrived, steps the driver,
+  // One iteration: waits for the clock (at most max_wait, and not past the heartbeat's due
+  // time; not at all once `fd`, if >= 0, is readable), feeds what arrived, steps the driver,
   // publishes. Returns the end reason once the node must end (the robot is already stopped).
-  std::optional<report::EndReason> Spin(std::chrono::milliseconds wait);
+  std::optional<report::EndReason> Spin(std::chrono::milliseconds max_wait, int fd = -1);
+  // How many times a camera's image reader was made (the first included), per camera.
+  int camera_readers_made(int camera) const { return cameras_.at(camera).readers_made; }
   // Publishes a zero drive command (used on shutdown too).
   void StopRobot();
   double now_s() const { return now_ns_ ? static_cast<double>(*now_ns_) * 1e-9 : 0.0; }
@@ -82,8 +92,10 @@ class BehaviorNode {
     std::unique_ptr<dds::Reader<msgs::PanTiltState>> state;
     std::unique_ptr<dds::Writer<msgs::PanTiltCommand>> command;
     std::deque<std::pair<std::int64_t, double>> pans;  // (stamp, pan), newest last
+    int readers_made = 0;
   };
-  bool UpdateClock(std::chrono::milliseconds wait);  // true when time advanced
+  bool UpdateClock(std::chrono::milliseconds max_wait, int fd);  // true when time advanced
+  void WantFrames(const std::array<bool, robot::kNumCameras>& want);  // image readers to match
   void TakeSensors();
   void TakeFrames(int camera);
   void TakeMessages();
@@ -95,6 +107,8 @@ class BehaviorNode {
   void CheckResume();   // ends a hold on fresh evidence or at its deadline (ResumeGuard)
   std::optional<report::EndReason> ClockLost() const;
 
+  WakeSet wake_;  // first: the clock reader's callback notifies it
+  const dds::Participant& participant_;
   BehaviorDriver& driver_;
   report::BehaviorLogWriter* log_;
   BehaviorDdsOptions options_;

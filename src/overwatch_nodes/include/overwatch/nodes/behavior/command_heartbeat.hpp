@@ -38,6 +38,9 @@ class CommandHeartbeat {
   // publication, else the last commands, or a stop when the clock is stale, while the guard
   // holds, or when no tick has published since the gap.
   Repeat Due(std::int64_t now_ns) const;
+  // The earliest wall time at which Due can return something else than kNothing (for callers
+  // that sleep until then).
+  std::int64_t next_due_ns() const { return published_ns_ + period_ns_; }
   bool clock_stale(std::int64_t now_ns) const {
     return has_clock_ && now_ns - clock_ns_ >= clock_stale_ns_;
   }

@@ -9,6 +9,13 @@
 //               (sensor_data: odometry and compass position reports for the map server)
 // Sensors are sampled at their rates on the node's clock: sim time from rt/clock for the
 // simulator, the monotonic wall clock for hardware.
+// Cameras on demand: a camera's frame (and its pan-tilt state) is grabbed and published only
+// while its image_raw writer has a matched reader, as ROS 2 camera drivers publish only to
+// subscribers: the behavior node reads a camera only while its behavior wants that camera's
+// frames (Outputs::want_frames), so a camera nobody reads is never rendered; any other reader
+// (`ros2 topic echo`, a recorder) makes it publish.
+// Waiting: the node sleeps on a wait set (WakeSet) that the clock and command readers notify,
+// until one of them has data, the watchdog is due, or a caller's descriptor is readable.
 // Safety: no drive command for command_deadline_s of wall time -> the base is stopped
 // (CommandWatchdog), in the bridge's own code: the command readers request no deadline and no
 // liveliness lease (QosProfile::CommandReader), so any commander drives the base, ROS 2's
@@ -25,8 +32,9 @@
 #include "overwatch/dds/reader.hpp"
 #include "overwatch/dds/writer.hpp"
 #include "overwatch/util/periodic.hpp"
-#include "overwatch/robot/robot.hpp"
+#include "overwatch/nodes/backend/packed_frames.hpp"
 #include "overwatch/nodes/bridge/command_watchdog.hpp"
+#include "overwatch/nodes/util/wake_set.hpp"
 #include "overwatch/robot/robot.hpp"
 #include "overwatch/robot/robot_config.hpp"
 
@@ -56,9 +64,13 @@ class BridgeNode {
   BridgeNode(const dds::Participant& participant, robot::Robot& backend,
              const robot::RobotConfig& config, const BridgeOptions& options);
 
-  // One iteration: waits up to `wait` for the clock, applies new commands, runs the watchdog,
-  // publishes the sensors that are due. Throws robot::RobotError when the robot is lost.
-  void Spin(std::chrono::milliseconds wait);
+  // One iteration: waits until a clock sample or a command arrives, the watchdog is due (or,
+  // on the wall clock, a sensor), `fd` (if >= 0) is readable, or `max_wait` passes; then
+  // applies new commands, runs the watchdog, publishes the sensors that are due. Returns true
+  // when fd is readable (not read). Throws robot::RobotError when the robot is lost.
+  bool Spin(std::chrono::milliseconds max_wait, int fd = -1);
+  // Frames grabbed and published so far, per camera.
+  std::uint64_t frames(int camera) const { return cameras_.at(camera).frames; }
 
   const CommandWatchdog& watchdog() const { return watchdog_; }
   std::optional<std::int64_t> now_ns() const { return now_ns_; }
@@ -69,8 +81,12 @@ class BridgeNode {
     std::unique_ptr<dds::Writer<msgs::Image>> image;
     std::unique_ptr<dds::Writer<msgs::PanTiltState>> state;
     std::string frame_id;
+    msgs::Image message;  // reused: its pixel buffer is allocated once
+    std::optional<double> pan_sent;  // the last pan target sent to the backend
+    std::uint64_t frames = 0;
   };
-  void UpdateClock(std::chrono::milliseconds wait);
+  bool Wait(std::chrono::milliseconds max_wait, int fd);
+  void UpdateClock();
   void ApplyCommands();
   void PublishDue();
   void PublishSonar();
@@ -78,7 +94,9 @@ class BridgeNode {
   void PublishCamera(int camera);
   void PublishLadar();
 
+  WakeSet wake_;            // first: the readers' callbacks notify it
   robot::Robot& backend_;  // the robot the --backend factory built
+  PackedFrameSource* packed_;  // the backend's packed frames, if it has them
   BridgeOptions options_;
   std::string robot_;       // its name
   robot::SonarLayout sonar_layout_;

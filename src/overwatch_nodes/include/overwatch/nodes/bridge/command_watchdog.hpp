@@ -4,6 +4,7 @@
 // passed in as nanoseconds of a monotonic clock: a stalled or dead commander is a wall-time
 // fact, whatever the sim clock does (docs/deployment.md, "Safety").
 #include <cstdint>
+#include <optional>
 
 namespace overwatch::nodes {
 
@@ -18,6 +19,12 @@ class CommandWatchdog {
   bool StopDue(std::int64_t now_ns);
   // True from a StopDue that returned true until the next command.
   bool stopped() const { return stopped_; }
+  // When StopDue will next return true (nanoseconds, the clock of OnCommand); none while no
+  // command is armed. For callers that sleep until then.
+  std::optional<std::int64_t> due_ns() const {
+    if (!armed_) return std::nullopt;
+    return last_ns_ + deadline_ns_;
+  }
   int stops() const { return stops_; }
 
  private:

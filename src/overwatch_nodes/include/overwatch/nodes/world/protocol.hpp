@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "overwatch/nodes/backend/packed_frames.hpp"
 #include "overwatch/nodes/world/wire.hpp"
 #include "overwatch/robot/pose.hpp"
 #include "overwatch/robot/sensors.hpp"
@@ -81,6 +82,8 @@ Twist2D GetTwist(wire::Decoder& d);
 Odometry2D GetOdometry(wire::Decoder& d);
 robot::SonarRing GetSonar(wire::Decoder& d);
 robot::CameraFrame GetCameraFrame(wire::Decoder& d);  // owns its pixels
+// The same frame with its pixels copied as packed RGB bytes into rgb (resized to fit).
+PackedFrameInfo GetPackedFrame(wire::Decoder& d, std::vector<std::uint8_t>& rgb);
 robot::LadarScan GetLadar(wire::Decoder& d);
 Truth GetTruth(wire::Decoder& d);
 

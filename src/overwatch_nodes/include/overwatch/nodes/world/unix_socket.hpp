@@ -39,6 +39,11 @@ class UnixSocket {
   // peer closed the connection cleanly between frames. Throws SocketError on a timeout, an
   // oversized length or a connection lost mid-frame.
   std::optional<wire::Bytes> ReceiveFrame(std::chrono::milliseconds timeout);
+  // The same into `buffer`, which only grows (a caller that reuses it allocates and clears no
+  // memory per frame): returns the payload's length (its first bytes in buffer), nullopt on a
+  // clean close between frames.
+  std::optional<std::size_t> ReceiveFrameInto(wire::Bytes& buffer,
+                                              std::chrono::milliseconds timeout);
 
  private:
   // false: clean end of stream before the first byte.

@@ -26,6 +26,8 @@ class WorldClient {
   robot::Stamped<double> Compass();
   robot::Stamped<Odometry2D> Odometry();
   robot::CameraFrame Camera(int camera);
+  // The same request, the pixels packed into rgb (PackedFrameSource).
+  PackedFrameInfo PackedCamera(int camera, std::vector<std::uint8_t>& rgb);
   robot::Stamped<robot::LadarScan> Ladar();
   robot::Stamped<Truth> GetTruth();
 
@@ -40,6 +42,7 @@ class WorldClient {
   std::chrono::milliseconds timeout_;
   UnixSocket socket_;
   std::string robot_;
+  wire::Bytes response_;  // every response is received here (it only grows)
 };
 
 }  // namespace overwatch::nodes::world

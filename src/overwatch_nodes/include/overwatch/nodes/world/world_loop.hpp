@@ -21,6 +21,10 @@ struct WorldLoopOptions {
   double clock_period_s = 0.01;  // sim seconds between clock samples, [step_s, 1]; rounded up
                                  // to whole steps
   double hold_clock_period_s = 0.1;  // wall seconds between clock samples while held, (0, 10]
+  // Running: also a clock sample at the first step this many wall seconds after the previous
+  // sample, so that a low rtf does not leave the nodes without a clock for longer (their
+  // clock-stale rules are in wall time); 0 = off; [0, 10].
+  double clock_max_gap_s = 0;
   double truth_period_s = 0.1;   // sim seconds between truth samples, [step_s, 10]
   double max_sim_time_s = 0;     // stop at this sim time; 0 = run until shut down; [0, 1e6]
   // Throws std::invalid_argument naming the field and its allowed range.
@@ -58,6 +62,7 @@ class WorldLoop {
  private:
   bool Hold(int shutdown_fd);  // false when shut down while held
   void StepOnce();
+  void PublishClock();
   std::string Status(double wall_s) const;
 
   sim::World& world_;
@@ -67,6 +72,7 @@ class WorldLoop {
   std::int64_t clock_every_ = 1;  // steps
   std::int64_t truth_every_ = 1;  // steps
   std::int64_t steps_ = 0;
+  std::int64_t last_clock_wall_ns_ = 0;
 };
 
 }  // namespace overwatch::nodes::world
