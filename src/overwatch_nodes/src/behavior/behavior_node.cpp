@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "overwatch/dds/conversions.hpp"
@@ -72,7 +73,6 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
       sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
       compass_(participant, topics::Compass(robot_), QosProfile::SensorData()),
       odometry_(participant, topics::Odometry(robot_), QosProfile::SensorData()),
-      scan_(participant, topics::Scan(robot_), QosProfile::SensorData()),
       cmd_vel_(participant, topics::CmdVel(robot_), QosProfile::Commands()),
       message_(participant, topics::Message(robot_), MessageQos(options.liveliness_lease)),
       started_(Clock::now()),
@@ -94,6 +94,10 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
     cameras_[c].command = std::make_unique<dds::Writer<msgs::PanTiltCommand>>(
         participant, topics::PanTiltCommand(robot_, Side(c)), QosProfile::Commands());
   }
+  if (driver.options().use_ladar) {
+    scan_ = std::make_unique<dds::Reader<msgs::LaserScan>>(participant, topics::Scan(robot_),
+                                                           QosProfile::SensorData());
+  }
   if (driver.options().share_cover) cover_.emplace(participant, robot_);
 }
 
@@ -111,8 +115,11 @@ void BehaviorNode::WantFrames(const std::array<bool, robot::kNumCameras>& want) 
 }
 
 bool BehaviorNode::UpdateClock(std::chrono::milliseconds max_wait, int fd) {
-  const std::int64_t wait_ns = std::min<std::int64_t>(
-      std::chrono::nanoseconds(max_wait).count(), heartbeat_.next_due_ns() - WallNs());
+  const std::int64_t due_ns = heartbeat_.next_due_ns();
+  std::int64_t wait_ns = std::chrono::nanoseconds(max_wait).count();
+  if (due_ns != std::numeric_limits<std::int64_t>::max()) {
+    wait_ns = std::min(wait_ns, due_ns - WallNs());
+  }
   wake_.Wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, wait_ns)), fd);
   bool advanced = false;
   const std::vector<msgs::Clock> samples = clock_.Take();
@@ -157,8 +164,10 @@ void BehaviorNode::TakeSensors() {
   if (!compass.empty() && std::isfinite(compass.back().yaw)) driver_.OnCompass(compass.back().yaw);
   const auto odometry = odometry_.Take();
   if (!odometry.empty()) driver_.OnOdometry(dds::ToCore(odometry.back()));
-  const auto scans = scan_.Take();
-  if (!scans.empty()) driver_.OnLadar(dds::ToCore(scans.back()));
+  if (scan_) {
+    const auto scans = scan_->Take();
+    if (!scans.empty()) driver_.OnLadar(dds::ToCore(scans.back()));
+  }
   for (int c = 0; c < robot::kNumCameras; ++c) TakeFrames(c);
 }
 
@@ -203,15 +212,22 @@ std::string BehaviorNode::CoverSummary() const {
 
 void BehaviorNode::PublishCommands(const behavior::Outputs& out) {
   cmd_vel_.Write(dds::ToMsg(out.cmd_vel));
+  const std::int64_t wall_ns = WallNs();
+  const std::int64_t refresh_ns = std::chrono::nanoseconds(options_.pan_refresh).count();
   for (int c = 0; c < robot::kNumCameras; ++c) {
+    Camera& cam = cameras_[c];
+    const bool same = cam.pan_published && *cam.pan_published == out.pan_cmd_rad[c];
+    if (same && wall_ns - cam.pan_published_ns < refresh_ns) continue;
+    cam.pan_published = out.pan_cmd_rad[c];
+    cam.pan_published_ns = wall_ns;
     msgs::PanTiltCommand cmd;
     cmd.header = dds::MakeHeader(now_ns_.value_or(0), robot_ + "/camera_" +
                                                           std::string(topics::to_string(Side(c))) +
                                                           "_mount");
     cmd.pan = out.pan_cmd_rad[c];
-    cameras_[c].command->Write(cmd);
+    cam.command->Write(cmd);
   }
-  heartbeat_.OnPublished(WallNs());
+  heartbeat_.OnPublished(wall_ns);
 }
 
 void BehaviorNode::CheckRunning() {

@@ -110,10 +110,13 @@ bool BridgeNode::Wait(std::chrono::milliseconds max_wait, int fd) {
   std::int64_t wait_ns = std::chrono::nanoseconds(max_wait).count();
   const std::int64_t wall = WallNs();
   if (const auto due = watchdog_.due_ns()) wait_ns = std::min(wait_ns, *due - wall);
-  if (options_.clock == ClockSource::kWall && now_ns_) {
-    // The next sensor due on the node's own clock.
+  if (options_.clock == ClockSource::kWall) {
+    // The next sensor due on the node's own clock (the wall clock since the node started).
+    const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::steady_clock::now() - wall_start_)
+                                 .count();
     for (const auto* tick : {&sonar_tick_, &odometry_tick_, &camera_tick_, &ladar_tick_}) {
-      if (*tick) wait_ns = std::min(wait_ns, (*tick)->next_ns() - *now_ns_);
+      if (*tick) wait_ns = std::min(wait_ns, (*tick)->next_ns() - now);
     }
   }
   return wake_.Wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, wait_ns)), fd);

@@ -175,8 +175,8 @@ int GetCamera(wire::Decoder& d) {
   return camera;
 }
 
-wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns) {
-  wire::Encoder e;
+wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns, wire::Bytes reuse) {
+  wire::Encoder e(std::move(reuse));
   e.U8(static_cast<std::uint8_t>(status));
   e.I64(sim_time_ns);
   return e;

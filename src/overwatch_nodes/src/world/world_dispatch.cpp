@@ -77,7 +77,7 @@ void Serve(sim::SimulatedRobot& robot, Op op, wire::Decoder& in, wire::Encoder& 
 
 }  // namespace
 
-wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request) {
+wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request, wire::Bytes reuse) {
   const std::int64_t now_ns = robot.now_ns();
   if (request.empty()) return ErrorResponse(Status::kBadRequest, now_ns, "empty request");
   const std::optional<Op> op = OpFromByte(request[0]);
@@ -86,7 +86,7 @@ wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request) {
                          "unknown op " + std::to_string(static_cast<int>(request[0])));
   }
   wire::Decoder in(request.data() + 1, request.size() - 1);
-  wire::Encoder out = BeginResponse(Status::kOk, now_ns);
+  wire::Encoder out = BeginResponse(Status::kOk, now_ns, std::move(reuse));
   try {
     Serve(robot, *op, in, out);
     return out.Take();

@@ -26,6 +26,7 @@ WorldServer::WorldServer(sim::World& world, const std::string& socket_dir) : wor
   if (ec) throw SocketError("cannot create socket directory '" + socket_dir + "': " + ec.message());
   for (const std::string& name : world_.robot_names()) {
     Robot r;
+    r.name = name;
     r.listener = std::make_unique<UnixListener>(socket_dir + "/" + name + ".sock");
     r.body = std::make_unique<sim::SimulatedRobot>(world_, name);
     robots_.emplace(name, std::move(r));
@@ -48,14 +49,17 @@ bool WorldServer::all_connected() const {
 }
 
 bool WorldServer::Serve(std::chrono::milliseconds timeout, int wake_fd) {
-  std::vector<pollfd> fds;
-  std::vector<std::pair<std::string, bool>> who;  // (robot, is_listener) per fds entry
+  // Rebuilt each call (a bridge may have come or gone), in storage kept between calls.
+  std::vector<pollfd>& fds = poll_fds_;
+  std::vector<std::pair<Robot*, bool>>& who = poll_who_;  // (robot, is_listener) per fds entry
+  fds.clear();
+  who.clear();
   for (auto& [name, r] : robots_) {
     fds.push_back({r.listener->fd(), POLLIN, 0});
-    who.emplace_back(name, true);
+    who.emplace_back(&r, true);
     if (r.bridge) {
       fds.push_back({r.bridge->fd(), POLLIN, 0});
-      who.emplace_back(name, false);
+      who.emplace_back(&r, false);
     }
   }
   if (wake_fd >= 0) fds.push_back({wake_fd, POLLIN, 0});
@@ -64,11 +68,11 @@ bool WorldServer::Serve(std::chrono::milliseconds timeout, int wake_fd) {
   if (n <= 0) return false;
   for (std::size_t i = 0; i < who.size(); ++i) {
     if (fds[i].revents == 0) continue;
-    Robot& r = robots_.at(who[i].first);
+    Robot& r = *who[i].first;
     if (who[i].second) {
-      AcceptOn(who[i].first, r);
+      AcceptOn(r.name, r);
     } else if (r.bridge) {
-      ServeRequest(who[i].first, r);
+      ServeRequest(r.name, r);
     }
   }
   return wake_fd >= 0 && (fds.back().revents & POLLIN) != 0;
@@ -96,7 +100,8 @@ void WorldServer::ServeRequest(const std::string& name, Robot& robot) {
       Drop(name, robot, "bridge closed its connection");
       return;
     }
-    robot.bridge->SendFrame(Dispatch(*robot.body, *request));
+    robot.response = Dispatch(*robot.body, *request, std::move(robot.response));
+    robot.bridge->SendFrame(robot.response);
   } catch (const SocketError& e) {
     Drop(name, robot, e.what());
   }

@@ -1,11 +1,14 @@
 #pragma once
 // overwatch_behavior's node: a BehaviorDriver fed from DDS (docs/topics.md).
 //
-//   subscribes  rt/clock; rt/<r>/sonar, compass, odom, scan (sensor_data);
+//   subscribes  rt/clock; rt/<r>/sonar, compass, odom (sensor_data), and scan only with
+//               use_ladar (without it the driver drops scans anyway);
 //               rt/<r>/camera/{left,right}/image_raw (images) + .../pan_tilt/state;
 //               rt/<teammate>/message for every teammate (messages, requesting the
 //               liveliness lease; one reader per teammate, each judged on its own)
-//   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands),
+//   publishes   rt/<r>/cmd_vel and rt/<r>/camera/{left,right}/pan_tilt/cmd (commands; a pan
+//               target equal to the last one published is repeated only every
+//               pan_refresh of wall time: a position target needs no stream),
 //               rt/<r>/message (messages, offering the same liveliness lease)
 //   with share_cover (BehaviorNodeOptions): rt/map/cover both ways and rt/map/cover_segments
 //               (CoverLink); without it neither topic is touched, and the behavior's
@@ -53,6 +56,7 @@ namespace overwatch::nodes {
 struct BehaviorDdsOptions {
   std::chrono::milliseconds liveliness_lease{1000};  // a teammate considered gone after this
   std::chrono::milliseconds heartbeat{100};          // command re-publish period, wall time
+  std::chrono::milliseconds pan_refresh{1000};       // an unchanged pan target's period, wall
   std::chrono::milliseconds clock_stale{500};        // no clock sample this long: repeat a stop
   std::chrono::seconds clock_timeout{10};            // no clock sample this long (after the
                                                      // first) ends
@@ -93,6 +97,8 @@ class BehaviorNode {
     std::unique_ptr<dds::Writer<msgs::PanTiltCommand>> command;
     std::deque<std::pair<std::int64_t, double>> pans;  // (stamp, pan), newest last
     int readers_made = 0;
+    std::optional<double> pan_published;  // the last pan target published, and when (wall)
+    std::int64_t pan_published_ns = 0;
   };
   bool UpdateClock(std::chrono::milliseconds max_wait, int fd);  // true when time advanced
   void WantFrames(const std::array<bool, robot::kNumCameras>& want);  // image readers to match
@@ -117,7 +123,7 @@ class BehaviorNode {
   dds::Reader<msgs::SonarRing> sonar_;
   dds::Reader<msgs::CompassHeading> compass_;
   dds::Reader<msgs::Odometry> odometry_;
-  dds::Reader<msgs::LaserScan> scan_;
+  std::unique_ptr<dds::Reader<msgs::LaserScan>> scan_;  // with use_ladar only
   std::vector<Teammate> teammates_;
   dds::Writer<msgs::Twist> cmd_vel_;
   dds::Writer<msgs::RobotMessage> message_;

@@ -13,6 +13,7 @@
 // holds, a stop is due at once and repeated, and after that until a tick has published new
 // commands (OnTick): the commands from before the gap are never repeated.
 #include <cstdint>
+#include <limits>
 
 #include "overwatch/nodes/behavior/resume_guard.hpp"
 
@@ -39,8 +40,10 @@ class CommandHeartbeat {
   // holds, or when no tick has published since the gap.
   Repeat Due(std::int64_t now_ns) const;
   // The earliest wall time at which Due can return something else than kNothing (for callers
-  // that sleep until then).
-  std::int64_t next_due_ns() const { return published_ns_ + period_ns_; }
+  // that sleep until then); the largest int64 before the first clock sample (never).
+  std::int64_t next_due_ns() const {
+    return has_clock_ ? published_ns_ + period_ns_ : std::numeric_limits<std::int64_t>::max();
+  }
   bool clock_stale(std::int64_t now_ns) const {
     return has_clock_ && now_ns - clock_ns_ >= clock_stale_ns_;
   }

@@ -91,7 +91,8 @@ Truth GetTruth(wire::Decoder& d);
 int GetCamera(wire::Decoder& d);
 
 // Response framing.
-wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns);
+// reuse: storage for the response (Encoder(Bytes)).
+wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns, wire::Bytes reuse = {});
 wire::Bytes ErrorResponse(Status status, std::int64_t sim_time_ns, std::string_view reason);
 ResponseHeader GetResponseHeader(wire::Decoder& d);
 

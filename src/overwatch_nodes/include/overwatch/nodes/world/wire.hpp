@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace overwatch::nodes::wire {
@@ -22,6 +23,9 @@ using Bytes = std::vector<std::uint8_t>;
 // Appends fields to a growing buffer. Owns the buffer until Take().
 class Encoder {
  public:
+  Encoder() = default;
+  // Starts empty in `reuse`'s storage (its capacity is kept: no allocation for a frame that fits).
+  explicit Encoder(Bytes reuse) : buffer_(std::move(reuse)) { buffer_.clear(); }
   void U8(std::uint8_t v);
   void U32(std::uint32_t v);
   void I32(std::int32_t v);

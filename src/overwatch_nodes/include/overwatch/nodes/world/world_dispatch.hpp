@@ -8,6 +8,9 @@
 
 namespace overwatch::nodes::world {
 
-wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request);
+// reuse: storage for the response (pass the previous response back: a camera frame then costs
+// no allocation).
+wire::Bytes Dispatch(sim::SimulatedRobot& robot, const wire::Bytes& request,
+                     wire::Bytes reuse = {});
 
 }  // namespace overwatch::nodes::world

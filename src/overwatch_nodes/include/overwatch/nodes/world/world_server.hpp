@@ -6,6 +6,8 @@
 //
 // Safety contract: the moment a robot's bridge goes away (closes, crashes, sends a malformed
 // frame or stalls mid-frame), that robot's command is set to zero.
+#include <poll.h>
+
 #include <chrono>
 #include <map>
 #include <memory>
@@ -37,16 +39,20 @@ class WorldServer {
 
  private:
   struct Robot {
+    std::string name;
     std::unique_ptr<UnixListener> listener;
     std::optional<UnixSocket> bridge;
     std::unique_ptr<sim::SimulatedRobot> body;  // what the bridge's requests reach
+    wire::Bytes response;  // the last response's storage, reused for the next one
   };
   void AcceptOn(const std::string& name, Robot& robot);
   void ServeRequest(const std::string& name, Robot& robot);
   void Drop(const std::string& name, Robot& robot, const std::string& why);
 
   sim::World& world_;
-  std::map<std::string, Robot> robots_;
+  std::map<std::string, Robot> robots_;  // node-based: the Robot* below stay valid
+  std::vector<pollfd> poll_fds_;
+  std::vector<std::pair<Robot*, bool>> poll_who_;
   int disconnects_ = 0;
 };
 
