@@ -6,10 +6,10 @@
 // ATRV-Jr).
 // Logs through overwatch_log as node "map_server" (--log-level, else OVERWATCH_LOG_LEVEL); bad
 // input is one line "overwatch_map_server: ..." on stderr and exit code 2.
-// Publishes rt/map (every --publish-period); fuses the robots' cover sightings (rt/map/cover)
-// and publishes the segments on rt/map/cover_segments (when new, at most every
-// --publish-period), drawn on the PNG; writes the PNG every --png-period and once more on
-// SIGINT/SIGTERM.
+// Publishes rt/map (every --publish-period while it has a reader, and at exit); fuses the
+// robots' cover sightings (rt/map/cover) and publishes the segments on rt/map/cover_segments
+// (when new, at most every --publish-period), drawn on the PNG; writes the PNG every
+// --png-period and once more on SIGINT/SIGTERM.
 // Exit codes: 0 stopped by signal, 1 runtime failure, 2 bad input or setup failure.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>

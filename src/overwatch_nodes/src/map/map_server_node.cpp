@@ -114,10 +114,12 @@ void MapServerNode::Spin(std::chrono::milliseconds wait) {
     PublishCover();
     next_cover_publish_ = now + options_.publish_period;
   }
-  if (now >= next_publish_) {
+  const bool grid_readers = grid_.events().counts().matched > 0;
+  if (grid_readers && (now >= next_publish_ || !grid_had_readers_)) {
     PublishGrid();
     next_publish_ = now + options_.publish_period;
   }
+  grid_had_readers_ = grid_readers;
   if (!options_.png_path.empty() && now >= next_png_) {
     WriteSnapshot();
     next_png_ = now + options_.png_period;

@@ -3,7 +3,10 @@
 // and LADAR obstacle data (rt/<robot>/sonar, rt/<robot>/scan) from up to five robots fused by
 // overwatch::map::SharedMap into a log-odds occupancy grid, published on rt/map with the `map`
 // QoS (reliable, transient-local: a late joiner gets the latest grid) and written as a PNG
-// snapshot (grid + tracks) periodically and on request.
+// snapshot (grid + tracks) periodically and on request. The periodic rt/map sample is made
+// only while rt/map has a matched reader (the grid's conversion and a 100s-of-KB reliable
+// write every period, for nobody, were half of an idle server's CPU); a reader that matches
+// after a time without any gets the current grid at once (the next Spin), then every period.
 // Cover (issue 12 §2): robots' sightings on rt/map/cover (the sender must
 // be one of `robots`, but need no track) fused by map::CoverFusion; the segments are published on
 // rt/map/cover_segments with the `map` QoS when a new sighting was fused, at most once per
@@ -81,6 +84,7 @@ class MapServerNode {
   std::int64_t latest_stamp_ns_ = 0;  // newest position report: the grid's stamp
   std::chrono::steady_clock::time_point next_publish_, next_cover_publish_, next_png_;
   bool cover_changed_ = false;  // fused since the last PublishCover
+  bool grid_had_readers_ = false;  // rt/map had a matched reader at the last Spin
 };
 
 }  // namespace overwatch::nodes
