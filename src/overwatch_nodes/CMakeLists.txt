@@ -112,7 +112,7 @@ include(CTest)
 if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_ipc_test LABEL unit
     SOURCES test/wire_test.cpp test/protocol_test.cpp test/unix_socket_test.cpp
-            test/pacer_test.cpp test/world_client_test.cpp
+            test/pacer_test.cpp test/world_client_test.cpp test/wake_set_test.cpp
     LIBS overwatch_nodes_ipc)
   overwatch_add_gtest(overwatch_nodes_world_test LABEL integration
     SOURCES test/world_server_test.cpp

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "overwatch/nodes/behavior/behavior_driver.hpp"
 #include "overwatch/nodes/behavior/command_heartbeat.hpp"
@@ -30,6 +32,24 @@ TEST(CommandWatchdog, StopsOnceAfterTheDeadlineAndRearmsOnACommand) {
   EXPECT_FALSE(w.StopDue(2100 * kMs));
   EXPECT_TRUE(w.StopDue(2200 * kMs));
   EXPECT_EQ(w.stops(), 2);
+}
+
+// What the nodes sleep until: the watchdog's stop, the heartbeat's next repeat.
+TEST(CommandDeadlines, WatchdogAndHeartbeatSayWhenTheyAreNextDue) {
+  CommandWatchdog w(500 * kMs);
+  EXPECT_EQ(w.due_ns(), std::nullopt);  // nothing commanded: nothing to wake for
+  w.OnCommand(1000 * kMs);
+  EXPECT_EQ(w.due_ns(), std::optional<std::int64_t>(1500 * kMs));
+  EXPECT_TRUE(w.StopDue(1500 * kMs));
+  EXPECT_EQ(w.due_ns(), std::nullopt);  // stopped: due again only after a command
+  const ResumeGuard guard(ResumeGuardOptions{}, {"r5"});
+  CommandHeartbeat h(100 * kMs, 500 * kMs, 1000 * kMs, guard);
+  EXPECT_EQ(h.next_due_ns(), std::numeric_limits<std::int64_t>::max());  // no clock: never
+  h.OnClockSample(2000 * kMs);
+  h.OnPublished(2000 * kMs);
+  EXPECT_EQ(h.next_due_ns(), 2100 * kMs);
+  EXPECT_EQ(h.Due(2099 * kMs), Repeat::kNothing);
+  EXPECT_NE(h.Due(2100 * kMs), Repeat::kNothing);
 }
 
 // The node repeats its last commands every 100 ms while the clock is live, a stop once no clock

@@ -217,6 +217,28 @@ TEST(WorldLoop, HoldsTimeUntilReadyThenPacesAndReportsClockAndTruth) {
   EXPECT_GT(s.wall_time_s, 0.09);
 }
 
+// overwatch_world's clock: every 50 ms of sim time (5 steps), so at the behavior's and the
+// sensors' tick times; none in between while the wall gap stays under clock_max_gap_s.
+TEST(WorldLoop, PublishesTheClockEveryClockPeriodOfSimTime) {
+  testing::TempDir dir;
+  sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
+  WorldServer server(world, dir.path());
+  WorldLoopOptions options;
+  options.pacer.rtf = 20.0;
+  options.max_sim_time_s = 1.0;
+  options.clock_period_s = 0.05;
+  options.clock_max_gap_s = 10.0;  // 1 s of sim at 20x is 50 ms of wall: never reached
+  std::vector<std::int64_t> clock;
+  WorldLoopHooks hooks;
+  hooks.clock = [&](std::int64_t t) { clock.push_back(t); };
+  WorldLoop loop(world, server, options, hooks);
+  loop.Run(-1);
+  ASSERT_EQ(clock.size(), 21u);  // 0 at the start, then 0.05 ... 1.0
+  for (std::size_t i = 0; i < clock.size(); ++i) {
+    EXPECT_EQ(clock[i], static_cast<std::int64_t>(i) * 50000000) << i;
+  }
+}
+
 TEST(WorldLoop, StopsWhenTheShutdownFdIsReadable) {
   testing::TempDir dir;
   sim::World world(TwoRobotRoom(), sim::SimOptions{}, AtrvJr(), 1);
