@@ -34,7 +34,8 @@ add_library(overwatch_nodes_ipc
   src/backend/world_robot.cpp
   src/backend/backend_factory.cpp
   src/util/shutdown_signal.cpp
-  src/util/cpu_usage.cpp)
+  src/util/cpu_usage.cpp
+  src/util/wake_set.cpp)
 overwatch_target_defaults(overwatch_nodes_ipc)
 set_target_properties(overwatch_nodes_ipc PROPERTIES EXPORT_NAME nodes_ipc)
 target_include_directories(overwatch_nodes_ipc PUBLIC ${NODES_INCLUDE})
@@ -111,7 +112,7 @@ include(CTest)
 if(BUILD_TESTING)
   overwatch_add_gtest(overwatch_nodes_ipc_test LABEL unit
     SOURCES test/wire_test.cpp test/protocol_test.cpp test/unix_socket_test.cpp
-            test/pacer_test.cpp test/world_client_test.cpp
+            test/pacer_test.cpp test/world_client_test.cpp test/wake_set_test.cpp
     LIBS overwatch_nodes_ipc)
   overwatch_add_gtest(overwatch_nodes_world_test LABEL integration
     SOURCES test/world_server_test.cpp

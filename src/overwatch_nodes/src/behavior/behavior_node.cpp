@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "overwatch/dds/conversions.hpp"
@@ -41,6 +42,12 @@ std::string HoldEnd(ResumeVerdict v, const ResumeGuard& guard, const TeamMonitor
   return "fresh evidence about every teammate (" + team.Summary() + ")";
 }
 
+dds::EventCallbacks Wakes(WakeSet& wake) {
+  dds::EventCallbacks callbacks;
+  callbacks.on_data = wake.Notifier();
+  return callbacks;
+}
+
 QosProfile MessageQos(std::chrono::milliseconds lease) {
   return QosProfile::Messages().WithLivelinessLease(lease);
 }
@@ -57,15 +64,15 @@ double PanAt(const std::deque<std::pair<std::int64_t, double>>& pans, std::int64
 
 BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& driver,
                            report::BehaviorLogWriter* log, const BehaviorDdsOptions& options)
-    : driver_(driver),
+    : participant_(participant),
+      driver_(driver),
       log_(log),
       options_(options),
       robot_(driver.options().robot),
-      clock_(participant, std::string(topics::kClock), QosProfile::Clock()),
+      clock_(participant, std::string(topics::kClock), QosProfile::Clock(), Wakes(wake_)),
       sonar_(participant, topics::Sonar(robot_), QosProfile::SensorData()),
       compass_(participant, topics::Compass(robot_), QosProfile::SensorData()),
       odometry_(participant, topics::Odometry(robot_), QosProfile::SensorData()),
-      scan_(participant, topics::Scan(robot_), QosProfile::SensorData()),
       cmd_vel_(participant, topics::CmdVel(robot_), QosProfile::Commands()),
       message_(participant, topics::Message(robot_), MessageQos(options.liveliness_lease)),
       started_(Clock::now()),
@@ -80,19 +87,40 @@ BehaviorNode::BehaviorNode(const dds::Participant& participant, BehaviorDriver& 
                                     participant, topics::Message(mate),
                                     MessageQos(options.liveliness_lease))});
   }
+  WantFrames(driver.last().want_frames);  // the behavior's default before its first tick
   for (int c = 0; c < robot::kNumCameras; ++c) {
-    cameras_[c].image = std::make_unique<dds::Reader<msgs::Image>>(
-        participant, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
     cameras_[c].state = std::make_unique<dds::Reader<msgs::PanTiltState>>(
         participant, topics::PanTiltState(robot_, Side(c)), QosProfile::SensorData());
     cameras_[c].command = std::make_unique<dds::Writer<msgs::PanTiltCommand>>(
         participant, topics::PanTiltCommand(robot_, Side(c)), QosProfile::Commands());
   }
+  if (driver.options().use_ladar) {
+    scan_ = std::make_unique<dds::Reader<msgs::LaserScan>>(participant, topics::Scan(robot_),
+                                                           QosProfile::SensorData());
+  }
   if (driver.options().share_cover) cover_.emplace(participant, robot_);
 }
 
-bool BehaviorNode::UpdateClock(std::chrono::milliseconds wait) {
-  clock_.WaitForData(wait);
+void BehaviorNode::WantFrames(const std::array<bool, robot::kNumCameras>& want) {
+  for (int c = 0; c < robot::kNumCameras; ++c) {
+    Camera& cam = cameras_[c];
+    if (want[c] && !cam.image) {
+      cam.image = std::make_unique<dds::Reader<msgs::Image>>(
+          participant_, topics::CameraImage(robot_, Side(c)), QosProfile::Images());
+      ++cam.readers_made;
+    } else if (!want[c] && cam.image) {
+      cam.image.reset();  // the bridge stops grabbing this camera once it sees the reader go
+    }
+  }
+}
+
+bool BehaviorNode::UpdateClock(std::chrono::milliseconds max_wait, int fd) {
+  const std::int64_t due_ns = heartbeat_.next_due_ns();
+  std::int64_t wait_ns = std::chrono::nanoseconds(max_wait).count();
+  if (due_ns != std::numeric_limits<std::int64_t>::max()) {
+    wait_ns = std::min(wait_ns, due_ns - WallNs());
+  }
+  wake_.Wait(std::chrono::nanoseconds(std::max<std::int64_t>(0, wait_ns)), fd);
   bool advanced = false;
   const std::vector<msgs::Clock> samples = clock_.Take();
   const std::int64_t wall_ns = WallNs();
@@ -117,6 +145,7 @@ void BehaviorNode::TakeFrames(int camera) {
     cam.pans.emplace_back(dds::ToNanoseconds(s.header.stamp), s.pan);
     if (cam.pans.size() > kPanHistory) cam.pans.pop_front();
   }
+  if (!cam.image) return;  // the behavior does not want this camera
   std::vector<msgs::Image> images = cam.image->Take();
   if (images.empty()) return;
   std::optional<cv::Mat> rgb = dds::ToRgbMat(images.back());
@@ -135,8 +164,10 @@ void BehaviorNode::TakeSensors() {
   if (!compass.empty() && std::isfinite(compass.back().yaw)) driver_.OnCompass(compass.back().yaw);
   const auto odometry = odometry_.Take();
   if (!odometry.empty()) driver_.OnOdometry(dds::ToCore(odometry.back()));
-  const auto scans = scan_.Take();
-  if (!scans.empty()) driver_.OnLadar(dds::ToCore(scans.back()));
+  if (scan_) {
+    const auto scans = scan_->Take();
+    if (!scans.empty()) driver_.OnLadar(dds::ToCore(scans.back()));
+  }
   for (int c = 0; c < robot::kNumCameras; ++c) TakeFrames(c);
 }
 
@@ -181,15 +212,22 @@ std::string BehaviorNode::CoverSummary() const {
 
 void BehaviorNode::PublishCommands(const behavior::Outputs& out) {
   cmd_vel_.Write(dds::ToMsg(out.cmd_vel));
+  const std::int64_t wall_ns = WallNs();
+  const std::int64_t refresh_ns = std::chrono::nanoseconds(options_.pan_refresh).count();
   for (int c = 0; c < robot::kNumCameras; ++c) {
+    Camera& cam = cameras_[c];
+    const bool same = cam.pan_published && *cam.pan_published == out.pan_cmd_rad[c];
+    if (same && wall_ns - cam.pan_published_ns < refresh_ns) continue;
+    cam.pan_published = out.pan_cmd_rad[c];
+    cam.pan_published_ns = wall_ns;
     msgs::PanTiltCommand cmd;
     cmd.header = dds::MakeHeader(now_ns_.value_or(0), robot_ + "/camera_" +
                                                           std::string(topics::to_string(Side(c))) +
                                                           "_mount");
     cmd.pan = out.pan_cmd_rad[c];
-    cameras_[c].command->Write(cmd);
+    cam.command->Write(cmd);
   }
-  heartbeat_.OnPublished(WallNs());
+  heartbeat_.OnPublished(wall_ns);
 }
 
 void BehaviorNode::CheckRunning() {
@@ -272,9 +310,9 @@ std::optional<report::EndReason> BehaviorNode::ClockLost() const {
   return std::nullopt;
 }
 
-std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wait) {
+std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds max_wait, int fd) {
   CheckRunning();
-  const bool advanced = UpdateClock(wait);
+  const bool advanced = UpdateClock(max_wait, fd);
   TakeSensors();
   TakeMessages();
   TakeCover();
@@ -290,6 +328,7 @@ std::optional<report::EndReason> BehaviorNode::Spin(std::chrono::milliseconds wa
       if (step.end) out.cmd_vel = Twist2D{};
       Publish(out);
       heartbeat_.OnTick();
+      WantFrames(out.want_frames);
     }
     end = step.end;
   }

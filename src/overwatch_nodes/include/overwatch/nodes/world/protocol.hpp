@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "overwatch/nodes/backend/packed_frames.hpp"
 #include "overwatch/nodes/world/wire.hpp"
 #include "overwatch/robot/pose.hpp"
 #include "overwatch/robot/sensors.hpp"
@@ -81,6 +82,8 @@ Twist2D GetTwist(wire::Decoder& d);
 Odometry2D GetOdometry(wire::Decoder& d);
 robot::SonarRing GetSonar(wire::Decoder& d);
 robot::CameraFrame GetCameraFrame(wire::Decoder& d);  // owns its pixels
+// The same frame with its pixels copied as packed RGB bytes into rgb (resized to fit).
+PackedFrameInfo GetPackedFrame(wire::Decoder& d, std::vector<std::uint8_t>& rgb);
 robot::LadarScan GetLadar(wire::Decoder& d);
 Truth GetTruth(wire::Decoder& d);
 
@@ -88,7 +91,8 @@ Truth GetTruth(wire::Decoder& d);
 int GetCamera(wire::Decoder& d);
 
 // Response framing.
-wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns);
+// reuse: storage for the response (Encoder(Bytes)).
+wire::Encoder BeginResponse(Status status, std::int64_t sim_time_ns, wire::Bytes reuse = {});
 wire::Bytes ErrorResponse(Status status, std::int64_t sim_time_ns, std::string_view reason);
 ResponseHeader GetResponseHeader(wire::Decoder& d);
 
