@@ -187,8 +187,17 @@ void BridgeNode::PublishOdometry() {
 
 void BridgeNode::PublishCamera(int camera) {
   Camera& cam = cameras_[camera];
-  if (cam.image->events().counts().matched == 0) return;  // nobody reads it: not grabbed
   msgs::PanTiltState state;
+  if (cam.image->events().counts().matched == 0) {
+    // Nobody reads the images: no frame is grabbed. The mount's state still goes out at the
+    // camera rate, as a pan-tilt unit's joint state does whether or not its camera is read
+    // (the behavior pairs frames with it; recorders and tools expect the topic's rate).
+    const robot::Stamped<double> pan = backend_.ReadPan(camera);
+    state.header = dds::MakeHeader(pan.stamp_ns, cam.frame_id + "_mount");
+    state.pan = pan.value;
+    cam.state->Write(state);
+    return;
+  }
   msgs::Image& image = cam.message;
   if (packed_) {
     const PackedFrameInfo frame = packed_->GrabPackedFrame(camera, image.data);
