@@ -39,6 +39,14 @@ topics::CameraSide Side(int camera) {
   return camera == 0 ? topics::CameraSide::kLeft : topics::CameraSide::kRight;
 }
 
+// The camera mount's state at stamp_ns (published beside each frame, or alone).
+msgs::PanTiltState MountState(std::int64_t stamp_ns, double pan_rad, const std::string& frame_id) {
+  msgs::PanTiltState state;
+  state.header = dds::MakeHeader(stamp_ns, frame_id + "_mount");
+  state.pan = pan_rad;
+  return state;
+}
+
 dds::EventCallbacks Wakes(WakeSet& wake) {
   dds::EventCallbacks callbacks;
   callbacks.on_data = wake.Notifier();
@@ -106,15 +114,19 @@ BridgeNode::BridgeNode(const dds::Participant& participant, robot::Robot& backen
   }
 }
 
+std::int64_t BridgeNode::SinceStartNs() const {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() -
+                                                              wall_start_)
+      .count();
+}
+
 bool BridgeNode::Wait(std::chrono::milliseconds max_wait, int fd) {
   std::int64_t wait_ns = std::chrono::nanoseconds(max_wait).count();
   const std::int64_t wall = WallNs();
   if (const auto due = watchdog_.due_ns()) wait_ns = std::min(wait_ns, *due - wall);
   if (options_.clock == ClockSource::kWall) {
     // The next sensor due on the node's own clock (the wall clock since the node started).
-    const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                 std::chrono::steady_clock::now() - wall_start_)
-                                 .count();
+    const std::int64_t now = SinceStartNs();
     for (const auto* tick : {&sonar_tick_, &odometry_tick_, &camera_tick_, &ladar_tick_}) {
       if (*tick) wait_ns = std::min(wait_ns, (*tick)->next_ns() - now);
     }
@@ -124,9 +136,7 @@ bool BridgeNode::Wait(std::chrono::milliseconds max_wait, int fd) {
 
 void BridgeNode::UpdateClock() {
   if (options_.clock == ClockSource::kWall) {
-    now_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                  std::chrono::steady_clock::now() - wall_start_)
-                  .count();
+    now_ns_ = SinceStartNs();
     return;
   }
   for (const msgs::Clock& c : clock_.Take()) {
@@ -187,18 +197,16 @@ void BridgeNode::PublishOdometry() {
 
 void BridgeNode::PublishCamera(int camera) {
   Camera& cam = cameras_[camera];
-  msgs::PanTiltState state;
   if (cam.image->events().counts().matched == 0) {
     // Nobody reads the images: no frame is grabbed. The mount's state still goes out at the
     // camera rate, as a pan-tilt unit's joint state does whether or not its camera is read
     // (the behavior pairs frames with it; recorders and tools expect the topic's rate).
     const robot::Stamped<double> pan = backend_.ReadPan(camera);
-    state.header = dds::MakeHeader(pan.stamp_ns, cam.frame_id + "_mount");
-    state.pan = pan.value;
-    cam.state->Write(state);
+    cam.state->Write(MountState(pan.stamp_ns, pan.value, cam.frame_id));
     return;
   }
   msgs::Image& image = cam.message;
+  msgs::PanTiltState state;
   if (packed_) {
     const PackedFrameInfo frame = packed_->GrabPackedFrame(camera, image.data);
     image.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id);
@@ -206,13 +214,11 @@ void BridgeNode::PublishCamera(int camera) {
     image.width = static_cast<std::uint32_t>(frame.cols);
     image.encoding = "rgb8";
     image.step = 3 * image.width;
-    state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
-    state.pan = frame.pan_rad;
+    state = MountState(frame.stamp_ns, frame.pan_rad, cam.frame_id);
   } else {
     const robot::CameraFrame frame = backend_.GrabFrame(camera);
     image = dds::ToImageMsg(frame.rgb, dds::MakeHeader(frame.stamp_ns, cam.frame_id));
-    state.header = dds::MakeHeader(frame.stamp_ns, cam.frame_id + "_mount");
-    state.pan = frame.pan_rad;
+    state = MountState(frame.stamp_ns, frame.pan_rad, cam.frame_id);
   }
   cam.state->Write(state);
   cam.image->Write(image);
