@@ -86,6 +86,8 @@ class BridgeNode {
     std::uint64_t frames = 0;
   };
   bool Wait(std::chrono::milliseconds max_wait, int fd);
+  // Nanoseconds of the steady clock since the node started (the kWall clock source's time).
+  std::int64_t SinceStartNs() const;
   void UpdateClock();
   void ApplyCommands();
   void PublishDue();
@@ -112,8 +114,6 @@ class BridgeNode {
   std::optional<util::Periodic> sonar_tick_, odometry_tick_, camera_tick_, ladar_tick_;
   std::optional<std::int64_t> now_ns_;
   std::chrono::steady_clock::time_point wall_start_;
-  // Nanoseconds of the steady clock since the node started (the kWall clock source's time).
-  std::int64_t SinceStartNs() const;
 };
 
 }  // namespace overwatch::nodes
