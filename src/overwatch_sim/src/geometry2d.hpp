@@ -47,4 +47,16 @@ inline std::optional<double> RayCircle(const Eigen::Vector2d& origin, const Eige
   return -b - std::sqrt(disc);
 }
 
+// A sonar cone as a sector: the directions within half_rad (in (0, pi/2)) of axis_yaw_rad, seen
+// from origin. The distance from origin to the nearest point of segment ab (or of the disk) that
+// lies in the sector, boundary included; nullopt when no part of it does. Unlike a fan of rays,
+// a thin thing anywhere in the cone is found, however narrow it looks (a wall end seen edge-on).
+// A disk that contains origin is at distance 0.
+std::optional<double> SegmentInSector(const Eigen::Vector2d& origin, double axis_yaw_rad,
+                                      double half_rad, const Eigen::Vector2d& a,
+                                      const Eigen::Vector2d& b);
+std::optional<double> DiskInSector(const Eigen::Vector2d& origin, double axis_yaw_rad,
+                                   double half_rad, const Eigen::Vector2d& center,
+                                   double radius);
+
 }  // namespace overwatch::sim::geo

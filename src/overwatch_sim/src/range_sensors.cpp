@@ -25,6 +25,24 @@ double NearestInCone(const Scene& scene, const Eigen::Vector2d& origin, double a
   return nearest;
 }
 
+// Nearest point of anything in the cone (see geo::SegmentInSector), or +inf.
+double NearestInConeExact(const Scene& scene, const Eigen::Vector2d& origin, double axis_rad,
+                          const robot::SonarLayout& layout, int robot) {
+  const double half = layout.beam_width_rad / 2;
+  std::optional<double> nearest;
+  const auto keep = [&nearest](std::optional<double> t) {
+    if (t && (!nearest || *t < *nearest)) nearest = t;
+  };
+  for (const WallSegment& w : scene.walls()) {
+    keep(geo::SegmentInSector(origin, axis_rad, half, w.a, w.b));
+  }
+  for (const Cylinder& c : scene.cylinders()) {
+    if (c.robot >= 0 && c.robot == robot) continue;
+    keep(geo::DiskInSector(origin, axis_rad, half, c.center, c.radius_m));
+  }
+  return nearest && *nearest < layout.max_range_m ? *nearest : kInf;
+}
+
 }  // namespace
 
 robot::SonarRing ReadSonar(const Scene& scene, const Pose2D& pose, int robot,
@@ -35,8 +53,10 @@ robot::SonarRing ReadSonar(const Scene& scene, const Pose2D& pose, int robot,
   for (int i = 0; i < robot::kNumSonars; ++i) {
     const robot::SonarMount& m = layout.mounts[static_cast<std::size_t>(i)];
     const Eigen::Vector2d origin = geo::BodyToWorld(pose.position(), pose.yaw_rad, {m.x_m, m.y_m});
-    double range = NearestInCone(scene, origin, pose.yaw_rad + m.yaw_rad, layout,
-                                 options.rays_per_cone, robot);
+    const double axis = pose.yaw_rad + m.yaw_rad;
+    double range = options.exact_cone
+                       ? NearestInConeExact(scene, origin, axis, layout, robot)
+                       : NearestInCone(scene, origin, axis, layout, options.rays_per_cone, robot);
     const double sigma = options.noise_sigma_m + options.noise_sigma_fraction * range;
     const double noise = Gauss(rng, std::isfinite(sigma) ? sigma : 0.0);
     const bool lost = dropout(rng);

@@ -1,6 +1,6 @@
 #pragma once
-// The sonar ring and the line LADAR, ray-cast against the Scene (walls, cover, obstacles, other
-// robots, intruders; never the sensing robot itself). Readings in metres.
+// The sonar ring (cones) and the line LADAR (rays), cast against the Scene (walls, cover,
+// obstacles, other robots, intruders; never the sensing robot itself). Readings in metres.
 #include <random>
 
 #include "overwatch/robot/pose.hpp"
@@ -11,8 +11,10 @@
 
 namespace overwatch::sim {
 
-// One ring at `pose` (robot `robot` in the scene), transducers at layout.mounts. Each sonar casts
-// rays_per_cone rays across layout.beam_width_rad and keeps the nearest hit. A hit closer than
+// One ring at `pose` (robot `robot` in the scene), transducers at layout.mounts. Each sonar reads
+// the nearest point of anything inside its cone of layout.beam_width_rad (options.exact_cone), or
+// casts rays_per_cone rays across the cone and keeps the nearest hit (a thin thing between two
+// rays, such as a wall end seen edge-on, is then missed). A hit closer than
 // layout.min_range_m reads min_range_m (the near field saturates, it does not vanish); beyond
 // layout.max_range_m, or on a dropout, +inf.
 robot::SonarRing ReadSonar(const Scene& scene, const Pose2D& pose, int robot,

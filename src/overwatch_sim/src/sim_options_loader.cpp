@@ -24,7 +24,8 @@ std::vector<Section> Sections(SimOptions& o) {
   return {
       {"physics", {{"max_substep_s", &o.physics.max_substep_s},
                    {"contact_margin_m", &o.physics.contact_margin_m}}},
-      {"sonar", {{"rays_per_cone", &s.rays_per_cone}, {"noise_sigma_m", &s.noise_sigma_m},
+      {"sonar", {{"exact_cone", &s.exact_cone}, {"rays_per_cone", &s.rays_per_cone},
+                 {"noise_sigma_m", &s.noise_sigma_m},
                  {"noise_sigma_fraction", &s.noise_sigma_fraction},
                  {"dropout_probability", &s.dropout_probability}}},
       {"camera", {{"noise_sigma", &c.noise_sigma}, {"gain_spread", &c.gain_spread},

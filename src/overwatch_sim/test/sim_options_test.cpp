@@ -46,12 +46,18 @@ TEST(SimOptions, FileOverridesOnlyWhatItNames) {
   EXPECT_NO_THROW(ParseSimOptionsText("", "empty.yaml"));
 }
 
+TEST(SimOptions, TheSonarConeModelIsChosenByName) {
+  EXPECT_TRUE(SimOptions{}.sonar.exact_cone);
+  EXPECT_FALSE(ParseSimOptionsText("sonar: {exact_cone: false}\n", "o.yaml").sonar.exact_cone);
+}
+
 TEST(SimOptions, BadFilesNameKeyAndProblem) {
   ExpectOptionsError("camra: {noise_sigma: 1}\n", "camra", "unknown key");
   ExpectOptionsError("camera: {noise_sigam: 1}\n", "camera.noise_sigam", "unknown key");
   // Calibration is the robot config's, not the simulator's.
   ExpectOptionsError("camera: {width_px: 640}\n", "camera.width_px", "unknown key");
   ExpectOptionsError("sonar: {rays_per_cone: many}\n", "sonar.rays_per_cone", "expected an integer");
+  ExpectOptionsError("sonar: {exact_cone: 1.5}\n", "sonar.exact_cone", "expected true or false");
   ExpectOptionsError("camera: {noise_sigma: 50}\n", "camera.noise_sigma", "must be in [0, 40], got 50");
   ExpectOptionsError("physics: {max_substep_s: 0.1}\n", "physics.max_substep_s", "got 0.1");
   ExpectOptionsError("ladar: {noise_sigma_m: -1}\n", "ladar.noise_sigma_m", "must be");

@@ -24,10 +24,16 @@ TEST(WorldSonar, ReadsTheDistanceToTheWallOnEachSide) {
   EXPECT_NEAR(ring[8], 4.0 - 0.40, 1e-9);    // front, on the axis
   EXPECT_NEAR(ring[3], 2.0 - 0.275, 1e-9);   // left, beam at +90 deg
   EXPECT_NEAR(ring[13], 2.0 - 0.275, 1e-9);  // right
-  // Rear: beams at +-170 deg; the cone's edge ray (half a beam width past 170 deg) is the nearest.
+  // Rear: beams at +-170 deg, cones 25 deg wide: each cone holds the wall's normal (180 deg), so
+  // the nearest point in it is the foot of the perpendicular.
+  EXPECT_NEAR(ring[0], 2.0 - 0.40, 1e-9);
+  EXPECT_NEAR(ring[16], 2.0 - 0.40, 1e-9);
+  // The fan of 5 rays has no ray on the normal: its edge ray (2.5 deg past it) is its nearest.
+  SimOptions rays = Ideal();
+  rays.sonar.exact_cone = false;
+  World fan(Room("  r4: [2.0, 2.0, 0]\n"), rays, AtrvJr(), 1);
   const double edge_off_normal = AtrvJr().sonar.beam_width_rad / 2 - 10 * kPi / 180;
-  EXPECT_NEAR(ring[0], (2.0 - 0.40) / std::cos(edge_off_normal), 1e-9);
-  EXPECT_NEAR(ring[16], (2.0 - 0.40) / std::cos(edge_off_normal), 1e-9);
+  EXPECT_NEAR(fan.Sonar("r4")[0], (2.0 - 0.40) / std::cos(edge_off_normal), 1e-9);
   for (double r : ring) EXPECT_TRUE(std::isfinite(r));
 }
 
@@ -124,6 +130,19 @@ TEST(WorldOdometry, OdometryDriftsButTheCompassDoesNot) {
   EXPECT_LT(compass_max, 5 * SimOptions{}.compass.noise_sigma_rad);
   EXPECT_LT(std::abs(compass_sum / 100), 0.01);
   EXPECT_GT(compass_max, 0.0);  // it is noisy
+}
+
+// A cover wall whose end points at the robot: 0.6 m ahead of the front sonar, 0.05 m off its
+// axis, running away at 3 degrees. The cone reads the end; the old fan of 5 rays stepped over it
+// and read the far wall (the blind spot behind the collisions of issue 11's benchmark).
+TEST(WorldSonar, TheFrontConeSeesAWallEndPointingAtIt) {
+  const Arena arena = Room("  r4: [2.0, 2.0, 0]\n", "cover:\n  - [[3.0, 2.05], [4.5, 2.13]]\n");
+  World exact(arena, Ideal(), AtrvJr(), 1);
+  EXPECT_NEAR(exact.Sonar("r4")[8], std::hypot(0.6, 0.05), 1e-9);
+  SimOptions rays = Ideal();
+  rays.sonar.exact_cone = false;
+  World fan(arena, rays, AtrvJr(), 1);
+  EXPECT_NEAR(fan.Sonar("r4")[8], 6.0 - 2.4, 1e-9);
 }
 
 TEST(WorldOdometry, IdealOdometryMatchesTruthAndStandingStillDoesNotDrift) {

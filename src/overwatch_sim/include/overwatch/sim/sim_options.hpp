@@ -23,7 +23,11 @@ struct PhysicsOptions {
 
 // Sonar ring imperfections (the geometry is the robot config's sonar layout).
 struct SonarSimOptions {
-  int rays_per_cone = 5;                // rays across the beam width, nearest hit wins; [1, 32]
+  // true: the nearest point of anything inside the cone (a wall end seen edge-on included);
+  // false: rays_per_cone rays across the beam width, nearest hit wins (the model before
+  // 2026-12-18, kept for comparison: a thin thing between two rays is not seen).
+  bool exact_cone = true;
+  int rays_per_cone = 5;                // [1, 32]; used only without exact_cone
   double noise_sigma_m = 0.01;          // Gaussian range noise: sigma_m + sigma_fraction * range
   double noise_sigma_fraction = 0.01;
   double dropout_probability = 0.02;    // per reading: no echo (+inf); [0, 1)
