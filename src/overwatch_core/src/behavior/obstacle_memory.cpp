@@ -16,7 +16,14 @@ constexpr double kLatencyS = 0.15;      // a behavior tick (0.05 s) and a sonar 
 constexpr double kStopStepM = 0.02;
 // An echo is remembered at these fractions of the cone's half-width either side of the axis
 // as well as on it (the hit may be anywhere in the cone; beams seeing through clear the rest).
-constexpr std::array<double, 3> kArcFractions{-0.6, 0.0, 0.6};          // points farther from the body than this are skipped
+constexpr std::array<double, 3> kArcFractions{-0.6, 0.0, 0.6};
+// A later reading reaching beyond a point clears it only when the point is within this fraction
+// of the half-width of the beam's axis. It is less than the off-axis points' fraction, so that a
+// beam never clears the points its own echo placed off its axis: a thin wall end at the edge of
+// the cone, which slips out of it as the robot moves, is still remembered (issue 11: the robot
+// drove into such an end 1 s after its beam lost it).
+constexpr double kClearFraction = 0.5;
+static_assert(kClearFraction < kArcFractions[2], "a beam would clear its own off-axis points");
 constexpr std::array<double, 6> kScales{1.0, 0.7, 0.45, 0.25, 0.1, 0.0};
 // Below this share of the asked speed, a turn away is tried (sliding past a wall end).
 constexpr double kSlideBelowScale = 0.45;
@@ -44,9 +51,11 @@ void ObstacleMemory::Update(const robot::SonarRing& ring, const Pose2D& pose, do
     const double axis = pose.yaw_rad + m.yaw_rad;
     ClearThrough(origin, axis, ring[i]);
     if (ring[i] > kMaxRangeM) continue;
+    const std::size_t older = points_.size();  // this echo's points refresh only older ones
     for (const double f : kArcFractions) {
       const double a = axis + f * 0.5 * layout_.beam_width_rad;
-      Remember(origin + ring[i] * Eigen::Vector2d(std::cos(a), std::sin(a)), odometer_m, now_ns);
+      Remember(origin + ring[i] * Eigen::Vector2d(std::cos(a), std::sin(a)), older, odometer_m,
+               now_ns);
     }
   }
 }
@@ -63,8 +72,8 @@ void ObstacleMemory::Forget(double odometer_m, std::int64_t now_ns) {
 
 void ObstacleMemory::ClearThrough(const Eigen::Vector2d& origin, double axis_rad,
                                   double range_m) {
-  // Inside the inner part of the cone only: at its edge a thin wall end may be missed.
-  const double half = 0.35 * layout_.beam_width_rad;
+  // Inside the inner part of the cone only (kClearFraction).
+  const double half = kClearFraction * 0.5 * layout_.beam_width_rad;
   points_.erase(std::remove_if(points_.begin(), points_.end(),
                                [&](const Point& p) {
                                  const Eigen::Vector2d d = p.at - origin;
@@ -79,10 +88,11 @@ void ObstacleMemory::ClearThrough(const Eigen::Vector2d& origin, double axis_rad
                 points_.end());
 }
 
-void ObstacleMemory::Remember(const Eigen::Vector2d& at, double odometer_m, std::int64_t now_ns) {
-  for (Point& p : points_) {
-    if ((p.at - at).norm() < kMergeM) {
-      p = {at, now_ns, odometer_m};
+void ObstacleMemory::Remember(const Eigen::Vector2d& at, std::size_t older, double odometer_m,
+                              std::int64_t now_ns) {
+  for (std::size_t k = 0; k < older; ++k) {
+    if ((points_[k].at - at).norm() < kMergeM) {
+      points_[k] = {at, now_ns, odometer_m};
       return;
     }
   }

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "overwatch/core/behavior/obstacle_memory.hpp"
+#include "robot_fixture.hpp"
 #include "routine_rig.hpp"
 
 namespace overwatch::behavior {
@@ -102,9 +104,43 @@ TEST(ObstacleMemory, ForgetsWhatABeamLaterSeesThrough) {
   rig.world.scene().walls.clear();  // it walks away (an intruder); the wall behind is 3 m off
   rig.world.scene().walls.push_back({{3.4, -3.0}, {3.4, 3.0}, false});
   rig.Sense(false);
+  // Seen through on the beams' axes: gone. Each beam's off-axis points stay (the wall could have
+  // been at the cone's edge and only slipped out of it) until they are kKeepS old.
+  int off_axis = 0;
+  for (const ObstacleMemory::Point& p : rig.model.obstacles().points()) {
+    if (p.at.x() > 3.0) continue;
+    EXPECT_GT(std::abs(p.at.y()), 0.05) << "a point at " << p.at.transpose() << " was kept";
+    ++off_axis;
+  }
+  EXPECT_GT(off_axis, 0);
+  rig.Run([](const DriveContext&) { return RoutineStep{{}, RoutineStatus::kRunning}; },
+          ObstacleMemory::kKeepS + 0.5);
   for (const ObstacleMemory::Point& p : rig.model.obstacles().points()) {
     EXPECT_GT(p.at.x(), 3.0) << "a point at " << p.at.transpose() << " was kept";
   }
+}
+
+// A wall end at the edge of a front-right cone (mount 10, axis -30 deg): its echo is remembered
+// on the axis and 0.6 of the half-width either side; the robot moves, the end slips out of the
+// cone and the beam reads the far wall. The point placed toward the end must stay.
+TEST(ObstacleMemory, KeepsAWallEndThatSlippedOutOfTheConesEdge) {
+  const robot::SonarLayout layout = AtrvJrConfig().sonar;
+  ObstacleMemory memory(layout);
+  const robot::SonarMount& m = layout.mounts[10];
+  const double edge = m.yaw_rad - 0.95 * 0.5 * layout.beam_width_rad;
+  const Eigen::Vector2d end =
+      Eigen::Vector2d(m.x_m, m.y_m) + 0.25 * Eigen::Vector2d(std::cos(edge), std::sin(edge));
+  robot::SonarRing ring;
+  ring.fill(std::numeric_limits<double>::infinity());
+  ring[10] = 0.25;
+  memory.Update(ring, Pose2D{0, 0, 0}, 0.0, 0);
+  ring[10] = 4.5;
+  memory.Update(ring, Pose2D{0, 0, 0}, 0.0, 100'000'000);
+  double nearest = 1e9;
+  for (const ObstacleMemory::Point& p : memory.points()) {
+    nearest = std::min(nearest, (p.at - end).norm());
+  }
+  EXPECT_LT(nearest, 0.03);
 }
 
 }  // namespace

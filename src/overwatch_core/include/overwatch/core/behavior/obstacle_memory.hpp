@@ -12,10 +12,13 @@
 //   side of it (the sonar reports the nearest hit anywhere in the cone; echoes are kept only out
 //   to kMaxRangeM). The points that were not the hit are cleared by later beams (below).
 // - A remembered point is forgotten after kKeepS, after the robot has driven kKeepTravelM since
-//   it was seen (odometry drift), or as soon as a later echo of a beam whose cone contains it
-//   reaches well beyond it (the beam sees through where the point was: it was elsewhere in the
-//   old cone, or it was an intruder that walked on).
+//   it was seen (odometry drift), or as soon as a later echo of a beam whose inner cone (half
+//   of the half-width either side of the axis) contains it reaches well beyond it (the beam sees
+//   through where the point was: it was elsewhere in the old cone, or it was an intruder that
+//   walked on). A beam's own off-axis points lie outside its inner cone: the object may have
+//   been at the cone's edge and slipped out of it, which a later reading cannot tell apart.
 // - Only sensors: no arena truth.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -52,7 +55,11 @@ class ObstacleMemory {
  private:
   void Forget(double odometer_m, std::int64_t now_ns);
   void ClearThrough(const Eigen::Vector2d& origin, double axis_rad, double range_m);
-  void Remember(const Eigen::Vector2d& at, double odometer_m, std::int64_t now_ns);
+  // A new point, or a refresh of one of points_[0, older) within kMergeM of it. The points of
+  // one echo never merge with each other: close in (under 0.3 m) its three would collapse into
+  // the last, on one side of the cone.
+  void Remember(const Eigen::Vector2d& at, std::size_t older, double odometer_m,
+                std::int64_t now_ns);
 
   robot::SonarLayout layout_;
   std::vector<Point> points_;
