@@ -178,7 +178,7 @@ endfunction()
 
 # One line per target (docs/fuzzing.md, "Adding a target").
 overwatch_fuzz_target(robot_message LIBS fuzz_protocol ARGS -max_len=128)
-overwatch_fuzz_target(robot_message_format LIBS fuzz_protocol ARGS -max_len=9)
+overwatch_fuzz_target(robot_message_format LIBS fuzz_protocol ARGS -max_len=17)
 overwatch_fuzz_target(arena LIBS fuzz_sim fuzz_sim_checks fuzz_yaml_mutator ARGS -max_len=4096)
 overwatch_fuzz_target(sim_options LIBS fuzz_sim fuzz_sim_checks fuzz_yaml_mutator ARGS -max_len=2048)
 overwatch_fuzz_target(world_request LIBS fuzz_world_ipc fuzz_sim_checks ARGS -max_len=512)

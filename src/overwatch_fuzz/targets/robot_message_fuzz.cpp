@@ -24,7 +24,15 @@ void CheckOutline(std::string_view text, const ParsedMessage& m) {
   for (const char c : text) OW_FUZZ_CHECK(c >= 0x20 && c <= 0x7e, Printable(text));
   const std::string_view keyword = to_string(m.type);
   OW_FUZZ_CHECK(text.substr(0, keyword.size()) == keyword, Printable(text));
-  OW_FUZZ_CHECK(m.argument.has_value() == (text.size() > keyword.size()), Printable(text));
+  const bool has_words = m.argument.has_value() || m.point.has_value();
+  OW_FUZZ_CHECK(has_words == (text.size() > keyword.size()), Printable(text));
+  OW_FUZZ_CHECK(m.point.has_value() == (m.type == MessageType::kEndpoint), Printable(text));
+  OW_FUZZ_CHECK(!(m.point && (m.argument || m.next)), Printable(text));
+  if (m.point) {
+    for (const double v : {m.point->x_m, m.point->y_m}) {
+      OW_FUZZ_CHECK(std::isfinite(v) && std::abs(v) <= 1e6, Printable(text));
+    }
+  }
   OW_FUZZ_CHECK(m.type != MessageType::kBearing || m.argument, Printable(text));
   OW_FUZZ_CHECK(m.type != MessageType::kStopped || !m.argument, Printable(text));
   if (!m.argument) return;
@@ -48,6 +56,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   CheckOutline(text, parsed);
 
+  if (parsed.point) {  // ENDPOINT: its own formatter, both coordinates to 0.01
+    const std::string formatted = FormatEndpoint(parsed.point->x_m, parsed.point->y_m);
+    const ParsedMessage again = ParseMessage(formatted);
+    OW_FUZZ_CHECK(again.type == MessageType::kEndpoint && again.point, formatted);
+    OW_FUZZ_CHECK(std::abs(again.point->x_m - parsed.point->x_m) <= 0.005 + 1e-9, formatted);
+    OW_FUZZ_CHECK(std::abs(again.point->y_m - parsed.point->y_m) <= 0.005 + 1e-9, formatted);
+    OW_FUZZ_CHECK(FormatEndpoint(again.point->x_m, again.point->y_m) == formatted, formatted);
+    return 0;
+  }
   std::string formatted;
   try {
     formatted = FormatMessage(parsed.type, parsed.argument);

@@ -102,6 +102,7 @@ void BoundForward::Start(const BoundRequest& request, const WorldModel& world) {
   request_ = request;
   relocations_ = 0;
   recoveries_ = 0;
+  confirming_ = false;
   outcome_ = BoundOutcome::kRunning;
   hurry_ = false;
   cover_.reset();
@@ -245,7 +246,8 @@ void BoundForward::StartRelocation(const WorldModel& world) {
 RoutineStep BoundForward::StepSearch(const DriveContext& ctx) {
   const WorldModel& world = ctx.world;
   search_pans_ = search_.Step(world);
-  if (world.endpoint()) {
+  if (world.endpoint() && !(confirming_ && world.endpoint_borrowed())) {
+    confirming_ = false;
     Enter(BoundPhase::kOrient, world);
     return {{}, RoutineStatus::kRunning};
   }
@@ -338,6 +340,14 @@ RoutineStep BoundForward::StepPhase(const DriveContext& ctx) {
     }
     case BoundPhase::kToWaypoint: {
       const RoutineStep step = to_waypoint_.Step(ctx);
+      if (step.status == RoutineStatus::kDone && world.endpoint_borrowed()) {
+        // Arrived by a teammate's estimate without a sighting of its own: no END on that (its
+        // range may be metres off: medium_31337_003 ended 4.95 m from the beacon). Look for
+        // the beacon from here; an own sighting restarts the approach on the own estimate.
+        confirming_ = true;
+        Enter(BoundPhase::kSearch, world);
+        return {{}, RoutineStatus::kRunning};
+      }
       if (step.status == RoutineStatus::kDone) outcome_ = BoundOutcome::kReachedEndpoint;
       if (step.status == RoutineStatus::kFailed) outcome_ = BoundOutcome::kProblem;
       return Watched(step, world);

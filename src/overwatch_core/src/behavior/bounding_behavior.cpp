@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "overwatch/core/protocol/robot_message.hpp"
 #include "overwatch/core/vision/bearing.hpp"
@@ -112,6 +114,9 @@ void BoundingBehavior::OnMessage(const Incoming& message) {
     case MessageType::kStopped:
       coordinator_.OnStopped(from, parsed.next ? std::optional<int>(TurnOf(parsed)) : std::nullopt,
                              parsed.next);
+      break;
+    case MessageType::kEndpoint:
+      if (parsed.point) world_.OfferTeammateEndpoint({parsed.point->x_m, parsed.point->y_m});
       break;
     case MessageType::kDanger:
       danger_until_ns_ = world_.now_ns() + static_cast<std::int64_t>(options_.danger_hold_s * 1e9);
@@ -247,14 +252,26 @@ void BoundingBehavior::Announce() {
   if (const std::optional<std::string> text = coordinator_.StandingText()) {
     messenger_.SetStanding(Channel::kState, {*text});
   }
-  if (!coordinator_.team_past_start()) return;
+  std::vector<std::string> position;
   const std::optional<double> bearing = GetWayPointBearing(world_);
   const std::optional<double> range = world_.EndpointRange();
-  if (!bearing || !range) return;
-  const double degrees = Round(vision::RadToDeg(*bearing), 0.1);
-  messenger_.SetStanding(Channel::kPosition,
-                         {protocol::FormatMessage(MessageType::kBearing, degrees),
-                          protocol::FormatMessage(MessageType::kReady, Round(*range, 0.01))});
+  // Position reports come from own sightings only: a robot on a borrowed estimate stays
+  // "without a range" to its teammates, who so keep sending it their newest ENDPOINT.
+  if (coordinator_.team_past_start() && bearing && range && !world_.endpoint_borrowed()) {
+    const double degrees = Round(vision::RadToDeg(*bearing), 0.1);
+    position = {protocol::FormatMessage(MessageType::kBearing, degrees),
+                protocol::FormatMessage(MessageType::kReady, Round(*range, 0.01))};
+  }
+  // A teammate that never found the beacon gets this robot's own estimate (not a borrowed one:
+  // an estimate passed on would outlive the sightings it came from).
+  if (coordinator_.AnyMateWithoutRange() && world_.endpoint() && !world_.endpoint_borrowed()) {
+    const Eigen::Vector2d e = *world_.endpoint();
+    position.push_back(protocol::FormatEndpoint(Round(e.x(), 0.01), Round(e.y(), 0.01)));
+  }
+  if (!position.empty() || position_announced_) {
+    messenger_.SetStanding(Channel::kPosition, position);
+    position_announced_ = !position.empty();
+  }
 }
 
 }  // namespace overwatch::behavior

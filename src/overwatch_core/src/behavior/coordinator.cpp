@@ -78,6 +78,12 @@ bool Coordinator::alone() const {
   return std::all_of(teammates_.begin(), teammates_.end(), [](const Mate& m) { return m.lost; });
 }
 
+bool Coordinator::AnyMateWithoutRange() const {
+  return std::any_of(teammates_.begin(), teammates_.end(), [](const Mate& m) {
+    return !m.lost && !m.stopped && (m.ready || m.past_start) && !m.range;
+  });
+}
+
 bool Coordinator::teammate_stopped(std::string_view name) const {
   const Mate* mate = Find(name);
   return mate && mate->stopped;

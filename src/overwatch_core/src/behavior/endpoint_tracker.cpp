@@ -58,6 +58,14 @@ bool EndpointTracker::Reject(const Eigen::Vector2d& z, const Eigen::Matrix2d& r)
   return true;
 }
 
+bool EndpointTracker::Seed(const Eigen::Vector2d& mean, double sigma_m) {
+  if (sightings_ > 0) return false;
+  initialized_ = true;
+  mean_ = mean;
+  cov_ = sigma_m * sigma_m * Eigen::Matrix2d::Identity();
+  return true;
+}
+
 void EndpointTracker::Predict(double distance_m) {
   if (!initialized_ || distance_m <= 0) return;
   const double k = options_.drift_sigma_per_sqrt_m;

@@ -140,6 +140,10 @@ void WorldModel::SetTeammateRange(const std::string& name, double range_m) {
   report.report_ns = now_ns_;
 }
 
+bool WorldModel::OfferTeammateEndpoint(const Eigen::Vector2d& point) {
+  return endpoint_.Seed(point, kBorrowedEndpointSigmaM);
+}
+
 void WorldModel::ForgetTeammate(const std::string& name) { teammates_.erase(name); }
 
 std::vector<WorldModel::TeammateFix> WorldModel::TeammatePositions() const {

@@ -17,8 +17,11 @@ constexpr double kMaxTurn = 1000000.0;
 // spacing of doubles near 1e6 is 1e-10), so READY round-trips to 0.01 as the header promises.
 constexpr double kMaxRangeM = 1000000.0;
 
-// What the single optional word after the keyword must be.
-enum class Argument : std::uint8_t { kNone, kBearingDeg, kTurn, kRangeM };
+// An ENDPOINT coordinate: the same bound as a range, for the same reason, either sign.
+constexpr double kMaxCoordinateM = 1000000.0;
+
+// What the single optional word after the keyword must be (kPoint: two required words).
+enum class Argument : std::uint8_t { kNone, kBearingDeg, kTurn, kRangeM, kPoint };
 
 struct Keyword {
   std::string_view word;
@@ -28,13 +31,14 @@ struct Keyword {
   bool hand_off;  // also takes '<turn> <next>' (the team's hand-off naming the next mover)
 };
 
-constexpr std::array<Keyword, 6> kKeywords = {{
+constexpr std::array<Keyword, 7> kKeywords = {{
     {"BEARING", MessageType::kBearing, Argument::kBearingDeg, true, false},
     {"MOVING", MessageType::kMoving, Argument::kTurn, false, false},
     {"WATCHING", MessageType::kWatching, Argument::kTurn, false, true},
     {"READY", MessageType::kReady, Argument::kRangeM, false, false},
     {"STOPPED", MessageType::kStopped, Argument::kNone, false, true},
     {"DANGER", MessageType::kDanger, Argument::kBearingDeg, false, false},
+    {"ENDPOINT", MessageType::kEndpoint, Argument::kPoint, true, false},
 }};
 
 const Keyword* FindKeyword(std::string_view word) {
@@ -113,6 +117,7 @@ bool InRange(Argument kind, double value) {
     case Argument::kBearingDeg: return std::abs(value) <= kMaxBearingDeg;
     case Argument::kTurn: return value >= 0 && value <= kMaxTurn && std::floor(value) == value;
     case Argument::kRangeM: return value >= 0 && value <= kMaxRangeM;
+    case Argument::kPoint: return std::abs(value) <= kMaxCoordinateM;
     case Argument::kNone: return false;
   }
   return false;
@@ -123,7 +128,8 @@ std::optional<double> ParseArgument(Argument kind, std::string_view word) {
   switch (kind) {
     case Argument::kTurn: value = ParseTurn(word); break;
     case Argument::kBearingDeg:
-    case Argument::kRangeM: value = ParseDecimal(word); break;
+    case Argument::kRangeM:
+    case Argument::kPoint: value = ParseDecimal(word); break;
     case Argument::kNone: return std::nullopt;
   }
   if (!value || !InRange(kind, *value)) return std::nullopt;
@@ -168,25 +174,35 @@ ParsedMessage ParseMessage(std::string_view text) {
   if (!words || words->size() > 3) return {};
   const Keyword* keyword = FindKeyword(words->front());
   if (keyword == nullptr) return {};
+  if (keyword->argument == Argument::kPoint) {  // 'ENDPOINT <x_m> <y_m>', both required
+    if (words->size() != 3) return {};
+    const std::optional<double> x = ParseArgument(Argument::kPoint, (*words)[1]);
+    const std::optional<double> y = ParseArgument(Argument::kPoint, (*words)[2]);
+    if (!x || !y) return {};
+    return {keyword->type, std::nullopt, std::nullopt, ParsedMessage::Point{*x, *y}};
+  }
   if (words->size() == 3) {  // '<keyword> <turn> <next>': a team hand-off
     if (!keyword->hand_off) return {};
     const std::optional<double> turn = ParseArgument(Argument::kTurn, (*words)[1]);
     if (!turn || !IsRobotName((*words)[2])) return {};
-    return {keyword->type, turn, std::string((*words)[2])};
+    return {keyword->type, turn, std::string((*words)[2]), std::nullopt};
   }
   if (words->size() == 1) {
     if (keyword->required) return {};
-    return {keyword->type, std::nullopt, std::nullopt};
+    return {keyword->type, std::nullopt, std::nullopt, std::nullopt};
   }
   const std::optional<double> argument = ParseArgument(keyword->argument, (*words)[1]);
   if (!argument) return {};
-  return {keyword->type, argument, std::nullopt};
+  return {keyword->type, argument, std::nullopt, std::nullopt};
 }
 
 std::string FormatMessage(MessageType type, std::optional<double> argument) {
   const Keyword* keyword = FindKeyword(type);
   if (keyword == nullptr) throw std::invalid_argument("FormatMessage: UNKNOWN cannot be sent");
   const std::string name(keyword->word);
+  if (keyword->argument == Argument::kPoint) {
+    throw std::invalid_argument("FormatMessage: " + name + " takes a point: use FormatEndpoint");
+  }
   if (!argument) {
     if (keyword->required) {
       throw std::invalid_argument("FormatMessage: " + name + " needs an argument");
@@ -196,6 +212,7 @@ std::string FormatMessage(MessageType type, std::optional<double> argument) {
   if (keyword->argument == Argument::kNone) {
     throw std::invalid_argument("FormatMessage: " + name + " takes no argument");
   }
+
   if (!std::isfinite(*argument) || !InRange(keyword->argument, *argument)) {
     throw std::invalid_argument("FormatMessage: " + name + " argument " +
                                 std::to_string(*argument) + " is out of range");
@@ -206,6 +223,21 @@ std::string FormatMessage(MessageType type, std::optional<double> argument) {
                                 std::to_string(kMaxTextLength) + " characters");
   }
   return name + " " + *word;
+}
+
+std::string FormatEndpoint(double x_m, double y_m) {
+  std::string text = "ENDPOINT";
+  for (const double v : {x_m, y_m}) {
+    const std::optional<std::string> word =
+        std::isfinite(v) && InRange(Argument::kPoint, v) ? FormatArgument(Argument::kPoint, v)
+                                                         : std::nullopt;
+    if (!word) {
+      throw std::invalid_argument("FormatEndpoint: coordinate " + std::to_string(v) +
+                                  " is not finite or out of [-1000000, 1000000]");
+    }
+    text += " " + *word;
+  }
+  return text;
 }
 
 std::string FormatHandOff(MessageType type, int turn, std::string_view next) {

@@ -221,6 +221,66 @@ TEST(BoundingBehavior, OnStoppedTheWatcherFinishesAloneAndEnds) {
   EXPECT_FALSE(Moving(rig.last_));
 }
 
+// Issue 11: a robot that never sighted the beacon (medium_2026_101: r5's every search failed,
+// 12-20 times) is given its teammate's estimate, ENDPOINT, while it reports no range.
+TEST(BoundingBehavior, SendsItsOwnEndpointWhileATeammateHasNoRange) {
+  Rig rig(Room(false));
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  EXPECT_TRUE(rig.Sent(MessageType::kEndpoint).empty());  // the teammate said nothing yet
+  rig.Tell("READY");  // r5 has not found the beacon: it is the farther, r4 watches
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs&) { return !rig.Sent(MessageType::kEndpoint).empty(); }, 2.5));
+  const auto endpoint = ParseMessage(rig.Sent(MessageType::kEndpoint).front().text).point;
+  ASSERT_TRUE(endpoint);
+  EXPECT_NEAR(endpoint->x_m, 10.0, 1.0);  // the beacon, in the frame odometry starts in
+  EXPECT_NEAR(endpoint->y_m, 0.0, 0.2);
+  rig.Run(5);
+  const std::size_t sent = rig.Sent(MessageType::kEndpoint).size();
+  EXPECT_GE(sent, 3u);  // re-announced every position period (2 s)
+  rig.Tell("READY 7.50");  // r5's first range: it has an estimate now
+  rig.Run(1);
+  const std::size_t after_range = rig.Sent(MessageType::kEndpoint).size();
+  rig.Run(6);
+  EXPECT_EQ(rig.Sent(MessageType::kEndpoint).size(), after_range);
+  EXPECT_LE(after_range, sent + 1);
+}
+
+TEST(BoundingBehavior, ARobotThatNeverSawTheBeaconBoundsToTheTeammatesEndpoint) {
+  TestScene scene = Room(true);
+  scene.beacon.reset();  // hidden from this robot all along
+  Rig rig(scene);
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 60));
+  EXPECT_FALSE(ParseMessage(rig.Sent(MessageType::kReady).front().text).argument);
+  EXPECT_FALSE(rig.behavior_.world().endpoint());
+  // Neither says a range, so r4 bounds first (by name), and r5 counts as a teammate without a
+  // range, to whom r4 would send ENDPOINT if it had an own estimate. (A robot with no range
+  // never sends ENDPOINT; r5 does here to check that a borrowed estimate is not passed on.)
+  rig.Tell("READY");
+  rig.Tell("ENDPOINT 10.30 0.40");  // off the truth (10, 0) by the teammate's drift
+  ASSERT_TRUE(rig.RunUntil([](const Outputs& o) { return o.state == State::kBoundForward; }, 1));
+  ASSERT_TRUE(rig.behavior_.world().endpoint());
+  EXPECT_TRUE(rig.behavior_.world().endpoint_borrowed());
+  EXPECT_NEAR(rig.behavior_.world().endpoint()->x(), 10.3, 1e-9);
+  bool searched = false;
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) {
+        searched = searched || o.bound_phase == BoundPhase::kSearch;
+        return o.bound_phase == BoundPhase::kToWall;
+      },
+      40));
+  EXPECT_FALSE(searched);  // oriented toward the teammate's endpoint and scanned for cover
+  // The teammate's newer estimate replaces the borrowed one; a borrowed estimate is never
+  // passed on, nor reported as a position (so the teammate goes on sending ENDPOINT).
+  rig.Tell("ENDPOINT 10.10 0.10");
+  rig.Tell("WATCHING 0");  // r5 past START: position reports may go out from here on
+  rig.Run(3);
+  EXPECT_NEAR(rig.behavior_.world().endpoint()->x(), 10.1, 1e-9);
+  EXPECT_TRUE(rig.Sent(MessageType::kEndpoint).empty());
+  EXPECT_TRUE(rig.Sent(MessageType::kBearing).empty());
+}
+
 TEST(BoundingBehavior, BoundsToCoverStopsThenHandsOff) {
   Rig rig(Room(true));
   ASSERT_TRUE(

@@ -44,6 +44,27 @@ TEST(EndpointTracker, RejectsAnOutlierThenRestartsOnPersistentDisagreement) {
   EXPECT_NEAR(t.position()->y(), 5.0 * std::sin(1.0), 0.05);
 }
 
+TEST(EndpointTracker, ASeedIsAnEstimateWithoutSightingsOnlyWhileThereIsNone) {
+  EndpointTracker t;
+  ASSERT_TRUE(t.Seed({10.0, 1.0}, 1.0));
+  ASSERT_TRUE(t.position());
+  EXPECT_EQ(*t.position(), Eigen::Vector2d(10.0, 1.0));
+  EXPECT_NEAR(t.sigma_m(), 1.0, 1e-12);
+  EXPECT_EQ(t.sightings(), 0);
+  EXPECT_TRUE(t.Seed({10.0, 0.5}, 1.0));  // a newer prior replaces the last
+  EXPECT_EQ(*t.position(), Eigen::Vector2d(10.0, 0.5));
+  // Own sightings (precise in bearing) pull it onto the true spot, (10, 0).
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(t.Observe({0, 0}, 0.0, 10.0, false));
+  EXPECT_EQ(t.sightings(), 5);
+  EXPECT_NEAR(t.position()->y(), 0.0, 0.05);
+  EXPECT_NEAR(t.position()->x(), 10.0, 0.3);
+  EXPECT_FALSE(t.Seed({0.0, 5.0}, 1.0));  // after an own sighting no prior is taken
+  EndpointTracker seen;
+  seen.Observe({0, 0}, 0.0, 10.0, false);
+  EXPECT_FALSE(seen.Seed({0.0, 5.0}, 1.0));  // an own sighting is never replaced by a seed
+  EXPECT_NEAR(seen.position()->y(), 0.0, 1e-9);
+}
+
 TEST(EndpointTracker, DrivingGrowsTheUncertainty) {
   EndpointTracker t;
   t.Observe({0, 0}, 0.0, 2.0, false);

@@ -150,5 +150,47 @@ TEST(BoundRecovery, AfterBeingStuckGettingIntoTheOpenTheSetUpOrients) {
   EXPECT_EQ(phases[2], BoundPhase::kOrient);
 }
 
+// medium_31337_003 and _064: a robot that had never sighted the beacon drove to its teammate's
+// estimate (ENDPOINT) and declared END 4.95 m and 7.41 m from the beacon. Arriving on a borrowed
+// estimate searches there instead; only an own sighting lets the approach end.
+TEST(BoundOnBorrowedEstimate, ArrivingWithoutAnOwnSightingSearchesThenEndsOnOne) {
+  TestScene scene;
+  scene.walls.push_back({{8.05, -4.0}, {8.05, 4.0}, false});
+  RoutineRig rig(scene, Pose2D{0, 0, 0});
+  ASSERT_FALSE(rig.model.endpoint());
+  ASSERT_TRUE(rig.model.OfferTeammateEndpoint({8.0, 0.0}));
+  BoundForward bound(rig.options);
+  BoundRequest request;
+  request.solo = true;
+  bound.Start(request, rig.model);
+  BoundOutcome outcome = BoundOutcome::kRunning;
+  int tick = 0;
+  for (; tick < 120 * 20 && bound.phase() != BoundPhase::kSearch; ++tick) {
+    const BoundStep step = bound.Step(rig.Context());
+    outcome = step.outcome;
+    Outputs out;
+    out.cmd_vel = step.cmd;
+    rig.world.Apply(out, 0.05);
+    rig.Sense(tick % 2 == 1);
+    ASSERT_EQ(outcome, BoundOutcome::kRunning) << "t=" << tick * 0.05;
+  }
+  ASSERT_EQ(bound.phase(), BoundPhase::kSearch);
+  EXPECT_GT(rig.world.pose().x_m, 5.5);  // it did drive to the borrowed estimate first
+  // The beacon comes into view (it was there all along in the arena; here it appears).
+  rig.world.scene().beacon = TestBeacon{{8.0, 0.0}, M_PI, 0.6, 0.5};
+  for (; tick < 240 * 20 && outcome == BoundOutcome::kRunning; ++tick) {
+    const BoundStep step = bound.Step(rig.Context());
+    outcome = step.outcome;
+    Outputs out;
+    out.cmd_vel = step.cmd;
+    out.pan_cmd_rad = step.pan_rad;
+    rig.world.Apply(out, 0.05);
+    rig.Sense(tick % 2 == 1);
+  }
+  EXPECT_EQ(outcome, BoundOutcome::kReachedEndpoint);
+  EXPECT_GT(rig.model.endpoint_sightings(), 0);
+  EXPECT_LT((rig.world.pose().position() - Eigen::Vector2d(8.0, 0.0)).norm(), 1.5);
+}
+
 }  // namespace
 }  // namespace overwatch::behavior

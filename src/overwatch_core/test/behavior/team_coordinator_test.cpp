@@ -87,6 +87,28 @@ TEST(TeamCoordinator, StartWaitsForEveryReadyThenTheFarthestBounds) {
   EXPECT_EQ(c.at("r6").holder(), "r5");
 }
 
+// Who may need this robot's ENDPOINT: a teammate that announced itself without any range.
+TEST(TeamCoordinator, AMateWithoutARangeIsOneThatAnnouncedNoneAndIsStillActive) {
+  Coordinator c("r4", std::vector<std::string>{"r5", "r6"}, 0.5);
+  EXPECT_FALSE(c.AnyMateWithoutRange());  // not heard yet: nothing known
+  c.OnReady("r5", 9.0);
+  EXPECT_FALSE(c.AnyMateWithoutRange());
+  c.OnReady("r6", std::nullopt);  // r6 has not found the beacon
+  EXPECT_TRUE(c.AnyMateWithoutRange());
+  c.OnReady("r6", 7.5);  // its first position report
+  EXPECT_FALSE(c.AnyMateWithoutRange());
+  Coordinator d("r4", std::vector<std::string>{"r5", "r6"}, 0.5);
+  d.OnReady("r5", 9.0);
+  Deliver(d, "r6", "WATCHING 0 r5", 1);  // post-START without a range heard
+  EXPECT_TRUE(d.AnyMateWithoutRange());
+  d.OnTeammateLost("r6", 2);
+  EXPECT_FALSE(d.AnyMateWithoutRange());  // a lost teammate needs nothing
+  Coordinator e("r4", std::string("r5"), 0.5);
+  e.OnReady("r5", std::nullopt);
+  e.OnStopped("r5", std::nullopt, std::nullopt);
+  EXPECT_FALSE(e.AnyMateWithoutRange());  // nor one that has ended
+}
+
 TEST(TeamCoordinator, LeapfrogHandsToTheFarthestBehindByName) {
   Coordinator c("r5", std::vector<std::string>{"r4", "r6"}, 0.5);
   c.OnWatching("r4", 0, std::string("r5"), 1);

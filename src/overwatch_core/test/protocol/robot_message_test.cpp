@@ -33,10 +33,10 @@ TEST(MessageType, WatchingAndDangerAreDistinct) {
   std::set<std::string_view> names;
   for (MessageType t : {MessageType::kBearing, MessageType::kMoving, MessageType::kWatching,
                         MessageType::kStopped, MessageType::kDanger, MessageType::kReady,
-                        MessageType::kUnknown}) {
+                        MessageType::kEndpoint, MessageType::kUnknown}) {
     names.insert(to_string(t));
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
   EXPECT_EQ(to_string(MessageType::kWatching), "WATCHING");
   EXPECT_EQ(to_string(MessageType::kDanger), "DANGER");
   EXPECT_EQ(to_string(MessageType::kUnknown), "UNKNOWN");
@@ -204,8 +204,9 @@ TEST(ParseMessage, ReadsLeadingZerosAndNegativeZero) {
 TEST(ParseMessage, SeededFuzzNeverCrashesAndAcceptedTextsRoundTrip) {
   std::mt19937 rng(7);
   const std::vector<std::string> seeds = {"BEARING ", "MOVING ", "WATCHING ", "READY ",
-                                          "STOPPED", "DANGER ", "-", "1", "9.", "0"};
-  std::uniform_int_distribution<int> byte(0, 255), pick(0, 9), length(0, 100);
+                                          "STOPPED", "DANGER ", "-", "1", "9.", "0",
+                                          "ENDPOINT ", " "};
+  std::uniform_int_distribution<int> byte(0, 255), pick(0, 11), length(0, 100);
   int accepted = 0;
   for (int i = 0; i < 20000; ++i) {
     std::string text = seeds[pick(rng)];
@@ -216,13 +217,53 @@ TEST(ParseMessage, SeededFuzzNeverCrashesAndAcceptedTextsRoundTrip) {
     const ParsedMessage parsed = ParseMessage(text);
     if (parsed.type == MessageType::kUnknown) continue;
     ++accepted;
-    const std::string again = parsed.next
-                                  ? FormatHandOff(parsed.type, static_cast<int>(*parsed.argument),
-                                                  *parsed.next)
-                                  : FormatMessage(parsed.type, parsed.argument);
+    const std::string again =
+        parsed.point  ? FormatEndpoint(parsed.point->x_m, parsed.point->y_m)
+        : parsed.next ? FormatHandOff(parsed.type, static_cast<int>(*parsed.argument),
+                                      *parsed.next)
+                      : FormatMessage(parsed.type, parsed.argument);
     EXPECT_EQ(ParseMessage(again).type, parsed.type) << text;
   }
   EXPECT_GT(accepted, 0);
+}
+
+TEST(Endpoint, RoundTripsBothCoordinatesToTheHundredth) {
+  EXPECT_EQ(FormatEndpoint(10.004, -3.256), "ENDPOINT 10.00 -3.26");
+  EXPECT_EQ(FormatEndpoint(-0.001, 0.0), "ENDPOINT 0.00 0.00");  // never "-0.00"
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1e6, 1e6);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = coordinate(rng), y = i % 2 ? coordinate(rng) : coordinate(rng) * 1e-5;
+    const ParsedMessage p = ParseMessage(FormatEndpoint(x, y));
+    ASSERT_EQ(p.type, MessageType::kEndpoint);
+    ASSERT_TRUE(p.point);
+    EXPECT_FALSE(p.argument);
+    EXPECT_FALSE(p.next);
+    EXPECT_NEAR(p.point->x_m, x, 0.005 + 1e-6);
+    EXPECT_NEAR(p.point->y_m, y, 0.005 + 1e-6);
+  }
+  const ParsedMessage limit = ParseMessage(FormatEndpoint(-1e6, 1e6));
+  ASSERT_TRUE(limit.point);
+  EXPECT_EQ(limit.point->x_m, -1e6);
+  EXPECT_EQ(limit.point->y_m, 1e6);
+}
+
+TEST(Endpoint, MalformedPointsAreUnknownAndRefused) {
+  for (const char* text : {"ENDPOINT", "ENDPOINT 1.00", "ENDPOINT 1.00 2.00 3.00",
+                           "ENDPOINT 1.00 r6", "ENDPOINT 1e2 0", "ENDPOINT nan 0",
+                           "ENDPOINT 0 1000000.01", "ENDPOINT -1000001 0", "ENDPOINT  1 2",
+                           "ENDPOINT 1 2 ", "endpoint 1 2", "ENDPOINT +1 2"}) {
+    EXPECT_TRUE(IsUnknown(text)) << text;
+  }
+  EXPECT_EQ(ParseMessage("ENDPOINT -3 007.5").type, MessageType::kEndpoint);
+  EXPECT_THROW(FormatEndpoint(kNaN, 0), std::invalid_argument);
+  EXPECT_THROW(FormatEndpoint(0, kInf), std::invalid_argument);
+  EXPECT_THROW(FormatEndpoint(1e6 + 1, 0), std::invalid_argument);
+  EXPECT_THROW(FormatMessage(MessageType::kEndpoint, 1.0), std::invalid_argument);
+  EXPECT_THROW(FormatMessage(MessageType::kEndpoint), std::invalid_argument);
+  // Only ENDPOINT carries a point.
+  EXPECT_FALSE(ParseMessage("READY 3.00").point);
+  EXPECT_FALSE(ParseMessage("WATCHING 3 r6").point);
 }
 
 TEST(MakeMessage, KeepsTheFieldsAndRefusesLongText) {

@@ -4,7 +4,8 @@
 //   (no endpoint estimate yet: search first, sweeping both cameras and, after a fruitless
 //   sweep, driving a short way toward the freest direction the sonar shows)
 //   wall found:  MoveToWall (goal refined by camera 1 on the way) -> RotateIntoWall
-//   no wall:     MoveToWaypoint (ends the mission for this robot)
+//   no wall:     MoveToWaypoint (ends the mission for this robot; arriving on a teammate's
+//                estimate without an own sighting searches there first)
 //   stuck (no progress while driving, recovery.hpp): BackOff, then the set-up again from the
 //   new pose (from OrientVehicle when MoveIntoOpen was what got stuck), at most kMaxRecoveries
 //   times per bound, then kProblem
@@ -112,6 +113,9 @@ class BoundForward {
   int search_sweeps_seen_ = 0;
   int relocations_ = 0;
   bool relocating_ = false;
+  // The search verifies a borrowed endpoint estimate (WorldModel::endpoint_borrowed) at the
+  // end of the MoveToWaypoint on it: it ends on an own sighting only.
+  bool confirming_ = false;
   Eigen::Vector2d relocate_from_ = Eigen::Vector2d::Zero();
   OrientVehicle relocate_turn_;
   bool relocate_turned_ = false;

@@ -74,6 +74,7 @@ class BoundingBehavior {
   std::optional<std::int64_t> start_ns_;  // first START tick
   std::optional<std::int64_t> still_since_ns_;
   std::optional<std::int64_t> danger_until_ns_;
+  bool position_announced_ = false;  // the position channel has standing texts
 };
 
 }  // namespace overwatch::behavior

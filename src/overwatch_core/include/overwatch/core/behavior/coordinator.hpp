@@ -56,6 +56,10 @@ class Coordinator {
   // True when a teammate was lost and no live teammate is left (a pair's survivor: it stops).
   bool alone() const;
   bool teammate_stopped(std::string_view name) const;
+  // True when an active teammate (neither lost nor stopped) has announced itself (its START
+  // READY or a post-START state) but never a range to the endpoint: it has not found the beacon,
+  // and this robot's ENDPOINT can give it one.
+  bool AnyMateWithoutRange() const;
 
   // START: this robot's range estimate, or nullopt for "beacon not found". The first call freezes
   // the value that is announced and used for the role choice; later calls are ignored.

@@ -27,6 +27,11 @@ class EndpointTracker {
   // Returns false when it was rejected as an outlier.
   bool Observe(const Eigen::Vector2d& from, double bearing_rad, double range_m,
                bool range_is_upper_bound);
+  // A prior from elsewhere (a teammate's estimate), taken only while the tracker has no sighting
+  // of its own (replacing an earlier prior): mean, with an isotropic one-sigma error of sigma_m.
+  // sightings() stays 0; the next sightings refine it (or, when far off, replace it as any
+  // estimate is replaced). Returns whether it was taken.
+  bool Seed(const Eigen::Vector2d& mean, double sigma_m);
   // The robot drove distance_m since the last call (odometry).
   void Predict(double distance_m);
 

@@ -72,6 +72,17 @@ class WorldModel {
   // A teammate's report: absolute bearing from it to the endpoint and its range.
   void SetTeammateBearing(const std::string& name, double absolute_rad);
   void SetTeammateRange(const std::string& name, double range_m);
+  // A teammate's ENDPOINT: its estimate from its own sightings, in the arena frame both
+  // odometries start in. Taken as this robot's estimate only while it has no sighting of its
+  // own (it never saw the beacon), as a prior of kBorrowedEndpointSigmaM that its own
+  // sightings refine; a newer ENDPOINT replaces the last (the teammate's estimate improves as
+  // it nears the beacon). Returns whether it was taken.
+  bool OfferTeammateEndpoint(const Eigen::Vector2d& point);
+  // Two robots' odometry disagree by up to 0.5 m over a mission (measured over DDS on trio,
+  // docs/mapping.md); twice that.
+  static constexpr double kBorrowedEndpointSigmaM = 1.0;
+  // True while the estimate is a teammate's, not yet refined by an own sighting.
+  bool endpoint_borrowed() const { return endpoint() && endpoint_sightings() == 0; }
   // A teammate leaving the team (lost): its report is forgotten.
   void ForgetTeammate(const std::string& name);
   struct TeammateFix {

@@ -12,9 +12,12 @@
 //   STOPPED              the sender has ended the mission
 //   STOPPED <turn> <next>   as above, handing turn <turn> to robot <next> (teams of 3 to 5)
 //   DANGER [<deg>]       movement seen; optional absolute bearing of the movement
+//   ENDPOINT <x_m> <y_m>  the sender's estimate of the endpoint from its own sightings, in the
+//                        arena frame every robot's odometry starts in (so up to both robots'
+//                        drift); each coordinate in [-1000000, 1000000]. Not in the seed.
 // turn is an integer in [0, 1000000]; next is a robot name, [a-z][a-z0-9_]{0,15}. Anything else (unknown first word, missing or malformed
 // or out-of-range argument, extra words, over 80 characters, non-printable bytes) is kUnknown.
-// Number syntax: <deg> and <range_m> are -?[0-9]+(.[0-9]+)? and <turn> is [0-9]+; so '+', an
+// Number syntax: <deg>, <range_m>, <x_m> and <y_m> are -?[0-9]+(.[0-9]+)? and <turn> is [0-9]+; so '+', an
 // exponent, hex, "nan" and "inf" are malformed. Keywords are upper case only; an empty text, a
 // leading, trailing or doubled space is malformed. Full table and hand-off: docs/protocol.md.
 #include <cstdint>
@@ -39,6 +42,7 @@ enum class MessageType : std::uint8_t {
   kStopped,
   kDanger,
   kReady,
+  kEndpoint,
   kUnknown,
 };
 std::string_view to_string(MessageType t);
@@ -58,6 +62,12 @@ struct ParsedMessage {
   std::optional<double> argument;
   // The hand-off's next mover (WATCHING/STOPPED <turn> <next>); empty otherwise.
   std::optional<std::string> next;
+  // ENDPOINT's point (always set for it; `argument` is then empty); empty for every other type.
+  struct Point {
+    double x_m = 0;
+    double y_m = 0;
+  };
+  std::optional<Point> point;
 };
 
 // Parses text; never throws, any input is safe.
@@ -65,8 +75,14 @@ ParsedMessage ParseMessage(std::string_view text);
 
 // Builds the text for a message; ParseMessage(FormatMessage(t, a)) gives back t and a (bearings
 // and ranges to 0.01, turns exactly). Throws std::invalid_argument for kUnknown, an argument
-// that the grammar does not allow for the type or that is out of range, or a missing BEARING.
+// that the grammar does not allow for the type or that is out of range, a missing BEARING, or
+// kEndpoint (FormatEndpoint).
 std::string FormatMessage(MessageType type, std::optional<double> argument = std::nullopt);
+
+// 'ENDPOINT <x_m> <y_m>' with two decimals each (parses back to 0.01). FormatMessage does not
+// take kEndpoint (it has two arguments). Throws std::invalid_argument for a coordinate that is
+// not finite or out of [-1000000, 1000000].
+std::string FormatEndpoint(double x_m, double y_m);
 
 // The team hand-off text '<WATCHING|STOPPED> <turn> <next>'. Throws std::invalid_argument for
 // another type, a turn out of [0, 1000000] or a next that is not a robot name.
