@@ -255,9 +255,7 @@ void BoundingBehavior::Announce() {
   std::vector<std::string> position;
   const std::optional<double> bearing = GetWayPointBearing(world_);
   const std::optional<double> range = world_.EndpointRange();
-  // Position reports come from own sightings only: a robot on a borrowed estimate stays
-  // "without a range" to its teammates, who so keep sending it their newest ENDPOINT.
-  if (coordinator_.team_past_start() && bearing && range && !world_.endpoint_borrowed()) {
+  if (coordinator_.team_past_start() && bearing && range) {
     const double degrees = Round(vision::RadToDeg(*bearing), 0.1);
     position = {protocol::FormatMessage(MessageType::kBearing, degrees),
                 protocol::FormatMessage(MessageType::kReady, Round(*range, 0.01))};
