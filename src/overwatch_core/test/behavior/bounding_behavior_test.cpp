@@ -272,13 +272,14 @@ TEST(BoundingBehavior, ARobotThatNeverSawTheBeaconBoundsToTheTeammatesEndpoint) 
       40));
   EXPECT_FALSE(searched);  // oriented toward the teammate's endpoint and scanned for cover
   // The teammate's newer estimate replaces the borrowed one; a borrowed estimate is never
-  // passed on, nor reported as a position (so the teammate goes on sending ENDPOINT).
+  // passed on as ENDPOINT, but it is reported as a position (BEARING, and the range), so that
+  // the leapfrog does not count this robot as the farthest behind.
   rig.Tell("ENDPOINT 10.10 0.10");
   rig.Tell("WATCHING 0");  // r5 past START: position reports may go out from here on
   rig.Run(3);
   EXPECT_NEAR(rig.behavior_.world().endpoint()->x(), 10.1, 1e-9);
   EXPECT_TRUE(rig.Sent(MessageType::kEndpoint).empty());
-  EXPECT_TRUE(rig.Sent(MessageType::kBearing).empty());
+  EXPECT_FALSE(rig.Sent(MessageType::kBearing).empty());
 }
 
 TEST(BoundingBehavior, BoundsToCoverStopsThenHandsOff) {
