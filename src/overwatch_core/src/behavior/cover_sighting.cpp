@@ -11,10 +11,20 @@
 namespace overwatch::behavior {
 namespace {
 
+// A contiguous stretch of wall columns on one wall. lo_hidden / hi_hidden: the stretch ends
+// there because a nearer wall covers the next columns (the wall may go on behind it).
 struct Run {
   int lo_x;
   int hi_x;
+  bool lo_hidden = false;
+  bool hi_hidden = false;
 };
+
+// Two neighbouring wall columns whose floor points lie farther apart than this are two walls,
+// one seen past the end of the other (kSplitFraction of the range: one pixel row of the wall's
+// foot is about 4 % of the range at 12 m, so the row's noise stays well inside it).
+constexpr double kSplitMinM = 0.5;
+constexpr double kSplitFraction = 0.2;
 
 struct FrameContext {
   const cv::Mat& yellow;  // CV_8UC1
@@ -28,26 +38,16 @@ struct FrameContext {
 
 int YellowCount(const FrameContext& ctx, int x) { return ctx.column_yellow.at<int>(x) / 255; }
 
-// The yellow column nearest x within reach_px (FindNearestWall reports a cell's edge, which
-// need not be yellow itself).
-std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_px) {
+// The yellow column nearest x within reach_px and inside [lo_x, hi_x] (FindNearestWall reports a
+// cell's edge, which need not be yellow itself, and a cell may straddle the last piece's run).
+std::optional<int> NearestWallColumn(const FrameContext& ctx, int x, int reach_px, int lo_x,
+                                     int hi_x) {
   for (int d = 0; d <= reach_px; ++d) {
     for (int c : {x - d, x + d}) {
-      if (c >= 0 && c < ctx.yellow.cols && YellowCount(ctx, c) >= ctx.min_column_px)
-        return c;
+      if (c >= lo_x && c <= hi_x && YellowCount(ctx, c) >= ctx.min_column_px) return c;
     }
   }
   return std::nullopt;
-}
-
-// The contiguous run of wall columns containing x (a wall column).
-Run TraceRun(const FrameContext& ctx, int x) {
-  Run run{x, x};
-  while (run.lo_x > 0 && YellowCount(ctx, run.lo_x - 1) >= ctx.min_column_px) --run.lo_x;
-  while (run.hi_x + 1 < ctx.yellow.cols &&
-         YellowCount(ctx, run.hi_x + 1) >= ctx.min_column_px)
-    ++run.hi_x;
-  return run;
 }
 
 std::optional<int> LowestYellowRow(const cv::Mat& yellow, int x) {
@@ -57,18 +57,53 @@ std::optional<int> LowestYellowRow(const cv::Mat& yellow, int x) {
   return std::nullopt;
 }
 
+// Where the wall's foot in column x stands on the floor; empty when the foot is below the image.
+std::optional<Eigen::Vector2d> ColumnFloorPoint(const FrameContext& ctx, int x) {
+  const std::optional<int> row = LowestYellowRow(ctx.yellow, x);
+  if (!row || *row >= ctx.yellow.rows - 1) return std::nullopt;
+  const std::optional<double> depth =
+      FloorDepthBelowRow(*row, ctx.yellow.rows, ctx.focal_px, ctx.calibration.mount_height_m);
+  if (!depth) return std::nullopt;
+  return PointOnRay(ctx.camera, *depth, ColumnAngle(x, ctx.yellow.cols, ctx.calibration.hfov_rad));
+}
+
+// Extends the run from `from` one column at a time in direction step (-1 or +1) while the
+// columns are wall and their feet do not jump to another wall; sets *hidden when it stops at a
+// nearer wall. Columns without a visible foot neither split nor move the reference point.
+int Extend(const FrameContext& ctx, int from, int step, bool* hidden) {
+  std::optional<Eigen::Vector2d> last = ColumnFloorPoint(ctx, from);
+  int x = from;
+  while (x + step >= 0 && x + step < ctx.yellow.cols &&
+         YellowCount(ctx, x + step) >= ctx.min_column_px) {
+    const std::optional<Eigen::Vector2d> next = ColumnFloorPoint(ctx, x + step);
+    if (last && next) {
+      const double range = (*last - ctx.camera.position).norm();
+      if ((*next - *last).norm() > std::max(kSplitMinM, kSplitFraction * range)) {
+        *hidden = (*next - ctx.camera.position).norm() < range;
+        break;
+      }
+    }
+    if (next) last = next;
+    x += step;
+  }
+  return x;
+}
+
+// The run of wall columns on the same wall as column x (a wall column).
+Run TraceRun(const FrameContext& ctx, int x) {
+  Run run{x, x};
+  run.lo_x = Extend(ctx, x, -1, &run.lo_hidden);
+  run.hi_x = Extend(ctx, x, +1, &run.hi_hidden);
+  return run;
+}
+
 // Floor points of the run's columns; columns whose wall foot is below the image are skipped.
 std::vector<cv::Point2f> FloorPoints(const FrameContext& ctx, const Run& run) {
   std::vector<cv::Point2f> points;
   for (int x = run.lo_x; x <= run.hi_x; ++x) {
-    const std::optional<int> row = LowestYellowRow(ctx.yellow, x);
-    if (!row || *row >= ctx.yellow.rows - 1) continue;
-    const std::optional<double> depth =
-        FloorDepthBelowRow(*row, ctx.yellow.rows, ctx.focal_px, ctx.calibration.mount_height_m);
-    if (!depth) continue;
-    const double angle = ColumnAngle(x, ctx.yellow.cols, ctx.calibration.hfov_rad);
-    const Eigen::Vector2d p = PointOnRay(ctx.camera, *depth, angle);
-    points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    if (const std::optional<Eigen::Vector2d> p = ColumnFloorPoint(ctx, x)) {
+      points.emplace_back(static_cast<float>(p->x()), static_cast<float>(p->y()));
+    }
   }
   return points;
 }
@@ -103,8 +138,10 @@ std::optional<CoverPiece> MeasurePiece(const FrameContext& ctx, const Run& run, 
   piece.near_end = EndOnLine(ctx, line, piece.near_x_px, {first.x, first.y});
   piece.far_end = EndOnLine(ctx, line, piece.far_x_px, {last.x, last.y});
   const int last_col = ctx.yellow.cols - 1;
-  piece.near_end_cut = piece.near_x_px == 0 || piece.near_x_px == last_col;
-  piece.far_end_cut = piece.far_x_px == 0 || piece.far_x_px == last_col;
+  const bool near_hidden = left_side ? run.hi_hidden : run.lo_hidden;
+  const bool far_hidden = left_side ? run.lo_hidden : run.hi_hidden;
+  piece.near_end_cut = near_hidden || piece.near_x_px == 0 || piece.near_x_px == last_col;
+  piece.far_end_cut = far_hidden || piece.far_x_px == 0 || piece.far_x_px == last_col;
   return piece;
 }
 
@@ -118,8 +155,9 @@ void SearchSide(const FrameContext& ctx, const cv::Mat& rgb, double beacon_x, bo
     const vision::WallEstimate wall = vision::FindNearestWall(ctx.cells, search);
     if (!wall.found() || wall.wall_x < 0) return;
     const int reach = 2 * vision::ScalePx(options.cell_width_px, rgb.size());
-    const std::optional<int> column =
-        NearestWallColumn(ctx, std::clamp(wall.wall_x, 0, last_col), reach);
+    const std::optional<int> column = NearestWallColumn(
+        ctx, std::clamp(wall.wall_x, 0, last_col), reach, std::max(search.lo_x, 0),
+        std::min(search.hi_x, last_col));
     if (!column) return;
     const Run run = TraceRun(ctx, *column);
     if (const auto piece = MeasurePiece(ctx, run, left_side)) out.push_back(*piece);

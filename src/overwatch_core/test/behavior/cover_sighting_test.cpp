@@ -69,6 +69,33 @@ TEST(CoverSighting, OnePiecePerWallOnBothSides) {
   EXPECT_LT(pieces[0].near_end.y() * pieces[1].near_end.y(), 0);
 }
 
+// Two walls right of the beacon, a near one 3 m ahead and a far one 7 m ahead whose visible part
+// begins where the near one ends in the image: one run of yellow columns, two walls. Each is a
+// piece of its own; the far one's end next to the near wall is hidden behind it (cut).
+TEST(CoverSighting, AWallSeenPastTheEndOfANearerOneIsAPieceOfItsOwn) {
+  TestScene scene;
+  scene.walls.push_back({{3.0, -0.3}, {3.0, -1.2}, true});
+  scene.walls.push_back({{7.0, -1.0}, {7.0, -3.5}, true});
+  CameraPose pose;
+  const robot::CameraConfig calibration = AtrvJrConfig().camera;
+  const auto pieces =
+      FindCoverPieces(RenderScene(scene, pose, calibration), pose, calibration, 160.0);
+  ASSERT_EQ(pieces.size(), 2u);
+  const CoverPiece& near = pieces[0];
+  EXPECT_NEAR(near.near_end.x(), 3.0, 0.15);
+  EXPECT_NEAR(near.near_end.y(), -0.3, 0.1);
+  EXPECT_NEAR(near.far_end.x(), 3.0, 0.15);
+  EXPECT_NEAR(near.far_end.y(), -1.2, 0.1);
+  EXPECT_FALSE(near.near_end_cut);
+  EXPECT_FALSE(near.far_end_cut);  // the far wall behind does not hide it
+  const CoverPiece& far = pieces[1];
+  EXPECT_NEAR(far.near_end.x(), 7.0, 0.4);
+  EXPECT_NEAR(far.far_end.x(), 7.0, 0.4);
+  EXPECT_NEAR(far.far_end.y(), -3.5, 0.2);
+  EXPECT_TRUE(far.near_end_cut);  // where the near wall covers it
+  EXPECT_LT(far.length_m(), 2.6);
+}
+
 TEST(CoverSighting, NoYellowNoPieces) {
   TestScene scene;
   scene.walls.push_back({{3.0, -2.0}, {3.0, 2.0}, false});

@@ -1,7 +1,9 @@
 #pragma once
 // FindNearestWall (ARL-MR-589 3.1.6) turned into floor geometry: every yellow cover piece seen in
 // one frame, as a segment on the floor. The cameras are level at a known height and walls stand
-// on the floor, so the lowest yellow pixel of a column gives that column's distance.
+// on the floor, so the lowest yellow pixel of a column gives that column's distance. Contiguous
+// yellow columns are one piece only while their floor points run on without a jump: a wall seen
+// past the end of a nearer one is a piece of its own.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -16,7 +18,8 @@ namespace overwatch::behavior {
 struct CoverPiece {
   Eigen::Vector2d near_end = Eigen::Vector2d::Zero();  // end nearer the beacon in the image
   Eigen::Vector2d far_end = Eigen::Vector2d::Zero();
-  bool near_end_cut = false;  // the piece runs into the image border there: the wall goes on
+  // The piece runs into the image border there, or behind a nearer wall: the wall may go on.
+  bool near_end_cut = false;
   bool far_end_cut = false;
   int near_x_px = 0;  // columns of the two ends
   int far_x_px = 0;
