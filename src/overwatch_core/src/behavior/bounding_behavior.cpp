@@ -67,13 +67,7 @@ Outputs BoundingBehavior::Step(const Inputs& inputs) {
       StepEnd(out);
       break;
   }
-  if (options_.safety_margin_m > 0) {
-    out.cmd_vel = LimitBySafety(out.cmd_vel, world_.pose(), world_.obstacles(),
-                                {options_.robot.base.radius_m, options_.safety_margin_m,
-                                 options_.robot.base.max_yaw_rate_radps,
-                                 world_.velocity().linear_mps,
-                                 options_.robot.base.max_linear_accel_mps2});
-  }
+  out.cmd_vel = SafeCommand(Drive(), out.cmd_vel);
   Announce();
   messenger_.Flush(world_.now_ns(), out.outbox);
   out.cover_outbox = team_cover_.TakeOutbox();

@@ -8,7 +8,6 @@ namespace {
 
 constexpr double kTurnGain = 1.8;  // 1/s
 constexpr double kMinTurnRadps = 0.12;
-constexpr double kTurnInPlaceRad = 1.05;  // 60 degrees
 constexpr double kSideRepulsion = 6.0;    // rad/s per metre of missing side clearance
 constexpr double kPathMarginM = 0.1;    // the swept corridor: collision radius + this
 constexpr double kPathStopM = 0.15;     // stop this short of an echo (sonar min range: 0.15 m)
@@ -73,6 +72,14 @@ void GuardPath(const DriveContext& ctx, Twist2D& cmd) {
   // Slowing only: a turn away from the echo was tried and made more contacts on the
   // development set (12 vs 4 in 30 runs), steering into the next wall in clutter.
   cmd.linear_mps = std::min(cmd.linear_mps, SpeedForClearance(block.free_m, kPathStopM, ctx));
+}
+
+Twist2D SafeCommand(const DriveContext& ctx, const Twist2D& cmd) {
+  const BehaviorOptions& o = ctx.options;
+  if (!(o.safety_margin_m > 0)) return cmd;
+  return LimitBySafety(cmd, ctx.world.pose(), ctx.world.obstacles(),
+                       {o.robot.base.radius_m, o.safety_margin_m, o.robot.base.max_yaw_rate_radps,
+                        ctx.world.velocity().linear_mps, o.robot.base.max_linear_accel_mps2});
 }
 
 bool IsStill(const WorldModel& world) {

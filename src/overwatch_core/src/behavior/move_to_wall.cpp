@@ -7,7 +7,6 @@ namespace overwatch::behavior {
 namespace {
 
 constexpr double kWallMatchM = 0.8;       // wall line estimate vs echo: same wall if this close
-constexpr double kPassedM = 0.4;
 
 // Body centre to the front sonars (0.40 m on the ATRV-Jr): the farthest forward front mount.
 double FrontOverhangM(const robot::SonarLayout& layout) {
@@ -53,7 +52,16 @@ RoutineStep MoveToWall::Step(const DriveContext& ctx) {
   const double speed =
       std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.wall_stop_m, ctx),
                 ctx.options.approach_gain_per_s * distance + 0.05});
-  return {SteerToward(bearing, speed, ctx), RoutineStatus::kRunning};
+  const Twist2D cmd = SteerToward(bearing, speed, ctx);
+  // Within reach of the goal and held back by what the sonar or the obstacle memory shows: the
+  // wall is nearer than its estimate put it, and the robot is as close to it as it can get (squad seed 10 waited
+  // 0.121 m from its goal until StuckMonitor backed it out of cover). Held: it would drive (the
+  // goal is not so far off that it turns in place) and GuardPath or the safety layer stops it.
+  const bool held = std::abs(bearing) < kTurnInPlaceRad && SafeCommand(ctx, cmd).linear_mps <= 0;
+  if (distance < kPassedM && held) {
+    return {{}, RoutineStatus::kDone};
+  }
+  return {cmd, RoutineStatus::kRunning};
 }
 
 }  // namespace overwatch::behavior

@@ -38,7 +38,7 @@ struct RoutineRig {
       const RoutineStep s = step(Context());
       status = s.status;
       Outputs out;
-      out.cmd_vel = s.cmd;
+      out.cmd_vel = safety_layer ? SafeCommand(Context(), s.cmd) : s.cmd;
       out.pan_cmd_rad[0] = KeepEyesOnWaypoint(model, 0, options.robot.camera).value_or(0.0);
       world.Apply(out, 0.05);
       min_clearance_m = std::min(min_clearance_m, ClearanceOfWalls());
@@ -65,6 +65,7 @@ struct RoutineRig {
   TestWorld world;
   WorldModel model;
   double min_clearance_m = 1e9;
+  bool safety_layer = false;  // pass each command through SafeCommand, as BoundingBehavior does
 };
 
 }  // namespace overwatch::behavior::testing

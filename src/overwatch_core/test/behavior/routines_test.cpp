@@ -67,6 +67,27 @@ TEST(MoveToWall, BesideAWallItStopsAtTheGoal) {
   EXPECT_GT(rig.min_clearance_m, 0.45);
 }
 
+// The wall's end nearer than its estimate put it, beside the goal (squad seed 10): the goal is
+// out of reach of the collision circle, and the end is not ahead of the front sonars. Held
+// within reach, the approach is done, not left running until StuckMonitor backs the robot out.
+TEST(MoveToWall, HeldShortOfAGoalBesideTheWallsEndItIsDone) {
+  TestScene scene;
+  scene.walls.push_back({{2.0, 0.44}, {2.0, 1.6}, true});
+  RoutineRig rig(scene, Pose2D{0.0, 0.0, 0.0});
+  rig.safety_layer = true;
+  CoverGoal goal;
+  goal.wall = {{2.3, 0.2}, {2.3, 1.6}};  // estimated 0.3 m farther, and longer
+  goal.goal = {1.95, 0.0};
+  MoveToWall routine;
+  routine.Start(goal, rig.model);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 20),
+            RoutineStatus::kDone);
+  const double to_goal = (rig.world.pose().position() - goal.goal).norm();
+  EXPECT_GT(to_goal, MoveToWall::kArrivedM);  // not arrived: held
+  EXPECT_LT(to_goal, MoveToWall::kPassedM);
+  EXPECT_GT(rig.min_clearance_m, rig.options.robot.base.radius_m);
+}
+
 TEST(MoveToWall, AnObstacleShortOfTheWallIsAProblem) {
   TestScene scene;
   scene.walls.push_back({{2.0, -2.0}, {2.0, 2.0}, false});

@@ -35,6 +35,9 @@ double TurnRateFor(double error_rad, const DriveContext& ctx);
 // The fastest forward speed that can still stop stop_m short of an obstacle free_m ahead.
 double SpeedForClearance(double free_m, double stop_m, const DriveContext& ctx);
 
+// SteerToward turns in place, without driving, while the target is this far off (60 degrees).
+inline constexpr double kTurnInPlaceRad = 1.05;
+
 // Steering toward a body-frame bearing at up to speed_mps: slows down while misaligned and only
 // turns in place when the target is more than 60 degrees off. Adds a turn away from a side
 // closer than min_side_clearance_m, then GuardPath.
@@ -48,6 +51,12 @@ double PathCorridorM(const BehaviorOptions& options);
 // the speed can still stop 0.15 m short of it (under that the sonar sees nothing). What then
 // holds the robot is StuckMonitor's business (recovery.hpp).
 void GuardPath(const DriveContext& ctx, Twist2D& cmd);
+
+// The command the safety layer lets through (LimitBySafety on the remembered obstacles, with
+// the robot's radius, options.safety_margin_m, turn and deceleration limits); cmd itself when
+// the layer is off (safety_margin_m 0). BoundingBehavior applies it to every command; a routine
+// asks it to learn whether what it wants will be held back.
+Twist2D SafeCommand(const DriveContext& ctx, const Twist2D& cmd);
 
 // Robot still by its own odometry (what the hand-off requires before WATCHING is sent).
 bool IsStill(const WorldModel& world);
