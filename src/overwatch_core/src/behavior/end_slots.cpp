@@ -12,6 +12,9 @@
 namespace overwatch::behavior {
 namespace {
 
+constexpr double kSightMarginM = 0.3;  // about half a beacon panel: a body this close to a
+                                       // sight line hides the panel's range-giving edge
+
 Eigen::Vector2d Ray(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 
 double DistanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
@@ -69,6 +72,42 @@ double HalfFan(double arc_m, double body_radius_m) {
   // A slot at angle a from the facing direction is arc*cos(a) in front of the wall plane.
   return std::min(kMaxFanRad, std::acos(std::min(1.0, (body_radius_m + kWallGapM) / arc_m)));
 }
+
+// self -> the slot's staging point -> the slot.
+double ApproachLength(const Eigen::Vector2d& self, const EndSpot& slot,
+                      const Eigen::Vector2d& endpoint) {
+  const Eigen::Vector2d staging = slot.StagingAt(endpoint);
+  return (staging - self).norm() + (slot.At(endpoint) - staging).norm();
+}
+
+// How many of the robots still coming would have a body parked at `at` on their line of sight
+// to the beacon (within a body and kSightMarginM of it).
+int HiddenSightLines(const Eigen::Vector2d& at, const Eigen::Vector2d& endpoint,
+                     const std::vector<Eigen::Vector2d>& coming, double body_radius_m) {
+  int hidden = 0;
+  for (const Eigen::Vector2d& mate : coming) {
+    if (DistanceToSegment(at, mate, endpoint) < body_radius_m + kSightMarginM) ++hidden;
+  }
+  return hidden;
+}
+
+// The least total approach length with which coming[from..] each take a different slot of
+// `open` (indices into slots); robots beyond the slots' number add nothing. At most 4 robots
+// and 5 slots: exhaustive.
+double ShortestAssignment(const std::vector<Eigen::Vector2d>& coming, std::size_t from,
+                          const std::vector<EndSpot>& slots, std::vector<std::size_t>& open,
+                          const Eigen::Vector2d& endpoint) {
+  if (from >= coming.size() || open.empty()) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < open.size(); ++k) {
+    const std::size_t slot = open[k];
+    open.erase(open.begin() + static_cast<std::ptrdiff_t>(k));
+    best = std::min(best, ApproachLength(coming[from], slots[slot], endpoint) +
+                              ShortestAssignment(coming, from + 1, slots, open, endpoint));
+    open.insert(open.begin() + static_cast<std::ptrdiff_t>(k), slot);
+  }
+  return best;
+}
 }  // namespace
 
 double TeamEndpointRadius(double base_m, std::size_t team_size) {
@@ -112,39 +151,61 @@ EndSpot ChooseEndSpot(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoi
                       const std::vector<Eigen::Vector2d>& teammates, const EndGeometry& g) {
   const double clearance = 2.0 * g.body_radius_m + kBodyGapM;
   std::vector<Eigen::Vector2d> parked;
+  std::vector<Eigen::Vector2d> coming;
   for (const Eigen::Vector2d& mate : teammates) {
-    if ((mate - endpoint).norm() <= g.radius_m + kParkedMarginM) parked.push_back(mate);
+    const bool at_end = (mate - endpoint).norm() <= g.radius_m + kParkedMarginM;
+    (at_end ? parked : coming).push_back(mate);
   }
   const std::vector<EndSpot> slots = EndSlots(g);
-  const EndSpot* best_clear = nullptr;
-  double best_length = std::numeric_limits<double>::infinity();
-  const EndSpot* best_free = nullptr;
-  double best_path_room = -1;
+  std::vector<std::size_t> free;
   const EndSpot* roomiest = &slots.front();
   double roomiest_room = -1;
-  for (const EndSpot& slot : slots) {
-    const Eigen::Vector2d at = slot.At(endpoint);
-    const Eigen::Vector2d staging = slot.StagingAt(endpoint);
-    const double room = Room(at, parked);
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const double room = Room(slots[i].At(endpoint), parked);
     if (room > roomiest_room) {
-      roomiest = &slot;
+      roomiest = &slots[i];
       roomiest_room = room;
     }
-    if (room < clearance) continue;
-    const double path_room = PathRoom(self, staging, at, parked);
-    const double length = (staging - self).norm() + (at - staging).norm();
-    if (path_room >= clearance && length < best_length) {
-      best_clear = &slot;
-      best_length = length;
+    if (room >= clearance) free.push_back(i);
+  }
+  // Lexicographic: a clear approach; then, of clear ones, the fewest sight lines hidden and the
+  // shortest team total; of the others, the roomiest approach.
+  struct Key {
+    int blocked = 1;
+    int hides = 0;
+    double cost = std::numeric_limits<double>::infinity();
+    bool operator<(const Key& o) const {
+      if (blocked != o.blocked) return blocked < o.blocked;
+      if (hides != o.hides) return hides < o.hides;
+      return cost < o.cost;
     }
-    if (path_room > best_path_room) {
-      best_free = &slot;
-      best_path_room = path_room;
+  };
+  const EndSpot* best = nullptr;
+  Key best_key;
+  for (const std::size_t i : free) {
+    const EndSpot& slot = slots[i];
+    const Eigen::Vector2d at = slot.At(endpoint);
+    const Eigen::Vector2d staging = slot.StagingAt(endpoint);
+    const double path_room = PathRoom(self, staging, at, parked);
+    Key key;
+    if (path_room >= clearance) {
+      key.blocked = 0;
+      key.hides = HiddenSightLines(at, endpoint, coming, g.body_radius_m);
+      std::vector<std::size_t> rest;
+      for (const std::size_t j : free) {
+        if (j != i) rest.push_back(j);
+      }
+      key.cost = ApproachLength(self, slot, endpoint) +
+                 ShortestAssignment(coming, 0, slots, rest, endpoint);
+    } else {
+      key.cost = -path_room;
+    }
+    if (!best || key < best_key) {
+      best = &slot;
+      best_key = key;
     }
   }
-  if (best_clear) return *best_clear;
-  if (best_free) return *best_free;
-  return *roomiest;
+  return best ? *best : *roomiest;
 }
 
 double FacingFromTeam(const Eigen::Vector2d& self, const Eigen::Vector2d& endpoint,

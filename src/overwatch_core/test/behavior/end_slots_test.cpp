@@ -166,8 +166,47 @@ TEST(EndSlots, SlotBlockedByAnOffSlotTeammateIsNotTaken) {
   const Eigen::Vector2d near_middle = slots[1].At(beacon) + Eigen::Vector2d(-0.3, 0.2);
   const EndSpot chosen = ChooseEndSpot({12, 6}, beacon, {near_middle}, g);
   EXPECT_NE(chosen.angle_rad, slots[1].angle_rad);
-  // Far-away teammates (watching out in the room) do not take slots.
-  EXPECT_EQ(ChooseEndSpot({12, 6}, beacon, {{13, 6}}, g).angle_rad, slots[1].angle_rad);
+  // Far-away teammates (watching out in the room, off to the side) do not take slots.
+  EXPECT_EQ(ChooseEndSpot({12, 6}, beacon, {{13, 10}}, g).angle_rad, slots[1].angle_rad);
+}
+
+// The first to arrive does not park on the sight line of the teammates still coming along the
+// beacon's facing direction (squad seeds 2 and 6), though the middle slot is the nearest.
+TEST(EndSlots, NoParkingOnTheSightLineOfATeammateStillComing) {
+  const Eigen::Vector2d beacon(15.95, 6.0);
+  const EndGeometry g = Geometry(5);
+  const std::vector<EndSpot> slots = EndSlots(g);
+  const EndSpot& middle = slots[2];
+  const Eigen::Vector2d self(12.0, 6.0);
+  EXPECT_EQ(ChooseEndSpot(self, beacon, {}, g).angle_rad, middle.angle_rad);
+  const std::vector<Eigen::Vector2d> coming = {{9.0, 6.2}, {8.0, 5.7}, {6.0, 6.0}, {5.0, 6.4}};
+  const EndSpot chosen = ChooseEndSpot(self, beacon, coming, g);
+  EXPECT_NE(chosen.angle_rad, middle.angle_rad);
+  for (const Eigen::Vector2d& mate : coming) {
+    const Eigen::Vector2d at = chosen.At(beacon);
+    const Eigen::Vector2d d = beacon - mate;
+    const double t = std::clamp((at - mate).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    EXPECT_GE((mate + t * d - at).norm(), kBody + 0.3);
+  }
+}
+
+// The slots left must suit the robots still coming: of two free, the one nearer to this robot
+// is left to a teammate still out there when the other is much nearer to that teammate (squad
+// seeds 3 and 4: the last robot sat behind a cover wall beside the end zone, and the fourth took
+// the inner slot on its side).
+TEST(EndSlots, TheSlotNearerToATeammateStillComingIsLeftToIt) {
+  const Eigen::Vector2d beacon(15.95, 6.0);
+  const EndGeometry g = Geometry(5);
+  const std::vector<EndSpot> slots = EndSlots(g);
+  const std::size_t north_inner = slots[1].At(beacon).y() > beacon.y() ? 1 : 3;
+  const std::size_t south_inner = 4 - north_inner;
+  // Parked on the two flanks and the southern inner slot: the middle and the northern inner free.
+  std::vector<Eigen::Vector2d> teammates = {slots[0].At(beacon), slots[4].At(beacon),
+                                            slots[south_inner].At(beacon)};
+  const Eigen::Vector2d self(12.0, 7.2);
+  EXPECT_EQ(ChooseEndSpot(self, beacon, teammates, g).angle_rad, slots[2].angle_rad);  // alone
+  teammates.push_back({11.5, 3.5});  // still coming, from the south-west
+  EXPECT_EQ(ChooseEndSpot(self, beacon, teammates, g).angle_rad, slots[north_inner].angle_rad);
 }
 
 }  // namespace

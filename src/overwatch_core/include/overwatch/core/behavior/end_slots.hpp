@@ -18,10 +18,18 @@
 // the same ray, then straight in, so that the last leg never crosses a neighbouring slot.
 //
 // Which slot a robot takes: only one robot moves at a time, so the teammates' reported positions
-// near the beacon are where they stay while this one parks. Of the slots no parked teammate
-// occupies (none within a body clearance), the one whose approach (self -> staging -> slot) keeps
-// a body clearance from every parked teammate and is shortest; failing that, the free slot whose
-// approach is roomiest; failing that, the slot farthest from every parked teammate.
+// near the beacon are where they stay while this one parks, and the others are still coming. Of
+// the slots no parked teammate occupies (none within a body clearance), of those whose approach
+// (self -> staging -> slot) keeps a body clearance from every parked teammate:
+//  1. the one that hides the beacon from the fewest robots still coming (a parked body within a
+//     body and 0.3 m of a teammate's line of sight to it: squad seeds 2 and 6, where the first
+//     to arrive parked in the middle and the last never found the endpoint again);
+//  2. then the shortest total approach for the team: this robot's, plus the least sum with which
+//     the robots still coming each take one of the slots left (squad seeds 3 and 4, where the
+//     last robot, behind a cover wall beside the end zone, was left the slot on the far side of
+//     it).
+// Failing a clear approach, the free slot whose approach is roomiest; failing that, the slot
+// farthest from every parked teammate.
 #include <Eigen/Core>
 #include <cstddef>
 #include <limits>
