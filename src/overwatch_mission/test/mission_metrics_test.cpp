@@ -46,6 +46,26 @@ TEST(MissionMetrics, BothMovingCountsOnlyWhenBothExceedEpsilonAndNobodyEnded) {
   EXPECT_NEAR(m.both_moving_s(), 0.04, 1e-12);
 }
 
+// Issue 12: max_movers is the most robots above the moving epsilon at once, before any ended.
+TEST(MissionMetrics, MaxMoversCountsEveryRobotMovingAtOnceUntilOneEnds) {
+  MissionMetrics m({"r4", "r5", "r6"}, {}, {});
+  const auto speeds = [](double a, double b, double c) {
+    return std::map<std::string, Twist2D>{
+        {"r4", Twist2D{a, 0}}, {"r5", Twist2D{b, 0}}, {"r6", Twist2D{c, 0}}};
+  };
+  m.OnPhysics(0.02, 0.02, speeds(0.3, 0.0, 0.0));
+  EXPECT_EQ(m.max_movers(), 1);
+  m.OnPhysics(0.04, 0.02, speeds(0.3, 0.01, -0.2));  // r5 under the epsilon, r6 reversing
+  EXPECT_EQ(m.max_movers(), 2);
+  m.OnPhysics(0.06, 0.02, speeds(0.3, 0.2, 0.2));
+  EXPECT_EQ(m.max_movers(), 3);
+  MissionMetrics after_end({"r4", "r5", "r6"}, {}, {});
+  after_end.OnPhysics(0.02, 0.02, speeds(0.3, 0.0, 0.0));
+  after_end.OnBehavior(0.03, "r4", Out(State::kEnd), {});
+  after_end.OnPhysics(0.04, 0.02, speeds(0.3, 0.2, 0.2));  // after an END: not counted
+  EXPECT_EQ(after_end.max_movers(), 1);
+}
+
 TEST(MissionMetrics, BoundsEndingNearCoverAreInCoverAndTheLastBoundIsNotIntermediate) {
   auto m = TwoRobots({Segment{{3, 1}, {3, 3}}});
   m.OnBehavior(0, "r4", Out(State::kBoundForward), Pose2D{1, 2, 0});

@@ -52,6 +52,24 @@ TEST(MissionReport, HasTheIssueKeysWithRobotsByName) {
   EXPECT_EQ(j["failures"][0]["kind"], "timed_out");
 }
 
+// Issue 12: every robot of a team by name, and max_movers.
+TEST(MissionReport, ATeamsReportHasEveryRobotAndMaxMovers) {
+  MissionResult r = Sample();
+  for (const char* name : {"r6", "r7", "r8"}) {
+    RobotResult robot;
+    robot.name = name;
+    robot.final_state = behavior::State::kEnd;
+    robot.reached_endpoint = true;
+    r.robots.push_back(robot);
+  }
+  r.max_movers = 1;
+  const auto j = ReportJson(r, {});
+  EXPECT_EQ(j["robots"].size(), 5u);
+  for (const char* name : {"r4", "r5", "r6", "r7", "r8"}) EXPECT_TRUE(j["robots"].contains(name));
+  EXPECT_EQ(j["robots"]["r8"]["final_state"], "END");
+  EXPECT_EQ(j["max_movers"], 1);
+}
+
 TEST(MissionReport, NonFiniteNumbersAreNull) {
   const auto j = ReportJson(Sample(), {});
   EXPECT_TRUE(j["bounds"][0]["cover_distance_m"].is_null());

@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "test_world.hpp"
 #include "robot_fixture.hpp"
@@ -32,15 +34,16 @@ TestScene Room(bool with_cover) {
 
 class Rig {
  public:
-  explicit Rig(TestScene scene, Pose2D start = Pose2D{0, 0, 0})
-      : options_(Options()),
+  explicit Rig(TestScene scene, Pose2D start = Pose2D{0, 0, 0},
+               std::vector<std::string> teammates = {"r5"})
+      : options_(Options(std::move(teammates))),
         world_(std::move(scene), start, options_.robot),
         behavior_(options_) {}
 
-  static BehaviorOptions Options() {
+  static BehaviorOptions Options(std::vector<std::string> teammates = {"r5"}) {
     BehaviorOptions o;
     o.robot_name = "r4";
-    o.teammates = {"r5"};
+    o.teammates = std::move(teammates);
     o.robot = AtrvJrConfig();
     return o;
   }
@@ -48,6 +51,10 @@ class Rig {
   // Queues a companion message for the next tick.
   void Tell(const std::string& text) {
     world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), ++companion_number_));
+  }
+  // The same from another teammate (its own message numbers).
+  void TellFrom(const std::string& sender, const std::string& text) {
+    world_.inbox.push_back(MakeMessage(sender, text, world_.now_ns(), ++other_numbers_[sender]));
   }
   void Repeat(const std::string& text, std::uint32_t number) {
     world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), number));
@@ -88,6 +95,7 @@ class Rig {
   Outputs last_;
   std::vector<protocol::RobotMessage> sent_;
   std::uint32_t companion_number_ = 0;
+  std::map<std::string, std::uint32_t> other_numbers_;
   int ticks_ = 0;
 };
 
@@ -201,6 +209,31 @@ TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
   rig.Run(1.0);
   EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
   rig.Tell("DANGER 45.00");
+  const double t0 = rig.t_s();
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
+      1.0));
+  EXPECT_LE(rig.t_s() - t0, 1.0);
+  EXPECT_TRUE(rig.behavior_.danger_active());
+}
+
+// Issue 12: in a trio, the DANGER of the watcher that is not the mover's designated successor
+// (r6 here; r5 is nearer the endpoint and bounds next) raises the mover's speed as r5's would.
+TEST(BoundingBehavior, ADangerFromAnyWatcherOfATrioRaisesTheSpeed) {
+  Rig rig(Room(false), Pose2D{0, 0, 0}, {"r5", "r6"});
+  ASSERT_TRUE(
+      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
+  rig.Tell("READY 4.00");
+  rig.TellFrom("r6", "READY 6.00");
+  ASSERT_TRUE(rig.RunUntil(
+      [&](const Outputs& o) {
+        return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint &&
+               o.cmd_vel.linear_mps > 0.25;
+      },
+      40));
+  rig.Run(1.0);
+  EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
+  rig.TellFrom("r6", "DANGER 45.00");
   const double t0 = rig.t_s();
   ASSERT_TRUE(rig.RunUntil(
       [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
