@@ -195,11 +195,16 @@ TEST(BoundingBehavior, WatchingIsReannouncedAboutEverySecond) {
   }
 }
 
-TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
-  Rig rig(Room(false));
+// Bounds as the first mover once every teammate is READY (r5 at 4 m, the others at 6 m: all
+// nearer the endpoint than r4's 10 m), cruises toward the waypoint, then hears DANGER from
+// `warner`: the commanded speed must rise above normal within one second.
+void ExpectDangerFromRaisesTheSpeed(Rig& rig, const std::string& warner) {
   ASSERT_TRUE(
       rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
   rig.Tell("READY 4.00");
+  for (const std::string& mate : rig.options_.teammates) {
+    if (mate != "r5") rig.TellFrom(mate, "READY 6.00");
+  }
   ASSERT_TRUE(rig.RunUntil(
       [&](const Outputs& o) {
         return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint &&
@@ -208,7 +213,11 @@ TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
       40));
   rig.Run(1.0);
   EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
-  rig.Tell("DANGER 45.00");
+  if (warner == "r5") {
+    rig.Tell("DANGER 45.00");
+  } else {
+    rig.TellFrom(warner, "DANGER 45.00");
+  }
   const double t0 = rig.t_s();
   ASSERT_TRUE(rig.RunUntil(
       [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
@@ -217,29 +226,16 @@ TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
   EXPECT_TRUE(rig.behavior_.danger_active());
 }
 
+TEST(BoundingBehavior, DangerRaisesTheCommandedSpeedWithinOneSecond) {
+  Rig rig(Room(false));
+  ExpectDangerFromRaisesTheSpeed(rig, "r5");
+}
+
 // Issue 12: in a trio, the DANGER of the watcher that is not the mover's designated successor
 // (r6 here; r5 is nearer the endpoint and bounds next) raises the mover's speed as r5's would.
 TEST(BoundingBehavior, ADangerFromAnyWatcherOfATrioRaisesTheSpeed) {
   Rig rig(Room(false), Pose2D{0, 0, 0}, {"r5", "r6"});
-  ASSERT_TRUE(
-      rig.RunUntil([&](const Outputs&) { return !rig.Sent(MessageType::kReady).empty(); }, 10));
-  rig.Tell("READY 4.00");
-  rig.TellFrom("r6", "READY 6.00");
-  ASSERT_TRUE(rig.RunUntil(
-      [&](const Outputs& o) {
-        return rig.behavior_.bound_phase() == BoundPhase::kToWaypoint &&
-               o.cmd_vel.linear_mps > 0.25;
-      },
-      40));
-  rig.Run(1.0);
-  EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
-  rig.TellFrom("r6", "DANGER 45.00");
-  const double t0 = rig.t_s();
-  ASSERT_TRUE(rig.RunUntil(
-      [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
-      1.0));
-  EXPECT_LE(rig.t_s() - t0, 1.0);
-  EXPECT_TRUE(rig.behavior_.danger_active());
+  ExpectDangerFromRaisesTheSpeed(rig, "r6");
 }
 
 TEST(BoundingBehavior, OnStoppedTheWatcherFinishesAloneAndEnds) {
