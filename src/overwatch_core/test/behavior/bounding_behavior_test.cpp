@@ -49,12 +49,10 @@ class Rig {
   }
 
   // Queues a companion message for the next tick.
-  void Tell(const std::string& text) {
-    world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), ++companion_number_));
-  }
-  // The same from another teammate (its own message numbers).
+  void Tell(const std::string& text) { TellFrom("r5", text); }
+  // The same from any teammate, numbered in that sender's own sequence.
   void TellFrom(const std::string& sender, const std::string& text) {
-    world_.inbox.push_back(MakeMessage(sender, text, world_.now_ns(), ++other_numbers_[sender]));
+    world_.inbox.push_back(MakeMessage(sender, text, world_.now_ns(), ++numbers_[sender]));
   }
   void Repeat(const std::string& text, std::uint32_t number) {
     world_.inbox.push_back(MakeMessage("r5", text, world_.now_ns(), number));
@@ -94,8 +92,7 @@ class Rig {
   BoundingBehavior behavior_;
   Outputs last_;
   std::vector<protocol::RobotMessage> sent_;
-  std::uint32_t companion_number_ = 0;
-  std::map<std::string, std::uint32_t> other_numbers_;
+  std::map<std::string, std::uint32_t> numbers_;  // the last message number of each sender
   int ticks_ = 0;
 };
 
@@ -157,7 +154,7 @@ TEST(BoundingBehavior, NearerRobotWatchesAndNeverMovesOnItsOwn) {
   MakeWatcher(rig);
   EXPECT_EQ(rig.Sent(MessageType::kWatching).back().text, "WATCHING 0");
   const Pose2D before = rig.world_.pose();
-  std::uint32_t reused = rig.companion_number_;
+  std::uint32_t reused = rig.numbers_["r5"];
   for (int second = 0; second < 60; ++second) {
     rig.Tell("MOVING 0");
     rig.Tell("WATCHING 0");            // stale: turn 0 is the one it issued
@@ -213,11 +210,7 @@ void ExpectDangerFromRaisesTheSpeed(Rig& rig, const std::string& warner) {
       40));
   rig.Run(1.0);
   EXPECT_NEAR(rig.last_.cmd_vel.linear_mps, rig.options_.normal_speed_mps, 0.02);
-  if (warner == "r5") {
-    rig.Tell("DANGER 45.00");
-  } else {
-    rig.TellFrom(warner, "DANGER 45.00");
-  }
+  rig.TellFrom(warner, "DANGER 45.00");
   const double t0 = rig.t_s();
   ASSERT_TRUE(rig.RunUntil(
       [&](const Outputs& o) { return o.cmd_vel.linear_mps > rig.options_.normal_speed_mps + 0.1; },
