@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -164,14 +165,23 @@ TEST_P(E2eSecure, AnOutsidersCommandsLeaveTheBaseAtRest) {
   }
   const auto intruder_matched = intruder.events().counts().matched;
 
-  // Control: the same commands from r4's behavior enclave move it.
+  // Control: the same commands from r4's behavior enclave move it. It drives until the odometry
+  // shows kControlDistance travelled, not for a fixed time, so a loaded machine only takes longer.
+  constexpr double kControlDistance = 0.15;  // m; the truth check below asks for a third of it
   dds::Writer<msgs::Twist> cmd(behavior, topics::CmdVel("r4"), dds::QosProfile::Commands());
-  double speed = 0;
+  double speed = 0, travelled = 0;
+  std::optional<Eigen::Vector2d> origin;
   EXPECT_TRUE(WaitUntil([&] {
     cmd.Write(dds::ToMsg(Twist2D{0.4, 0.0}));
-    for (const auto& o : odom.Take()) speed = dds::ToCore(o).velocity.linear_mps;
-    return speed >= 0.3;
-  }, milliseconds(30000), milliseconds(50))) << bridges["r4"]->Log();
+    for (const auto& o : odom.Take()) {
+      const Odometry2D odometry = dds::ToCore(o);
+      speed = std::max(speed, std::abs(odometry.velocity.linear_mps));
+      if (!origin) origin = odometry.pose.position();
+      travelled = (odometry.pose.position() - *origin).norm();
+    }
+    return travelled >= kControlDistance;
+  }, milliseconds(60000), milliseconds(50))) << "odometry travelled " << travelled << " m\n"
+                                              << bridges["r4"]->Log();
 
   for (auto& [robot, bridge] : bridges) bridge->Stop();
   world.Stop();  // flushes truth.csv
@@ -191,7 +201,7 @@ TEST_P(E2eSecure, AnOutsidersCommandsLeaveTheBaseAtRest) {
   EXPECT_LT(max_distance_at_rest, 1e-6);
   EXPECT_GT(max_distance, 0.05);
   std::printf("[ figures  ] %s: outsider 5 s of 0.4 m/s commands -> r4 odometry %.3f m/s; "
-              "behavior enclave -> %.2f m/s, %.2f m travelled\n",
+              "behavior enclave -> up to %.2f m/s, %.2f m travelled\n",
               c.vendor.c_str(), outsider_speed, speed, max_distance);
 }
 
