@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace overwatch::behavior {
 namespace {
@@ -11,6 +12,8 @@ constexpr double kMinTurnRadps = 0.12;
 constexpr double kSideRepulsion = 6.0;    // rad/s per metre of missing side clearance
 constexpr double kPathMarginM = 0.1;    // the swept corridor: collision radius + this
 constexpr double kPathStopM = 0.15;     // stop this short of an echo (sonar min range: 0.15 m)
+constexpr double kFreeHeadingStepRad = 0.2618;  // 15 degrees
+constexpr int kFreeHeadingSteps = 6;               // up to 90 degrees either way
 constexpr double kStillLinearMps = 0.02;
 constexpr double kStillAngularRadps = 0.03;
 
@@ -80,6 +83,40 @@ Twist2D SafeCommand(const DriveContext& ctx, const Twist2D& cmd) {
   return LimitBySafety(cmd, ctx.world.pose(), ctx.world.obstacles(),
                        {o.robot.base.radius_m, o.safety_margin_m, o.robot.base.max_yaw_rate_radps,
                         ctx.world.velocity().linear_mps, o.robot.base.max_linear_accel_mps2});
+}
+
+std::optional<double> FreeHeading(const DriveContext& ctx, double bearing_rad, double lookahead_m,
+                                  double prefer_sign) {
+  const double radius = PathCorridorM(ctx.options);
+  const Pose2D& pose = ctx.world.pose();
+  const double c = std::cos(pose.yaw_rad);
+  const double s = std::sin(pose.yaw_rad);
+  std::vector<Eigen::Vector2d> body;  // the remembered points within reach, body frame
+  for (const ObstacleMemory::Point& p : ctx.world.obstacles().points()) {
+    const Eigen::Vector2d d = p.at - pose.position();
+    if (d.norm() > lookahead_m + radius) continue;
+    body.emplace_back(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  }
+  const auto free = [&](double heading) {
+    const double hc = std::cos(heading);
+    const double hs = std::sin(heading);
+    for (const Eigen::Vector2d& p : body) {
+      const double along = hc * p.x() + hs * p.y();
+      const double across = -hs * p.x() + hc * p.y();
+      if (along <= 0 || std::abs(across) >= radius) continue;
+      if (along - std::sqrt(radius * radius - across * across) < lookahead_m) return false;
+    }
+    return true;
+  };
+  if (free(bearing_rad)) return bearing_rad;
+  const double first = prefer_sign < 0 ? -1.0 : 1.0;
+  for (int k = 1; k <= kFreeHeadingSteps; ++k) {
+    for (const double sign : {first, -first}) {
+      const double heading = bearing_rad + sign * k * kFreeHeadingStepRad;
+      if (free(heading)) return heading;
+    }
+  }
+  return std::nullopt;
 }
 
 bool IsStill(const WorldModel& world) {

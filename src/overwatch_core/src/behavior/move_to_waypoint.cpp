@@ -18,6 +18,7 @@ constexpr double kFlankClearM = 0.4;   // beams within 63 degrees of ahead
 constexpr double kStopMarginM = 0.3;   // stopped by sonar this far inside the radius: END
 constexpr double kStagedM = 0.4;       // an END spot's staging point is reached this close...
 constexpr double kOnRayRad = 0.35;     // ...or once within 20 degrees of the spot's ray
+constexpr double kDetourLookaheadM = 1.0;  // steer around remembered obstacles this far ahead
 
 }  // namespace
 
@@ -34,6 +35,7 @@ void MoveToWaypoint::Start(WayPointSide side, const WorldModel& world,
   if (spot && world.has_compass()) spot_compass_rad_ = world.ToAbsolute(spot->angle_rad);
   phase_ = Phase::kSeek;
   sidesteps_ = 0;
+  detour_sign_ = 1;
   start_ns_ = world.now_ns();
   const double range = world.EndpointRange().value_or(10.0);
   timeout_s_ = 60.0 + 4.0 * range / 0.3;
@@ -82,7 +84,18 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
   const double speed =
       std::min({ctx.cruise_mps, SpeedForClearance(ahead, ctx.options.safe_distance_m, ctx),
                 ctx.options.approach_gain_per_s * to_go + 0.05});
-  return {SteerToward(world.BearingBody(aim), speed, ctx), RoutineStatus::kRunning};
+  // Around what the obstacle memory shows between here and the aim point, keeping to the side
+  // taken last time (a detour that flips sides every tick goes nowhere). Not in the end zone:
+  // there the wall ahead may be the beacon's, where stopping on the sonar is arriving.
+  double heading = world.BearingBody(aim);
+  const double lookahead = std::min(kDetourLookaheadM, world.DistanceTo(aim));
+  const bool end_zone = range <= ctx.options.endpoint_radius_m + kDetourLookaheadM;
+  if (const std::optional<double> free =
+          end_zone ? std::nullopt : FreeHeading(ctx, heading, lookahead, detour_sign_)) {
+    if (*free != heading) detour_sign_ = *free > heading ? 1.0 : -1.0;
+    heading = *free;
+  }
+  return {SteerToward(heading, speed, ctx), RoutineStatus::kRunning};
 }
 
 bool MoveToWaypoint::Staged(const WorldModel& world, const Eigen::Vector2d& endpoint) const {

@@ -182,5 +182,25 @@ TEST(MoveToWaypoint, SidestepsAnObstacleOnTheWay) {
   EXPECT_GT(rig.min_clearance_m, 0.4);
 }
 
+// The same obstacle, remembered by the obstacle memory as it comes within a metre or so: the
+// robot steers around it on the way (FreeHeading) instead of driving up to it and sidestepping,
+// and keeps a body's margin from it (the long final dashes of the benchmarks, medium_2026_000:
+// into an obstacle, held, backed off, again, for 198 s).
+TEST(MoveToWaypoint, SteersAroundAnObstacleOnTheWayWithoutStopping) {
+  RoutineRig rig(BeaconOnWall(8.0), Pose2D{0, 0, 0});
+  ASSERT_TRUE(rig.model.endpoint());
+  rig.world.scene().walls.push_back({{4.0, -1.5}, {4.0, 1.0}, false});  // 2.5 m across the way
+  rig.safety_layer = true;
+  MoveToWaypoint routine;
+  routine.Start(WayPointSide::kRight, rig.model);
+  ASSERT_EQ(rig.Run([&](const DriveContext& c) { return routine.Step(c); }, 120),
+            RoutineStatus::kDone);
+  // Driving up to it, sidestepping and driving on took 37.0 s of sim time; around it, 28.3 s.
+  EXPECT_LT(rig.model.now_ns() * 1e-9, 32.0);
+  EXPECT_EQ(routine.sidesteps(), 0);
+  EXPECT_LT((rig.world.pose().position() - Eigen::Vector2d(8.0, 0.0)).norm(), 1.5);
+  EXPECT_GT(rig.min_clearance_m, 0.5);
+}
+
 }  // namespace
 }  // namespace overwatch::behavior

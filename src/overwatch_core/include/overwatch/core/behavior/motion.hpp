@@ -4,6 +4,7 @@
 // seed's ReachedDestination / ProblemDetected). A routine only proposes a body-frame velocity;
 // it never reads a clock (time comes from the WorldModel) and never sleeps.
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 #include "overwatch/core/behavior/behavior_options.hpp"
@@ -57,6 +58,15 @@ void GuardPath(const DriveContext& ctx, Twist2D& cmd);
 // the layer is off (safety_margin_m 0). BoundingBehavior applies it to every command; a routine
 // asks it to learn whether what it wants will be held back.
 Twist2D SafeCommand(const DriveContext& ctx, const Twist2D& cmd);
+
+// The body-frame heading nearest to bearing_rad, in steps of 15 degrees up to 90 either way
+// (the side of prefer_sign first when two are as near), along which the swept corridor
+// (PathCorridorM) is free of remembered obstacles (the obstacle memory: every echo of the last
+// seconds, blind spots included) for lookahead_m: bearing_rad itself when it is free, nullopt
+// when none is. For steering around what stands between the robot and a far goal instead of
+// driving into it until GuardPath or the safety layer hold it.
+std::optional<double> FreeHeading(const DriveContext& ctx, double bearing_rad, double lookahead_m,
+                                  double prefer_sign);
 
 // Robot still by its own odometry (what the hand-off requires before WATCHING is sent).
 bool IsStill(const WorldModel& world);

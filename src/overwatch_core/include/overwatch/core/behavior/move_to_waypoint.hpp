@@ -5,7 +5,8 @@
 // robots park side by side, not one behind the other. Done (ReachedDestination) at end_range_m,
 // or when the sonar stops it inside the endpoint radius. Blocked further out, it sidesteps:
 // turns toward the freer front quarter and drives on until the way toward the aim point is
-// clear, a few times at most.
+// clear, a few times at most. On the way it steers around what the obstacle memory shows within
+// a metre toward the aim point (FreeHeading), on the side it took last.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -49,6 +50,7 @@ class MoveToWaypoint {
   Phase phase_ = Phase::kSeek;
   int sidesteps_ = 0;
   double sidestep_turn_sign_ = 1;
+  double detour_sign_ = 1;  // the side FreeHeading last steered to (+ = left)
   double sidestep_start_yaw_ = 0;
   Eigen::Vector2d sidestep_start_ = Eigen::Vector2d::Zero();
   std::int64_t start_ns_ = 0;
