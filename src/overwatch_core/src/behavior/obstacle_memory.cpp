@@ -43,7 +43,7 @@ Eigen::Vector2d ToOdom(const Pose2D& pose, double x, double y) {
 
 void ObstacleMemory::Update(const robot::SonarRing& ring, const Pose2D& pose, double odometer_m,
                             std::int64_t now_ns) {
-  Forget(pose, odometer_m, now_ns);
+  Forget(odometer_m, now_ns);
   for (std::size_t i = 0; i < ring.size(); ++i) {
     if (!IsEcho(ring[i], layout_)) continue;
     const robot::SonarMount& m = layout_.mounts[i];
@@ -60,26 +60,14 @@ void ObstacleMemory::Update(const robot::SonarRing& ring, const Pose2D& pose, do
   }
 }
 
-void ObstacleMemory::Forget(const Pose2D& pose, double odometer_m, std::int64_t now_ns) {
+void ObstacleMemory::Forget(double odometer_m, std::int64_t now_ns) {
   const auto keep_ns = static_cast<std::int64_t>(kKeepS * 1e9);
   points_.erase(std::remove_if(points_.begin(), points_.end(),
                                [&](const Point& p) {
-                                 return odometer_m - p.seen_odometer_m > kKeepTravelM ||
-                                        (now_ns - p.seen_ns > keep_ns && InSomeCone(p.at, pose));
+                                 return now_ns - p.seen_ns > keep_ns ||
+                                        odometer_m - p.seen_odometer_m > kKeepTravelM;
                                }),
                 points_.end());
-}
-
-bool ObstacleMemory::InSomeCone(const Eigen::Vector2d& at, const Pose2D& pose) const {
-  for (const robot::SonarMount& m : layout_.mounts) {
-    const Eigen::Vector2d d = at - ToOdom(pose, m.x_m, m.y_m);
-    const double r = d.norm();
-    if (r < layout_.min_range_m || r >= layout_.max_range_m) continue;
-    const double off =
-        vision::AngleDifference(std::atan2(d.y(), d.x()), pose.yaw_rad + m.yaw_rad);
-    if (std::abs(off) <= 0.5 * layout_.beam_width_rad) return true;
-  }
-  return false;
 }
 
 void ObstacleMemory::ClearThrough(const Eigen::Vector2d& origin, double axis_rad,

@@ -143,36 +143,5 @@ TEST(ObstacleMemory, KeepsAWallEndThatSlippedOutOfTheConesEdge) {
   EXPECT_LT(nearest, 0.03);
 }
 
-// A point the ring cannot see any more (beside the front-left corner, body (0.36, 0.31)) is not
-// forgotten by age while the robot waits there; a point a cone covers is, when no echo
-// refreshes it.
-TEST(ObstacleMemory, ForgetsByAgeOnlyWhatAConeCovers) {
-  const robot::SonarLayout layout = AtrvJrConfig().sonar;
-  robot::SonarRing ring;
-  ring.fill(std::numeric_limits<double>::infinity());
-  ring[8] = 1.0;  // the front sonar (0.4, 0) sees something at (1.4, 0)
-  robot::SonarRing none;
-  none.fill(std::numeric_limits<double>::infinity());
-  const Eigen::Vector2d seen(1.4, 0.0);
-  const auto kept = [&](const ObstacleMemory& m) {
-    for (const ObstacleMemory::Point& p : m.points()) {
-      if ((p.at - seen).norm() < 0.01) return true;
-    }
-    return false;
-  };
-  constexpr std::int64_t kS = 1'000'000'000;
-  ObstacleMemory blind(layout);
-  blind.Update(ring, Pose2D{0, 0, 0}, 0.0, 0);
-  const Pose2D beside{1.4 - 0.36, -0.31, 0};  // the point at body (0.36, 0.31)
-  ASSERT_FALSE(blind.InSomeCone(seen, beside));
-  for (int k = 1; k <= 15; ++k) blind.Update(none, beside, 1.1, k * kS);
-  EXPECT_TRUE(kept(blind));
-  ObstacleMemory covered(layout);
-  covered.Update(ring, Pose2D{0, 0, 0}, 0.0, 0);
-  ASSERT_TRUE(covered.InSomeCone(seen, Pose2D{0, 0, 0}));
-  for (int k = 1; k <= 15; ++k) covered.Update(none, Pose2D{0, 0, 0}, 0.0, k * kS);
-  EXPECT_FALSE(kept(covered));
-}
-
 }  // namespace
 }  // namespace overwatch::behavior

@@ -11,11 +11,10 @@
 // - An echo is placed at the echo's range on its beam's axis and 0.6 of the half-cone either
 //   side of it (the sonar reports the nearest hit anywhere in the cone; echoes are kept only out
 //   to kMaxRangeM). The points that were not the hit are cleared by later beams (below).
-// - A remembered point is forgotten after the robot has driven kKeepTravelM since it was seen
-//   (odometry drift); after kKeepS, but only while some cone covers it (a point in the ring's
-//   blind spots, such as beside a front corner, can be neither refreshed nor seen through, so
-//   its age says nothing: a robot waiting there kept forgetting the wall end it then drove
-//   into); or as soon as a later echo of a beam whose inner cone (half
+// - A remembered point is forgotten after kKeepS (also in the ring's blind spots, such as beside
+//   a front corner, where it can be neither refreshed nor seen through: keeping those longer was
+//   tried and cost more than it saved, docs/behavior.md), after the robot has driven
+//   kKeepTravelM since it was seen (odometry drift), or as soon as a later echo of a beam whose inner cone (half
 //   of the half-width either side of the axis) contains it reaches well beyond it (the beam sees
 //   through where the point was: it was elsewhere in the old cone, or it was an intruder that
 //   walked on). A beam's own off-axis points lie outside its inner cone: the object may have
@@ -54,11 +53,9 @@ class ObstacleMemory {
     double seen_odometer_m;
   };
   const std::vector<Point>& points() const { return points_; }
-  // Some beam's cone (between min and max range) covers `at` from `pose`.
-  bool InSomeCone(const Eigen::Vector2d& at, const Pose2D& pose) const;
 
  private:
-  void Forget(const Pose2D& pose, double odometer_m, std::int64_t now_ns);
+  void Forget(double odometer_m, std::int64_t now_ns);
   void ClearThrough(const Eigen::Vector2d& origin, double axis_rad, double range_m);
   // A new point, or a refresh of one of points_[0, older) within kMergeM of it. The points of
   // one echo never merge with each other: close in (under 0.3 m) its three would collapse into
