@@ -86,12 +86,15 @@ RoutineStep MoveToWaypoint::Seek(const DriveContext& ctx, const Eigen::Vector2d&
                 ctx.options.approach_gain_per_s * to_go + 0.05});
   // Around what the obstacle memory shows between here and the aim point, keeping to the side
   // taken last time (a detour that flips sides every tick goes nowhere). Not in the end zone:
-  // there the wall ahead may be the beacon's, where stopping on the sonar is arriving.
+  // there the wall ahead may be the beacon's, where stopping on the sonar is arriving. Not on a
+  // team's way to its END spot: the spot was chosen for a clear way past the parked teammates,
+  // and detours around them circled in the pocket between them and an obstacle in front of the
+  // staging point (medium_4242_008_n5 seed 1: 630 s, until the mission's limit).
   double heading = world.BearingBody(aim);
   const double lookahead = std::min(kDetourLookaheadM, world.DistanceTo(aim));
   const bool end_zone = range <= ctx.options.endpoint_radius_m + kDetourLookaheadM;
-  if (const std::optional<double> free =
-          end_zone ? std::nullopt : FreeHeading(ctx, heading, lookahead, detour_sign_)) {
+  if (const std::optional<double> free = end_zone || spot_ ? std::nullopt
+                                         : FreeHeading(ctx, heading, lookahead, detour_sign_)) {
     if (*free != heading) detour_sign_ = *free > heading ? 1.0 : -1.0;
     heading = *free;
   }

@@ -5,8 +5,9 @@
 // robots park side by side, not one behind the other. Done (ReachedDestination) at end_range_m,
 // or when the sonar stops it inside the endpoint radius. Blocked further out, it sidesteps:
 // turns toward the freer front quarter and drives on until the way toward the aim point is
-// clear, a few times at most. On the way it steers around what the obstacle memory shows within
-// a metre toward the aim point (FreeHeading), on the side it took last.
+// clear, a few times at most. On the way to the endpoint (not to a team's END spot) it steers
+// around what the obstacle memory shows within a metre toward the aim point (FreeHeading), on
+// the side it took last, until the end zone.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
