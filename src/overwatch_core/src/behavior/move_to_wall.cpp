@@ -54,11 +54,12 @@ RoutineStep MoveToWall::Step(const DriveContext& ctx) {
                 ctx.options.approach_gain_per_s * distance + 0.05});
   const Twist2D cmd = SteerToward(bearing, speed, ctx);
   // Within reach of the goal and held back by what the sonar or the obstacle memory shows: the
-  // wall is nearer than its estimate put it, and the robot is as close to it as it can get (squad seed 10 waited
-  // 0.121 m from its goal until StuckMonitor backed it out of cover). Held: it would drive (the
-  // goal is not so far off that it turns in place) and GuardPath or the safety layer stops it.
-  const bool held = std::abs(bearing) < kTurnInPlaceRad && SafeCommand(ctx, cmd).linear_mps <= 0;
-  if (distance < kPassedM && held) {
+  // wall is nearer than its estimate put it, and the robot is as close to it as it can get
+  // (squad seed 10 waited 0.121 m from its goal until StuckMonitor backed it out of cover).
+  // Held: it would drive (the goal is not so far off that it turns in place) and GuardPath or
+  // the safety layer stops it; the safety layer is asked only within reach.
+  if (distance < kPassedM && std::abs(bearing) < kTurnInPlaceRad &&
+      SafeCommand(ctx, cmd).linear_mps <= 0) {
     return {{}, RoutineStatus::kDone};
   }
   return {cmd, RoutineStatus::kRunning};

@@ -14,11 +14,12 @@
 // - A remembered point is forgotten after kKeepS (also in the ring's blind spots, such as beside
 //   a front corner, where it can be neither refreshed nor seen through: keeping those longer was
 //   tried and cost more than it saved, docs/behavior.md), after the robot has driven
-//   kKeepTravelM since it was seen (odometry drift), or as soon as a later echo of a beam whose inner cone (half
-//   of the half-width either side of the axis) contains it reaches well beyond it (the beam sees
-//   through where the point was: it was elsewhere in the old cone, or it was an intruder that
-//   walked on). A beam's own off-axis points lie outside its inner cone: the object may have
-//   been at the cone's edge and slipped out of it, which a later reading cannot tell apart.
+//   kKeepTravelM since it was seen (odometry drift), or as soon as a later echo of a beam whose
+//   inner cone (half of the half-width either side of the axis) contains it reaches well beyond
+//   it (the beam sees through where the point was: it was elsewhere in the old cone, or it was
+//   an intruder that walked on). A beam's own off-axis points lie outside its inner cone: the
+//   object may have been at the cone's edge and slipped out of it, which a later reading cannot
+//   tell apart.
 // - Only sensors: no arena truth.
 #include <cstddef>
 #include <cstdint>
